@@ -1,0 +1,54 @@
+//! # cpgwalk — neural-oscillator pattern generators for real-time gait
+//!
+//! The core library: Matsuoka pattern generators (PGs) with spring-damper joint feedback,
+//! coupled networks, fixed-step integrators, timed parameter schedules and disturbances,
+//! scenario specs and their validation, and the metrics of a run. No file or network IO.
+//!
+//! Conventions, once for the whole project: SI units (s, m, kg, rad), angles in radians
+//! from the downward vertical with positive = forward (flexion), y up, walking toward +x.
+//!
+//! The data flow follows MuJoCo: a serde [`Spec`] mirrors the scenario file; [`compile`]
+//! validates it once into an immutable [`Model`]; a preallocated [`State`] is advanced by
+//! [`step`], which never allocates and never fails (a non-finite state sets
+//! [`State::fault`]).
+//!
+//! ```
+//! let text = r#"
+//! duration = 3.0
+//! [[oscillator]]
+//! name = "pg"
+//! "#;
+//! let (_spec, model) = cpgwalk::compile_toml(text).unwrap();
+//! let mut state = cpgwalk::State::new(&model);
+//! for _ in 0..model.n_steps {
+//!     cpgwalk::step(&model, &mut state);
+//! }
+//! assert!(state.fault.is_none());
+//! ```
+
+#![warn(missing_docs)]
+#![forbid(unsafe_code)]
+
+pub mod analysis;
+pub mod compile;
+pub mod error;
+pub mod integrator;
+pub mod metrics;
+pub mod model;
+pub mod oscillator;
+pub mod params;
+pub mod run;
+pub mod scenario;
+mod schedule;
+pub mod spec;
+pub mod state;
+
+pub use compile::compile;
+pub use error::ScenarioError;
+pub use integrator::step;
+pub use model::{Integrator, Model};
+pub use params::{JointParams, Param, PgJointParams, PgParams};
+pub use run::{run, Run, RunError};
+pub use scenario::{compile_toml, parse_toml};
+pub use spec::Spec;
+pub use state::State;

@@ -1,0 +1,47 @@
+//! Applying timed parameter changes (steps and linear ramps) at the start of a step.
+//!
+//! A slot starts at its `at_step`, remembering the value the parameter had then; during its
+//! ramp the value moves linearly to the target; a step change (`ramp_steps = 0`) applies at
+//! once. A slot that starts on the same PG and parameter as an earlier, still-running slot
+//! takes over from it (the earlier one stops).
+
+use crate::model::Model;
+use crate::state::{State, ACTIVE, DONE, PENDING};
+
+/// Advances the schedule to step `n` (called by `step` before integrating).
+pub(crate) fn apply(model: &Model, state: &mut State, n: u64) {
+    let slots = &model.schedule;
+    // Start every pending slot whose time has come.
+    while state.next_slot < slots.len() && slots[state.next_slot].at_step <= n {
+        let s = state.next_slot;
+        let slot = slots[s];
+        for e in state.active_lo..s {
+            if state.slot_status[e] == ACTIVE && slots[e].pg == slot.pg && slots[e].param == slot.param {
+                state.slot_status[e] = DONE;
+            }
+        }
+        state.slot_start[s] = state.params[slot.pg].get(slot.param);
+        state.slot_status[s] = ACTIVE;
+        state.next_slot += 1;
+    }
+    // Advance the running ones.
+    for s in state.active_lo..state.next_slot {
+        if state.slot_status[s] != ACTIVE {
+            continue;
+        }
+        let slot = slots[s];
+        let elapsed = n - slot.at_step;
+        let v = if elapsed >= slot.ramp_steps {
+            state.slot_status[s] = DONE;
+            slot.value
+        } else {
+            let u = elapsed as f64 / slot.ramp_steps as f64;
+            state.slot_start[s] + (slot.value - state.slot_start[s]) * u
+        };
+        state.write_param(slot.pg, slot.param, v);
+    }
+    while state.active_lo < state.next_slot && state.slot_status[state.active_lo] == DONE {
+        state.active_lo += 1;
+    }
+    debug_assert!(state.slot_status[state.next_slot..].iter().all(|&s| s == PENDING));
+}

@@ -1,0 +1,162 @@
+//! The scenario file, mirrored 1:1 as serde structs (see `docs/scenario.md`).
+//!
+//! Every optional key is an `Option` here; defaults are filled in, and everything is
+//! validated, by [`crate::compile`]. Unknown keys are rejected while parsing.
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// A whole scenario file.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Spec {
+    /// Display name.
+    pub name: Option<String>,
+    /// Free text.
+    pub description: Option<String>,
+    /// Simulated time, s (required).
+    pub duration: f64,
+    /// Integration step, s. Default 0.001.
+    pub dt: Option<f64>,
+    /// Trajectory rows per second, Hz. Default 200.
+    pub sample_rate: Option<f64>,
+    /// `"rk4"` (default) or `"euler"`.
+    pub integrator: Option<String>,
+    /// The PGs; order = column order in the outputs.
+    #[serde(default, rename = "oscillator", skip_serializing_if = "Vec::is_empty")]
+    pub oscillators: Vec<OscillatorSpec>,
+    /// Links between PGs.
+    #[serde(default, rename = "coupling", skip_serializing_if = "Vec::is_empty")]
+    pub couplings: Vec<CouplingSpec>,
+    /// Values added to `f` over time windows.
+    #[serde(default, rename = "disturbance", skip_serializing_if = "Vec::is_empty")]
+    pub disturbances: Vec<DisturbanceSpec>,
+    /// Timed parameter changes.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub schedule: Vec<ScheduleSpec>,
+    /// Options of the metrics computed after a run.
+    pub metrics: Option<MetricsSpec>,
+}
+
+/// One `[[oscillator]]` table.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct OscillatorSpec {
+    /// Unique name (required).
+    pub name: String,
+    /// Rise time constant, s. Default 0.05.
+    pub T1: Option<f64>,
+    /// Adaptation time constant, s. Default 0.6.
+    pub T2: Option<f64>,
+    /// Adaptation gain. Default 2.5.
+    pub B: Option<f64>,
+    /// Intra-PG inhibition. Default 2.0.
+    pub W: Option<f64>,
+    /// Excitation. Default 1.0.
+    pub c: Option<f64>,
+    /// Joint angle fed back as `f`. Default true.
+    pub feedback: Option<bool>,
+    /// Joint parameters.
+    pub joint: Option<JointSpec>,
+    /// Initial state; unspecified variables take the documented defaults.
+    pub init: Option<InitSpec>,
+}
+
+/// The `joint = { M, k, b }` table.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct JointSpec {
+    /// Inertia, kg·m². Default 0.2.
+    pub M: Option<f64>,
+    /// Stiffness, N·m/rad. Default 5.0.
+    pub k: Option<f64>,
+    /// Damping, N·m·s/rad. Default 1.0.
+    pub b: Option<f64>,
+}
+
+/// The `init = { ... }` table.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitSpec {
+    /// Firing rate of neuron 1.
+    pub x1: Option<f64>,
+    /// Firing rate of neuron 2.
+    pub x2: Option<f64>,
+    /// Adaptation of neuron 1.
+    pub v1: Option<f64>,
+    /// Adaptation of neuron 2.
+    pub v2: Option<f64>,
+    /// Joint angle, rad.
+    pub theta: Option<f64>,
+    /// Joint angular velocity, rad/s.
+    pub omega: Option<f64>,
+}
+
+impl InitSpec {
+    /// The values in state order (see `oscillator::VAR_NAMES`).
+    pub fn values(&self) -> [Option<f64>; 6] {
+        [self.x1, self.x2, self.v1, self.v2, self.theta, self.omega]
+    }
+}
+
+/// One `[[coupling]]` table: neuron i of `to` receives `+ w · y_i` of `from`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CouplingSpec {
+    /// Source PG name.
+    pub from: String,
+    /// Receiving PG name.
+    pub to: String,
+    /// Weight; negative inhibits. Required.
+    pub w: f64,
+    /// Also add the reverse link with the same weight. Default false.
+    pub symmetric: Option<bool>,
+}
+
+/// A PG name, a list of names, or `"*"` for all.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Target {
+    /// One name, or `"*"`.
+    One(String),
+    /// Several names.
+    Many(Vec<String>),
+}
+
+/// One `[[disturbance]]` table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DisturbanceSpec {
+    /// Which PG(s).
+    pub target: Target,
+    /// Start time, s.
+    pub start: f64,
+    /// End time, s (exclusive).
+    pub end: f64,
+    /// Value added to `f`, rad.
+    pub value: f64,
+}
+
+/// One `[[schedule]]` table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScheduleSpec {
+    /// Time of the change, s.
+    pub at: f64,
+    /// Which PG(s).
+    pub target: Target,
+    /// Parameter keys and their new values (`T1, T2, B, W, c, M, k, b`).
+    pub set: BTreeMap<String, f64>,
+    /// Ramp duration, s; 0 (default) is a step change.
+    pub ramp: Option<f64>,
+}
+
+/// The `[metrics]` table.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MetricsSpec {
+    /// Start of the steady part, s. Default: see `docs/scenario.md`.
+    pub steady_from: Option<f64>,
+}
