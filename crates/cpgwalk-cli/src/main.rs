@@ -1,1 +1,84 @@
-fn main() {}
+//! `cpgwalk`: run and check pattern-generator scenarios.
+//!
+//! Exit codes: 0 success, 2 bad input (nothing written), 1 internal failure.
+
+use clap::{Parser, Subcommand};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+mod check;
+mod run;
+
+/// Real-time gait generation with neural-oscillator pattern generators.
+#[derive(Parser)]
+#[command(name = "cpgwalk", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scenario and write trajectory.csv, metrics.json and waveforms.svg into DIR.
+    Run {
+        /// Scenario file (TOML, see docs/scenario.md).
+        scenario: PathBuf,
+        /// Output directory (created if missing; files in it are replaced only on success).
+        #[arg(long, short, value_name = "DIR")]
+        out: PathBuf,
+        /// Print nothing but errors.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// Validate a scenario and print a summary (oscillation conditions, predicted frequency,
+    /// time-step stability margin) without running it.
+    Check {
+        /// Scenario file (TOML).
+        scenario: PathBuf,
+    },
+}
+
+/// A failure with its exit code.
+pub struct Failure {
+    code: u8,
+    message: String,
+}
+
+impl Failure {
+    /// Bad input: exit code 2.
+    pub fn input(message: impl Into<String>) -> Self {
+        Failure { code: 2, message: message.into() }
+    }
+    /// Internal failure: exit code 1.
+    pub fn internal(message: impl Into<String>) -> Self {
+        Failure { code: 1, message: message.into() }
+    }
+}
+
+/// Reads and compiles a scenario file; errors are bad input.
+pub fn load(path: &Path) -> Result<(cpgwalk::Spec, cpgwalk::Model), Failure> {
+    let text = std::fs::read_to_string(path).map_err(|e| Failure::input(format!("cannot read scenario {}: {e}", path.display())))?;
+    cpgwalk::compile_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", path.display())))
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    let result = match cli.command {
+        Command::Run { scenario, out, quiet } => run::run(&scenario, &out, quiet),
+        Command::Check { scenario } => check::check(&scenario),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(f) => {
+            eprintln!("error: {}", f.message);
+            ExitCode::from(f.code)
+        }
+    }
+}

@@ -1,1 +1,12 @@
-//! Writers.
+//! Writers for cpgwalk runs. Each format is a pure function to bytes; [`atomic::write_files`]
+//! puts them on disk all-or-nothing.
+
+#![warn(missing_docs)]
+#![forbid(unsafe_code)]
+
+pub mod atomic;
+pub mod csv;
+pub mod json;
+pub mod svg;
+
+pub use atomic::{write_files, ExportError};

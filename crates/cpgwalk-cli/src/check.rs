@@ -1,0 +1,64 @@
+//! `cpgwalk check`: validation and an analytic summary, without running.
+
+use crate::{load, Failure};
+use cpgwalk::analysis;
+use std::path::Path;
+
+pub fn check(scenario: &Path) -> Result<(), Failure> {
+    let (_spec, m) = load(scenario)?;
+    let rows = m.n_steps / m.sample_every + 1;
+    println!("{}: {}", scenario.display(), if m.name.is_empty() { "(unnamed)" } else { &m.name });
+    println!("  duration {} s, dt {} s, {}, {} steps, {} rows at {} Hz", m.duration, m.dt, m.integrator.key(), m.n_steps, rows, 1.0 / (m.dt * m.sample_every as f64));
+    println!("oscillators ({}):", m.pgs.len());
+    for (i, pg) in m.pgs.iter().enumerate() {
+        let (p, j) = (pg.params.pg, pg.params.joint);
+        println!(
+            "  {}: T1={} T2={} B={} W={} c={} | joint M={} k={} b={} | feedback {}",
+            pg.name,
+            p.t1,
+            p.t2,
+            p.b_adapt,
+            p.w_mutual,
+            p.c,
+            j.m,
+            j.k,
+            j.b,
+            if pg.feedback { "on" } else { "off" }
+        );
+        let lo = 1.0 + p.t1 / p.t2;
+        let hi = 1.0 + p.b_adapt;
+        let holds = analysis::oscillation_condition(&p);
+        let verdict = match (holds, pg.feedback) {
+            (true, _) => "holds: the PG oscillates on its own".to_string(),
+            (false, false) => "does not hold: no sustained oscillation expected (feedback is off)".to_string(),
+            (false, true) => "does not hold for the PG alone; with the joint feedback it may still oscillate (run it to see)".to_string(),
+        };
+        println!("    Matsuoka condition {lo:.3} < W = {} < {hi:.3}: {verdict}", p.w_mutual);
+        match analysis::matsuoka_frequency_hz(&p) {
+            Some(f) => println!("    predicted free frequency {f:.3} Hz (Matsuoka's estimate, without feedback; about 17 % high at the reference values)"),
+            None => println!("    predicted free frequency: undefined for these values"),
+        }
+        if p.c <= 0.0 {
+            println!("    c = 0: no excitation, the PG stays at rest");
+        }
+        let margin = analysis::step_margin(m.integrator, &pg.params, pg.feedback, m.input_weight(i), m.dt);
+        println!("    time step: stability margin {margin:.1} (dt could be {margin:.1}x larger before {} goes unstable)", m.integrator.key());
+    }
+    if !m.links.is_empty() {
+        println!("couplings ({} directed links):", m.links.len());
+        for l in &m.links {
+            let kind = if l.w < 0.0 { "inhibitory" } else if l.w > 0.0 { "excitatory" } else { "zero" };
+            println!("  {} -> {}: w = {} ({kind})", m.pgs[l.from].name, m.pgs[l.to].name, l.w);
+        }
+    }
+    for d in &m.disturbances {
+        println!("disturbance[{}]: {} += {} rad on f during [{}, {}) s", d.source, m.pgs[d.pg].name, d.value, d.start, d.end);
+    }
+    for s in &m.schedule {
+        let ramp = if s.ramp_steps == 0 { "step".to_string() } else { format!("ramp over {} s", s.ramp_steps as f64 * m.dt) };
+        println!("schedule[{}]: at {} s set {}.{} = {} ({ramp})", s.source, m.time(s.at_step), m.pgs[s.pg].name, s.param.key(), s.value);
+    }
+    println!("steady part for metrics from {} s", m.steady_from);
+    println!("OK");
+    Ok(())
+}

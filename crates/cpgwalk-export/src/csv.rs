@@ -1,0 +1,35 @@
+//! The trajectory as CSV: a header row, then one row per sample. Numbers are written in the
+//! shortest form that reads back to the identical `f64` (never rounded, never NaN: a run
+//! that went non-finite is an error before anything is written).
+
+use std::fmt::Write;
+
+/// CSV text of `columns` and row-major `data`.
+pub fn table(columns: &[String], data: &[f64]) -> String {
+    let w = columns.len();
+    let mut s = String::with_capacity(data.len() * 20 + w * 16);
+    s.push_str(&columns.join(","));
+    s.push('\n');
+    for row in data.chunks_exact(w) {
+        for (j, v) in row.iter().enumerate() {
+            if j > 0 {
+                s.push(',');
+            }
+            let _ = write!(s, "{v}");
+        }
+        s.push('\n');
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn round_trips_exactly() {
+        let vals = [0.1, -1.0 / 3.0, 1e-17, 12345.678901234567, 0.0];
+        let text = super::table(&["a".into()], &vals);
+        let back: Vec<f64> = text.lines().skip(1).map(|l| l.parse().unwrap()).collect();
+        assert_eq!(back, vals);
+        assert!(!text.contains('e'), "{text}");
+    }
+}
