@@ -1,0 +1,254 @@
+//! End-to-end tests of the `cpgwalk` binary: outputs, determinism, golden hashes, and every
+//! kind of bad input (exit code 2, a message naming the key, no files left behind).
+
+use sha2::{Digest, Sha256};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_cpgwalk"))
+}
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cpgwalk-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run_scenario(path: &Path, out: &Path) -> Output {
+    bin().arg("run").arg(path).arg("--out").arg(out).arg("--quiet").output().unwrap()
+}
+
+fn metrics(out: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(out.join("metrics.json")).unwrap()).unwrap()
+}
+
+fn sha256(path: &Path) -> String {
+    let bytes = std::fs::read(path).unwrap();
+    Sha256::digest(&bytes).iter().map(|b| format!("{b:02x}")).collect()
+}
+
+#[test]
+fn run_writes_the_three_outputs() {
+    let out = scratch("outputs");
+    let o = run_scenario(&root().join("scenarios/paper/fig04_disturbance.toml"), &out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert_eq!(header, "t,pg.x1,pg.x2,pg.v1,pg.v2,pg.out,pg.theta,pg.omega,pg.f");
+    // 10 s at 200 Hz: 2001 rows plus the header.
+    assert_eq!(csv.lines().count(), 2002);
+    assert!(!csv.contains("NaN") && !csv.contains("inf"));
+    let m = metrics(&out);
+    let pg = &m["oscillators"][0];
+    let f = pg["frequency_hz"].as_f64().unwrap();
+    assert!((f - 1.20).abs() < 0.024, "{f}");
+    assert!(pg["predicted_frequency_hz"].as_f64().unwrap() > 1.0);
+    let rec = m["disturbances"][0]["recovery_periods"].as_f64().unwrap();
+    assert!(rec <= 1.5, "{rec}");
+    assert!(m["disturbances"][0]["residual_phase_deg"].is_number());
+    let svg = std::fs::read_to_string(out.join("waveforms.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("t [s]") && svg.contains("angle [rad]"));
+    // The disturbance window is shaded.
+    assert!(svg.contains("<rect") && svg.matches("<polyline").count() >= 2);
+}
+
+#[test]
+fn the_disturbance_f_column_shows_the_window() {
+    let out = scratch("fcol");
+    assert!(run_scenario(&root().join("scenarios/paper/fig04_disturbance.toml"), &out).status.success());
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    for line in csv.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        let (t, theta, f) = (v[0], v[6], v[8]);
+        let inside = (2.0..2.3).contains(&t) && (t - 2.3).abs() > 1e-9;
+        let expect = theta + if inside { 1.0 } else { 0.0 };
+        assert!((f - expect).abs() < 1e-12, "t={t} f={f} theta={theta}");
+    }
+}
+
+#[test]
+fn same_scenario_same_bytes() {
+    let (a, b) = (scratch("det-a"), scratch("det-b"));
+    let s = root().join("scenarios/networks/biped4.toml");
+    assert!(run_scenario(&s, &a).status.success());
+    assert!(run_scenario(&s, &b).status.success());
+    for f in ["trajectory.csv", "metrics.json", "waveforms.svg"] {
+        assert_eq!(std::fs::read(a.join(f)).unwrap(), std::fs::read(b.join(f)).unwrap(), "{f} differs");
+    }
+}
+
+/// Golden hashes of two canonical trajectories. They change only when the model, the
+/// integrator or the CSV format changes on purpose: then run with CPGWALK_BLESS=1, check the
+/// new figures, and paste the printed hashes here.
+#[test]
+fn golden_trajectories() {
+    let golden = [
+        ("scenarios/paper/fig03_feedback.toml", "85804a4d921921cb35a1649c75d29a3ca18395a4062a6906c005fa1d50581ede"),
+        ("scenarios/networks/biped4.toml", "605768ce4d4788efb2b5da872d1ae48381eb0c6257a7122fe12bde1f7ea01035"),
+    ];
+    let bless = std::env::var("CPGWALK_BLESS").is_ok();
+    for (s, want) in golden {
+        let out = scratch(&format!("golden-{}", s.replace('/', "_")));
+        assert!(run_scenario(&root().join(s), &out).status.success());
+        let got = sha256(&out.join("trajectory.csv"));
+        if bless {
+            eprintln!("{s}: {got}");
+        } else {
+            assert_eq!(got, want, "golden hash of {s} changed");
+        }
+    }
+}
+
+/// Runs a scenario text that must be rejected: exit code 2, every `needles` in stderr, and
+/// no output directory contents.
+fn rejects(name: &str, text: &str, needles: &[&str]) {
+    let dir = scratch(&format!("bad-{name}"));
+    let path = dir.join("s.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.join("out");
+    let o = run_scenario(&path, &out);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{name}: expected {n:?} in: {err}");
+    }
+    assert!(!out.exists(), "{name}: output directory was created");
+    // `check` rejects it the same way.
+    let c = bin().arg("check").arg(&path).output().unwrap();
+    assert_eq!(c.status.code(), Some(2), "{name} (check)");
+}
+
+const OK_PG: &str = "duration = 2.0\n[[oscillator]]\nname = \"a\"\n";
+
+#[test]
+fn bad_syntax_types_and_keys() {
+    rejects("syntax", "duration = \n", &["line 1"]);
+    rejects("unknown-top", "duration = 2.0\nspeed = 3\n[[oscillator]]\nname = \"a\"\n", &["speed", "line 2"]);
+    rejects("unknown-pg", "duration = 2.0\n[[oscillator]]\nname = \"a\"\nT3 = 1.0\n", &["T3", "line 4"]);
+    rejects("unknown-joint", "duration = 2.0\n[[oscillator]]\nname = \"a\"\njoint = { M = 0.2, kk = 1 }\n", &["kk", "line 4"]);
+    rejects("unknown-init", "duration = 2.0\n[[oscillator]]\nname = \"a\"\ninit = { x3 = 0.1 }\n", &["x3"]);
+    rejects("wrong-type", "duration = 2.0\n[[oscillator]]\nname = \"a\"\nT1 = \"fast\"\n", &["T1", "line 4"]);
+    rejects("wrong-type-bool", "duration = 2.0\n[[oscillator]]\nname = \"a\"\nfeedback = 1\n", &["feedback", "line 4"]);
+    rejects("missing-duration", "[[oscillator]]\nname = \"a\"\n", &["duration"]);
+    rejects("missing-name", "duration = 2.0\n[[oscillator]]\nc = 1.0\n", &["name"]);
+    rejects("missing-w", &format!("{OK_PG}[[oscillator]]\nname = \"b\"\n[[coupling]]\nfrom = \"a\"\nto = \"b\"\n"), &["w"]);
+    rejects("no-oscillator", "duration = 2.0\n", &["oscillator"]);
+}
+
+#[test]
+fn bad_values() {
+    rejects("range", "duration = 2.0\n[[oscillator]]\nname = \"a\"\nT1 = -0.05\n", &["oscillator[0].T1", "-0.05", "0.005", "line 4"]);
+    rejects("nan", "duration = 2.0\n[[oscillator]]\nname = \"a\"\nc = nan\n", &["oscillator[0].c", "NaN", "line 4"]);
+    rejects("inf", "duration = 2.0\n[[oscillator]]\nname = \"a\"\njoint = { k = inf }\n", &["oscillator[0].joint.k", "inf", "line 4"]);
+    rejects("duration", "duration = -1.0\n[[oscillator]]\nname = \"a\"\n", &["duration", "-1", "line 1"]);
+    rejects("dt-range", &format!("dt = 0.0\n{OK_PG}"), &["dt", "line 1"]);
+    rejects("integrator", &format!("integrator = \"rk45\"\n{OK_PG}"), &["integrator", "rk45", "euler"]);
+    rejects("sample-rate", &format!("sample_rate = 300\n{OK_PG}"), &["sample_rate", "300", "whole number"]);
+    rejects("init-range", "duration = 2.0\n[[oscillator]]\nname = \"a\"\ninit = { x1 = 1e9 }\n", &["oscillator[0].init.x1"]);
+    rejects(
+        "unstable-dt",
+        "duration = 2.0\ndt = 0.01\nsample_rate = 100\n[[oscillator]]\nname = \"a\"\njoint = { M = 0.01, k = 1000.0, b = 0.0 }\n",
+        &["dt", "0.01", "stability margin", "use dt <="],
+    );
+    rejects(
+        "unstable-by-schedule",
+        "duration = 2.0\ndt = 0.01\nsample_rate = 100\n[[oscillator]]\nname = \"a\"\n[[schedule]]\nat = 1.0\ntarget = \"a\"\nset = { M = 0.01, k = 1000.0 }\n",
+        &["dt", "stability margin"],
+    );
+}
+
+#[test]
+fn bad_names_and_references() {
+    rejects("dup-name", "duration = 2.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"a\"\n", &["oscillator[1].name", "duplicate", "line 5"]);
+    let two = "duration = 2.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\n";
+    rejects("dangling-coupling", &format!("{two}[[coupling]]\nfrom = \"a\"\nto = \"zz\"\nw = -1.0\n"), &["coupling[0].to", "zz", "a, b"]);
+    rejects("self-coupling", &format!("{two}[[coupling]]\nfrom = \"a\"\nto = \"a\"\nw = -1.0\n"), &["coupling[0].to", "self"]);
+    rejects(
+        "dup-coupling",
+        &format!("{two}[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = -1.0\nsymmetric = true\n[[coupling]]\nfrom = \"b\"\nto = \"a\"\nw = 1.0\n"),
+        &["coupling[1]", "duplicate"],
+    );
+    rejects("coupling-w", &format!("{two}[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = -50.0\n"), &["coupling[0].w", "-50"]);
+    rejects("dangling-disturbance", &format!("{OK_PG}[[disturbance]]\ntarget = \"q\"\nstart = 0.5\nend = 1.0\nvalue = 1.0\n"), &["disturbance[0].target", "q"]);
+    rejects("disturbance-window", &format!("{OK_PG}[[disturbance]]\ntarget = \"a\"\nstart = 1.0\nend = 0.5\nvalue = 1.0\n"), &["disturbance[0].end", "later than start"]);
+    rejects("schedule-param", &format!("{OK_PG}[[schedule]]\nat = 1.0\ntarget = \"a\"\nset = {{ speed = 2.0 }}\n"), &["schedule[0].set.speed", "unknown parameter"]);
+    rejects("schedule-value", &format!("{OK_PG}[[schedule]]\nat = 1.0\ntarget = \"*\"\nset = {{ c = -1.0 }}\n"), &["schedule[0].set.c", "-1"]);
+    rejects("schedule-target", &format!("{OK_PG}[[schedule]]\nat = 1.0\ntarget = [\"a\", \"x\"]\nset = {{ c = 1.5 }}\n"), &["schedule[0].target", "x"]);
+    rejects("schedule-at", &format!("{OK_PG}[[schedule]]\nat = 9.0\ntarget = \"a\"\nset = {{ c = 1.5 }}\n"), &["schedule[0].at", "9"]);
+}
+
+#[test]
+fn unreadable_inputs_and_outputs() {
+    let o = bin().args(["run", "/nonexistent/s.toml", "--out"]).arg(scratch("nofile")).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("cannot read scenario"));
+    // The output "directory" is a file: a clear error, exit 2, and nothing left beside it.
+    let dir = scratch("unwritable");
+    let blocker = dir.join("file");
+    std::fs::write(&blocker, "x").unwrap();
+    let o = run_scenario(&root().join("scenarios/paper/fig03_feedback.toml"), &blocker.join("out"));
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("cannot write"));
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+    // Unknown subcommand / missing argument: usage error, exit 2.
+    assert_eq!(bin().arg("fly").output().unwrap().status.code(), Some(2));
+    assert_eq!(bin().arg("run").output().unwrap().status.code(), Some(2));
+}
+
+#[test]
+fn existing_outputs_survive_a_failed_run() {
+    let out = scratch("survive");
+    assert!(run_scenario(&root().join("scenarios/paper/fig03_feedback.toml"), &out).status.success());
+    let before = std::fs::read(out.join("trajectory.csv")).unwrap();
+    let bad = out.join("bad.toml");
+    std::fs::write(&bad, "duration = 2.0\n[[oscillator]]\nname = \"a\"\nc = -3\n").unwrap();
+    assert_eq!(run_scenario(&bad, &out).status.code(), Some(2));
+    assert_eq!(std::fs::read(out.join("trajectory.csv")).unwrap(), before);
+}
+
+fn check_output(text: &str) -> String {
+    let dir = scratch(&format!("check-{:x}", text.len() * 31 + text.bytes().map(|b| b as usize).sum::<usize>()));
+    let p = dir.join("s.toml");
+    std::fs::write(&p, text).unwrap();
+    let o = bin().arg("check").arg(&p).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout).unwrap()
+}
+
+#[test]
+fn check_reports_condition_frequency_and_margin() {
+    let s = check_output(&std::fs::read_to_string(root().join("scenarios/paper/fig03_feedback.toml")).unwrap());
+    assert!(s.contains("Matsuoka condition") && s.contains("holds"), "{s}");
+    assert!(s.contains("predicted free frequency 1.036 Hz"), "{s}");
+    assert!(s.contains("stability margin"), "{s}");
+    // Outside the condition without feedback: no oscillation expected.
+    let off = check_output("duration = 2.0\n[[oscillator]]\nname = \"a\"\nW = 1.0\nfeedback = false\n");
+    assert!(off.contains("does not hold: no sustained oscillation expected"), "{off}");
+    // With feedback the PG may still oscillate: check must not predict that it won't.
+    let on = check_output("duration = 2.0\n[[oscillator]]\nname = \"a\"\nW = 4.0\n");
+    assert!(on.contains("with the joint feedback it may still oscillate"), "{on}");
+    let net = check_output(&std::fs::read_to_string(root().join("scenarios/networks/biped4.toml")).unwrap());
+    assert!(net.contains("LH -> RH: w = -1 (inhibitory)"), "{net}");
+}
+
+#[test]
+fn every_shipped_scenario_checks_and_runs() {
+    for dir in ["scenarios/paper", "scenarios/networks"] {
+        for e in std::fs::read_dir(root().join(dir)).unwrap() {
+            let p = e.unwrap().path();
+            if p.extension().is_some_and(|x| x == "toml") {
+                let c = bin().arg("check").arg(&p).output().unwrap();
+                assert!(c.status.success(), "{}: {}", p.display(), String::from_utf8_lossy(&c.stderr));
+                let out = scratch(&format!("all-{}", p.file_stem().unwrap().to_string_lossy()));
+                let r = run_scenario(&p, &out);
+                assert!(r.status.success(), "{}: {}", p.display(), String::from_utf8_lossy(&r.stderr));
+            }
+        }
+    }
+}
