@@ -89,8 +89,8 @@ fn same_scenario_same_bytes() {
 #[test]
 fn golden_trajectories() {
     let golden = [
-        ("scenarios/paper/fig03_feedback.toml", "85804a4d921921cb35a1649c75d29a3ca18395a4062a6906c005fa1d50581ede"),
-        ("scenarios/networks/biped4.toml", "605768ce4d4788efb2b5da872d1ae48381eb0c6257a7122fe12bde1f7ea01035"),
+        ("scenarios/paper/fig03_feedback.toml", "cd90bad5ec4ba6da4e94e521832961384f36907eef51bfac24e6daa1733a96bf"),
+        ("scenarios/networks/biped4.toml", "6d9df741a9ef3beb3ee5fcb6fc5681baeea6333197877454580a1065de05f3aa"),
     ];
     let bless = std::env::var("CPGWALK_BLESS").is_ok();
     for (s, want) in golden {

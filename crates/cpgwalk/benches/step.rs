@@ -1,1 +1,44 @@
-fn main(){}
+//! Criterion benchmarks of `step`: one PG, and the 4-PG biped network (RK4 and Euler).
+//! Report: time per step / number of PGs = ns per PG-step.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use std::hint::black_box;
+
+fn load(rel: &str) -> cpgwalk::Model {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/");
+    let text = std::fs::read_to_string(format!("{path}{rel}")).expect("scenario file");
+    cpgwalk::compile_toml(&text).expect("valid scenario").1
+}
+
+fn with_integrator(rel: &str, integ: &str) -> cpgwalk::Model {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/");
+    let text = std::fs::read_to_string(format!("{path}{rel}")).expect("scenario file");
+    let mut spec = cpgwalk::parse_toml(&text).expect("valid scenario");
+    spec.integrator = Some(integ.to_string());
+    cpgwalk::compile(&spec).expect("valid scenario")
+}
+
+fn bench_step(c: &mut Criterion) {
+    let mut g = c.benchmark_group("step");
+    for (label, rel) in [("1pg", "paper/fig03_feedback.toml"), ("biped4", "networks/biped4.toml")] {
+        for integ in ["rk4", "euler"] {
+            let model = if integ == "rk4" { load(rel) } else { with_integrator(rel, integ) };
+            let mut state = cpgwalk::State::new(&model);
+            // Start on the limit cycle, not in the start-up transient.
+            for _ in 0..5000 {
+                cpgwalk::step(&model, &mut state);
+            }
+            g.throughput(Throughput::Elements(model.pgs.len() as u64));
+            g.bench_function(BenchmarkId::new(label, integ), |b| {
+                b.iter(|| {
+                    cpgwalk::step(black_box(&model), black_box(&mut state));
+                })
+            });
+            assert!(state.fault.is_none());
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_step);
+criterion_main!(benches);

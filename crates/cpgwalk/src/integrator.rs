@@ -5,21 +5,23 @@ use crate::oscillator::{self, Coeffs, OMEGA, STATE_LEN, THETA, X1, X2};
 use crate::schedule;
 use crate::state::{Fault, State};
 
-/// Derivative of the whole network state `y` into `dy`.
-#[inline]
-fn network_derivative(model: &Model, coeffs: &[Coeffs], dist: &[f64], y: &[f64], dy: &mut [f64]) {
-    for (i, pg) in model.pgs.iter().enumerate() {
-        let (mut s1, mut s2) = (0.0, 0.0);
-        for j in model.in_start[i]..model.in_start[i + 1] {
-            let from = model.in_from[j] * STATE_LEN;
-            let w = model.in_w[j];
-            s1 += w * y[from + X1].max(0.0);
-            s2 += w * y[from + X2].max(0.0);
-        }
-        let s = &y[i * STATE_LEN..(i + 1) * STATE_LEN];
-        let f = oscillator::feedback_value(s, pg.feedback, dist[i]);
-        oscillator::derivative(&coeffs[i], s, s1, s2, f, &mut dy[i * STATE_LEN..(i + 1) * STATE_LEN]);
+type Pg = [f64; STATE_LEN];
+
+/// Derivative of PG `i` of the network state `y`.
+#[inline(always)]
+fn pg_derivative(model: &Model, k: &Coeffs, d: f64, y: &[Pg], i: usize) -> Pg {
+    let (mut s1, mut s2) = (0.0, 0.0);
+    let starts = &model.in_start[..y.len() + 1];
+    let (lo, hi) = (starts[i], starts[i + 1]);
+    for (&from, &w) in model.in_from[lo..hi].iter().zip(&model.in_w[lo..hi]) {
+        let src = &y[from];
+        s1 += w * oscillator::relu(src[X1]);
+        s2 += w * oscillator::relu(src[X2]);
     }
+    let f = oscillator::feedback_of(k, &y[i], d);
+    let mut ds = [0.0; STATE_LEN];
+    oscillator::derivative(k, &y[i], s1, s2, f, &mut ds);
+    ds
 }
 
 /// Advances `state` by one time step `model.dt`.
@@ -31,30 +33,61 @@ pub fn step(model: &Model, state: &mut State) {
         return;
     }
     let n = state.step;
-    schedule::apply(model, state, n);
-    for (i, d) in state.dist.iter_mut().enumerate() {
-        *d = model.disturbance_at(i, n) + state.external[i];
+    if !model.schedule.is_empty() {
+        schedule::apply(model, state, n);
+    }
+    if model.disturbances.is_empty() {
+        state.dist.copy_from_slice(&state.external);
+    } else {
+        for (i, d) in state.dist.iter_mut().enumerate() {
+            *d = model.disturbance_at(i, n) + state.external[i];
+        }
     }
     let dt = model.dt;
-    let State { y, coeffs, dist, k, tmp, .. } = state;
-    let [k1, k2, k3, k4] = k;
+    let State { y, coeffs, dist, acc, tmp_a, tmp_b, .. } = state;
+    // Re-slicing every buffer to the same length lets the compiler drop the bounds checks.
+    let n_pg = y.len();
+    let (y, acc, tmp_a, tmp_b) = (&mut y[..n_pg], &mut acc[..n_pg], &mut tmp_a[..n_pg], &mut tmp_b[..n_pg]);
+    let (coeffs, dist) = (&coeffs[..n_pg], &dist[..n_pg]);
     match model.integrator {
         Integrator::Rk4 => {
-            network_derivative(model, coeffs, dist, y, k1);
-            axpy(tmp, y, 0.5 * dt, k1);
-            network_derivative(model, coeffs, dist, tmp, k2);
-            axpy(tmp, y, 0.5 * dt, k2);
-            network_derivative(model, coeffs, dist, tmp, k3);
-            axpy(tmp, y, dt, k3);
-            network_derivative(model, coeffs, dist, tmp, k4);
-            let h6 = dt / 6.0;
-            for j in 0..y.len() {
-                y[j] += h6 * (k1[j] + 2.0 * (k2[j] + k3[j]) + k4[j]);
+            // Four stages, each fused with the update it feeds: stage s reads the previous
+            // stage's point (all PGs, for the couplings) and writes the next one.
+            let (hh, h6) = (0.5 * dt, dt / 6.0);
+            for i in 0..n_pg {
+                let d = pg_derivative(model, &coeffs[i], dist[i], y, i);
+                for v in 0..STATE_LEN {
+                    acc[i][v] = d[v];
+                    tmp_a[i][v] = y[i][v] + hh * d[v];
+                }
+            }
+            for i in 0..n_pg {
+                let d = pg_derivative(model, &coeffs[i], dist[i], tmp_a, i);
+                for v in 0..STATE_LEN {
+                    acc[i][v] += 2.0 * d[v];
+                    tmp_b[i][v] = y[i][v] + hh * d[v];
+                }
+            }
+            for i in 0..n_pg {
+                let d = pg_derivative(model, &coeffs[i], dist[i], tmp_b, i);
+                for v in 0..STATE_LEN {
+                    acc[i][v] += 2.0 * d[v];
+                    tmp_a[i][v] = y[i][v] + dt * d[v];
+                }
+            }
+            for i in 0..n_pg {
+                let d = pg_derivative(model, &coeffs[i], dist[i], tmp_a, i);
+                for v in 0..STATE_LEN {
+                    y[i][v] += h6 * (acc[i][v] + d[v]);
+                }
             }
         }
         Integrator::Euler => {
-            network_derivative(model, coeffs, dist, y, k1);
-            for (yi, ki) in y.chunks_exact_mut(STATE_LEN).zip(k1.chunks_exact(STATE_LEN)) {
+            for i in 0..n_pg {
+                let d = pg_derivative(model, &coeffs[i], dist[i], y, i);
+                acc[i] = d;
+            }
+            for (yi, ki) in y.iter_mut().zip(acc.iter()) {
                 for v in [X1, X2, 2, 3, OMEGA] {
                     yi[v] += dt * ki[v];
                 }
@@ -63,19 +96,33 @@ pub fn step(model: &Model, state: &mut State) {
         }
     }
     state.step = n + 1;
-    if !state.y.iter().sum::<f64>().is_finite() {
-        let bad = state.y.iter().position(|v| !v.is_finite()).unwrap_or_else(|| {
+    let sum: f64 = state.y.iter().map(|s| s.iter().sum::<f64>()).sum();
+    if !sum.is_finite() {
+        let flat = || state.y.iter().flat_map(|s| s.iter().copied());
+        let bad = flat().position(|v| !v.is_finite()).unwrap_or_else(|| {
             // Every value finite but the sum overflowed: report the largest one.
-            (0..state.y.len()).fold(0, |b, j| if state.y[j].abs() > state.y[b].abs() { j } else { b })
+            flat().enumerate().fold((0, 0.0), |(b, m), (j, v)| if v.abs() > m { (j, v.abs()) } else { (b, m) }).0
         });
         state.fault = Some(Fault { step: n, t: model.time(n + 1), pg: bad / STATE_LEN, var: bad % STATE_LEN });
     }
 }
 
-/// `out = y + h·k`.
-#[inline(always)]
-fn axpy(out: &mut [f64], y: &[f64], h: f64, k: &[f64]) {
-    for ((o, &a), &b) in out.iter_mut().zip(y).zip(k) {
-        *o = a + h * b;
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_state_sets_the_fault_and_stops() {
+        let (_s, m) = crate::compile_toml("duration = 1.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\n").unwrap();
+        let mut st = State::new(&m);
+        step(&m, &mut st);
+        assert!(st.fault.is_none());
+        st.y[1][THETA] = f64::NAN;
+        step(&m, &mut st);
+        let f = st.fault.expect("fault");
+        assert_eq!((f.pg, f.step), (1, 1));
+        let frozen = st.step;
+        step(&m, &mut st);
+        assert_eq!(st.step, frozen, "a faulted state does not advance");
     }
 }

@@ -40,11 +40,13 @@ pub struct Coeffs {
     c: f64,
     k_over_m: f64,
     b_over_m: f64,
+    /// 1 when the joint angle is fed back, 0 when not.
+    fb: f64,
 }
 
 impl Coeffs {
     /// Coefficients for the given parameters.
-    pub fn new(p: &PgJointParams) -> Self {
+    pub fn new(p: &PgJointParams, feedback: bool) -> Self {
         Coeffs {
             inv_t1: 1.0 / p.pg.t1,
             inv_t2: 1.0 / p.pg.t2,
@@ -53,14 +55,26 @@ impl Coeffs {
             c: p.pg.c,
             k_over_m: p.joint.k / p.joint.m,
             b_over_m: p.joint.b / p.joint.m,
+            fb: if feedback { 1.0 } else { 0.0 },
         }
+    }
+}
+
+/// `[x]+ = max(x, 0)`, as one compare-and-select (`f64::max` also handles NaN, which costs
+/// extra instructions in the hot loop; a NaN here is caught by the step's finiteness check).
+#[inline(always)]
+pub fn relu(x: f64) -> f64 {
+    if x > 0.0 {
+        x
+    } else {
+        0.0
     }
 }
 
 /// θ_out = max(x1, 0) − max(x2, 0) of a PG state.
 #[inline(always)]
 pub fn theta_out(s: &[f64]) -> f64 {
-    s[X1].max(0.0) - s[X2].max(0.0)
+    relu(s[X1]) - relu(s[X2])
 }
 
 /// The feedback value `f` seen by the neurons: the joint angle when `feedback` is on
@@ -70,18 +84,29 @@ pub fn feedback_value(s: &[f64], feedback: bool, d: f64) -> f64 {
     (if feedback { s[THETA] } else { 0.0 }) + d
 }
 
+/// [`feedback_value`] with the feedback switch taken from the coefficients.
+#[inline(always)]
+pub fn feedback_of(k: &Coeffs, s: &[f64; STATE_LEN], d: f64) -> f64 {
+    if k.fb != 0.0 {
+        s[THETA] + d
+    } else {
+        d
+    }
+}
+
 /// Time derivative of one PG state `s` into `ds`, given the coupling inputs `s1, s2`
 /// and the feedback value `f` (see [`feedback_value`]).
 #[inline(always)]
-pub fn derivative(k: &Coeffs, s: &[f64], s1: f64, s2: f64, f: f64, ds: &mut [f64]) {
-    let y1 = s[X1].max(0.0);
-    let y2 = s[X2].max(0.0);
-    let f_pos = f.max(0.0);
-    let f_neg = (-f).max(0.0);
-    ds[X1] = (-s[X1] - k.b_adapt * s[V1] - k.w_mutual * y2 - f_pos + k.c + s1) * k.inv_t1;
-    ds[X2] = (-s[X2] - k.b_adapt * s[V2] - k.w_mutual * y1 - f_neg + k.c + s2) * k.inv_t1;
-    ds[V1] = (-s[V1] + y1) * k.inv_t2;
-    ds[V2] = (-s[V2] + y2) * k.inv_t2;
+pub fn derivative(k: &Coeffs, s: &[f64; STATE_LEN], s1: f64, s2: f64, f: f64, ds: &mut [f64; STATE_LEN]) {
+    let y1 = relu(s[X1]);
+    let y2 = relu(s[X2]);
+    let f_pos = relu(f);
+    let f_neg = relu(-f);
+    // Grouped as a shallow tree (drive minus inhibition) to shorten the dependency chain.
+    ds[X1] = ((k.c + s1 - s[X1]) - (k.b_adapt * s[V1] + (k.w_mutual * y2 + f_pos))) * k.inv_t1;
+    ds[X2] = ((k.c + s2 - s[X2]) - (k.b_adapt * s[V2] + (k.w_mutual * y1 + f_neg))) * k.inv_t1;
+    ds[V1] = (y1 - s[V1]) * k.inv_t2;
+    ds[V2] = (y2 - s[V2]) * k.inv_t2;
     ds[THETA] = s[OMEGA];
     ds[OMEGA] = k.k_over_m * (y1 - y2 - s[THETA]) - k.b_over_m * s[OMEGA];
 }
@@ -99,7 +124,7 @@ mod tests {
 
     #[test]
     fn positive_feedback_inhibits_neuron_one_only() {
-        let k = Coeffs::new(&PgJointParams::default());
+        let k = Coeffs::new(&PgJointParams::default(), true);
         let s = [0.0; STATE_LEN];
         let mut d0 = [0.0; STATE_LEN];
         let mut d1 = [0.0; STATE_LEN];
@@ -114,7 +139,7 @@ mod tests {
 
     #[test]
     fn joint_is_a_spring_damper_toward_theta_out() {
-        let k = Coeffs::new(&PgJointParams::default());
+        let k = Coeffs::new(&PgJointParams::default(), true);
         let s = [0.5, 0.0, 0.0, 0.0, 0.1, 0.2];
         let mut d = [0.0; STATE_LEN];
         derivative(&k, &s, 0.0, 0.0, 0.0, &mut d);

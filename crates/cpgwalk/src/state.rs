@@ -27,19 +27,23 @@ pub(crate) const DONE: u8 = 2;
 pub struct State {
     /// Number of steps taken; the current time is `step · dt`.
     pub step: u64,
-    /// PG states, `STATE_LEN` values per PG (`x1, x2, v1, v2, theta, omega`).
-    pub y: Vec<f64>,
+    /// PG states, one array per PG (`x1, x2, v1, v2, theta, omega`).
+    pub y: Vec<[f64; STATE_LEN]>,
     /// Current parameters of each PG (changed by the schedule or by [`State::set_param`]).
     pub params: Vec<PgJointParams>,
     /// Set when the state became non-finite; `step` does nothing once set.
     pub fault: Option<Fault>,
     pub(crate) coeffs: Vec<Coeffs>,
+    feedback: Vec<bool>,
     /// Disturbance added to `f` of each PG during the current step.
     pub(crate) dist: Vec<f64>,
     /// Caller-supplied extra input added to `f` of each PG (live pushes), rad.
     pub external: Vec<f64>,
-    pub(crate) k: [Vec<f64>; 4],
-    pub(crate) tmp: Vec<f64>,
+    /// RK4: the weighted sum of stage derivatives; Euler: the derivative.
+    pub(crate) acc: Vec<[f64; STATE_LEN]>,
+    /// RK4 stage points.
+    pub(crate) tmp_a: Vec<[f64; STATE_LEN]>,
+    pub(crate) tmp_b: Vec<[f64; STATE_LEN]>,
     pub(crate) slot_start: Vec<f64>,
     pub(crate) slot_status: Vec<u8>,
     pub(crate) next_slot: usize,
@@ -50,17 +54,19 @@ impl State {
     /// A fresh state at t = 0 with the model's initial values.
     pub fn new(model: &Model) -> State {
         let n = model.pgs.len();
-        let len = n * STATE_LEN;
+        let z = vec![[0.0; STATE_LEN]; n];
         let mut s = State {
             step: 0,
-            y: vec![0.0; len],
+            y: z.clone(),
             params: vec![PgJointParams::default(); n],
             fault: None,
             coeffs: vec![Coeffs::default(); n],
+            feedback: model.pgs.iter().map(|p| p.feedback).collect(),
             dist: vec![0.0; n],
             external: vec![0.0; n],
-            k: [vec![0.0; len], vec![0.0; len], vec![0.0; len], vec![0.0; len]],
-            tmp: vec![0.0; len],
+            acc: z.clone(),
+            tmp_a: z.clone(),
+            tmp_b: z,
             slot_start: vec![0.0; model.schedule.len()],
             slot_status: vec![PENDING; model.schedule.len()],
             next_slot: 0,
@@ -75,9 +81,9 @@ impl State {
         self.step = 0;
         self.fault = None;
         for (i, pg) in model.pgs.iter().enumerate() {
-            self.y[i * STATE_LEN..(i + 1) * STATE_LEN].copy_from_slice(&pg.init);
+            self.y[i] = pg.init;
             self.params[i] = pg.params;
-            self.coeffs[i] = Coeffs::new(&pg.params);
+            self.coeffs[i] = Coeffs::new(&pg.params, pg.feedback);
         }
         self.dist.iter_mut().for_each(|d| *d = 0.0);
         self.external.iter_mut().for_each(|d| *d = 0.0);
@@ -92,8 +98,8 @@ impl State {
     }
 
     /// The state slice of PG `i`.
-    pub fn pg(&self, i: usize) -> &[f64] {
-        &self.y[i * STATE_LEN..(i + 1) * STATE_LEN]
+    pub fn pg(&self, i: usize) -> &[f64; STATE_LEN] {
+        &self.y[i]
     }
 
     /// θ_out of PG `i`, rad.
@@ -133,6 +139,6 @@ impl State {
     /// Writes a parameter and refreshes the precomputed coefficients (no checks).
     pub(crate) fn write_param(&mut self, i: usize, p: Param, v: f64) {
         self.params[i].set(p, v);
-        self.coeffs[i] = Coeffs::new(&self.params[i]);
+        self.coeffs[i] = Coeffs::new(&self.params[i], self.feedback[i]);
     }
 }

@@ -272,14 +272,23 @@ pub struct Lock {
     pub final_deg: f64,
     /// Largest deviation from `final_deg` of any phase sample in the steady part, degrees.
     pub steady_spread_deg: f64,
-    /// First crossing time of `b` after which every phase sample stays within `tol` of
-    /// `final_deg` (`None` if never, e.g. no samples).
+    /// Lock time: when the deviation from `final_deg` last came down through `tol`,
+    /// interpolated linearly between the last phase sample outside the tolerance and the
+    /// next one (the phase is only known at the crossings of `b`, about a period apart).
+    /// The time of the first sample if every sample is within tolerance; `None` if the last
+    /// sample is outside (never locked) or there are no samples.
     pub lock_time: Option<f64>,
+    /// The crossing time of `b` of the first phase sample that is within tolerance and
+    /// after which every sample stays within it (an upper bound of the lock time).
+    pub lock_sample_time: Option<f64>,
+    /// The crossing time of `b` of the last phase sample outside the tolerance (a lower
+    /// bound of the lock time); `None` if every sample is within tolerance.
+    pub last_out_time: Option<f64>,
 }
 
 /// Phase lag of `b` behind `a` from the full-rate traces: crossings of both, the steady
-/// period of `a`, `metrics::phase_series`; the lock time is the first crossing of `b` after
-/// which the phase stays within `tol_deg` of its final value.
+/// period of `a`, `metrics::phase_series`; the lock time is when the phase came within
+/// `tol_deg` of its final value for good (see [`Lock::lock_time`]).
 pub fn lock(sim: &Sim, a: usize, b: usize, steady_from: f64, tol_deg: f64) -> Lock {
     let ia = trace_info(sim, a, steady_from);
     let ib = trace_info(sim, b, steady_from);
@@ -287,20 +296,23 @@ pub fn lock(sim: &Sim, a: usize, b: usize, steady_from: f64, tol_deg: f64) -> Lo
     let ser = metrics::phase_series(&ia.cross, &ib.cross, period);
     let final_deg = metrics::circular_mean_deg(ser.iter().filter(|p| p.0 >= steady_from).map(|p| p.1)).unwrap_or(f64::NAN);
     let steady_spread_deg = ser.iter().filter(|p| p.0 >= steady_from).map(|p| angle_dist(p.1, final_deg)).fold(0.0, f64::max);
-    // Walk backward: the lock time is the earliest sample such that it and all later ones are
-    // within tolerance.
-    let mut lock_time = None;
-    for &(t, ph) in ser.iter().rev() {
-        if angle_dist(ph, final_deg) <= tol_deg {
-            lock_time = Some(t);
-        } else {
-            break;
-        }
+    let dev: Vec<(f64, f64)> = ser.iter().map(|&(t, ph)| (t, angle_dist(ph, final_deg))).collect();
+    // Index of the first sample of the final run of in-tolerance samples.
+    let mut first_in = dev.len();
+    while first_in > 0 && dev[first_in - 1].1 <= tol_deg {
+        first_in -= 1;
     }
-    if final_deg.is_nan() {
-        lock_time = None;
-    }
-    Lock { final_deg, steady_spread_deg, lock_time }
+    let (lock_time, lock_sample_time, last_out_time) = if final_deg.is_nan() || first_in == dev.len() {
+        (None, None, dev.last().map(|d| d.0))
+    } else if first_in == 0 {
+        (Some(dev[0].0), Some(dev[0].0), None)
+    } else {
+        let (t0, d0) = dev[first_in - 1];
+        let (t1, d1) = dev[first_in];
+        let u = (d0 - tol_deg) / (d0 - d1);
+        (Some(t0 + u * (t1 - t0)), Some(t1), Some(t0))
+    };
+    Lock { final_deg, steady_spread_deg, lock_time, lock_sample_time, last_out_time }
 }
 
 /// SplitMix64: a tiny deterministic PRNG.
