@@ -31,38 +31,89 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ExportError + '_ {
     move |source| ExportError::Io { path: path.to_path_buf(), source }
 }
 
-fn temp_name(path: &Path) -> PathBuf {
+/// A hidden sibling name: `.NAME.SUFFIX-PID`.
+fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    path.with_file_name(format!(".{name}.tmp-{}", std::process::id()))
+    path.with_file_name(format!(".{name}.{suffix}-{}", std::process::id()))
 }
 
 /// Writes every `(path, bytes)` atomically: parents are created, each file goes to a
-/// temporary name first, and all are renamed into place only after all were written.
-/// On error every temporary file is removed and existing files are left untouched.
+/// temporary name first, and all are moved into place only after all were written. If moving
+/// one fails, the ones already moved are put back: on error no new file is left behind and
+/// every existing file keeps its old content.
 pub fn write_files(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ExportError> {
     let mut temps: Vec<PathBuf> = Vec::new();
-    let result = (|| {
+    let written = (|| {
         for (path, bytes) in files {
+            if path.is_dir() {
+                return Err(ExportError::Io { path: path.clone(), source: std::io::Error::other("is a directory") });
+            }
             if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
                 fs::create_dir_all(dir).map_err(io(dir))?;
             }
-            let tmp = temp_name(path);
+            let tmp = with_suffix(path, "tmp");
             let mut f = fs::File::create(&tmp).map_err(io(path))?;
             temps.push(tmp.clone());
             f.write_all(bytes).map_err(io(path))?;
             f.sync_all().map_err(io(path))?;
         }
-        for ((path, _), tmp) in files.iter().zip(&temps) {
-            fs::rename(tmp, path).map_err(io(path))?;
-        }
         Ok(())
     })();
-    if result.is_err() {
+    if let Err(e) = written {
         for t in &temps {
             let _ = fs::remove_file(t);
         }
+        return Err(e);
     }
-    result
+    // Move into place, keeping the old files aside until every move has worked.
+    let mut done: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
+    let mut failure = None;
+    for ((path, _), tmp) in files.iter().zip(&temps) {
+        let backup = if path.exists() {
+            let b = with_suffix(path, "bak");
+            if let Err(e) = fs::rename(path, &b) {
+                failure = Some(ExportError::Io { path: path.clone(), source: e });
+                break;
+            }
+            Some(b)
+        } else {
+            None
+        };
+        if let Err(e) = fs::rename(tmp, path) {
+            if let Some(b) = &backup {
+                let _ = fs::rename(b, path);
+            }
+            failure = Some(ExportError::Io { path: path.clone(), source: e });
+            break;
+        }
+        done.push((path.clone(), backup));
+    }
+    match failure {
+        None => {
+            for (_, b) in done {
+                if let Some(b) = b {
+                    let _ = fs::remove_file(b);
+                }
+            }
+            Ok(())
+        }
+        Some(e) => {
+            for (path, b) in done.into_iter().rev() {
+                match b {
+                    Some(b) => {
+                        let _ = fs::rename(b, &path);
+                    }
+                    None => {
+                        let _ = fs::remove_file(&path);
+                    }
+                }
+            }
+            for t in &temps {
+                let _ = fs::remove_file(t);
+            }
+            Err(e)
+        }
+    }
 }
 
 #[cfg(test)]
@@ -82,8 +133,14 @@ mod tests {
         let err = write_files(&[(ok.clone(), b"two".to_vec()), (blocked.clone(), b"x".to_vec())]);
         assert!(err.is_err());
         assert_eq!(fs::read(&ok).unwrap(), b"one");
-        let leftovers: Vec<_> = fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().contains(".tmp-")).collect();
+        let leftovers: Vec<_> = fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().starts_with('.')).collect();
         assert!(leftovers.is_empty(), "{leftovers:?}");
+        // A successful batch replaces existing files and removes the set-aside old ones.
+        let new = dir.join("new.txt");
+        write_files(&[(new.clone(), b"n".to_vec()), (ok.clone(), b"three".to_vec())]).unwrap();
+        assert_eq!(fs::read(&ok).unwrap(), b"three");
+        assert_eq!(fs::read(&new).unwrap(), b"n");
+        assert!(fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).all(|e| !e.file_name().to_string_lossy().starts_with('.')));
         fs::remove_dir_all(&dir).unwrap();
     }
 }

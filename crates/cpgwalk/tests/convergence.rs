@@ -4,7 +4,8 @@
 //! Errors are the largest absolute difference of any state variable (`x1, x2, v1, v2,
 //! theta, omega`) at the common sample times (every 4 ms). The right-hand side is only
 //! piecewise smooth (`max(x, 0)`), so RK4 cannot show its full fourth order across the kinks
-//! (a step across a kink has an O(dt²) local error); the required ratios are modest. Measured numbers are printed with `eprintln!`.
+//! (a step across a kink has an O(dt²) local error); the required ratios are modest.
+//! Measured numbers are printed with `eprintln!`.
 
 mod common;
 

@@ -1,0 +1,199 @@
+//! Property: every scenario that `compile_toml` accepts runs to the end (`run` is `Ok`)
+//! and every recorded value is finite.
+//!
+//! Inputs cover the whole allowed ranges (`Param::range()`, `W_RANGE`, `DISTURBANCE_RANGE`,
+//! `INIT_RANGE`): each value is an end of its range, uniform in it, or log-uniform (to reach
+//! the small values too). `dt` is the coarsest of a ladder of steps that `compile` accepts,
+//! so the stability check is exercised near its limit. Runs are kept short.
+//!
+//! The RNG seed is fixed (reproducible) and there are 64 cases per test; set
+//! `PROPTEST_RNG_SEED` / `PROPTEST_CASES` to explore more.
+//! Failures are not persisted to a regressions file.
+
+mod common;
+
+use common::*;
+use cpgwalk::compile::{DISTURBANCE_RANGE, INIT_RANGE, W_RANGE};
+use cpgwalk::Param;
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngSeed};
+
+/// Steps tried, coarsest first; each divides 1/200 s (the default sample rate).
+const DT_LADDER: [f64; 10] = [1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5, 2.5e-5, 1e-5, 5e-6, 2e-6, 1e-6];
+/// Most steps of one run (keeps the file fast in debug builds).
+const MAX_STEPS: f64 = 100_000.0;
+
+fn config() -> Config {
+    let mut c = Config { failure_persistence: None, max_shrink_iters: 2000, ..Config::default() };
+    if std::env::var_os("PROPTEST_CASES").is_none() {
+        c.cases = 64;
+    }
+    if matches!(c.rng_seed, RngSeed::Random) {
+        c.rng_seed = RngSeed::Fixed(0x00c0_ffee);
+    }
+    c
+}
+
+/// A value in `[lo, hi]`: an end, uniform, or log-uniform (from `hi·1e-4` if `lo = 0`).
+fn value_in(lo: f64, hi: f64) -> BoxedStrategy<f64> {
+    let log_lo = if lo > 0.0 { lo } else { hi * 1e-4 };
+    let (a, b) = (log_lo.ln(), hi.ln());
+    prop_oneof![
+        1 => Just(lo),
+        1 => Just(hi),
+        3 => lo..=hi,
+        3 => (a..=b).prop_map(|u: f64| u.exp()),
+    ]
+    .boxed()
+}
+
+/// A value in a symmetric signed range `[-m, m]`: signed log-uniform, uniform, ends, or 0.
+fn signed_in(lo: f64, hi: f64) -> BoxedStrategy<f64> {
+    let m = hi.max(-lo);
+    prop_oneof![
+        1 => Just(lo),
+        1 => Just(hi),
+        1 => Just(0.0),
+        3 => lo..=hi,
+        3 => (any::<bool>(), (m * 1e-3).ln()..=m.ln()).prop_map(|(neg, u): (bool, f64)| if neg { -u.exp() } else { u.exp() }),
+    ]
+    .boxed()
+}
+
+fn param(p: Param) -> BoxedStrategy<f64> {
+    let (lo, hi) = p.range();
+    value_in(lo, hi)
+}
+
+const INIT_KEYS: [&str; 6] = ["x1", "x2", "v1", "v2", "theta", "omega"];
+
+fn pg_strategy() -> impl Strategy<Value = Pg> {
+    let pgp = (param(Param::T1), param(Param::T2), param(Param::B), param(Param::W), param(Param::C));
+    let joint = (param(Param::M), param(Param::K), param(Param::Damping));
+    let (ilo, ihi) = INIT_RANGE;
+    let init = proptest::collection::vec(proptest::option::weighted(0.3, signed_in(ilo, ihi)), 6);
+    (pgp, joint, any::<bool>(), init).prop_map(|((t1, t2, b, w, c), (m, k, bd), fb, init)| {
+        let mut pg = Pg::new("p").set("T1", t1).set("T2", t2).set("B", b).set("W", w).set("c", c).joint("M", m).joint("k", k).joint("b", bd).feedback(fb);
+        for (key, v) in INIT_KEYS.iter().zip(init) {
+            if let Some(v) = v {
+                pg = pg.init(key, v);
+            }
+        }
+        pg
+    })
+}
+
+/// A raw coupling: (from, to, w, symmetric) with indices taken modulo the PG count.
+fn coupling_strategy() -> impl Strategy<Value = (usize, usize, f64, bool)> {
+    (0usize..8, 1usize..8, signed_in(W_RANGE.0, W_RANGE.1), any::<bool>())
+}
+
+/// A raw disturbance: (target, start fraction, length fraction, value).
+fn disturbance_strategy() -> impl Strategy<Value = (usize, f64, f64, f64)> {
+    (0usize..8, 0.0..0.9f64, 0.01..1.0f64, signed_in(DISTURBANCE_RANGE.0, DISTURBANCE_RANGE.1))
+}
+
+/// A raw schedule entry: (target, parameter, value, at fraction, ramp fraction or none).
+fn schedule_strategy() -> impl Strategy<Value = (usize, Param, f64, f64, Option<f64>)> {
+    (0usize..8, proptest::sample::select(Param::ALL.to_vec()))
+        .prop_flat_map(|(t, p)| (Just(t), Just(p), param(p), 0.0..1.0f64, proptest::option::of(0.0..1.0f64)))
+}
+
+#[derive(Clone, Debug)]
+struct Case {
+    integrator: &'static str,
+    duration: f64,
+    pgs: Vec<Pg>,
+    couplings: Vec<(usize, usize, f64, bool)>,
+    disturbances: Vec<(usize, f64, f64, f64)>,
+    schedule: Vec<(usize, Param, f64, f64, Option<f64>)>,
+}
+
+fn case_strategy(n_pgs: std::ops::RangeInclusive<usize>, max_couplings: usize) -> impl Strategy<Value = Case> {
+    (
+        prop_oneof![Just("rk4"), Just("euler")],
+        0.05..1.5f64,
+        proptest::collection::vec(pg_strategy(), n_pgs),
+        proptest::collection::vec(coupling_strategy(), 0..=max_couplings),
+        proptest::collection::vec(disturbance_strategy(), 0..=2),
+        proptest::collection::vec(schedule_strategy(), 0..=2),
+    )
+        .prop_map(|(integrator, duration, pgs, couplings, disturbances, schedule)| Case { integrator, duration, pgs, couplings, disturbances, schedule })
+}
+
+/// The scenario of a case at step `dt` (duration cut to `MAX_STEPS` steps). Invalid
+/// combinations (self-links, duplicate links) are dropped here rather than rejected.
+fn scenario(case: &Case, dt: f64) -> Scenario {
+    let n = case.pgs.len();
+    let duration = case.duration.min(MAX_STEPS * dt).max(10.0 * dt);
+    let name = |i: usize| format!("p{i}");
+    let mut sc = Scenario::new(duration).dt(dt).integrator(case.integrator);
+    for (i, pg) in case.pgs.iter().enumerate() {
+        sc = sc.pg(Pg { name: name(i), ..pg.clone() });
+    }
+    if n >= 2 {
+        let mut seen = std::collections::HashSet::new();
+        for &(f, d, w, sym) in &case.couplings {
+            let (from, to) = (f % n, (f + d) % n);
+            if from == to {
+                continue;
+            }
+            let links: Vec<(usize, usize)> = if sym { vec![(from, to), (to, from)] } else { vec![(from, to)] };
+            if links.iter().any(|l| seen.contains(l)) {
+                continue;
+            }
+            seen.extend(links);
+            sc = sc.couple(&name(from), &name(to), w, sym);
+        }
+    }
+    for &(t, s, len, v) in &case.disturbances {
+        let start = s * duration;
+        let end = (start + len * (duration - start)).min(duration);
+        if end > start {
+            sc = sc.disturb(&name(t % n), start, end, v);
+        }
+    }
+    for &(t, p, v, at, ramp) in &case.schedule {
+        let at = at * duration;
+        let ramp = ramp.map(|r| r * (duration - at));
+        sc.schedule.push(Schedule { at, target: name(t % n), set: vec![(p.key(), v)], ramp });
+    }
+    sc
+}
+
+/// Runs the property for one case: finds the coarsest accepted dt; if none is accepted the
+/// case is vacuous. Otherwise `run` must succeed with finite data.
+fn check(case: &Case) -> Result<(), TestCaseError> {
+    for dt in DT_LADDER {
+        let text = scenario(case, dt).toml();
+        let Ok((_spec, model)) = cpgwalk::compile_toml(&text) else { continue };
+        let run = cpgwalk::run(&model, |_, _| {}).map_err(|e| TestCaseError::fail(format!("run failed: {e}\n--- scenario ---\n{text}")))?;
+        prop_assert!(!run.data.is_empty());
+        if let Some(j) = run.data.iter().position(|v| !v.is_finite()) {
+            let w = run.columns.len();
+            return Err(TestCaseError::fail(format!("non-finite value {} in row {}, column {}\n--- scenario ---\n{text}", run.data[j], j / w, run.columns[j % w])));
+        }
+        if let Some(j) = run.trace.iter().position(|v| !v.is_finite()) {
+            return Err(TestCaseError::fail(format!("non-finite theta_out trace value at index {j}\n--- scenario ---\n{text}")));
+        }
+        return Ok(());
+    }
+    // No dt on the ladder was accepted: nothing to check (the property is about accepted inputs).
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    /// Lone PGs over the whole parameter ranges, with disturbances and schedules.
+    #[test]
+    fn single_pg_runs_finite(case in case_strategy(1..=1, 0)) {
+        check(&case)?;
+    }
+
+    /// Small networks (2–4 PGs) with couplings over the whole `W_RANGE`.
+    #[test]
+    fn small_network_runs_finite(case in case_strategy(2..=4, 6)) {
+        check(&case)?;
+    }
+}
