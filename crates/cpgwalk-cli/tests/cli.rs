@@ -174,6 +174,11 @@ fn bad_names_and_references() {
         &format!("{two}[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = -1.0\nsymmetric = true\n[[coupling]]\nfrom = \"b\"\nto = \"a\"\nw = 1.0\n"),
         &["coupling[1]", "duplicate"],
     );
+    rejects(
+        "excitatory-runaway",
+        &format!("{two}[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = 2.0\nsymmetric = true\n"),
+        &["coupling[0].w", "grow without bound", "line 9"],
+    );
     rejects("coupling-w", &format!("{two}[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = -50.0\n"), &["coupling[0].w", "-50"]);
     rejects("dangling-disturbance", &format!("{OK_PG}[[disturbance]]\ntarget = \"q\"\nstart = 0.5\nend = 1.0\nvalue = 1.0\n"), &["disturbance[0].target", "q"]);
     rejects("disturbance-window", &format!("{OK_PG}[[disturbance]]\ntarget = \"a\"\nstart = 1.0\nend = 0.5\nvalue = 1.0\n"), &["disturbance[0].end", "later than start"]);
@@ -251,4 +256,35 @@ fn every_shipped_scenario_checks_and_runs() {
             }
         }
     }
+}
+
+/// Phase of every PG relative to the first, from a shipped scenario's metrics.json.
+fn phases(rel: &str) -> Vec<(String, f64)> {
+    let out = scratch(&format!("phases-{}", rel.replace('/', "_")));
+    assert!(run_scenario(&root().join(rel), &out).status.success());
+    let m = metrics(&out);
+    m["oscillators"].as_array().unwrap().iter().map(|o| (o["name"].as_str().unwrap().to_string(), o["phase_deg"].as_f64().unwrap())).collect()
+}
+
+fn assert_phases(rel: &str, want: &[(&str, f64)], tol: f64) {
+    let got = phases(rel);
+    for (name, deg) in want {
+        let p = got.iter().find(|(n, _)| n == name).unwrap_or_else(|| panic!("{rel}: no {name}")).1;
+        let err = ((p - deg + 540.0).rem_euclid(360.0) - 180.0).abs();
+        assert!(err <= tol, "{rel}: {name} at {p}°, expected {deg}° ± {tol}°");
+    }
+}
+
+#[test]
+fn shipped_networks_show_their_patterns() {
+    assert_phases("scenarios/paper/fig05_inhibitory.toml", &[("b", 180.0)], 2.0);
+    assert_phases("scenarios/paper/fig05_excitatory.toml", &[("b", 0.0)], 2.0);
+    assert_phases("scenarios/networks/biped4.toml", &[("RH", 180.0), ("LS", 180.0), ("RS", 0.0)], 2.0);
+    assert_phases("scenarios/networks/quadruped_trot.toml", &[("RF", 180.0), ("LH", 180.0), ("RH", 0.0)], 2.0);
+    assert_phases("scenarios/networks/quadruped_walk.toml", &[("LF", 90.0), ("RH", 180.0), ("RF", 270.0)], 2.0);
+    // The ring may turn either way: 120/240 or 240/120.
+    let ring = phases("scenarios/networks/ring3.toml");
+    let (b, c) = (ring[1].1, ring[2].1);
+    let spaced = |x: f64, y: f64| (x - 120.0).abs() < 2.0 && (y - 240.0).abs() < 2.0;
+    assert!(spaced(b, c) || spaced(c, b), "ring3: {ring:?}");
 }

@@ -255,6 +255,21 @@ fn compile_links(spec: &Spec, names: &[&str]) -> R<Vec<Link>> {
             add(Link { from: to, to: from, w })?;
         }
     }
+    // Boundedness: every term of dx/dt but the excitatory couplings pulls x down, so with
+    // Σ w⁺ < 1 into every PG the firing rates stay bounded; at exactly 1 the adaptation
+    // keeps them bounded (two PGs at w = +1 lock in phase with amplitude 1.24 rad). Above,
+    // the network can grow without bound (a symmetric pair at w = +2 reaches 1e268 in 60 s).
+    for to in 0..names.len() {
+        let excit: f64 = links.iter().filter(|(l, _)| l.to == to && l.w > 0.0).map(|(l, _)| l.w).sum();
+        if excit > 1.0 + 1e-12 {
+            let (l, j) = links.iter().rev().find(|(l, _)| l.to == to && l.w > 0.0).copied().unwrap_or((links[0].0, 0));
+            return Err(ScenarioError::invalid(
+                format!("coupling[{j}].w"),
+                l.w,
+                format!("excitatory input into '{}' sums to {excit} > 1: the network could grow without bound (keep the positive weights into each oscillator at a total of 1 or less)", names[to]),
+            ));
+        }
+    }
     Ok(links.into_iter().map(|(l, _)| l).collect())
 }
 

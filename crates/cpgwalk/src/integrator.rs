@@ -96,16 +96,24 @@ pub fn step(model: &Model, state: &mut State) {
         }
     }
     state.step = n + 1;
-    let sum: f64 = state.y.iter().map(|s| s.iter().sum::<f64>()).sum();
-    if !sum.is_finite() {
-        let flat = || state.y.iter().flat_map(|s| s.iter().copied());
-        let bad = flat().position(|v| !v.is_finite()).unwrap_or_else(|| {
-            // Every value finite but the sum overflowed: report the largest one.
-            flat().enumerate().fold((0, 0.0), |(b, m), (j, v)| if v.abs() > m { (j, v.abs()) } else { (b, m) }).0
-        });
+    // One max-abs pass catches NaN (every comparison with it fails), ±∞ and runaway values.
+    let mut ok = true;
+    for s in state.y.iter() {
+        for v in s {
+            ok &= v.abs() <= RUNAWAY;
+        }
+    }
+    if !ok {
+        let flat = state.y.iter().flat_map(|s| s.iter().copied());
+        let bad = flat.clone().position(|v| !(v.abs() <= RUNAWAY)).unwrap_or(0);
         state.fault = Some(Fault { step: n, t: model.time(n + 1), pg: bad / STATE_LEN, var: bad % STATE_LEN });
     }
 }
+
+/// Magnitude beyond which a state value counts as a fault: far above anything a valid model
+/// reaches (firing rates are bounded by roughly c plus the initial values), so it only
+/// catches a run that is diverging, before it turns into ∞ or NaN.
+pub const RUNAWAY: f64 = 1e12;
 
 #[cfg(test)]
 mod tests {

@@ -44,7 +44,7 @@ impl Run {
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum RunError {
     /// The state became NaN or infinite.
-    #[error("the simulation became non-finite at t = {t:.6} s in oscillator '{pg}' (variable {var}); nothing was written")]
+    #[error("the simulation diverged (a value became NaN, infinite or larger than 1e12) at t = {t:.6} s in oscillator '{pg}' (variable {var}); nothing was written")]
     NonFinite {
         /// Time, s.
         t: f64,

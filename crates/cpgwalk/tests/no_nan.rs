@@ -83,9 +83,10 @@ fn pg_strategy() -> impl Strategy<Value = Pg> {
     })
 }
 
-/// A raw coupling: (from, to, w, symmetric) with indices taken modulo the PG count.
-fn coupling_strategy() -> impl Strategy<Value = (usize, usize, f64, bool)> {
-    (0usize..8, 1usize..8, signed_in(W_RANGE.0, W_RANGE.1), any::<bool>())
+/// A raw coupling: (from, to, w, symmetric) with indices taken modulo the PG count, `w` from
+/// the given strategy.
+fn coupling_strategy(w: BoxedStrategy<f64>) -> impl Strategy<Value = (usize, usize, f64, bool)> {
+    (0usize..8, 1usize..8, w, any::<bool>())
 }
 
 /// A raw disturbance: (target, start fraction, length fraction, value).
@@ -109,12 +110,12 @@ struct Case {
     schedule: Vec<(usize, Param, f64, f64, Option<f64>)>,
 }
 
-fn case_strategy(n_pgs: std::ops::RangeInclusive<usize>, max_couplings: usize) -> impl Strategy<Value = Case> {
+fn case_strategy(n_pgs: std::ops::RangeInclusive<usize>, couplings: std::ops::RangeInclusive<usize>, w: BoxedStrategy<f64>) -> impl Strategy<Value = Case> {
     (
         prop_oneof![Just("rk4"), Just("euler")],
         0.05..1.5f64,
         proptest::collection::vec(pg_strategy(), n_pgs),
-        proptest::collection::vec(coupling_strategy(), 0..=max_couplings),
+        proptest::collection::vec(coupling_strategy(w), couplings),
         proptest::collection::vec(disturbance_strategy(), 0..=2),
         proptest::collection::vec(schedule_strategy(), 0..=2),
     )
@@ -182,18 +183,43 @@ fn check(case: &Case) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// Any weight of `W_RANGE`.
+fn any_w() -> BoxedStrategy<f64> {
+    signed_in(W_RANGE.0, W_RANGE.1)
+}
+
+/// Inhibitory weights only, `[W_RANGE.0, 0]`.
+fn inhibitory_w() -> BoxedStrategy<f64> {
+    value_in(0.0, -W_RANGE.0).prop_map(|w| -w).boxed()
+}
+
 proptest! {
     #![proptest_config(config())]
 
     /// Lone PGs over the whole parameter ranges, with disturbances and schedules.
     #[test]
-    fn single_pg_runs_finite(case in case_strategy(1..=1, 0)) {
+    fn single_pg_runs_finite(case in case_strategy(1..=1, 0..=0, any_w())) {
+        check(&case)?;
+    }
+
+    /// Small networks (2–4 PGs) with inhibitory couplings only.
+    #[test]
+    fn inhibitory_network_runs_finite(case in case_strategy(2..=4, 1..=6, inhibitory_w())) {
         check(&case)?;
     }
 
     /// Small networks (2–4 PGs) with couplings over the whole `W_RANGE`.
     #[test]
-    fn small_network_runs_finite(case in case_strategy(2..=4, 6)) {
+    fn small_network_runs_finite(case in case_strategy(2..=4, 0..=6, any_w())) {
+        check(&case)?;
+    }
+
+    /// Two PGs with a symmetric excitatory coupling `w` in [1, 10] (part of `W_RANGE`), the
+    /// rest over the whole ranges: the corner of the input space where a network can run away.
+    #[test]
+    fn excitatory_pair_runs_finite(case in case_strategy(2..=2, 1..=1, (1.0..=W_RANGE.1).boxed())) {
+        let mut case = case;
+        case.couplings[0] = (0, 1, case.couplings[0].2, true);
         check(&case)?;
     }
 }
