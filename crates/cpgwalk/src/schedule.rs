@@ -9,9 +9,16 @@ use crate::model::Model;
 use crate::state::{State, ACTIVE, DONE, PENDING};
 
 /// Advances the schedule to step `n` (called by `step` before integrating).
+///
+/// Running slots move first, so a slot starting now records the value the parameter has at
+/// this very step (for example, the current point of a ramp it takes over from).
 pub(crate) fn apply(model: &Model, state: &mut State, n: u64) {
     let slots = &model.schedule;
-    // Start every pending slot whose time has come.
+    for s in state.active_lo..state.next_slot {
+        if state.slot_status[s] == ACTIVE {
+            advance(model, state, s, n);
+        }
+    }
     while state.next_slot < slots.len() && slots[state.next_slot].at_step <= n {
         let s = state.next_slot;
         let slot = slots[s];
@@ -23,25 +30,24 @@ pub(crate) fn apply(model: &Model, state: &mut State, n: u64) {
         state.slot_start[s] = state.params[slot.pg].get(slot.param);
         state.slot_status[s] = ACTIVE;
         state.next_slot += 1;
-    }
-    // Advance the running ones.
-    for s in state.active_lo..state.next_slot {
-        if state.slot_status[s] != ACTIVE {
-            continue;
-        }
-        let slot = slots[s];
-        let elapsed = n - slot.at_step;
-        let v = if elapsed >= slot.ramp_steps {
-            state.slot_status[s] = DONE;
-            slot.value
-        } else {
-            let u = elapsed as f64 / slot.ramp_steps as f64;
-            state.slot_start[s] + (slot.value - state.slot_start[s]) * u
-        };
-        state.write_param(slot.pg, slot.param, v);
+        advance(model, state, s, n);
     }
     while state.active_lo < state.next_slot && state.slot_status[state.active_lo] == DONE {
         state.active_lo += 1;
     }
     debug_assert!(state.slot_status[state.next_slot..].iter().all(|&s| s == PENDING));
+}
+
+/// Writes the value of running slot `s` at step `n`; a slot that has reached its end is done.
+fn advance(model: &Model, state: &mut State, s: usize, n: u64) {
+    let slot = model.schedule[s];
+    let elapsed = n.saturating_sub(slot.at_step);
+    let v = if elapsed >= slot.ramp_steps {
+        state.slot_status[s] = DONE;
+        slot.value
+    } else {
+        let u = elapsed as f64 / slot.ramp_steps as f64;
+        state.slot_start[s] + (slot.value - state.slot_start[s]) * u
+    };
+    state.write_param(slot.pg, slot.param, v);
 }
