@@ -83,6 +83,12 @@ pub(crate) fn resolve_target(key: &str, t: &Target, names: &[&str]) -> R<Vec<usi
 /// Validates `spec` and builds the model. Errors name the key (as a dotted path); use
 /// [`crate::compile_toml`] to also get line numbers.
 pub fn compile(spec: &Spec) -> R<Model> {
+    if spec.walker.is_some() {
+        return Err(ScenarioError::invalid("walker", "[walker]", "this is a walker scenario: compile it with walker_compile::compile_walker (or compile_scenario)"));
+    }
+    if spec.terrain.is_some() {
+        return Err(ScenarioError::invalid("terrain", "[terrain]", "terrain needs a [walker] table: a network of oscillators has no ground"));
+    }
     let duration = in_range("duration", spec.duration, DURATION_RANGE, "s")?;
     let dt = in_range("dt", spec.dt.unwrap_or(0.001), DT_RANGE, "s")?;
     if dt > duration {

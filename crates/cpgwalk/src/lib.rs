@@ -30,8 +30,11 @@
 #![forbid(unsafe_code)]
 
 pub mod analysis;
+pub mod auto;
+pub mod body;
 pub mod compile;
 pub mod error;
+pub mod gait;
 pub mod integrator;
 pub mod metrics;
 pub mod model;
@@ -42,6 +45,12 @@ pub mod scenario;
 mod schedule;
 pub mod spec;
 pub mod state;
+pub mod terrain;
+pub mod vec2;
+pub mod walker;
+pub mod walker_compile;
+pub mod walker_run;
+pub mod walker_spec;
 
 pub use compile::compile;
 pub use error::ScenarioError;
@@ -49,6 +58,6 @@ pub use integrator::step;
 pub use model::{Integrator, Model};
 pub use params::{JointParams, Param, PgJointParams, PgParams};
 pub use run::{run, Run, RunError};
-pub use scenario::{compile_toml, parse_toml};
+pub use scenario::{compile_scenario, compile_scenario_toml, compile_toml, parse_toml, Compiled};
 pub use spec::Spec;
 pub use state::State;

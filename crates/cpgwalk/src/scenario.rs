@@ -25,11 +25,54 @@ pub fn compile_toml(text: &str) -> Result<(Spec, Model), ScenarioError> {
     let spec = parse_toml(text)?;
     match compile(&spec) {
         Ok(model) => Ok((spec, model)),
-        Err(ScenarioError::Invalid { key, value, allowed, .. }) => {
-            let line = locate(text, &key);
-            Err(ScenarioError::Invalid { key, value, allowed, line })
+        Err(e) => Err(with_line(text, e)),
+    }
+}
+
+/// A compiled scenario of either kind.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Compiled {
+    /// A network of oscillators.
+    Network(Model),
+    /// The walking character (`[walker]`).
+    Walker(Box<crate::walker::WalkerModel>),
+}
+
+impl Compiled {
+    /// The network model (a walker's 4-PG network).
+    pub fn net(&self) -> &Model {
+        match self {
+            Compiled::Network(m) => m,
+            Compiled::Walker(w) => &w.net,
         }
-        Err(e) => Err(e),
+    }
+}
+
+/// Validates a spec of either kind.
+pub fn compile_scenario(spec: &Spec) -> Result<Compiled, ScenarioError> {
+    if spec.walker.is_some() {
+        crate::walker_compile::compile_walker(spec).map(|w| Compiled::Walker(Box::new(w)))
+    } else {
+        compile(spec).map(Compiled::Network)
+    }
+}
+
+/// Parses and compiles scenario TOML of either kind, with line numbers in errors.
+pub fn compile_scenario_toml(text: &str) -> Result<(Spec, Compiled), ScenarioError> {
+    let spec = parse_toml(text)?;
+    match compile_scenario(&spec) {
+        Ok(c) => Ok((spec, c)),
+        Err(e) => Err(with_line(text, e)),
+    }
+}
+
+fn with_line(text: &str, e: ScenarioError) -> ScenarioError {
+    match e {
+        ScenarioError::Invalid { key, value, allowed, .. } => {
+            let line = locate(text, &key);
+            ScenarioError::Invalid { key, value, allowed, line }
+        }
+        e => e,
     }
 }
 

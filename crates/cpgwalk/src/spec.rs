@@ -36,6 +36,10 @@ pub struct Spec {
     pub schedule: Vec<ScheduleSpec>,
     /// Options of the metrics computed after a run.
     pub metrics: Option<MetricsSpec>,
+    /// The walking character (makes this a walker scenario: no `[[oscillator]]` then).
+    pub walker: Option<crate::walker_spec::WalkerSpec>,
+    /// The ground of a walker scenario. Default: level ground.
+    pub terrain: Option<crate::walker_spec::TerrainSpec>,
 }
 
 /// One `[[oscillator]]` table.

@@ -1,0 +1,129 @@
+//! Terrain-adaptive control (paper §3-2): `c`, `k` and `b` of each hip PG set from the ground
+//! under the stance foot and where the swing foot will land, smoothly.
+//!
+//! The paper gives hand-found values only: 5° uphill `c` 1.0 → 1.5; stairs 0.15 × 0.30
+//! `k = 13`, `c = 1.7`; a left/right height difference `b = 0.4` on the hip of the higher
+//! footing and 1.0 on the lower. This controller generalises them:
+//! - it looks at the ground over the next step (`lookahead` metres ahead of the stance toe)
+//!   and measures the grade (rise over run) and the largest vertical face there;
+//! - `c` and `k` are interpolated in tables over the grade, and stairs (a face of more than
+//!   `face_min`) use the stair table;
+//! - `b` of each hip is lowered toward `b_high` for the foot whose footing is higher than the
+//!   other's by more than `side_min`;
+//! - every value moves toward its target with time constant `tau`, so changes are smooth.
+
+use crate::params::Param;
+use crate::walker::{WalkerModel, WalkerState, LH, RH};
+
+/// Parameters of the terrain-adaptive controller.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AutoParams {
+    /// How far ahead of the stance toe the ground is read, m. Default 0.7.
+    pub lookahead: f64,
+    /// Time constant of the parameter changes, s. Default 0.3.
+    pub tau: f64,
+    /// `c` on level ground. Default 1.0.
+    pub c_flat: f64,
+    /// `c` on a 5° uphill grade (0.0875), the paper's value. Default 1.5.
+    pub c_uphill5: f64,
+    /// `k` on level ground and slopes. Default 5.0.
+    pub k_flat: f64,
+    /// `c` on stairs up (0.15 × 0.30). Default 1.7.
+    pub c_stairs: f64,
+    /// `k` on stairs up. Default 13.0.
+    pub k_stairs: f64,
+    /// Smallest vertical face that counts as a stair, m. Default 0.05.
+    pub face_min: f64,
+    /// `b` of the hip on the higher footing. Default 0.4.
+    pub b_high: f64,
+    /// `b` of the hip on the lower footing, and everywhere else. Default 1.0.
+    pub b_low: f64,
+    /// Left/right height difference that counts as uneven footing, m. Default 0.05.
+    pub side_min: f64,
+}
+
+impl Default for AutoParams {
+    fn default() -> Self {
+        AutoParams {
+            lookahead: 0.7,
+            tau: 0.3,
+            c_flat: 1.0,
+            c_uphill5: 1.5,
+            k_flat: 5.0,
+            c_stairs: 1.7,
+            k_stairs: 13.0,
+            face_min: 0.05,
+            b_high: 0.4,
+            b_low: 1.0,
+            side_min: 0.05,
+        }
+    }
+}
+
+/// The controller's current targets (what the parameters move toward).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AutoState {
+    /// Grade ahead (rise over run).
+    pub grade: f64,
+    /// Whether stairs are ahead.
+    pub stairs: bool,
+    /// Target `c`, `k` for the hips and `b` per hip.
+    pub target: [f64; 4],
+}
+
+/// Targets for the ground ahead of the walker.
+fn targets(m: &WalkerModel, s: &WalkerState, p: &AutoParams) -> AutoState {
+    let x0 = s.stance_toe.x;
+    let x1 = x0 + p.lookahead;
+    let mut grade_sum = 0.0;
+    let mut stairs = false;
+    let mut side = [0.0; 2];
+    for foot in 0..2 {
+        let c = m.terrain.course(foot);
+        grade_sum += (c.height(x1) - c.height(x0)) / p.lookahead;
+        stairs |= c.faces_in(x0 - 0.2, x1).any(|(_, lo, hi)| hi - lo >= p.face_min);
+        side[foot] = c.height(0.5 * (x0 + x1));
+    }
+    let grade = 0.5 * grade_sum;
+    let up5 = 5f64.to_radians().tan();
+    let (c, k) = if stairs && grade > 0.0 {
+        (p.c_stairs, p.k_stairs)
+    } else if grade > 0.0 {
+        (p.c_flat + (p.c_uphill5 - p.c_flat) * (grade / up5).min(2.0), p.k_flat)
+    } else {
+        (p.c_flat, p.k_flat)
+    };
+    let mut b = [p.b_low; 2];
+    if (side[0] - side[1]).abs() >= p.side_min {
+        let high = if side[0] > side[1] { 0 } else { 1 };
+        b[high] = p.b_high;
+    }
+    AutoState { grade, stairs, target: [c, k, b[0], b[1]] }
+}
+
+/// Sets the parameters to their targets at once (cold start).
+pub(crate) fn init(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams) {
+    s.auto = targets(m, s, p);
+    apply(m, s, 1.0);
+}
+
+/// Moves the parameters toward the current targets.
+pub(crate) fn update(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams) {
+    s.auto = targets(m, s, p);
+    let a = (m.net.dt / p.tau).min(1.0);
+    apply(m, s, a);
+}
+
+fn apply(m: &WalkerModel, s: &mut WalkerState, a: f64) {
+    let [c, k, b_l, b_r] = s.auto.target;
+    for pg in 0..4 {
+        let cur = s.net.params[pg];
+        let mv = |from: f64, to: f64| from + a * (to - from);
+        s.net.write_param(pg, Param::C, mv(cur.pg.c, c));
+        if pg == LH || pg == RH {
+            s.net.write_param(pg, Param::K, mv(cur.joint.k, k));
+            s.net.write_param(pg, Param::Damping, mv(cur.joint.b, if pg == LH { b_l } else { b_r }));
+        }
+    }
+    let _ = m;
+}

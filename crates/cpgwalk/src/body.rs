@@ -1,0 +1,159 @@
+//! The 2D sagittal body: segment lengths, joint ranges, and forward kinematics.
+//!
+//! Angles are from the downward vertical, positive = forward. Knee flexion `κ ≥ 0` turns the
+//! shank backward (shank angle = hip angle − κ); elbow flexion `ε ≥ 0` turns the forearm
+//! forward (forearm angle = shoulder angle + ε). The torso is upright.
+
+use crate::vec2::Vec2;
+
+/// Segment lengths and joint ranges of the body.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BodyParams {
+    /// Thigh length (hip to knee), m. Default 0.45.
+    pub thigh: f64,
+    /// Shank length (knee to toe; the foot is the shank's end point), m. Default 0.45.
+    pub shank: f64,
+    /// Torso length (hip to neck), m. Default 0.60.
+    pub torso: f64,
+    /// Neck to head centre, m. Default 0.15.
+    pub neck: f64,
+    /// Head radius, m. Default 0.11.
+    pub head_radius: f64,
+    /// Upper arm (shoulder to elbow), m. Default 0.30.
+    pub upper_arm: f64,
+    /// Forearm (elbow to hand), m. Default 0.28.
+    pub forearm: f64,
+    /// Largest knee flexion, rad. Default 75° (1.309 rad).
+    pub knee_max: f64,
+    /// Hip angle range, rad: (most extended, most flexed). Default (−40°, +70°).
+    pub hip_range: (f64, f64),
+    /// Largest elbow flexion, rad. Default 100° (1.745 rad).
+    pub elbow_max: f64,
+}
+
+impl Default for BodyParams {
+    fn default() -> Self {
+        BodyParams {
+            thigh: 0.45,
+            shank: 0.45,
+            torso: 0.60,
+            neck: 0.15,
+            head_radius: 0.11,
+            upper_arm: 0.30,
+            forearm: 0.28,
+            knee_max: 75f64.to_radians(),
+            hip_range: (-40f64.to_radians(), 70f64.to_radians()),
+            elbow_max: 100f64.to_radians(),
+        }
+    }
+}
+
+impl BodyParams {
+    /// Hip-to-toe vector of a leg with hip angle `phi` and knee flexion `kappa`.
+    pub fn leg(&self, phi: f64, kappa: f64) -> Vec2 {
+        Vec2::down_at(phi) * self.thigh + Vec2::down_at(phi - kappa) * self.shank
+    }
+
+    /// Hip–toe distance of a leg with knee flexion `kappa`, m.
+    pub fn chord(&self, kappa: f64) -> f64 {
+        let (l1, l2) = (self.thigh, self.shank);
+        (l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * libm::cos(kappa)).max(0.0).sqrt()
+    }
+
+    /// The knee flexion whose chord is `r` (clamped to what the leg can do).
+    pub fn knee_for_chord(&self, r: f64) -> f64 {
+        let (l1, l2) = (self.thigh, self.shank);
+        let c = ((r * r - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)).clamp(-1.0, 1.0);
+        libm::acos(c)
+    }
+
+    /// The hip angle that puts the toe at horizontal offset `dx` (toe x − hip x) for knee
+    /// flexion `kappa`, on the branch nearest `near`; `None` if the leg cannot reach.
+    ///
+    /// `L1·sin φ + L2·sin(φ − κ) = R·sin(φ − β)` with `R` the hip–toe chord and
+    /// `β = atan2(L2·sin κ, L1 + L2·cos κ)`.
+    pub fn hip_angle_for(&self, dx: f64, kappa: f64, near: f64) -> Option<f64> {
+        let (l1, l2) = (self.thigh, self.shank);
+        let a = l1 + l2 * libm::cos(kappa);
+        let b = l2 * libm::sin(kappa);
+        let r = libm::hypot(a, b);
+        let beta = libm::atan2(b, a);
+        let u = dx / r;
+        if !(-1.0..=1.0).contains(&u) {
+            return None;
+        }
+        let p1 = beta + libm::asin(u);
+        let p2 = beta + std::f64::consts::PI - libm::asin(u);
+        Some(if (p1 - near).abs() <= (p2 - near).abs() { p1 } else { p2 })
+    }
+}
+
+/// Joint angles of the whole body, rad.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Angles {
+    /// Hip angles (left, right).
+    pub hip: [f64; 2],
+    /// Knee flexions (left, right).
+    pub knee: [f64; 2],
+    /// Shoulder angles (left, right).
+    pub shoulder: [f64; 2],
+    /// Elbow flexions (left, right).
+    pub elbow: [f64; 2],
+}
+
+/// Every point of the body, m.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Pose {
+    /// Hip (pelvis) centre.
+    pub hip: Vec2,
+    /// Knees (left, right).
+    pub knee: [Vec2; 2],
+    /// Toes, the shank ends (left, right).
+    pub toe: [Vec2; 2],
+    /// Neck (top of the torso; the shoulders).
+    pub neck: Vec2,
+    /// Head centre.
+    pub head: Vec2,
+    /// Elbows (left, right).
+    pub elbow: [Vec2; 2],
+    /// Hands (left, right).
+    pub hand: [Vec2; 2],
+}
+
+impl Pose {
+    /// Forward kinematics from the hip position and the joint angles.
+    pub fn from_angles(body: &BodyParams, hip: Vec2, a: &Angles) -> Pose {
+        let neck = hip + Vec2::new(0.0, body.torso);
+        let mut p = Pose { hip, neck, head: neck + Vec2::new(0.0, body.neck), ..Pose::default() };
+        for s in 0..2 {
+            p.knee[s] = hip + Vec2::down_at(a.hip[s]) * body.thigh;
+            p.toe[s] = p.knee[s] + Vec2::down_at(a.hip[s] - a.knee[s]) * body.shank;
+            p.elbow[s] = neck + Vec2::down_at(a.shoulder[s]) * body.upper_arm;
+            p.hand[s] = p.elbow[s] + Vec2::down_at(a.shoulder[s] + a.elbow[s]) * body.forearm;
+        }
+        p
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_matches_forward() {
+        let b = BodyParams::default();
+        for &(phi, kappa) in &[(0.3, 0.2), (-0.3, 0.0), (0.6, 1.0), (-0.1, 0.4)] {
+            let dx = b.leg(phi, kappa).x;
+            let back = b.hip_angle_for(dx, kappa, phi).unwrap();
+            assert!((back - phi).abs() < 1e-12, "{phi} {kappa} -> {back}");
+        }
+        assert!(b.hip_angle_for(2.0, 0.0, 0.0).is_none());
+    }
+
+    #[test]
+    fn straight_leg_points_down() {
+        let b = BodyParams::default();
+        let v = b.leg(0.0, 0.0);
+        assert!(v.x.abs() < 1e-15 && (v.y + 0.9).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,351 @@
+//! The walking character: the paper's 4-PG network driving a 2D kinematic biped.
+//!
+//! Each step: the PG network advances (hips and shoulders with their spring-damper joints);
+//! the knees follow the knee rule through a stiff PD; the stance leg is solved with its toe
+//! pinned; the swing leg follows its PG, with a knee reflex that keeps it out of the ground;
+//! a valid touchdown swaps the legs.
+//!
+//! **No backward sliding.** The hip never moves backward. While the stance leg's PG would
+//! flex it forward (after an early touchdown on a slope, stairs or uneven ground), the stance
+//! hip angle is instead solved by inverse kinematics so that the hip holds its place, and that
+//! ground-constrained angle is written back into the hip PG's joint state: the joint angle
+//! fed back to the PG as `f` is the one the ground allows, so the terrain acts on the
+//! oscillator (paper §2-3) and its rhythm yields instead of the body sliding back.
+
+use crate::auto::{self, AutoParams, AutoState};
+use crate::body::{Angles, BodyParams, Pose};
+use crate::gait::{GaitParams, WindowMax};
+use crate::model::Model;
+use crate::oscillator::{OMEGA, THETA};
+use crate::state::State;
+use crate::terrain::{Course, Terrain};
+use crate::vec2::Vec2;
+
+/// PG indices in the walker network.
+pub const LH: usize = 0;
+/// Right hip PG.
+pub const RH: usize = 1;
+/// Left shoulder PG.
+pub const LS: usize = 2;
+/// Right shoulder PG.
+pub const RS: usize = 3;
+/// PG names, in network order.
+pub const PG_NAMES: [&str; 4] = ["LH", "RH", "LS", "RS"];
+/// Foot names (0 = left, 1 = right).
+pub const FOOT_NAMES: [&str; 2] = ["l", "r"];
+
+/// How the walker's PG parameters are set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Control {
+    /// The user's values and schedule only.
+    Manual,
+    /// Terrain-adaptive: `c`, `k`, `b` of each hip set from the ground ahead (paper §3-2).
+    Auto(AutoParams),
+}
+
+/// The compiled walker.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WalkerModel {
+    /// The 4-PG network (LH, RH, LS, RS) with its schedule and disturbances.
+    pub net: Model,
+    /// Body dimensions and joint ranges.
+    pub body: BodyParams,
+    /// Gait rules.
+    pub gait: GaitParams,
+    /// Ground under each foot.
+    pub terrain: Terrain,
+    /// Manual or automatic parameter control.
+    pub control: Control,
+    /// Foot that starts as the stance foot (0 = left, 1 = right).
+    pub first_stance: usize,
+}
+
+/// A touchdown: the swing foot landed and became the stance foot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Touchdown {
+    /// Time, s.
+    pub t: f64,
+    /// Foot that landed (0 = left, 1 = right).
+    pub foot: usize,
+    /// Where it landed, m.
+    pub at: Vec2,
+}
+
+/// What happened during the last step (read by callers; reset every step).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepEvents {
+    /// The swing foot landed.
+    pub touchdown: Option<Touchdown>,
+    /// The swing toe or shank ran into a vertical face (a riser) this step.
+    pub riser_contact: bool,
+    /// The knee reflex had to lift the swing toe out of the ground this step.
+    pub reflex: bool,
+    /// The stance hip was held by the no-backward-travel constraint this step.
+    pub held: bool,
+    /// Penetration of the swing toe that even the reflex could not avoid, m.
+    pub penetration: f64,
+}
+
+/// Mutable state of a walker.
+#[derive(Clone, Debug)]
+pub struct WalkerState {
+    /// The PG network state.
+    pub net: State,
+    /// Stance foot (0 = left, 1 = right).
+    pub stance: usize,
+    /// Where the stance toe is pinned, m.
+    pub stance_toe: Vec2,
+    /// Hip position, m.
+    pub hip: Vec2,
+    /// Joint angles.
+    pub angles: Angles,
+    /// Knee flexion velocities, rad/s.
+    pub knee_vel: [f64; 2],
+    /// Time since the last touchdown, s.
+    pub swing_time: f64,
+    /// Events of the last step.
+    pub events: StepEvents,
+    /// Whether the body became non-finite (the network's own fault is in `net.fault`).
+    pub body_fault: bool,
+    offset_max: [WindowMax; 2],
+    /// Current hip offsets (left, right), rad.
+    pub offset: [f64; 2],
+    /// State of the terrain-adaptive controller.
+    pub auto: AutoState,
+}
+
+impl WalkerState {
+    /// The documented cold start: the network at its initial state, both legs vertical and
+    /// straight with the toes on the ground at x = 0, the first stance foot pinned there.
+    pub fn new(m: &WalkerModel) -> WalkerState {
+        let net = State::new(&m.net);
+        let dt = m.net.dt;
+        let mut s = WalkerState {
+            net,
+            stance: m.first_stance,
+            stance_toe: Vec2::default(),
+            hip: Vec2::default(),
+            angles: Angles::default(),
+            knee_vel: [0.0; 2],
+            swing_time: 0.0,
+            events: StepEvents::default(),
+            body_fault: false,
+            offset_max: [WindowMax::new(m.gait.offset_window, dt), WindowMax::new(m.gait.offset_window, dt)],
+            offset: [0.0; 2],
+            auto: AutoState::default(),
+        };
+        s.reset(m);
+        s
+    }
+
+    /// Back to the cold start without allocating.
+    pub fn reset(&mut self, m: &WalkerModel) {
+        self.net.reset(&m.net);
+        self.stance = m.first_stance;
+        let ground = m.terrain.course(self.stance).height(0.0);
+        self.stance_toe = Vec2::new(0.0, ground);
+        self.angles = Angles::default();
+        for leg in 0..2 {
+            self.angles.hip[leg] = self.net.pg(leg)[THETA];
+            self.angles.shoulder[leg] = self.net.pg(LS + leg)[THETA];
+        }
+        self.hip = self.stance_toe - m.body.leg(self.angles.hip[self.stance], 0.0);
+        self.knee_vel = [0.0; 2];
+        self.swing_time = 0.0;
+        self.events = StepEvents::default();
+        self.body_fault = false;
+        self.offset_max.iter_mut().for_each(WindowMax::clear);
+        self.offset = [0.0; 2];
+        self.auto = AutoState::default();
+        if let Control::Auto(p) = m.control {
+            auto::init(m, self, &p);
+        }
+    }
+
+    /// Current time, s.
+    pub fn t(&self, m: &WalkerModel) -> f64 {
+        self.net.t(&m.net)
+    }
+
+    /// Swing foot (0 = left, 1 = right).
+    pub fn swing(&self) -> usize {
+        1 - self.stance
+    }
+
+    /// Every point of the body now.
+    pub fn pose(&self, m: &WalkerModel) -> Pose {
+        Pose::from_angles(&m.body, self.hip, &self.angles)
+    }
+
+    /// Whether the walk has failed numerically.
+    pub fn faulted(&self) -> bool {
+        self.body_fault || self.net.fault.is_some()
+    }
+}
+
+/// Whether the swing leg at (`phi`, `kappa`) from `hip` is clear of the ground: the toe is
+/// above the ground, has not crossed a face since `prev_toe_x`, and no ground vertex lies
+/// above the shank.
+fn clear_of_ground(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe_x: f64, margin: f64) -> (bool, bool, Vec2) {
+    let knee = hip + Vec2::down_at(phi) * body.thigh;
+    let toe = knee + Vec2::down_at(phi - kappa) * body.shank;
+    let (x0, x1) = (prev_toe_x.min(toe.x), prev_toe_x.max(toe.x));
+    let face = course.faces_in(x0, x1).any(|(_, _, top)| top > toe.y);
+    let (s0, s1) = (knee.x.min(toe.x), knee.x.max(toe.x));
+    let shank = course.vertices_in(s0, s1).any(|v| {
+        let dx = toe.x - knee.x;
+        let u = if dx.abs() < 1e-12 { 1.0 } else { (v.x - knee.x) / dx };
+        let y = knee.y + u * (toe.y - knee.y);
+        v.y > y + 1e-9 && u > 0.0 && u < 1.0
+    });
+    let above = toe.y >= course.height(toe.x) + margin;
+    (above && !face && !shank, face || shank, toe)
+}
+
+/// Advances the walker by one time step. Never allocates, never fails: a non-finite state
+/// sets `body_fault` (or the network's fault) and further calls do nothing.
+pub fn step(m: &WalkerModel, s: &mut WalkerState) {
+    if s.faulted() {
+        return;
+    }
+    let dt = m.net.dt;
+    let (body, gait) = (&m.body, &m.gait);
+    s.events = StepEvents::default();
+    if let Control::Auto(p) = m.control {
+        auto::update(m, s, &p);
+    }
+    crate::integrator::step(&m.net, &mut s.net);
+    if s.net.fault.is_some() {
+        return;
+    }
+    s.swing_time += dt;
+    let (st, sw) = (s.stance, s.swing());
+
+    // Hip offsets: a fraction of the recent maximum of each hip PG's θ_out.
+    for leg in 0..2 {
+        s.offset_max[leg].push(s.net.theta_out(leg));
+        s.offset[leg] = gait.hip_offset * s.offset_max[leg].max().max(0.0);
+    }
+    let hip_angle = |s: &WalkerState, leg: usize| (s.net.pg(leg)[THETA] + s.offset[leg]).clamp(body.hip_range.0, body.hip_range.1);
+
+    // Knees: the knee rule through a stiff PD, clamped to the flexion range.
+    for leg in 0..2 {
+        let target = (gait.k_f * (s.net.pg(leg)[OMEGA] + gait.a_f)).clamp(0.0, body.knee_max);
+        let k = &mut s.angles.knee[leg];
+        let v = &mut s.knee_vel[leg];
+        *v += dt * (gait.knee_kp * (target - *k) - gait.knee_kd * *v);
+        *k += dt * *v;
+        if *k < 0.0 || *k > body.knee_max {
+            *k = k.clamp(0.0, body.knee_max);
+            *v = 0.0;
+        }
+    }
+
+    // Stance leg: toe pinned; the hip may not move backward.
+    let prev_phi = s.angles.hip[st];
+    let phi_pg = hip_angle(s, st);
+    let mut phi = phi_pg;
+    let mut hip = s.stance_toe - body.leg(phi, s.angles.knee[st]);
+    if hip.x < s.hip.x {
+        s.events.held = true;
+        let d = s.stance_toe.x - s.hip.x;
+        let mut kappa = s.angles.knee[st];
+        if body.chord(kappa) < d.abs() {
+            // The flexed knee cannot reach back to the held hip: straighten it just enough.
+            kappa = body.knee_for_chord(d.abs());
+            s.angles.knee[st] = kappa;
+            s.knee_vel[st] = 0.0;
+        }
+        phi = body.hip_angle_for(d, kappa, phi_pg).unwrap_or(prev_phi);
+        hip = s.stance_toe - body.leg(phi, kappa);
+        // The ground-constrained angle is the hip joint's angle: feed it back to the PG.
+        s.net.y[st][THETA] = phi - s.offset[st];
+        s.net.y[st][OMEGA] = (phi - prev_phi) / dt;
+    }
+    s.angles.hip[st] = phi;
+    s.hip = hip;
+
+    // Swing leg: follows its PG; the knee reflex keeps it clear of the ground.
+    let course = m.terrain.course(sw);
+    let prev_toe_x = (s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw])).x;
+    let prev_sw_phi = s.angles.hip[sw];
+    let phi_sw = hip_angle(s, sw);
+    let kappa = s.angles.knee[sw];
+    let (clear, hit, toe) = clear_of_ground(body, course, s.hip, phi_sw, kappa, prev_toe_x, 0.0);
+    s.angles.hip[sw] = phi_sw;
+    let ground = course.height(toe.x);
+    let can_land = s.swing_time >= gait.min_swing && toe.x >= s.stance_toe.x + gait.touchdown_ahead;
+    if !clear && !hit && can_land {
+        // Touchdown: pin the toe on the ground where it landed; the legs swap.
+        let at = Vec2::new(toe.x, ground);
+        // The toe is within one step's travel of the ground: move the body by that sliver
+        // (under a millimetre) so the new stance toe sits exactly on it.
+        s.hip = s.hip + (at - toe);
+        s.events.touchdown = Some(Touchdown { t: s.t(m), foot: sw, at });
+        s.stance = sw;
+        s.stance_toe = at;
+        s.swing_time = 0.0;
+    } else if !clear {
+        s.events.riser_contact = hit;
+        s.events.reflex = true;
+        lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe_x);
+    }
+
+    // Arms: shoulders follow their PGs' joint angles, elbows a multiple of them.
+    for side in 0..2 {
+        let psi = s.net.pg(LS + side)[THETA];
+        s.angles.shoulder[side] = psi;
+        s.angles.elbow[side] = (gait.elbow_base + gait.elbow_gain * psi).clamp(0.0, body.elbow_max);
+    }
+
+    let finite = s.hip.x.is_finite() && s.hip.y.is_finite() && s.angles.knee.iter().chain(&s.angles.hip).all(|a| a.is_finite());
+    if !finite {
+        s.body_fault = true;
+    }
+}
+
+/// The knee reflex: the least extra knee flexion that clears the ground (found by a coarse
+/// scan, then bisection). If even full flexion does not clear it, the swing hip is blocked at
+/// its previous angle (and that angle is fed back to its PG), with full flexion.
+fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, prev_phi: f64, prev_toe_x: f64) {
+    let (body, gait) = (&m.body, &m.gait);
+    let course = m.terrain.course(sw);
+    let k0 = s.angles.knee[sw];
+    let hip = s.hip;
+    let ok = |phi: f64, k: f64| clear_of_ground(body, course, hip, phi, k, prev_toe_x, gait.clearance).0;
+    let try_phi = |phi: f64| -> Option<f64> {
+        let mut lo = k0;
+        let steps = 24;
+        for i in 1..=steps {
+            let k = k0 + (body.knee_max - k0) * i as f64 / steps as f64;
+            if ok(phi, k) {
+                let mut hi = k;
+                for _ in 0..12 {
+                    let mid = 0.5 * (lo + hi);
+                    if ok(phi, mid) {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                return Some(hi);
+            }
+            lo = k;
+        }
+        None
+    };
+    if let Some(k) = try_phi(phi) {
+        s.angles.knee[sw] = k;
+        s.knee_vel[sw] = s.knee_vel[sw].max(0.0);
+        return;
+    }
+    // Blocked: the leg stays where it was, as flexed as the knee allows.
+    let k = try_phi(prev_phi).unwrap_or(body.knee_max);
+    s.angles.hip[sw] = prev_phi;
+    s.angles.knee[sw] = k;
+    s.knee_vel[sw] = 0.0;
+    s.net.y[sw][THETA] = prev_phi - s.offset[sw];
+    s.net.y[sw][OMEGA] = 0.0;
+    let toe = s.hip + body.leg(prev_phi, k);
+    s.events.penetration = (course.height(toe.x) - toe.y).max(0.0);
+}

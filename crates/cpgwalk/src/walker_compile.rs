@@ -1,0 +1,287 @@
+//! Validating a walker scenario (`[walker]`, `[terrain]`) into a [`WalkerModel`].
+
+use crate::analysis;
+use crate::auto::AutoParams;
+use crate::body::BodyParams;
+use crate::compile::{compile, in_range, unit_of};
+use crate::error::ScenarioError;
+use crate::gait::GaitParams;
+use crate::params::Param;
+use crate::spec::{CouplingSpec, InitSpec, OscillatorSpec, Spec, Target};
+use crate::terrain::{Course, Segment, Terrain};
+use crate::walker::{Control, WalkerModel, PG_NAMES};
+use crate::walker_spec::{SegmentSpec, WalkerPgSpec, WalkerSpec};
+use crate::spec::JointSpec;
+
+type R<T> = Result<T, ScenarioError>;
+
+/// Default start of a walker's steady part: after the start-up steps, s.
+pub const STARTUP_S: f64 = 2.0;
+
+/// Target groups of a walker scenario.
+pub const GROUPS: [(&str, &[&str]); 2] = [("hips", &["LH", "RH"]), ("shoulders", &["LS", "RS"])];
+
+/// The documented cold start of the walker's PGs: the hips and the shoulders start on
+/// opposite neurons (LH and RS on neuron 1, RH and LS on neuron 2), which breaks the
+/// left/right symmetry in the direction of the gait's own phase pattern.
+pub const DEFAULT_INIT: [[f64; 2]; 4] = [[0.1, 0.0], [0.0, 0.1], [0.0, 0.1], [0.1, 0.0]];
+
+fn expand_groups(t: &Target) -> Target {
+    let expand = |n: &str| -> Vec<String> {
+        GROUPS.iter().find(|(g, _)| *g == n).map(|(_, m)| m.iter().map(|s| s.to_string()).collect()).unwrap_or_else(|| vec![n.to_string()])
+    };
+    match t {
+        Target::One(s) if s == "*" => t.clone(),
+        Target::One(s) => {
+            let v = expand(s);
+            if v.len() == 1 {
+                Target::One(v[0].clone())
+            } else {
+                Target::Many(v)
+            }
+        }
+        Target::Many(v) => Target::Many(v.iter().flat_map(|s| expand(s)).collect()),
+    }
+}
+
+fn opt(key: &str, v: Option<f64>, default: f64, range: (f64, f64), unit: &str) -> R<f64> {
+    in_range(key, v.unwrap_or(default), range, unit)
+}
+
+fn deg(key: &str, v: Option<f64>, default_rad: f64, range_deg: (f64, f64)) -> R<f64> {
+    Ok(opt(key, v, default_rad.to_degrees(), range_deg, "degrees")?.to_radians())
+}
+
+fn body(w: &WalkerSpec) -> R<BodyParams> {
+    let d = BodyParams::default();
+    let b = w.body.unwrap_or_default();
+    let len = (0.05, 3.0);
+    let body = BodyParams {
+        thigh: opt("walker.body.thigh", b.thigh, d.thigh, len, "m")?,
+        shank: opt("walker.body.shank", b.shank, d.shank, len, "m")?,
+        torso: opt("walker.body.torso", b.torso, d.torso, len, "m")?,
+        neck: opt("walker.body.neck", b.neck, d.neck, (0.0, 1.0), "m")?,
+        head_radius: opt("walker.body.head_radius", b.head_radius, d.head_radius, (0.01, 0.5), "m")?,
+        upper_arm: opt("walker.body.upper_arm", b.upper_arm, d.upper_arm, len, "m")?,
+        forearm: opt("walker.body.forearm", b.forearm, d.forearm, len, "m")?,
+        knee_max: deg("walker.body.knee_max_deg", b.knee_max_deg, d.knee_max, (10.0, 150.0))?,
+        hip_range: (deg("walker.body.hip_min_deg", b.hip_min_deg, d.hip_range.0, (-90.0, 0.0))?, deg("walker.body.hip_max_deg", b.hip_max_deg, d.hip_range.1, (0.0, 120.0))?),
+        elbow_max: deg("walker.body.elbow_max_deg", b.elbow_max_deg, d.elbow_max, (0.0, 160.0))?,
+    };
+    Ok(body)
+}
+
+fn gait(w: &WalkerSpec, dt: f64) -> R<GaitParams> {
+    let d = GaitParams::default();
+    let g = w.gait.unwrap_or_default();
+    let gait = GaitParams {
+        k_f: opt("walker.gait.k_f", g.k_f, d.k_f, (0.0, 2.0), "s")?,
+        a_f: opt("walker.gait.a_f", g.a_f, d.a_f, (-5.0, 5.0), "rad/s")?,
+        hip_offset: opt("walker.gait.hip_offset", g.hip_offset, d.hip_offset, (0.0, 1.0), "")?,
+        offset_window: opt("walker.gait.offset_window", g.offset_window, d.offset_window, (0.1, 10.0), "s")?,
+        min_swing: opt("walker.gait.min_swing", g.min_swing, d.min_swing, (0.0, 2.0), "s")?,
+        touchdown_ahead: opt("walker.gait.touchdown_ahead", g.touchdown_ahead, d.touchdown_ahead, (0.0, 1.0), "m")?,
+        knee_kp: opt("walker.gait.knee_kp", g.knee_kp, d.knee_kp, (1.0, 1e5), "1/s²")?,
+        knee_kd: opt("walker.gait.knee_kd", g.knee_kd, d.knee_kd, (0.0, 1e4), "1/s")?,
+        elbow_gain: opt("walker.gait.elbow_gain", g.elbow_gain, d.elbow_gain, (-5.0, 5.0), "")?,
+        elbow_base: opt("walker.gait.elbow_base", g.elbow_base, d.elbow_base, (-1.0, 2.0), "rad")?,
+        clearance: opt("walker.gait.clearance", g.clearance, d.clearance, (0.0, 0.1), "m")?,
+    };
+    // The knee PD is integrated with semi-implicit Euler: Jury's conditions (as for the joints).
+    let (a, q) = (dt * gait.knee_kd, dt * dt * gait.knee_kp);
+    if !(a < 2.0 && q < 4.0 - 2.0 * a) {
+        return Err(ScenarioError::invalid("walker.gait.knee_kp", gait.knee_kp, format!("too stiff for dt = {dt} s with knee_kd = {}: need dt·kd < 2 and dt²·kp < 4 − 2·dt·kd", gait.knee_kd)));
+    }
+    Ok(gait)
+}
+
+fn auto_params(w: &WalkerSpec) -> R<AutoParams> {
+    let d = AutoParams::default();
+    let a = w.auto.unwrap_or_default();
+    let (c, k, b) = (Param::C.range(), Param::K.range(), Param::Damping.range());
+    Ok(AutoParams {
+        lookahead: opt("walker.auto.lookahead", a.lookahead, d.lookahead, (0.1, 5.0), "m")?,
+        tau: opt("walker.auto.tau", a.tau, d.tau, (0.001, 10.0), "s")?,
+        c_flat: opt("walker.auto.c_flat", a.c_flat, d.c_flat, c, "")?,
+        c_uphill5: opt("walker.auto.c_uphill5", a.c_uphill5, d.c_uphill5, c, "")?,
+        k_flat: opt("walker.auto.k_flat", a.k_flat, d.k_flat, k, "N·m/rad")?,
+        c_stairs: opt("walker.auto.c_stairs", a.c_stairs, d.c_stairs, c, "")?,
+        k_stairs: opt("walker.auto.k_stairs", a.k_stairs, d.k_stairs, k, "N·m/rad")?,
+        face_min: opt("walker.auto.face_min", a.face_min, d.face_min, (0.0, 1.0), "m")?,
+        b_high: opt("walker.auto.b_high", a.b_high, d.b_high, b, "N·m·s/rad")?,
+        b_low: opt("walker.auto.b_low", a.b_low, d.b_low, b, "N·m·s/rad")?,
+        side_min: opt("walker.auto.side_min", a.side_min, d.side_min, (0.0, 2.0), "m")?,
+    })
+}
+
+fn segment(key: &str, s: &SegmentSpec) -> R<Segment> {
+    let kinds = [s.flat.is_some(), s.slope.is_some(), s.stairs.is_some(), s.profile.is_some()];
+    if kinds.iter().filter(|&&k| k).count() != 1 {
+        return Err(ScenarioError::invalid(key, "{…}", "each segment needs exactly one of `flat`, `slope`, `stairs`, `profile`"));
+    }
+    let stray = |name: &str, present: bool| -> R<()> {
+        if present {
+            Err(ScenarioError::invalid(format!("{key}.{name}"), "…", "does not belong to this kind of segment"))
+        } else {
+            Ok(())
+        }
+    };
+    if let Some(l) = s.flat {
+        stray("length", s.length.is_some())?;
+        stray("rise", s.rise.is_some())?;
+        stray("run", s.run.is_some())?;
+        return Ok(Segment::Flat { length: in_range(&format!("{key}.flat"), l, (0.0, 1000.0), "m")? });
+    }
+    if let Some(a) = s.slope {
+        stray("rise", s.rise.is_some())?;
+        stray("run", s.run.is_some())?;
+        let angle_deg = in_range(&format!("{key}.slope"), a, (-30.0, 30.0), "degrees")?;
+        let length = in_range(&format!("{key}.length"), s.length.ok_or_else(|| ScenarioError::invalid(format!("{key}.length"), "missing", "a slope needs `length` (horizontal, m)"))?, (0.0, 1000.0), "m")?;
+        return Ok(Segment::Slope { angle_deg, length });
+    }
+    if let Some(n) = s.stairs {
+        stray("length", s.length.is_some())?;
+        if n == 0 || n > 1000 {
+            return Err(ScenarioError::invalid(format!("{key}.stairs"), n, "must be a step count from 1 to 1000"));
+        }
+        let need = |name: &str, v: Option<f64>| v.ok_or_else(|| ScenarioError::invalid(format!("{key}.{name}"), "missing", "stairs need `rise` and `run` (m)"));
+        let rise = in_range(&format!("{key}.rise"), need("rise", s.rise)?, (-0.5, 0.5), "m")?;
+        let run = in_range(&format!("{key}.run"), need("run", s.run)?, (0.05, 5.0), "m")?;
+        return Ok(Segment::Stairs { count: n, rise, run });
+    }
+    let pts = s.profile.as_ref().map(|p| p.as_slice()).unwrap_or(&[]);
+    if pts.is_empty() {
+        return Err(ScenarioError::invalid(format!("{key}.profile"), "[]", "needs at least one [dx, dy] point"));
+    }
+    let mut prev = f64::NEG_INFINITY;
+    let mut points = Vec::with_capacity(pts.len());
+    for (i, p) in pts.iter().enumerate() {
+        let k = format!("{key}.profile[{i}]");
+        let dx = in_range(&k, p[0], (0.0, 1000.0), "m (dx)")?;
+        let dy = in_range(&k, p[1], (-100.0, 100.0), "m (dy)")?;
+        if dx <= prev && i > 0 {
+            return Err(ScenarioError::invalid(k, format!("[{dx}, {dy}]"), format!("dx must increase (previous {prev})")));
+        }
+        prev = dx;
+        points.push((dx, dy));
+    }
+    Ok(Segment::Profile { points })
+}
+
+fn course(key: &str, segs: &[SegmentSpec]) -> R<Course> {
+    let s: R<Vec<Segment>> = segs.iter().enumerate().map(|(i, s)| segment(&format!("{key}[{i}]"), s)).collect();
+    Ok(Course::from_segments(&s?))
+}
+
+fn terrain(spec: &Spec) -> R<Terrain> {
+    let Some(t) = &spec.terrain else { return Ok(Terrain::default()) };
+    match (&t.course, &t.left, &t.right) {
+        (Some(c), None, None) => {
+            let c = course("terrain.course", c)?;
+            Ok(Terrain { left: c.clone(), right: c })
+        }
+        (None, Some(l), Some(r)) => Ok(Terrain { left: course("terrain.left.course", &l.course)?, right: course("terrain.right.course", &r.course)? }),
+        (None, None, None) => Ok(Terrain::default()),
+        (Some(_), _, _) => Err(ScenarioError::invalid("terrain.course", "[…]", "give either `course` (both feet) or [terrain.left] and [terrain.right], not both")),
+        (None, l, _) => Err(ScenarioError::invalid(if l.is_some() { "terrain.right" } else { "terrain.left" }, "missing", "per-foot terrain needs both [terrain.left] and [terrain.right]")),
+    }
+}
+
+/// Validates a walker scenario and builds the model.
+pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
+    let w = spec.walker.as_ref().ok_or_else(|| ScenarioError::invalid("walker", "missing", "a walker scenario needs a [walker] table"))?;
+    if !spec.oscillators.is_empty() {
+        return Err(ScenarioError::invalid("oscillator", "[…]", "a walker scenario defines its own four PGs (LH, RH, LS, RS): use [walker] and [walker.pg.NAME] instead of [[oscillator]]"));
+    }
+    if !spec.couplings.is_empty() {
+        return Err(ScenarioError::invalid("coupling", "[…]", "a walker scenario has its own couplings: set their weight with walker.w"));
+    }
+    for name in w.pg.keys() {
+        if !PG_NAMES.contains(&name.as_str()) {
+            return Err(ScenarioError::invalid(format!("walker.pg.{name}"), format!("\"{name}\""), "unknown PG: use LH, RH, LS or RS"));
+        }
+    }
+    let control = match w.control.as_deref().unwrap_or("manual") {
+        "manual" => Control::Manual,
+        "auto" => Control::Auto(auto_params(w)?),
+        other => return Err(ScenarioError::invalid("walker.control", format!("\"{other}\""), "must be \"manual\" or \"auto\"")),
+    };
+    let first_stance = match w.first_stance.as_deref().unwrap_or("r") {
+        "l" => 0,
+        "r" => 1,
+        other => return Err(ScenarioError::invalid("walker.first_stance", format!("\"{other}\""), "must be \"l\" or \"r\"")),
+    };
+    let coupling = in_range("walker.w", w.w.unwrap_or(-1.0), (-10.0, 0.0), "(inhibitory links only)")?;
+    // Walker-level values, each checked under its own key, then per-PG overrides.
+    let level = |p: Param, v: Option<f64>| -> R<Option<f64>> { v.map(|v| in_range(&format!("walker.{}", p.key()), v, p.range(), unit_of(p))).transpose() };
+    let top = [level(Param::T1, w.T1)?, level(Param::T2, w.T2)?, level(Param::B, w.B)?, level(Param::W, w.W)?, level(Param::C, w.c)?, level(Param::M, w.M)?, level(Param::K, w.k)?, level(Param::Damping, w.b)?];
+    let mut oscillators = Vec::new();
+    for (i, name) in PG_NAMES.iter().enumerate() {
+        let o = w.pg.get(*name).cloned().unwrap_or_default();
+        let each = |p: Param, v: Option<f64>, j: usize| -> R<Option<f64>> {
+            match v {
+                Some(v) => Ok(Some(in_range(&format!("walker.pg.{name}.{}", p.key()), v, p.range(), unit_of(p))?)),
+                None => Ok(top[j]),
+            }
+        };
+        let WalkerPgSpec { c, k, b, M, T1, T2, B, W, init } = o;
+        let mut init = init.unwrap_or_default();
+        init.x1 = init.x1.or(Some(DEFAULT_INIT[i][0]));
+        init.x2 = init.x2.or(Some(DEFAULT_INIT[i][1]));
+        oscillators.push(OscillatorSpec {
+            name: name.to_string(),
+            T1: each(Param::T1, T1, 0)?,
+            T2: each(Param::T2, T2, 1)?,
+            B: each(Param::B, B, 2)?,
+            W: each(Param::W, W, 3)?,
+            c: each(Param::C, c, 4)?,
+            feedback: Some(true),
+            joint: Some(JointSpec { M: each(Param::M, M, 5)?, k: each(Param::K, k, 6)?, b: each(Param::Damping, b, 7)? }),
+            init: Some(InitSpec { ..init }),
+        });
+    }
+    let link = |a: &str, b: &str| CouplingSpec { from: a.into(), to: b.into(), w: coupling, symmetric: Some(true) };
+    let mut net_spec = Spec {
+        oscillators,
+        couplings: vec![link("LH", "RH"), link("LS", "RS"), link("LH", "LS"), link("RH", "RS")],
+        walker: None,
+        terrain: None,
+        ..spec.clone()
+    };
+    for d in &mut net_spec.disturbances {
+        d.target = expand_groups(&d.target);
+    }
+    for s in &mut net_spec.schedule {
+        s.target = expand_groups(&s.target);
+    }
+    // Errors about the generated oscillators are reported under the walker's own keys.
+    let net = compile(&net_spec).map_err(|e| match e {
+        ScenarioError::Invalid { key, value, allowed, line } => {
+            let key = match key.strip_prefix("oscillator[").and_then(|r| r.split_once("].")) {
+                Some((i, rest)) => format!("walker.pg.{}.{rest}", i.parse::<usize>().ok().and_then(|i| PG_NAMES.get(i)).unwrap_or(&"?")),
+                None => key,
+            };
+            ScenarioError::Invalid { key, value, allowed, line }
+        }
+        e => e,
+    })?;
+    let mut net = net;
+    if spec.metrics.and_then(|m| m.steady_from).is_none() {
+        // A walker's steady part starts after the start-up steps.
+        net.steady_from = STARTUP_S.min(0.5 * net.duration);
+    }
+    let gait = gait(w, net.dt)?;
+    // The automatic controller's stiffest values must be stable too.
+    if let Control::Auto(a) = control {
+        for (i, pg) in net.pgs.iter().enumerate().take(2) {
+            let mut p = pg.params;
+            p.joint.k = p.joint.k.max(a.k_stairs).max(a.k_flat);
+            p.joint.b = p.joint.b.max(a.b_high).max(a.b_low);
+            let m = analysis::step_margin(net.integrator, &p, true, net.input_weight(i), net.dt);
+            if m < 1.0 {
+                return Err(ScenarioError::invalid("walker.auto.k_stairs", a.k_stairs, format!("too stiff for dt = {} s (stability margin {m:.2} < 1)", net.dt)));
+            }
+        }
+    }
+    Ok(WalkerModel { net, body: body(w)?, gait, terrain: terrain(spec)?, control, first_stance })
+}

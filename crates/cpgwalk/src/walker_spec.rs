@@ -1,0 +1,195 @@
+//! The `[walker]` and `[terrain]` tables of a scenario file, mirrored 1:1 (see
+//! `docs/scenario.md`). Validated by [`crate::walker_compile`].
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+use crate::spec::InitSpec;
+
+/// The `[walker]` table.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct WalkerSpec {
+    /// `"manual"` (default) or `"auto"`.
+    pub control: Option<String>,
+    /// Excitation of all four PGs unless overridden. Default 1.0.
+    pub c: Option<f64>,
+    /// Joint stiffness of all four PGs. Default 5.0.
+    pub k: Option<f64>,
+    /// Joint damping of all four PGs. Default 1.0.
+    pub b: Option<f64>,
+    /// Joint inertia of all four PGs. Default 0.2.
+    pub M: Option<f64>,
+    /// `T1` of all four PGs. Default 0.05.
+    pub T1: Option<f64>,
+    /// `T2` of all four PGs. Default 0.6.
+    pub T2: Option<f64>,
+    /// `B` of all four PGs. Default 2.5.
+    pub B: Option<f64>,
+    /// `W` of all four PGs. Default 2.0.
+    pub W: Option<f64>,
+    /// Coupling weight of the four links (LH–RH, LS–RS, LH–LS, RH–RS). Default −1.
+    pub w: Option<f64>,
+    /// Foot that starts on the ground as the stance foot: `"l"` or `"r"` (default).
+    pub first_stance: Option<String>,
+    /// Per-PG overrides, keyed `LH`, `RH`, `LS`, `RS`.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub pg: BTreeMap<String, WalkerPgSpec>,
+    /// Body dimensions and joint ranges.
+    pub body: Option<BodySpec>,
+    /// Gait rules.
+    pub gait: Option<GaitSpec>,
+    /// Parameters of `control = "auto"`.
+    pub auto: Option<AutoSpec>,
+}
+
+/// A `[walker.pg.NAME]` table: overrides for one PG.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct WalkerPgSpec {
+    /// Excitation.
+    pub c: Option<f64>,
+    /// Joint stiffness.
+    pub k: Option<f64>,
+    /// Joint damping.
+    pub b: Option<f64>,
+    /// Joint inertia.
+    pub M: Option<f64>,
+    /// `T1`.
+    pub T1: Option<f64>,
+    /// `T2`.
+    pub T2: Option<f64>,
+    /// `B`.
+    pub B: Option<f64>,
+    /// `W`.
+    pub W: Option<f64>,
+    /// Initial state.
+    pub init: Option<InitSpec>,
+}
+
+/// `[walker.body]`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodySpec {
+    /// Thigh, m.
+    pub thigh: Option<f64>,
+    /// Shank, m.
+    pub shank: Option<f64>,
+    /// Torso, m.
+    pub torso: Option<f64>,
+    /// Neck to head centre, m.
+    pub neck: Option<f64>,
+    /// Head radius, m.
+    pub head_radius: Option<f64>,
+    /// Upper arm, m.
+    pub upper_arm: Option<f64>,
+    /// Forearm, m.
+    pub forearm: Option<f64>,
+    /// Largest knee flexion, degrees.
+    pub knee_max_deg: Option<f64>,
+    /// Most extended hip angle, degrees (negative = behind).
+    pub hip_min_deg: Option<f64>,
+    /// Most flexed hip angle, degrees.
+    pub hip_max_deg: Option<f64>,
+    /// Largest elbow flexion, degrees.
+    pub elbow_max_deg: Option<f64>,
+}
+
+/// `[walker.gait]`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GaitSpec {
+    /// Knee rule gain, s.
+    pub k_f: Option<f64>,
+    /// Knee rule bias, rad/s.
+    pub a_f: Option<f64>,
+    /// Hip offset fraction.
+    pub hip_offset: Option<f64>,
+    /// Offset window, s.
+    pub offset_window: Option<f64>,
+    /// Minimum swing time, s.
+    pub min_swing: Option<f64>,
+    /// Touchdown distance ahead of the stance toe, m.
+    pub touchdown_ahead: Option<f64>,
+    /// Knee PD stiffness, 1/s².
+    pub knee_kp: Option<f64>,
+    /// Knee PD damping, 1/s.
+    pub knee_kd: Option<f64>,
+    /// Elbow flexion per radian of shoulder angle.
+    pub elbow_gain: Option<f64>,
+    /// Elbow flexion at a vertical upper arm, rad.
+    pub elbow_base: Option<f64>,
+    /// Swing toe clearance kept by the knee reflex, m.
+    pub clearance: Option<f64>,
+}
+
+/// `[walker.auto]`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AutoSpec {
+    /// Look-ahead distance, m.
+    pub lookahead: Option<f64>,
+    /// Time constant of parameter changes, s.
+    pub tau: Option<f64>,
+    /// `c` on level ground.
+    pub c_flat: Option<f64>,
+    /// `c` on a 5° uphill grade.
+    pub c_uphill5: Option<f64>,
+    /// `k` on level ground and slopes.
+    pub k_flat: Option<f64>,
+    /// `c` on stairs up.
+    pub c_stairs: Option<f64>,
+    /// `k` on stairs up.
+    pub k_stairs: Option<f64>,
+    /// Smallest face that counts as a stair, m.
+    pub face_min: Option<f64>,
+    /// `b` of the hip on the higher footing.
+    pub b_high: Option<f64>,
+    /// `b` of the other hip.
+    pub b_low: Option<f64>,
+    /// Height difference that counts as uneven footing, m.
+    pub side_min: Option<f64>,
+}
+
+/// The `[terrain]` table: one course for both feet, or one per foot.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TerrainSpec {
+    /// Course under both feet.
+    pub course: Option<Vec<SegmentSpec>>,
+    /// Course under the left foot (with `right`, instead of `course`).
+    pub left: Option<CourseSpec>,
+    /// Course under the right foot.
+    pub right: Option<CourseSpec>,
+}
+
+/// `[terrain.left]` / `[terrain.right]`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CourseSpec {
+    /// The segments.
+    pub course: Vec<SegmentSpec>,
+}
+
+/// One course segment: exactly one of `flat`, `slope` (+ `length`), `stairs` (+ `rise`,
+/// `run`), `profile`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SegmentSpec {
+    /// Level ground of this horizontal length, m.
+    pub flat: Option<f64>,
+    /// Slope angle, degrees, positive uphill.
+    pub slope: Option<f64>,
+    /// Horizontal length of a slope, m.
+    pub length: Option<f64>,
+    /// Number of steps.
+    pub stairs: Option<u32>,
+    /// Step height, m (negative = down).
+    pub rise: Option<f64>,
+    /// Tread depth, m.
+    pub run: Option<f64>,
+    /// Polyline points `[dx, dy]` relative to the segment start, m.
+    pub profile: Option<Vec<[f64; 2]>>,
+}
