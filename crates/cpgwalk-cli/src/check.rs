@@ -5,7 +5,8 @@ use cpgwalk::analysis;
 use std::path::Path;
 
 pub fn check(scenario: &Path) -> Result<(), Failure> {
-    let (_spec, m) = load(scenario)?;
+    let (_spec, compiled) = load(scenario)?;
+    let m = compiled.net();
     let rows = m.n_steps / m.sample_every + 1;
     println!("{}: {}", scenario.display(), if m.name.is_empty() { "(unnamed)" } else { &m.name });
     println!("  duration {} s, dt {} s, {}, {} steps, {} rows at {} Hz", m.duration, m.dt, m.integrator.key(), m.n_steps, rows, 1.0 / (m.dt * m.sample_every as f64));
@@ -57,6 +58,13 @@ pub fn check(scenario: &Path) -> Result<(), Failure> {
     for s in &m.schedule {
         let ramp = if s.ramp_steps == 0 { "step".to_string() } else { format!("ramp over {} s", s.ramp_steps as f64 * m.dt) };
         println!("schedule[{}]: at {} s set {}.{} = {} ({ramp})", s.source, m.time(s.at_step), m.pgs[s.pg].name, s.param.key(), s.value);
+    }
+    if let cpgwalk::Compiled::Walker(w) = &compiled {
+        let control = match w.control {
+            cpgwalk::walker::Control::Manual => "manual",
+            cpgwalk::walker::Control::Auto(_) => "auto (terrain-adaptive c, k, b)",
+        };
+        println!("walker: control {control}, first stance {}, terrain to x = {:.2} m (left) / {:.2} m (right)", cpgwalk::walker::FOOT_NAMES[w.first_stance], w.terrain.left.end_x(), w.terrain.right.end_x());
     }
     println!("steady part for metrics from {} s", m.steady_from);
     println!("OK");

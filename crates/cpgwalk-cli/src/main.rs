@@ -29,6 +29,15 @@ enum Command {
         /// Print nothing but errors.
         #[arg(long, short)]
         quiet: bool,
+        /// Walker scenarios: time between the poses of strobe.svg, s.
+        #[arg(long, default_value_t = 0.1, value_name = "S")]
+        strobe_interval: f64,
+        /// Walker scenarios: draw the arms in the strobe picture.
+        #[arg(long)]
+        arms: bool,
+        /// Walker scenarios: also write strobe.png.
+        #[arg(long)]
+        png: bool,
     },
     /// Validate a scenario and print a summary (oscillation conditions, predicted frequency,
     /// time-step stability margin) without running it.
@@ -55,10 +64,10 @@ impl Failure {
     }
 }
 
-/// Reads and compiles a scenario file; errors are bad input.
-pub fn load(path: &Path) -> Result<(cpgwalk::Spec, cpgwalk::Model), Failure> {
+/// Reads and compiles a scenario file of either kind; errors are bad input.
+pub fn load(path: &Path) -> Result<(cpgwalk::Spec, cpgwalk::Compiled), Failure> {
     let text = std::fs::read_to_string(path).map_err(|e| Failure::input(format!("cannot read scenario {}: {e}", path.display())))?;
-    cpgwalk::compile_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", path.display())))
+    cpgwalk::compile_scenario_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", path.display())))
 }
 
 fn main() -> ExitCode {
@@ -71,7 +80,9 @@ fn main() -> ExitCode {
         }
     };
     let result = match cli.command {
-        Command::Run { scenario, out, quiet } => run::run(&scenario, &out, quiet),
+        Command::Run { scenario, out, quiet, strobe_interval, arms, png } => {
+            run::run(&scenario, &out, &run::Options { quiet, strobe: cpgwalk_export::strobe::StrobeOptions { interval: strobe_interval, arms, ..Default::default() }, png })
+        }
         Command::Check { scenario } => check::check(&scenario),
     };
     match result {

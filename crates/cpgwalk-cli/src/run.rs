@@ -38,30 +38,53 @@ impl Drop for Progress {
     }
 }
 
-pub fn run(scenario: &Path, out: &Path, quiet: bool) -> Result<(), Failure> {
-    let (_spec, model) = load(scenario)?;
-    let mut progress = Progress::new(model.n_steps);
-    let run = cpgwalk::run(&model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
-    drop(progress);
-    let metrics = cpgwalk::metrics::compute(&model, &run);
-    let svg = cpgwalk_export::svg::waveforms(&model, &run).map_err(|e| Failure::internal(e.to_string()))?;
-    let files = vec![
-        (out.join("trajectory.csv"), cpgwalk_export::csv::table(&run.columns, &run.data).into_bytes()),
-        (out.join("metrics.json"), cpgwalk_export::json::pretty(&metrics).into_bytes()),
-        (out.join("waveforms.svg"), svg.into_bytes()),
-    ];
-    cpgwalk_export::write_files(&files).map_err(|e| Failure::input(e.to_string()))?;
-    if !quiet {
-        println!("{}: {} steps, {} rows", scenario.display(), model.n_steps, run.rows());
-        for m in &metrics.oscillators {
-            match m.frequency_hz {
-                Some(f) => println!("  {:<10} {:.3} Hz  amplitude {:.3} rad  phase {}", m.name, f, m.amplitude, fmt_opt(m.phase_deg, "°")),
-                None => println!("  {:<10} not oscillating (amplitude {:.3} rad)", m.name, m.amplitude),
+/// Options of `cpgwalk run`.
+pub struct Options {
+    pub quiet: bool,
+    pub strobe: cpgwalk_export::strobe::StrobeOptions,
+    pub png: bool,
+}
+
+pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
+    if !(opt.strobe.interval.is_finite() && opt.strobe.interval >= 0.001 && opt.strobe.interval <= 60.0) {
+        return Err(Failure::input(format!("--strobe-interval = {}: must be from 0.001 to 60 s", opt.strobe.interval)));
+    }
+    let (_spec, compiled) = load(scenario)?;
+    let render = |e: cpgwalk_export::ExportError| Failure::internal(e.to_string());
+    let mut progress = Progress::new(compiled.net().n_steps);
+    let (files, summary) = match &compiled {
+        cpgwalk::Compiled::Network(model) => {
+            let run = cpgwalk::run(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+            let metrics = cpgwalk::metrics::compute(model, &run);
+            let svg = cpgwalk_export::svg::waveforms(model, &run).map_err(render)?;
+            let files = vec![
+                (out.join("trajectory.csv"), cpgwalk_export::csv::table(&run.columns, &run.data).into_bytes()),
+                (out.join("metrics.json"), cpgwalk_export::json::pretty(&metrics).into_bytes()),
+                (out.join("waveforms.svg"), svg.into_bytes()),
+            ];
+            (files, pg_summary(&metrics))
+        }
+        cpgwalk::Compiled::Walker(model) => {
+            let run = cpgwalk::walker_run::run_walker(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+            let svg = cpgwalk_export::strobe::strobe(model, &run, &opt.strobe).map_err(render)?;
+            let csv = cpgwalk_export::csv::table_labeled(&run.columns, &run.data, &[(cpgwalk::walker_run::STANCE_COLUMN, &cpgwalk::walker::FOOT_NAMES)]);
+            let mut files = vec![
+                (out.join("trajectory.csv"), csv.into_bytes()),
+                (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes()),
+            ];
+            if opt.png {
+                files.push((out.join("strobe.png"), cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?));
             }
+            files.push((out.join("strobe.svg"), svg.into_bytes()));
+            (files, walker_summary(&run.metrics))
         }
-        for d in &metrics.disturbances {
-            println!("  disturbance[{}] on {}: recovered after {} periods, residual phase {}", d.index, d.target, fmt_opt(d.recovery_periods, ""), fmt_opt(d.residual_phase_deg, "°"));
-        }
+    };
+    drop(progress);
+    cpgwalk_export::write_files(&files).map_err(|e| Failure::input(e.to_string()))?;
+    if !opt.quiet {
+        let m = compiled.net();
+        println!("{}: {} steps", scenario.display(), m.n_steps);
+        print!("{summary}");
         for (p, _) in &files {
             println!("wrote {}", p.display());
         }
@@ -69,6 +92,38 @@ pub fn run(scenario: &Path, out: &Path, quiet: bool) -> Result<(), Failure> {
     Ok(())
 }
 
+fn pg_summary(metrics: &cpgwalk::metrics::Metrics) -> String {
+    let mut s = String::new();
+    for m in &metrics.oscillators {
+        s += &match m.frequency_hz {
+            Some(f) => format!("  {:<10} {:.3} Hz  amplitude {:.3} rad  phase {}\n", m.name, f, m.amplitude, fmt_opt(m.phase_deg, "°")),
+            None => format!("  {:<10} not oscillating (amplitude {:.3} rad)\n", m.name, m.amplitude),
+        };
+    }
+    for d in &metrics.disturbances {
+        s += &format!("  disturbance[{}] on {}: recovered after {} periods, residual phase {}\n", d.index, d.target, fmt_opt(d.recovery_periods, ""), fmt_opt(d.residual_phase_deg, "°"));
+    }
+    s
+}
+
+fn walker_summary(m: &cpgwalk::walker_run::WalkerMetrics) -> String {
+    format!(
+        "  {} steps ({} steady): step length {} m (cv {}), cadence {} steps/min, speed {:.3} m/s, distance {:.2} m, height gain {:.2} m\n  penetration {:.4} m, stance slip {:.1e} m, backward travel {:.4} m/step, riser hits {}, stalled {}\n",
+        m.steps.len(),
+        m.steady_steps,
+        fmt_opt(m.step_length_m, ""),
+        fmt_opt(m.step_length_cv, ""),
+        fmt_opt(m.cadence_spm, ""),
+        m.speed_mps,
+        m.distance_m,
+        m.height_gain_m,
+        m.max_penetration_m,
+        m.max_stance_slip_m,
+        m.max_backward_travel_m_per_step,
+        m.riser_hits,
+        m.stalled
+    )
+}
 fn fmt_opt(v: Option<f64>, unit: &str) -> String {
     v.map(|v| format!("{v:.2}{unit}")).unwrap_or_else(|| "n/a".into())
 }

@@ -6,6 +6,12 @@ use std::fmt::Write;
 
 /// CSV text of `columns` and row-major `data`.
 pub fn table(columns: &[String], data: &[f64]) -> String {
+    table_labeled(columns, data, &[])
+}
+
+/// Like [`table`], with some columns written as labels: `(column, labels)` writes the value
+/// `v` of that column as `labels[v]` (e.g. the walker's `stance` as `l`/`r`).
+pub fn table_labeled(columns: &[String], data: &[f64], labels: &[(usize, &[&str])]) -> String {
     let w = columns.len();
     let mut s = String::with_capacity(data.len() * 20 + w * 16);
     s.push_str(&columns.join(","));
@@ -15,7 +21,12 @@ pub fn table(columns: &[String], data: &[f64]) -> String {
             if j > 0 {
                 s.push(',');
             }
-            let _ = write!(s, "{v}");
+            match labels.iter().find(|(c, _)| *c == j).and_then(|(_, l)| l.get(*v as usize)) {
+                Some(label) => s.push_str(label),
+                None => {
+                    let _ = write!(s, "{v}");
+                }
+            }
         }
         s.push('\n');
     }

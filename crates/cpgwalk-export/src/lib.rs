@@ -7,6 +7,8 @@
 pub mod atomic;
 pub mod csv;
 pub mod json;
+pub mod png;
+pub mod strobe;
 pub mod svg;
 
 pub use atomic::{write_files, ExportError};

@@ -81,7 +81,7 @@ fn targets(m: &WalkerModel, s: &WalkerState, p: &AutoParams) -> AutoState {
     for foot in 0..2 {
         let c = m.terrain.course(foot);
         grade_sum += (c.height(x1) - c.height(x0)) / p.lookahead;
-        stairs |= c.faces_in(x0 - 0.2, x1).any(|(_, lo, hi)| hi - lo >= p.face_min);
+        stairs |= c.faces_in(x0 - 0.2, x1).any(|(_, lo, hi, _)| hi - lo >= p.face_min);
         side[foot] = c.height(0.5 * (x0 + x1));
     }
     let grade = 0.5 * grade_sum;

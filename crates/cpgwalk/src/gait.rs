@@ -26,6 +26,9 @@ pub struct GaitParams {
     pub elbow_base: f64,
     /// Clearance the swing toe keeps when the knee reflex lifts it, m. Default 0.005.
     pub clearance: f64,
+    /// Free run of the PG network before t = 0, s, so the walk starts on the limit cycle.
+    /// Default 3.0.
+    pub preroll: f64,
 }
 
 impl Default for GaitParams {
@@ -42,6 +45,7 @@ impl Default for GaitParams {
             elbow_gain: 0.8,
             elbow_base: 0.25,
             clearance: 0.005,
+            preroll: 3.0,
         }
     }
 }

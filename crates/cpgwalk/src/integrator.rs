@@ -29,14 +29,27 @@ fn pg_derivative(model: &Model, k: &Coeffs, d: f64, y: &[Pg], i: usize) -> Pg {
 /// Never allocates and never fails: parameters were validated by `compile()`. If the state
 /// becomes non-finite, [`State::fault`] is set and further calls do nothing.
 pub fn step(model: &Model, state: &mut State) {
+    advance(model, state, true);
+}
+
+/// Advances `state` by one step without the schedule and the disturbances, and without
+/// counting the step (time stays where it is): a free run of the network, used to bring it
+/// onto its limit cycle before t = 0.
+pub fn free_step(model: &Model, state: &mut State) {
+    let n = state.step;
+    advance(model, state, false);
+    state.step = n;
+}
+
+fn advance(model: &Model, state: &mut State, events: bool) {
     if state.fault.is_some() {
         return;
     }
     let n = state.step;
-    if !model.schedule.is_empty() {
+    if events && !model.schedule.is_empty() {
         schedule::apply(model, state, n);
     }
-    if model.disturbances.is_empty() {
+    if !events || model.disturbances.is_empty() {
         state.dist.copy_from_slice(&state.external);
     } else {
         for (i, d) in state.dist.iter_mut().enumerate() {

@@ -111,14 +111,15 @@ impl Course {
         }
     }
 
-    /// Vertical faces (risers and drops) whose x lies in `[x0, x1]`: `(x, low, high)`.
-    pub fn faces_in(&self, x0: f64, x1: f64) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+    /// Vertical faces (risers and drops) whose x lies in `[x0, x1]`: `(x, low, high, rises)`,
+    /// `rises` true when the ground is higher beyond the face (a riser), false for a drop.
+    pub fn faces_in(&self, x0: f64, x1: f64) -> impl Iterator<Item = (f64, f64, f64, bool)> + '_ {
         let start = self.points.partition_point(|p| p.x < x0).saturating_sub(1);
         self.points[start..]
             .windows(2)
             .take_while(move |w| w[0].x <= x1)
             .filter(move |w| w[0].x == w[1].x && w[0].x >= x0)
-            .map(|w| (w[0].x, w[0].y.min(w[1].y), w[0].y.max(w[1].y)))
+            .map(|w| (w[0].x, w[0].y.min(w[1].y), w[0].y.max(w[1].y), w[1].y > w[0].y))
     }
 
     /// Corner points (polyline vertices) with x in `[x0, x1]`.

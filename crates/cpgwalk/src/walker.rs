@@ -138,28 +138,49 @@ impl WalkerState {
         s
     }
 
-    /// Back to the cold start without allocating.
+    /// Back to the start without allocating: the network is first run freely for
+    /// `gait.preroll` seconds (then on to the next mid-stance of the first stance leg, at most
+    /// one more second) so the walk starts on the limit cycle, not in the oscillators'
+    /// start-up transient; then the body is placed with the first stance toe at x = 0.
     pub fn reset(&mut self, m: &WalkerModel) {
         self.net.reset(&m.net);
+        self.offset_max.iter_mut().for_each(WindowMax::clear);
+        self.auto = AutoState::default();
         self.stance = m.first_stance;
-        let ground = m.terrain.course(self.stance).height(0.0);
-        self.stance_toe = Vec2::new(0.0, ground);
+        self.stance_toe = Vec2::new(0.0, m.terrain.course(self.stance).height(0.0));
+        self.hip = self.stance_toe + Vec2::new(0.0, m.body.thigh + m.body.shank);
+        if let Control::Auto(p) = m.control {
+            auto::init(m, self, &p);
+        }
+        let dt = m.net.dt;
+        let pre = (m.gait.preroll / dt).round() as u64;
+        let extra = (1.0 / dt).round() as u64;
+        let st = self.stance;
+        let mut prev_phi = f64::INFINITY;
+        for i in 0..pre + extra {
+            crate::integrator::free_step(&m.net, &mut self.net);
+            for leg in 0..2 {
+                self.offset_max[leg].push(self.net.theta_out(leg));
+                self.offset[leg] = m.gait.hip_offset * self.offset_max[leg].max().max(0.0);
+            }
+            let phi = self.net.pg(st)[THETA] + self.offset[st];
+            if i >= pre && prev_phi > 0.0 && phi <= 0.0 {
+                break;
+            }
+            prev_phi = phi;
+        }
+        let (body, gait) = (&m.body, &m.gait);
         self.angles = Angles::default();
         for leg in 0..2 {
-            self.angles.hip[leg] = self.net.pg(leg)[THETA];
+            self.angles.hip[leg] = (self.net.pg(leg)[THETA] + self.offset[leg]).clamp(body.hip_range.0, body.hip_range.1);
+            self.angles.knee[leg] = (gait.k_f * (self.net.pg(leg)[OMEGA] + gait.a_f)).clamp(0.0, body.knee_max);
             self.angles.shoulder[leg] = self.net.pg(LS + leg)[THETA];
         }
-        self.hip = self.stance_toe - m.body.leg(self.angles.hip[self.stance], 0.0);
+        self.hip = self.stance_toe - body.leg(self.angles.hip[st], self.angles.knee[st]);
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
         self.events = StepEvents::default();
         self.body_fault = false;
-        self.offset_max.iter_mut().for_each(WindowMax::clear);
-        self.offset = [0.0; 2];
-        self.auto = AutoState::default();
-        if let Control::Auto(p) = m.control {
-            auto::init(m, self, &p);
-        }
     }
 
     /// Current time, s.
@@ -183,23 +204,52 @@ impl WalkerState {
     }
 }
 
-/// Whether the swing leg at (`phi`, `kappa`) from `hip` is clear of the ground: the toe is
-/// above the ground, has not crossed a face since `prev_toe_x`, and no ground vertex lies
-/// above the shank.
-fn clear_of_ground(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe_x: f64, margin: f64) -> (bool, bool, Vec2) {
+/// Checks the swing leg at (`phi`, `kappa`) from `hip`, its toe having been at `prev_toe` a
+/// step before. Returns `(clear, hit, toe)`: `clear` when the toe is at least `margin` above
+/// the ground, has not run into a face since `prev_toe`, and no ground vertex lies above the
+/// shank; `hit` when a face (a riser, or a drop walked backward into) or the shank is the
+/// obstacle.
+fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64) -> (bool, bool, Vec2) {
     let knee = hip + Vec2::down_at(phi) * body.thigh;
     let toe = knee + Vec2::down_at(phi - kappa) * body.shank;
-    let (x0, x1) = (prev_toe_x.min(toe.x), prev_toe_x.max(toe.x));
-    let face = course.faces_in(x0, x1).any(|(_, _, top)| top > toe.y);
+    let (x0, x1) = (prev_toe.x.min(toe.x), prev_toe.x.max(toe.x));
+    let forward = toe.x >= prev_toe.x;
+    let face = course.faces_in(x0, x1).any(|(x, _, top, rises)| {
+        // Height of the toe's path where it crosses the face.
+        let u = if (toe.x - prev_toe.x).abs() < 1e-15 { 1.0 } else { (x - prev_toe.x) / (toe.x - prev_toe.x) };
+        let y = prev_toe.y + u * (toe.y - prev_toe.y);
+        rises == forward && y < top && x != prev_toe.x
+    });
     let (s0, s1) = (knee.x.min(toe.x), knee.x.max(toe.x));
     let shank = course.vertices_in(s0, s1).any(|v| {
         let dx = toe.x - knee.x;
         let u = if dx.abs() < 1e-12 { 1.0 } else { (v.x - knee.x) / dx };
-        let y = knee.y + u * (toe.y - knee.y);
-        v.y > y + 1e-9 && u > 0.0 && u < 1.0
+        u > 0.0 && u < 1.0 && v.y > knee.y + u * (toe.y - knee.y) + 1e-9
     });
     let above = toe.y >= course.height(toe.x) + margin;
-    (above && !face && !shank, face || shank, toe)
+    // Anticipation: a riser just ahead of a toe moving forward must be cleared before the toe
+    // gets there (people lift the foot over a step they see, they do not stub it first).
+    let reach = ANTICIPATION + (toe.x - prev_toe.x).max(0.0) * ANTICIPATION_STEPS;
+    let looming = forward && course.faces_in(toe.x, toe.x + reach).any(|(x, _, top, rises)| rises && x > toe.x && toe.y < top + margin);
+    (above && !face && !shank && !looming, face || shank, toe)
+}
+
+/// Distance ahead of the swing toe within which a riser must already be cleared, m.
+const ANTICIPATION: f64 = 0.03;
+/// ... plus this many steps of the toe's current forward travel.
+const ANTICIPATION_STEPS: f64 = 40.0;
+
+/// Two-link inverse kinematics: hip angle and knee flexion (≥ 0) that put the toe at
+/// `hip + d`; `None` when out of reach.
+fn leg_ik(body: &BodyParams, d: Vec2) -> Option<(f64, f64)> {
+    let r = d.length();
+    if r > body.thigh + body.shank || r < (body.thigh - body.shank).abs() {
+        return None;
+    }
+    let kappa = body.knee_for_chord(r);
+    let (l1, l2) = (body.thigh, body.shank);
+    let beta = libm::atan2(l2 * libm::sin(kappa), l1 + l2 * libm::cos(kappa));
+    Some((beta + libm::atan2(d.x, -d.y), kappa))
 }
 
 /// Advances the walker by one time step. Never allocates, never fails: a non-finite state
@@ -242,6 +292,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     }
 
     // Stance leg: toe pinned; the hip may not move backward.
+    let prev_hip = s.hip;
     let prev_phi = s.angles.hip[st];
     let phi_pg = hip_angle(s, st);
     let mut phi = phi_pg;
@@ -267,17 +318,15 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
 
     // Swing leg: follows its PG; the knee reflex keeps it clear of the ground.
     let course = m.terrain.course(sw);
-    let prev_toe_x = (s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw])).x;
+    let prev_toe = prev_hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
     let prev_sw_phi = s.angles.hip[sw];
     let phi_sw = hip_angle(s, sw);
-    let kappa = s.angles.knee[sw];
-    let (clear, hit, toe) = clear_of_ground(body, course, s.hip, phi_sw, kappa, prev_toe_x, 0.0);
+    let (clear, hit, toe) = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0);
     s.angles.hip[sw] = phi_sw;
-    let ground = course.height(toe.x);
     let can_land = s.swing_time >= gait.min_swing && toe.x >= s.stance_toe.x + gait.touchdown_ahead;
     if !clear && !hit && can_land {
         // Touchdown: pin the toe on the ground where it landed; the legs swap.
-        let at = Vec2::new(toe.x, ground);
+        let at = Vec2::new(toe.x, course.height(toe.x));
         // The toe is within one step's travel of the ground: move the body by that sliver
         // (under a millimetre) so the new stance toe sits exactly on it.
         s.hip = s.hip + (at - toe);
@@ -288,7 +337,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     } else if !clear {
         s.events.riser_contact = hit;
         s.events.reflex = true;
-        lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe_x);
+        lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe, dt);
     }
 
     // Arms: shoulders follow their PGs' joint angles, elbows a multiple of them.
@@ -304,48 +353,46 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     }
 }
 
-/// The knee reflex: the least extra knee flexion that clears the ground (found by a coarse
-/// scan, then bisection). If even full flexion does not clear it, the swing hip is blocked at
-/// its previous angle (and that angle is fed back to its PG), with full flexion.
-fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, prev_phi: f64, prev_toe_x: f64) {
+/// The knee reflex: the least extra knee flexion that clears the ground (a coarse scan, then
+/// bisection). If even full flexion does not, the leg is blocked: its toe stays where it
+/// was (two-link IK from the new hip position), and the blocked hip angle is fed back to its
+/// PG. What cannot be avoided even so is reported as penetration, never hidden.
+fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, prev_phi: f64, prev_toe: Vec2, dt: f64) {
     let (body, gait) = (&m.body, &m.gait);
     let course = m.terrain.course(sw);
     let k0 = s.angles.knee[sw];
     let hip = s.hip;
-    let ok = |phi: f64, k: f64| clear_of_ground(body, course, hip, phi, k, prev_toe_x, gait.clearance).0;
-    let try_phi = |phi: f64| -> Option<f64> {
-        let mut lo = k0;
-        let steps = 24;
-        for i in 1..=steps {
-            let k = k0 + (body.knee_max - k0) * i as f64 / steps as f64;
-            if ok(phi, k) {
-                let mut hi = k;
-                for _ in 0..12 {
-                    let mid = 0.5 * (lo + hi);
-                    if ok(phi, mid) {
-                        hi = mid;
-                    } else {
-                        lo = mid;
-                    }
+    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, gait.clearance).0;
+    let steps = 24;
+    let mut lo = k0;
+    for i in 1..=steps {
+        let k = k0 + (body.knee_max - k0) * i as f64 / steps as f64;
+        if ok(k) {
+            let mut hi = k;
+            for _ in 0..12 {
+                let mid = 0.5 * (lo + hi);
+                if ok(mid) {
+                    hi = mid;
+                } else {
+                    lo = mid;
                 }
-                return Some(hi);
             }
-            lo = k;
+            s.angles.knee[sw] = hi;
+            s.knee_vel[sw] = s.knee_vel[sw].max(0.0);
+            return;
         }
-        None
-    };
-    if let Some(k) = try_phi(phi) {
-        s.angles.knee[sw] = k;
-        s.knee_vel[sw] = s.knee_vel[sw].max(0.0);
-        return;
+        lo = k;
     }
-    // Blocked: the leg stays where it was, as flexed as the knee allows.
-    let k = try_phi(prev_phi).unwrap_or(body.knee_max);
-    s.angles.hip[sw] = prev_phi;
-    s.angles.knee[sw] = k;
+    // Blocked: the toe stays where it was.
+    let (phi_b, k_b) = match leg_ik(body, prev_toe - hip) {
+        Some((p, k)) if k <= body.knee_max => (p, k),
+        _ => (prev_phi, body.knee_max),
+    };
+    s.angles.hip[sw] = phi_b;
+    s.angles.knee[sw] = k_b;
     s.knee_vel[sw] = 0.0;
-    s.net.y[sw][THETA] = prev_phi - s.offset[sw];
-    s.net.y[sw][OMEGA] = 0.0;
-    let toe = s.hip + body.leg(prev_phi, k);
+    s.net.y[sw][THETA] = phi_b - s.offset[sw];
+    s.net.y[sw][OMEGA] = (phi_b - prev_phi) / dt;
+    let toe = hip + body.leg(phi_b, k_b);
     s.events.penetration = (course.height(toe.x) - toe.y).max(0.0);
 }

@@ -86,6 +86,7 @@ fn gait(w: &WalkerSpec, dt: f64) -> R<GaitParams> {
         elbow_gain: opt("walker.gait.elbow_gain", g.elbow_gain, d.elbow_gain, (-5.0, 5.0), "")?,
         elbow_base: opt("walker.gait.elbow_base", g.elbow_base, d.elbow_base, (-1.0, 2.0), "rad")?,
         clearance: opt("walker.gait.clearance", g.clearance, d.clearance, (0.0, 0.1), "m")?,
+        preroll: opt("walker.gait.preroll", g.preroll, d.preroll, (0.0, 60.0), "s")?,
     };
     // The knee PD is integrated with semi-implicit Euler: Jury's conditions (as for the joints).
     let (a, q) = (dt * gait.knee_kd, dt * dt * gait.knee_kp);

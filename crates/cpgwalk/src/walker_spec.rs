@@ -123,6 +123,8 @@ pub struct GaitSpec {
     pub elbow_base: Option<f64>,
     /// Swing toe clearance kept by the knee reflex, m.
     pub clearance: Option<f64>,
+    /// Free run of the network before t = 0, s.
+    pub preroll: Option<f64>,
 }
 
 /// `[walker.auto]`.
