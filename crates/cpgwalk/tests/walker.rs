@@ -1,0 +1,138 @@
+//! Walker acceptance properties that hold today (flat ground, parameter monotonicity, slopes,
+//! a push). Stairs, left/right uneven ground and the automatic controller are not yet
+//! reliable and are not asserted here (see README, "Walker: status").
+
+use cpgwalk::walker_run::{run_walker, WalkerMetrics};
+use cpgwalk::Compiled;
+
+fn walk(text: &str) -> WalkerMetrics {
+    let (_s, c) = cpgwalk::compile_scenario_toml(text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+    let Compiled::Walker(m) = c else { panic!("not a walker scenario") };
+    run_walker(&m, |_, _| {}).unwrap().metrics
+}
+
+/// SplitMix64: a tiny deterministic generator for random cold starts.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn flat(extra: &str) -> String {
+    format!("duration = 9.0\n[walker]\n{extra}\n")
+}
+
+fn assert_flat_gait(m: &WalkerMetrics, label: &str) {
+    let steps = &m.steps;
+    let after: Vec<_> = steps.iter().filter(|s| s.t >= m.steady_from_s).collect();
+    assert!(after.len() >= 10, "{label}: {} steps after start-up", after.len());
+    assert!(after.windows(2).all(|w| w[0].foot != w[1].foot), "{label}: steps do not alternate");
+    let cv = m.step_length_cv.unwrap();
+    let cad = m.cadence_spm.unwrap();
+    assert!(cv < 0.05, "{label}: step cv {cv}");
+    assert!(m.speed_mps > 0.5, "{label}: speed {}", m.speed_mps);
+    assert!((90.0..=150.0).contains(&cad), "{label}: cadence {cad}");
+    assert!(m.max_penetration_m < 0.01, "{label}: penetration {}", m.max_penetration_m);
+    assert!(m.max_stance_slip_m < 0.001, "{label}: slip {}", m.max_stance_slip_m);
+    assert!(m.max_backward_travel_m_per_step < 0.01, "{label}: backward {}", m.max_backward_travel_m_per_step);
+    assert!(!m.stalled, "{label}: stalled");
+}
+
+#[test]
+fn flat_ground_reference_gait() {
+    let m = walk(&flat("c = 1.0\nk = 5.0"));
+    assert_flat_gait(&m, "reference start");
+    eprintln!("flat: step {:.3} m cv {:.4} cadence {:.1} speed {:.3}", m.step_length_m.unwrap(), m.step_length_cv.unwrap(), m.cadence_spm.unwrap(), m.speed_mps);
+}
+
+#[test]
+fn flat_ground_from_random_cold_starts() {
+    let mut rng = Rng(42);
+    for i in 0..5 {
+        let mut extra = String::from("c = 1.0\nk = 5.0\n");
+        for pg in ["LH", "RH", "LS", "RS"] {
+            extra += &format!("[walker.pg.{pg}]\ninit = {{ x1 = {:.4}, x2 = {:.4}, v1 = {:.4}, v2 = {:.4} }}\n", rng.next() * 0.5, rng.next() * 0.5, rng.next() * 0.3, rng.next() * 0.3);
+        }
+        let m = walk(&flat(&extra));
+        assert_flat_gait(&m, &format!("cold start {i}"));
+    }
+}
+
+#[test]
+fn step_length_grows_with_c_at_equal_cadence() {
+    let ms: Vec<_> = [0.9, 1.0, 1.5].iter().map(|c| walk(&flat(&format!("c = {c}")))).collect();
+    let len: Vec<f64> = ms.iter().map(|m| m.step_length_m.unwrap()).collect();
+    let cad: Vec<f64> = ms.iter().map(|m| m.cadence_spm.unwrap()).collect();
+    assert!(len[0] < len[1] && len[1] < len[2], "{len:?}");
+    for c in &cad {
+        assert!((c / cad[1] - 1.0).abs() < 0.02, "{cad:?}");
+    }
+    eprintln!("c 0.9/1.0/1.5: step {len:?} cadence {cad:?}");
+}
+
+#[test]
+fn cadence_grows_with_k() {
+    let cad: Vec<f64> = [2.0, 5.0, 9.0].iter().map(|k| walk(&flat(&format!("k = {k}"))).cadence_spm.unwrap()).collect();
+    assert!(cad[0] < cad[1] && cad[1] < cad[2], "{cad:?}");
+    eprintln!("k 2/5/9: cadence {cad:?}");
+}
+
+fn slope(angle: f64, c: f64) -> WalkerMetrics {
+    walk(&format!("duration = 9.0\n[walker]\nc = {c}\n[terrain]\ncourse = [{{ flat = 1.0 }}, {{ slope = {angle}, length = 30.0 }}]\n"))
+}
+
+#[test]
+fn uphill_shortens_steps_without_sliding_back() {
+    let flat_len = walk(&flat("c = 1.0")).step_length_m.unwrap();
+    let up10 = slope(5.0, 1.0);
+    let up15 = slope(5.0, 1.5);
+    let up10_len = up10.step_length_m.unwrap();
+    assert!(up10_len < flat_len, "uphill {up10_len} vs flat {flat_len}");
+    assert!(up10.max_backward_travel_m_per_step < 0.01, "{}", up10.max_backward_travel_m_per_step);
+    assert!(up10.height_gain_m > 0.2 && !up10.stalled);
+    assert!(up15.step_length_m.unwrap() >= flat_len, "c = 1.5 uphill {} vs flat {flat_len}", up15.step_length_m.unwrap());
+    assert!(up15.max_backward_travel_m_per_step < 0.01);
+    for m in [&up10, &up15] {
+        assert!(m.max_penetration_m < 0.01 && m.max_stance_slip_m < 0.001);
+    }
+    eprintln!("5° up: c=1.0 step {up10_len:.3}, c=1.5 step {:.3}, flat {flat_len:.3}", up15.step_length_m.unwrap());
+}
+
+#[test]
+fn downhill_walks() {
+    let m = slope(-5.0, 1.0);
+    assert!(m.steady_steps >= 10 && !m.stalled, "{} steps", m.steady_steps);
+    assert!(m.height_gain_m < -0.3, "{}", m.height_gain_m);
+    assert!(m.max_penetration_m < 0.01 && m.max_backward_travel_m_per_step < 0.01);
+}
+
+#[test]
+fn a_push_into_the_hips_is_recovered() {
+    let m = walk("duration = 12.0\n[walker]\n[[disturbance]]\ntarget = \"hips\"\nstart = 5.0\nend = 5.2\nvalue = 0.6\n");
+    assert!(!m.stalled);
+    let before: Vec<f64> = m.steps.windows(2).filter(|w| w[1].t > 2.0 && w[1].t < 5.0).map(|w| w[1].x - w[0].x).collect();
+    let mean = before.iter().sum::<f64>() / before.len() as f64;
+    let after: Vec<f64> = m.steps.windows(2).filter(|w| w[1].t > 5.2).map(|w| w[1].x - w[0].x).collect();
+    eprintln!("push: steady {mean:.3} m, steps after {after:?}");
+    // From the third step after the push within 15 %, from the fifth within 3 %.
+    for (i, l) in after.iter().enumerate().skip(2) {
+        let tol = if i >= 4 { 0.03 } else { 0.15 };
+        assert!((l / mean - 1.0).abs() < tol, "step {} after the push: {l} vs {mean}", i + 1);
+    }
+}
+
+#[test]
+fn walker_scenarios_are_deterministic() {
+    let text = flat("c = 1.2");
+    let (_s, c) = cpgwalk::compile_scenario_toml(&text).unwrap();
+    let Compiled::Walker(m) = c else { unreachable!() };
+    let a = run_walker(&m, |_, _| {}).unwrap();
+    let b = run_walker(&m, |_, _| {}).unwrap();
+    assert_eq!(a.data.len(), b.data.len());
+    assert!(a.data.iter().zip(&b.data).all(|(x, y)| x.to_bits() == y.to_bits()));
+}
