@@ -2,7 +2,7 @@
 CARGO ?= cargo
 OUT ?= out
 CPGWALK := target/release/cpgwalk
-SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml)
+SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
 .PHONY: demo test build bench check-scenarios clean
 
@@ -10,10 +10,10 @@ SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml)
 demo: build
 	@for s in $(SCENARIOS); do \
 	  n=$$(basename $$s .toml); \
-	  $(CPGWALK) run $$s --out $(OUT)/$$n --quiet || exit $$?; \
-	  echo "$$s -> $(OUT)/$$n/{trajectory.csv,metrics.json,waveforms.svg}"; \
+	  $(CPGWALK) run $$s --out $(OUT)/$$n --quiet --png || exit $$?; \
+	  echo "$$s -> $(OUT)/$$n/"; \
 	done
-	@echo "figures and metrics are in $(OUT)/ (open $(OUT)/*/waveforms.svg)"
+	@echo "figures and metrics are in $(OUT)/: waveforms.svg for networks, strobe.svg/.png for walkers"
 
 build:
 	$(CARGO) build --release -p cpgwalk-cli
@@ -26,6 +26,7 @@ test:
 ## bench: criterion benchmarks (ns per PG-step)
 bench:
 	$(CARGO) bench -p cpgwalk --bench step
+	$(CARGO) bench -p cpgwalk --bench walker
 
 ## check-scenarios: validate every scenario file
 check-scenarios: build
