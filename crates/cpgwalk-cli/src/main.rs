@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod bench;
 mod check;
 mod run;
 
@@ -38,6 +39,17 @@ enum Command {
         /// Walker scenarios: also write strobe.png.
         #[arg(long)]
         png: bool,
+    },
+    /// Measure walker steps per second: one thread, and a batch across all cores.
+    Bench {
+        /// Walker scenario (default: flat walking at the reference values).
+        scenario: Option<PathBuf>,
+        /// Number of independent walkers in the batch.
+        #[arg(long, default_value_t = 64)]
+        walkers: usize,
+        /// Steps for the single walker (the batch splits as many steps among its walkers).
+        #[arg(long, default_value_t = 2_000_000)]
+        steps: u64,
     },
     /// Validate a scenario and print a summary (oscillation conditions, predicted frequency,
     /// time-step stability margin) without running it.
@@ -84,6 +96,7 @@ fn main() -> ExitCode {
             run::run(&scenario, &out, &run::Options { quiet, strobe: cpgwalk_export::strobe::StrobeOptions { interval: strobe_interval, arms, ..Default::default() }, png })
         }
         Command::Check { scenario } => check::check(&scenario),
+        Command::Bench { scenario, walkers, steps } => bench::bench(scenario.as_deref(), walkers, steps),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

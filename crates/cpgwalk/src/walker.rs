@@ -309,9 +309,11 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         }
         phi = body.hip_angle_for(d, kappa, phi_pg).unwrap_or(prev_phi);
         hip = s.stance_toe - body.leg(phi, kappa);
-        // The ground-constrained angle is the hip joint's angle: feed it back to the PG.
+        // The ground-constrained angle is the hip joint's angle: feed it back to the PG. Only
+        // the angle is constrained; the joint keeps its own velocity (writing the constrained
+        // rate, or zero, instead injects velocity jumps that tear the hips out of anti-phase:
+        // measured, it turns a regular uphill gait into an irregular one).
         s.net.y[st][THETA] = phi - s.offset[st];
-        s.net.y[st][OMEGA] = (phi - prev_phi) / dt;
     }
     s.angles.hip[st] = phi;
     s.hip = hip;
@@ -323,21 +325,31 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     let phi_sw = hip_angle(s, sw);
     let (clear, hit, toe) = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0);
     s.angles.hip[sw] = phi_sw;
-    let can_land = s.swing_time >= gait.min_swing && toe.x >= s.stance_toe.x + gait.touchdown_ahead;
-    if !clear && !hit && can_land {
+    // A foot lands only in front: ahead of the stance toe, and with its leg swung past the
+    // stance leg (otherwise a toe grazing rising ground early in the swing would shuffle).
+    let ahead = toe.x >= s.stance_toe.x + gait.touchdown_ahead && s.angles.hip[sw] > s.angles.hip[st];
+    let mut land = !clear && !hit && ahead && s.swing_time >= gait.min_swing;
+    if !clear && !land {
+        s.events.riser_contact = hit;
+        s.events.reflex = true;
+        // A descending foot pressed into the ground ahead that no knee flexion can lift
+        // lands: the ground decides, even before the minimum swing time.
+        let descending = toe.y < prev_toe.y;
+        let lifted = lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe);
+        land = !lifted && !hit && ahead && descending && s.swing_time >= 0.5 * gait.min_swing;
+    }
+    if land {
         // Touchdown: pin the toe on the ground where it landed; the legs swap.
+        let toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
         let at = Vec2::new(toe.x, course.height(toe.x));
         // The toe is within one step's travel of the ground: move the body by that sliver
-        // (under a millimetre) so the new stance toe sits exactly on it.
+        // so the new stance toe sits exactly on it.
         s.hip = s.hip + (at - toe);
+        s.events.penetration = 0.0;
         s.events.touchdown = Some(Touchdown { t: s.t(m), foot: sw, at });
         s.stance = sw;
         s.stance_toe = at;
         s.swing_time = 0.0;
-    } else if !clear {
-        s.events.riser_contact = hit;
-        s.events.reflex = true;
-        lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe, dt);
     }
 
     // Arms: shoulders follow their PGs' joint angles, elbows a multiple of them.
@@ -356,8 +368,9 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
 /// The knee reflex: the least extra knee flexion that clears the ground (a coarse scan, then
 /// bisection). If even full flexion does not, the leg is blocked: its toe stays where it
 /// was (two-link IK from the new hip position), and the blocked hip angle is fed back to its
-/// PG. What cannot be avoided even so is reported as penetration, never hidden.
-fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, prev_phi: f64, prev_toe: Vec2, dt: f64) {
+/// PG. What cannot be avoided even so is reported as penetration, never hidden. Returns
+/// whether the reflex cleared the ground.
+fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, prev_phi: f64, prev_toe: Vec2) -> bool {
     let (body, gait) = (&m.body, &m.gait);
     let course = m.terrain.course(sw);
     let k0 = s.angles.knee[sw];
@@ -379,7 +392,7 @@ fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, pre
             }
             s.angles.knee[sw] = hi;
             s.knee_vel[sw] = s.knee_vel[sw].max(0.0);
-            return;
+            return true;
         }
         lo = k;
     }
@@ -392,7 +405,7 @@ fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, pre
     s.angles.knee[sw] = k_b;
     s.knee_vel[sw] = 0.0;
     s.net.y[sw][THETA] = phi_b - s.offset[sw];
-    s.net.y[sw][OMEGA] = (phi_b - prev_phi) / dt;
     let toe = hip + body.leg(phi_b, k_b);
     s.events.penetration = (course.height(toe.x) - toe.y).max(0.0);
+    false
 }

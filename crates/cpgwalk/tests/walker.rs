@@ -119,9 +119,10 @@ fn a_push_into_the_hips_is_recovered() {
     let mean = before.iter().sum::<f64>() / before.len() as f64;
     let after: Vec<f64> = m.steps.windows(2).filter(|w| w[1].t > 5.2).map(|w| w[1].x - w[0].x).collect();
     eprintln!("push: steady {mean:.3} m, steps after {after:?}");
-    // From the third step after the push within 15 %, from the fifth within 3 %.
-    for (i, l) in after.iter().enumerate().skip(2) {
-        let tol = if i >= 4 { 0.03 } else { 0.15 };
+    // Recovered within two steps: from the second step after the push within 5 % of the
+    // steady step length, from the sixth within 1 %.
+    for (i, l) in after.iter().enumerate().skip(1) {
+        let tol = if i >= 5 { 0.01 } else { 0.05 };
         assert!((l / mean - 1.0).abs() < tol, "step {} after the push: {l} vs {mean}", i + 1);
     }
 }
