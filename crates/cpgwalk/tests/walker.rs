@@ -1,5 +1,5 @@
 //! Walker acceptance properties that hold today (flat ground, parameter monotonicity, slopes,
-//! a push). Stairs, left/right uneven ground and the automatic controller are not yet
+//! a push, left/right uneven footing). Stairs and the automatic controller are not yet
 //! reliable and are not asserted here (see README, "Walker: status").
 
 use cpgwalk::walker_run::{run_walker, WalkerMetrics};
@@ -136,4 +136,21 @@ fn walker_scenarios_are_deterministic() {
     let b = run_walker(&m, |_, _| {}).unwrap();
     assert_eq!(a.data.len(), b.data.len());
     assert!(a.data.iter().zip(&b.data).all(|(x, y)| x.to_bits() == y.to_bits()));
+}
+
+#[test]
+fn uneven_footing_needs_the_lower_damping_on_the_high_side() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/paper/fig13_uneven.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    let paper = walk(&text);
+    assert!(!paper.stalled && paper.steps.len() >= 12, "{} steps", paper.steps.len());
+    assert!(paper.max_penetration_m < 0.01 && paper.riser_hits == 0, "pen {} hits {}", paper.max_penetration_m, paper.riser_hits);
+    assert!(paper.max_backward_travel_m_per_step < 0.01);
+    // Both feet really walk on their own ground: left touchdowns 0.3 m up, right ones at 0.
+    assert!(paper.steps.iter().filter(|s| s.foot == "l" && s.t > 2.0).all(|s| (s.y - 0.3).abs() < 1e-9));
+    assert!(paper.steps.iter().filter(|s| s.foot == "r").all(|s| s.y.abs() < 1e-9));
+    let equal = walk(&text.replace("[walker.pg.LH]\nb = 0.4", "[walker.pg.LH]\nb = 1.0"));
+    assert!(text.contains("[walker.pg.LH]\nb = 0.4"));
+    assert!(equal.stalled || equal.steps.len() < paper.steps.len() / 2, "equal b: {} steps, stalled {}", equal.steps.len(), equal.stalled);
+    eprintln!("uneven: b 0.4/1.0 {} steps, speed {:.2}; equal b {} steps, stalled {}", paper.steps.len(), paper.speed_mps, equal.steps.len(), equal.stalled);
 }
