@@ -154,3 +154,34 @@ fn uneven_footing_needs_the_lower_damping_on_the_high_side() {
     assert!(equal.stalled || equal.steps.len() < paper.steps.len() / 2, "equal b: {} steps, stalled {}", equal.steps.len(), equal.stalled);
     eprintln!("uneven: b 0.4/1.0 {} steps, speed {:.2}; equal b {} steps, stalled {}", paper.steps.len(), paper.speed_mps, equal.steps.len(), equal.stalled);
 }
+
+/// Step lengths (touchdown to touchdown) with the time of the later touchdown.
+fn step_lengths(m: &WalkerMetrics) -> Vec<(f64, f64)> {
+    m.steps.windows(2).map(|w| (w[1].t, w[1].x - w[0].x)).collect()
+}
+
+/// After a change at `at`, from the third touchdown on (until `until`), steps are within
+/// `tol` of the steady step length of a run with the new value throughout.
+fn settles(m: &WalkerMetrics, at: f64, until: f64, target: f64, tol: f64, label: &str) {
+    let after: Vec<(f64, f64)> = step_lengths(m).into_iter().filter(|(t, _)| *t > at && *t < until).collect();
+    assert!(after.len() >= 4, "{label}: only {} steps", after.len());
+    for (i, (t, l)) in after.iter().enumerate().skip(2) {
+        assert!((l / target - 1.0).abs() < tol, "{label}: step {} at t = {t:.2}: {l:.3} m vs {target:.3} m", i + 1);
+    }
+}
+
+#[test]
+fn paper_schedules_change_the_gait_smoothly() {
+    let read = |f: &str| std::fs::read_to_string(format!("{}/../../scenarios/paper/{f}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let steady = |extra: &str| walk(&flat(extra)).step_length_m.unwrap();
+    let fig09 = walk(&read("fig09_c_change.toml"));
+    let fig10 = walk(&read("fig10_k_change.toml"));
+    for (m, label) in [(&fig09, "fig09"), (&fig10, "fig10")] {
+        assert!(!m.stalled && m.max_penetration_m < 0.01 && m.max_backward_travel_m_per_step < 0.01, "{label}");
+        assert!(m.steps.windows(2).all(|w| w[0].foot != w[1].foot), "{label}: a stumble (two steps by one foot)");
+    }
+    settles(&fig09, 3.0, 6.0, steady("c = 0.9"), 0.10, "fig09 c = 0.9");
+    settles(&fig09, 6.0, 9.0, steady("c = 1.5"), 0.10, "fig09 c = 1.5");
+    settles(&fig10, 3.0, 6.0, steady("k = 2.0"), 0.10, "fig10 k = 2");
+    settles(&fig10, 6.0, 9.0, steady("k = 9.0"), 0.10, "fig10 k = 9");
+}
