@@ -205,11 +205,11 @@ impl WalkerState {
 }
 
 /// Checks the swing leg at (`phi`, `kappa`) from `hip`, its toe having been at `prev_toe` a
-/// step before. Returns `(clear, hit, toe)`: `clear` when the toe is at least `margin` above
-/// the ground, has not run into a face since `prev_toe`, and no ground vertex lies above the
-/// shank; `hit` when a face (a riser, or a drop walked backward into) or the shank is the
-/// obstacle.
-fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64) -> (bool, bool, Vec2) {
+/// step before: whether it is clear (the toe at least `margin` above the ground, not run into
+/// a face since `prev_toe`, no ground vertex above the shank, no riser looming just ahead),
+/// whether a face (a riser, or a drop walked backward into) or the shank is the obstacle, and
+/// whether the toe touches the ground.
+fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64) -> Swing {
     let knee = hip + Vec2::down_at(phi) * body.thigh;
     let toe = knee + Vec2::down_at(phi - kappa) * body.shank;
     let (x0, x1) = (prev_toe.x.min(toe.x), prev_toe.x.max(toe.x));
@@ -231,8 +231,25 @@ fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f
     // gets there (people lift the foot over a step they see, they do not stub it first).
     let reach = ANTICIPATION + (toe.x - prev_toe.x).max(0.0) * ANTICIPATION_STEPS;
     let looming = forward && course.faces_in(toe.x, toe.x + reach).any(|(x, _, top, rises)| rises && x > toe.x && toe.y < top + margin);
-    (above && !face && !shank && !looming, face || shank, toe)
+    let clear = above && !face && !shank && !looming;
+    Swing { clear, hit: face || shank, touching: toe.y <= course.height(toe.x), toe }
 }
+
+/// What [`check_swing`] found.
+#[derive(Clone, Copy, Debug)]
+struct Swing {
+    /// Clear of the ground, of faces, of vertices above the shank, and of a looming riser.
+    clear: bool,
+    /// A face or the shank is the obstacle.
+    hit: bool,
+    /// The toe is at or below the ground at its x (a touchdown candidate).
+    touching: bool,
+    /// Where the toe is.
+    toe: Vec2,
+}
+
+/// How close to the ground a blocked swing toe must be to count as landed, m.
+const LANDING_TOLERANCE: f64 = 0.005;
 
 /// Distance ahead of the swing toe within which a riser must already be cleared, m.
 const ANTICIPATION: f64 = 0.03;
@@ -264,6 +281,8 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     if let Control::Auto(p) = m.control {
         auto::update(m, s, &p);
     }
+    // Where the swing toe was at the end of the last step (for the face-crossing test).
+    let prev_toe = s.hip + body.leg(s.angles.hip[s.swing()], s.angles.knee[s.swing()]);
     crate::integrator::step(&m.net, &mut s.net);
     if s.net.fault.is_some() {
         return;
@@ -292,7 +311,6 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     }
 
     // Stance leg: toe pinned; the hip may not move backward.
-    let prev_hip = s.hip;
     let prev_phi = s.angles.hip[st];
     let phi_pg = hip_angle(s, st);
     let mut phi = phi_pg;
@@ -320,15 +338,14 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
 
     // Swing leg: follows its PG; the knee reflex keeps it clear of the ground.
     let course = m.terrain.course(sw);
-    let prev_toe = prev_hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
     let prev_sw_phi = s.angles.hip[sw];
     let phi_sw = hip_angle(s, sw);
-    let (clear, hit, toe) = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0);
+    let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0);
     s.angles.hip[sw] = phi_sw;
     // A foot lands only in front: ahead of the stance toe, and with its leg swung past the
     // stance leg (otherwise a toe grazing rising ground early in the swing would shuffle).
     let ahead = toe.x >= s.stance_toe.x + gait.touchdown_ahead && s.angles.hip[sw] > s.angles.hip[st];
-    let mut land = !clear && !hit && ahead && s.swing_time >= gait.min_swing;
+    let mut land = touching && !hit && ahead && s.swing_time >= gait.min_swing;
     if !clear && !land {
         s.events.riser_contact = hit;
         s.events.reflex = true;
@@ -336,7 +353,11 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         // lands: the ground decides, even before the minimum swing time.
         let descending = toe.y < prev_toe.y;
         let lifted = lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe);
-        land = !lifted && !hit && ahead && descending && s.swing_time >= 0.5 * gait.min_swing;
+        // Only a foot that is really on the ground lands (a blocked foot may be held in the
+        // air, against a riser).
+        let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
+        let on_ground = (held_toe.y - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
+        land = !lifted && !hit && ahead && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
     }
     if land {
         // Touchdown: pin the toe on the ground where it landed; the legs swap.
@@ -375,7 +396,7 @@ fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, pre
     let course = m.terrain.course(sw);
     let k0 = s.angles.knee[sw];
     let hip = s.hip;
-    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, gait.clearance).0;
+    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, gait.clearance).clear;
     let steps = 24;
     let mut lo = k0;
     for i in 1..=steps {
