@@ -29,6 +29,9 @@ pub struct GaitParams {
     /// Free run of the PG network before t = 0, s, so the walk starts on the limit cycle.
     /// Default 3.0.
     pub preroll: f64,
+    /// Stance knee flexion per metre of gap between the swing toe and lower ground ahead
+    /// (stepping down), rad/m. Default 6.
+    pub step_down_gain: f64,
 }
 
 impl Default for GaitParams {
@@ -46,6 +49,7 @@ impl Default for GaitParams {
             elbow_base: 0.25,
             clearance: 0.005,
             preroll: 3.0,
+            step_down_gain: 6.0,
         }
     }
 }

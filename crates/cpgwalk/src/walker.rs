@@ -248,6 +248,10 @@ struct Swing {
     toe: Vec2,
 }
 
+/// Ground this much lower under the swing foot than under the stance foot counts as a step
+/// down, m.
+const STEP_DOWN_MIN: f64 = 0.03;
+
 /// How close to the ground a blocked swing toe must be to count as landed, m.
 const LANDING_TOLERANCE: f64 = 0.005;
 
@@ -297,9 +301,24 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     }
     let hip_angle = |s: &WalkerState, leg: usize| (s.net.pg(leg)[THETA] + s.offset[leg]).clamp(body.hip_range.0, body.hip_range.1);
 
+    // Stepping down: when the swing foot is in front over ground lower than the stance foot
+    // and still above it, the stance knee yields in proportion to the gap, lowering the body
+    // until the foot can reach (the knee rule alone keeps the stance leg straight, and the
+    // foot would hover over a lower step for ever).
+    let lower = {
+        let toe = prev_toe;
+        let below = m.terrain.course(sw).height(toe.x);
+        let front = toe.x > s.stance_toe.x && s.angles.hip[sw] > s.angles.hip[st] && s.swing_time >= gait.min_swing;
+        if front && below < s.stance_toe.y - STEP_DOWN_MIN {
+            gait.step_down_gain * (toe.y - below).max(0.0)
+        } else {
+            0.0
+        }
+    };
     // Knees: the knee rule through a stiff PD, clamped to the flexion range.
     for leg in 0..2 {
-        let target = (gait.k_f * (s.net.pg(leg)[OMEGA] + gait.a_f)).clamp(0.0, body.knee_max);
+        let extra = if leg == st { lower } else { 0.0 };
+        let target = (gait.k_f * (s.net.pg(leg)[OMEGA] + gait.a_f) + extra).clamp(0.0, body.knee_max);
         let k = &mut s.angles.knee[leg];
         let v = &mut s.knee_vel[leg];
         *v += dt * (gait.knee_kp * (target - *k) - gait.knee_kd * *v);

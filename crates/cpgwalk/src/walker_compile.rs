@@ -87,6 +87,7 @@ fn gait(w: &WalkerSpec, dt: f64) -> R<GaitParams> {
         elbow_base: opt("walker.gait.elbow_base", g.elbow_base, d.elbow_base, (-1.0, 2.0), "rad")?,
         clearance: opt("walker.gait.clearance", g.clearance, d.clearance, (0.0, 0.1), "m")?,
         preroll: opt("walker.gait.preroll", g.preroll, d.preroll, (0.0, 60.0), "s")?,
+        step_down_gain: opt("walker.gait.step_down_gain", g.step_down_gain, d.step_down_gain, (0.0, 100.0), "rad/m")?,
     };
     // The knee PD is integrated with semi-implicit Euler: Jury's conditions (as for the joints).
     let (a, q) = (dt * gait.knee_kd, dt * dt * gait.knee_kp);

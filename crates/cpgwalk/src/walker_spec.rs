@@ -125,6 +125,8 @@ pub struct GaitSpec {
     pub clearance: Option<f64>,
     /// Free run of the network before t = 0, s.
     pub preroll: Option<f64>,
+    /// Stance knee flexion per metre of step-down gap, rad/m.
+    pub step_down_gain: Option<f64>,
 }
 
 /// `[walker.auto]`.
