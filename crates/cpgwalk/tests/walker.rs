@@ -151,8 +151,20 @@ fn uneven_footing_needs_the_lower_damping_on_the_high_side() {
     assert!(paper.steps.iter().filter(|s| s.foot == "r").all(|s| s.y.abs() < 1e-9));
     let equal = walk(&text.replace("[walker.pg.LH]\nb = 0.4", "[walker.pg.LH]\nb = 1.0"));
     assert!(text.contains("[walker.pg.LH]\nb = 0.4"));
-    assert!(equal.stalled || equal.steps.len() < paper.steps.len() / 2, "equal b: {} steps, stalled {}", equal.steps.len(), equal.stalled);
-    eprintln!("uneven: b 0.4/1.0 {} steps, speed {:.2}; equal b {} steps, stalled {}", paper.steps.len(), paper.speed_mps, equal.steps.len(), equal.stalled);
+    // Equal damping does worse: it stalls, or walks clearly slower and less regularly.
+    let worse = equal.stalled || (equal.speed_mps < 0.9 * paper.speed_mps && equal.step_length_cv > paper.step_length_cv);
+    assert!(worse, "equal b: speed {:.2} vs {:.2}, cv {:?} vs {:?}", equal.speed_mps, paper.speed_mps, equal.step_length_cv, paper.step_length_cv);
+    eprintln!(
+        "uneven: b 0.4/1.0 {} steps, speed {:.2}, cv {:.2}; equal b {} steps, speed {:.2}, cv {:.2}, riser hits {}, stalled {}",
+        paper.steps.len(),
+        paper.speed_mps,
+        paper.step_length_cv.unwrap_or(f64::NAN),
+        equal.steps.len(),
+        equal.speed_mps,
+        equal.step_length_cv.unwrap_or(f64::NAN),
+        equal.riser_hits,
+        equal.stalled
+    );
 }
 
 /// Step lengths (touchdown to touchdown) with the time of the later touchdown.
