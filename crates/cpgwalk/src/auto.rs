@@ -3,7 +3,11 @@
 //!
 //! The paper gives hand-found values only: 5° uphill `c` 1.0 → 1.5; stairs 0.15 × 0.30
 //! `k = 13`, `c = 1.7`; a left/right height difference `b = 0.4` on the hip of the higher
-//! footing and 1.0 on the lower. This controller generalises them:
+//! footing and 1.0 on the lower. The slope and left/right values carry over to this project's
+//! reference oscillator; the stair values do not (with `T1 = 0.05, T2 = 0.6, B = 2.5, W = 2`
+//! they give a 1.3 m stride at 180 steps/min that stalls at the first riser), so the stair
+//! defaults are the ones measured to climb here: `c = 2.0, k = 5` up, `c = 1.5, k = 5` down.
+//! This controller generalises them:
 //! - it looks at the ground over the next step (`lookahead` metres ahead of the stance toe)
 //!   and measures the grade (rise over run) and the largest vertical face there;
 //! - `c` and `k` are interpolated in tables over the grade, and stairs (a face of more than
@@ -28,10 +32,15 @@ pub struct AutoParams {
     pub c_uphill5: f64,
     /// `k` on level ground and slopes. Default 5.0.
     pub k_flat: f64,
-    /// `c` on stairs up (0.15 × 0.30). Default 1.7.
+    /// `c` on stairs up (0.15 × 0.30). Default 2.0 (the paper's 1.7 with k = 13 does not climb
+    /// with this project's reference oscillator).
     pub c_stairs: f64,
-    /// `k` on stairs up. Default 13.0.
+    /// `k` on stairs up. Default 5.0.
     pub k_stairs: f64,
+    /// `c` on stairs down. Default 1.5.
+    pub c_stairs_down: f64,
+    /// `k` on stairs down. Default 5.0.
+    pub k_stairs_down: f64,
     /// Smallest vertical face that counts as a stair, m. Default 0.05.
     pub face_min: f64,
     /// `b` of the hip on the higher footing. Default 0.4.
@@ -50,8 +59,10 @@ impl Default for AutoParams {
             c_flat: 1.0,
             c_uphill5: 1.5,
             k_flat: 5.0,
-            c_stairs: 1.7,
-            k_stairs: 13.0,
+            c_stairs: 2.0,
+            k_stairs: 5.0,
+            c_stairs_down: 1.5,
+            k_stairs_down: 5.0,
             face_min: 0.05,
             b_high: 0.4,
             b_low: 1.0,
@@ -88,6 +99,8 @@ fn targets(m: &WalkerModel, s: &WalkerState, p: &AutoParams) -> AutoState {
     let up5 = 5f64.to_radians().tan();
     let (c, k) = if stairs && grade > 0.0 {
         (p.c_stairs, p.k_stairs)
+    } else if stairs {
+        (p.c_stairs_down, p.k_stairs_down)
     } else if grade > 0.0 {
         (p.c_flat + (p.c_uphill5 - p.c_flat) * (grade / up5).min(2.0), p.k_flat)
     } else {

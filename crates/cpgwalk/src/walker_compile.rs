@@ -109,6 +109,8 @@ fn auto_params(w: &WalkerSpec) -> R<AutoParams> {
         k_flat: opt("walker.auto.k_flat", a.k_flat, d.k_flat, k, "N·m/rad")?,
         c_stairs: opt("walker.auto.c_stairs", a.c_stairs, d.c_stairs, c, "")?,
         k_stairs: opt("walker.auto.k_stairs", a.k_stairs, d.k_stairs, k, "N·m/rad")?,
+        c_stairs_down: opt("walker.auto.c_stairs_down", a.c_stairs_down, d.c_stairs_down, c, "")?,
+        k_stairs_down: opt("walker.auto.k_stairs_down", a.k_stairs_down, d.k_stairs_down, k, "N·m/rad")?,
         face_min: opt("walker.auto.face_min", a.face_min, d.face_min, (0.0, 1.0), "m")?,
         b_high: opt("walker.auto.b_high", a.b_high, d.b_high, b, "N·m·s/rad")?,
         b_low: opt("walker.auto.b_low", a.b_low, d.b_low, b, "N·m·s/rad")?,
@@ -277,7 +279,7 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
     if let Control::Auto(a) = control {
         for (i, pg) in net.pgs.iter().enumerate().take(2) {
             let mut p = pg.params;
-            p.joint.k = p.joint.k.max(a.k_stairs).max(a.k_flat);
+            p.joint.k = p.joint.k.max(a.k_stairs).max(a.k_flat).max(a.k_stairs_down);
             p.joint.b = p.joint.b.max(a.b_high).max(a.b_low);
             let m = analysis::step_margin(net.integrator, &p, true, net.input_weight(i), net.dt);
             if m < 1.0 {

@@ -147,6 +147,10 @@ pub struct AutoSpec {
     pub c_stairs: Option<f64>,
     /// `k` on stairs up.
     pub k_stairs: Option<f64>,
+    /// `c` on stairs down.
+    pub c_stairs_down: Option<f64>,
+    /// `k` on stairs down.
+    pub k_stairs_down: Option<f64>,
     /// Smallest face that counts as a stair, m.
     pub face_min: Option<f64>,
     /// `b` of the hip on the higher footing.
