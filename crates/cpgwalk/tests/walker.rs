@@ -197,3 +197,30 @@ fn paper_schedules_change_the_gait_smoothly() {
     settles(&fig10, 3.0, 6.0, steady("k = 2.0"), 0.10, "fig10 k = 2");
     settles(&fig10, 6.0, 9.0, steady("k = 9.0"), 0.10, "fig10 k = 9");
 }
+
+fn stairs(c: f64, k: f64) -> WalkerMetrics {
+    walk(&format!("duration = 12.0\n[walker]\nc = {c}\nk = {k}\n[terrain]\ncourse = [{{ flat = 1.5 }}, {{ stairs = 20, rise = 0.15, run = 0.30 }}]\n"))
+}
+
+#[test]
+fn stairs_up_are_climbed_with_the_stair_values() {
+    let m = stairs(2.0, 5.0);
+    let treads = (m.height_gain_m / 0.15).round();
+    assert!(treads >= 10.0, "climbed {treads} treads");
+    assert_eq!(m.riser_hits, 0);
+    assert!(m.max_backward_travel_m_per_step < 0.01 && m.max_penetration_m < 0.01 && !m.stalled, "back {} pen {}", m.max_backward_travel_m_per_step, m.max_penetration_m);
+    // Every touchdown on the stairs is on a tread, not on a riser or in mid-air.
+    for s in m.steps.iter().filter(|s| s.x > 1.5) {
+        let tread = ((s.x - 1.5) / 0.3).floor() + 1.0;
+        assert!((s.y - 0.15 * tread.min(20.0)).abs() < 1e-9, "touchdown at ({}, {})", s.x, s.y);
+    }
+    eprintln!("stairs c=2 k=5: {treads} treads, {} steps", m.steps.len());
+}
+
+#[test]
+fn flat_values_on_stairs_report_riser_hits_without_drawing_through() {
+    let m = stairs(1.0, 5.0);
+    assert!(m.riser_hits > 0, "the failure must be reported");
+    assert!(m.max_penetration_m < 0.01, "riser contacts are not drawn through: {}", m.max_penetration_m);
+    eprintln!("stairs with flat values: {} riser hits", m.riser_hits);
+}
