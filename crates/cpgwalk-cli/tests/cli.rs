@@ -288,3 +288,81 @@ fn shipped_networks_show_their_patterns() {
     let spaced = |x: f64, y: f64| (x - 120.0).abs() < 2.0 && (y - 240.0).abs() < 2.0;
     assert!(spaced(b, c) || spaced(c, b), "ring3: {ring:?}");
 }
+
+#[test]
+fn walker_run_writes_trajectory_metrics_and_strobe() {
+    let out = scratch("walker");
+    let o = bin().arg("run").arg(root().join("scenarios/paper/fig08_flat_arms.toml")).arg("--out").arg(&out).args(["--quiet", "--png", "--arms", "--strobe-interval", "0.2"]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    for c in ["t", "hip_x", "hip_y", "knee_l_x", "toe_r_y", "neck_x", "head_y", "elbow_l_x", "hand_r_y", "hip_l", "knee_r", "shoulder_l", "elbow_r", "stance", "contact_l", "contact_r", "ground_l", "ground_r", "LH.x1", "RS.f", "LH.out", "RH.theta", "LH.c", "RS.k", "LS.b"] {
+        assert!(header.contains(&c), "missing column {c}");
+    }
+    let stance = header.iter().position(|c| *c == "stance").unwrap();
+    let letters: std::collections::BTreeSet<&str> = csv.lines().skip(1).map(|l| l.split(',').nth(stance).unwrap()).collect();
+    assert_eq!(letters, ["l", "r"].into_iter().collect());
+    let m = metrics(&out);
+    for k in ["steps", "step_length_m", "step_length_cv", "cadence_spm", "speed_mps", "distance_m", "height_gain_m", "max_penetration_m", "max_stance_slip_m", "max_backward_travel_m_per_step", "riser_hits", "stalled", "oscillators", "couplings"] {
+        assert!(m.get(k).is_some(), "metrics.json lacks {k}");
+    }
+    assert!(m["steps"].as_array().unwrap().len() >= 10);
+    let svg = std::fs::read_to_string(out.join("strobe.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("x [m]") && svg.contains("y [m]"));
+    let png = std::fs::read(out.join("strobe.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    // Determinism for walkers too.
+    let again = scratch("walker-again");
+    assert!(run_scenario(&root().join("scenarios/paper/fig08_flat_arms.toml"), &again).status.success());
+    assert_eq!(std::fs::read(again.join("trajectory.csv")).unwrap(), csv.into_bytes());
+}
+
+const WALK: &str = "duration = 2.0\n[walker]\n";
+
+#[test]
+fn bad_walker_input() {
+    rejects("walker-unknown", &format!("{WALK}speed = 2.0\n"), &["speed", "line 3"]);
+    rejects("walker-control", &format!("{WALK}control = \"cruise\"\n"), &["walker.control", "cruise", "manual"]);
+    rejects("walker-c", &format!("{WALK}c = -1.0\n"), &["walker.c", "-1", "line 3"]);
+    rejects("walker-pg-name", &format!("{WALK}[walker.pg.LK]\nb = 0.4\n"), &["walker.pg.LK", "LH, RH, LS or RS"]);
+    rejects("walker-pg-value", &format!("{WALK}[walker.pg.RH]\nb = nan\n"), &["walker.pg.RH.b", "NaN"]);
+    rejects("walker-body", &format!("{WALK}[walker.body]\nknee_max_deg = 400.0\n"), &["walker.body.knee_max_deg", "400", "degrees"]);
+    rejects("walker-gait-unknown", &format!("{WALK}[walker.gait]\nkf = 0.3\n"), &["kf"]);
+    rejects("walker-oscillator", &format!("{WALK}[[oscillator]]\nname = \"a\"\n"), &["oscillator", "LH, RH, LS, RS"]);
+    rejects("terrain-kind", &format!("{WALK}[terrain]\ncourse = [{{ flat = 1.0, slope = 5.0 }}]\n"), &["terrain.course[0]", "exactly one"]);
+    rejects("terrain-slope", &format!("{WALK}[terrain]\ncourse = [{{ slope = 60.0, length = 2.0 }}]\n"), &["terrain.course[0].slope", "60", "degrees"]);
+    rejects("terrain-stairs", &format!("{WALK}[terrain]\ncourse = [{{ stairs = 5, rise = 0.15 }}]\n"), &["terrain.course[0].run"]);
+    rejects("terrain-profile", &format!("{WALK}[terrain]\ncourse = [{{ profile = [[0.0, 0.0], [0.0, 0.1]] }}]\n"), &["terrain.course[0].profile[1]", "increase"]);
+    rejects("terrain-one-side", &format!("{WALK}[terrain.left]\ncourse = [{{ flat = 1.0 }}]\n"), &["terrain.right"]);
+    rejects("terrain-no-walker", "duration = 2.0\n[[oscillator]]\nname = \"a\"\n[terrain]\ncourse = [{ flat = 1.0 }]\n", &["terrain", "[walker]"]);
+    rejects("walker-target", &format!("{WALK}[[schedule]]\nat = 1.0\ntarget = \"legs\"\nset = {{ c = 1.2 }}\n"), &["schedule[0].target", "legs"]);
+    // A bad command-line value is bad input too.
+    let dir = scratch("strobe-arg");
+    let p = dir.join("s.toml");
+    std::fs::write(&p, WALK).unwrap();
+    let o = bin().arg("run").arg(&p).arg("--out").arg(dir.join("out")).args(["--strobe-interval", "0"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--strobe-interval"));
+    assert!(!dir.join("out").exists());
+}
+
+#[test]
+fn walker_groups_and_bench() {
+    // "hips" and "shoulders" are targets of walker schedules and disturbances.
+    let dir = scratch("groups");
+    let p = dir.join("s.toml");
+    std::fs::write(&p, format!("{WALK}[[schedule]]\nat = 1.0\ntarget = \"hips\"\nset = {{ c = 1.2 }}\n[[disturbance]]\ntarget = \"shoulders\"\nstart = 0.5\nend = 0.7\nvalue = 0.3\n")).unwrap();
+    let out = dir.join("out");
+    assert!(run_scenario(&p, &out).status.success());
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let last: Vec<&str> = csv.lines().last().unwrap().split(',').collect();
+    let col = |n: &str| last[header.iter().position(|c| *c == n).unwrap()].parse::<f64>().unwrap();
+    assert_eq!((col("LH.c"), col("RH.c"), col("LS.c")), (1.2, 1.2, 1.0));
+    // `bench` runs and prints its table (the numbers are for reading, not asserted).
+    let b = bin().args(["bench", "--walkers", "4", "--steps", "20000"]).output().unwrap();
+    assert!(b.status.success(), "{}", String::from_utf8_lossy(&b.stderr));
+    let text = String::from_utf8_lossy(&b.stdout);
+    assert!(text.contains("walker-steps/s") && text.contains("speed-up"), "{text}");
+    assert_eq!(bin().args(["bench", "--walkers", "0"]).output().unwrap().status.code(), Some(2));
+}
