@@ -4,7 +4,7 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
-.PHONY: demo test build bench check-scenarios clean
+.PHONY: demo test build bench check-scenarios docs-images clean
 
 ## demo: run every paper and network scenario, write figures and metrics to out/
 demo: build
@@ -31,6 +31,17 @@ bench:
 ## check-scenarios: validate every scenario file
 check-scenarios: build
 	@for s in $(SCENARIOS); do $(CPGWALK) check $$s > /dev/null || exit $$?; done; echo "all scenarios valid"
+
+## docs-images: regenerate the strobe pictures shown in the README (docs/img/*.svg)
+DOC_IMAGES := paper/fig08_flat_arms paper/fig11_slope_c10 paper/fig11_slope_c15 terrain/stairs_up paper/fig13_uneven
+docs-images: build
+	@mkdir -p docs/img
+	@for s in $(DOC_IMAGES); do \
+	  n=$$(basename $$s); \
+	  $(CPGWALK) run scenarios/$$s.toml --out $(OUT)/docs-$$n --quiet --strobe-interval 0.2 $$( [ $$n = fig08_flat_arms ] && echo --arms ) || exit $$?; \
+	  cp $(OUT)/docs-$$n/strobe.svg docs/img/$$n.svg; echo docs/img/$$n.svg; \
+	done
+	@$(CPGWALK) run scenarios/paper/fig04_disturbance.toml --out $(OUT)/docs-fig04 --quiet && cp $(OUT)/docs-fig04/waveforms.svg docs/img/fig04_disturbance.svg && echo docs/img/fig04_disturbance.svg
 
 clean:
 	$(CARGO) clean
