@@ -1,4 +1,5 @@
 # cpgwalk — the two commands of the README, and a few more.
+SHELL := /bin/bash
 CARGO ?= cargo
 OUT ?= out
 CPGWALK := target/release/cpgwalk
@@ -18,10 +19,11 @@ demo: build
 build:
 	$(CARGO) build --release -p cpgwalk-cli
 
-## test: every test of the workspace
+## test: every test of the workspace (doc tests, unit, integration, CLI), then a total
 test:
-	$(CARGO) test --workspace --all-targets
-	$(CARGO) test --workspace --doc
+	@mkdir -p target
+	@set -o pipefail; ( $(CARGO) test --workspace --doc && $(CARGO) test --workspace --all-targets ) 2>&1 | tee target/test.log
+	@awk '/^test result:/ { p += $$4; f += $$6 } END { printf "tests: %d passed, %d failed\n", p, f; exit (f > 0) }' target/test.log
 
 ## bench: criterion benchmarks (ns per PG-step)
 bench:

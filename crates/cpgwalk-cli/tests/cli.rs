@@ -83,7 +83,7 @@ fn same_scenario_same_bytes() {
     }
 }
 
-/// Golden hashes of two canonical trajectories. They change only when the model, the
+/// Golden hashes of canonical trajectories (two networks and a walker). They change only when the model, the
 /// integrator or the CSV format changes on purpose: then run with CPGWALK_BLESS=1, check the
 /// new figures, and paste the printed hashes here.
 #[test]
@@ -91,6 +91,7 @@ fn golden_trajectories() {
     let golden = [
         ("scenarios/paper/fig03_feedback.toml", "cd90bad5ec4ba6da4e94e521832961384f36907eef51bfac24e6daa1733a96bf"),
         ("scenarios/networks/biped4.toml", "6d9df741a9ef3beb3ee5fcb6fc5681baeea6333197877454580a1065de05f3aa"),
+        ("scenarios/paper/fig08_flat_arms.toml", "7eef01da5aed99a81f5d132ae97ba8f7a7680d0605d876bc3ca469ae9a647829"),
     ];
     let bless = std::env::var("CPGWALK_BLESS").is_ok();
     for (s, want) in golden {

@@ -45,6 +45,7 @@ pub mod scenario;
 mod schedule;
 pub mod spec;
 pub mod state;
+mod swing;
 pub mod terrain;
 pub mod vec2;
 pub mod walker;
