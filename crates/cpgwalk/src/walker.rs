@@ -231,6 +231,15 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         s.offset_max[leg].push(s.net.theta_out(leg));
         s.offset[leg] = gait.hip_offset * s.offset_max[leg].max().max(0.0);
     }
+    // The hip range is a joint limit: a hip joint driven past it stops there, and the PG feels
+    // the stopped angle through its feedback like any other constraint.
+    for leg in 0..2 {
+        let phi = s.net.pg(leg)[THETA] + s.offset[leg];
+        let lim = phi.clamp(body.hip_range.0, body.hip_range.1);
+        if lim != phi {
+            s.net.y[leg][THETA] = lim - s.offset[leg];
+        }
+    }
     let hip_angle = |s: &WalkerState, leg: usize| (s.net.pg(leg)[THETA] + s.offset[leg]).clamp(body.hip_range.0, body.hip_range.1);
 
     // Stepping down: when the swing foot is in front over ground lower than the stance foot
