@@ -19,6 +19,30 @@ fn main() {
             );
         }
         last = e.riser_contact;
+        if let Ok(w) = std::env::var("CPGWALK_WINDOW") {
+            let (a, b) = w.split_once(':').map(|(a, b)| (a.parse::<f64>().unwrap(), b.parse::<f64>().unwrap())).unwrap();
+            let t = s.t(&m);
+            if t >= a && t <= b {
+                let p = s.pose(&m);
+                println!("  t={t:.3} st {} hip ({:.3},{:.3}) toeL ({:.3},{:.3}) toeR ({:.3},{:.3}) ang {:.3} {:.3} knee {:.3} {:.3} ev {:?}", s.stance, p.hip.x, p.hip.y, p.toe[0].x, p.toe[0].y, p.toe[1].x, p.toe[1].y, s.angles.hip[0], s.angles.hip[1], s.angles.knee[0], s.angles.knee[1], (e.held, e.reflex, e.riser_contact, e.touchdown.is_some()));
+            }
+        }
+        // Penetration of either leg (toe, knee, shank against ground vertices).
+        let p = s.pose(&m);
+        for leg in 0..2 {
+            let c = m.terrain.course(leg);
+            let (a, b) = (p.knee[leg], p.toe[leg]);
+            let mut pen = (c.height(b.x) - b.y).max(c.height(a.x) - a.y);
+            for v in c.vertices_in(a.x.min(b.x), a.x.max(b.x)) {
+                let u = (v.x - a.x) / (b.x - a.x);
+                if u > 0.0 && u < 1.0 {
+                    pen = pen.max(v.y - (a.y + u * (b.y - a.y)));
+                }
+            }
+            if pen > 0.02 {
+                println!("t={:.3} penetration {pen:.3} leg {leg} (stance {}) knee ({:.3},{:.3}) toe ({:.3},{:.3})", s.t(&m), s.stance, a.x, a.y, b.x, b.y);
+            }
+        }
         if let Some(td) = e.touchdown {
             println!("t={:.3} touchdown {} at ({:.3},{:.3})", td.t, td.foot, td.at.x, td.at.y);
         }
