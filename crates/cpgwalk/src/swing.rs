@@ -77,8 +77,9 @@ pub(crate) fn leg_ik(body: &BodyParams, d: Vec2) -> Option<(f64, f64)> {
 }
 
 /// The knee reflex: the least extra knee flexion that clears the ground (a coarse scan, then
-/// bisection). If even full flexion does not, the leg is blocked: its toe stays where it
-/// was (two-link IK from the new hip position), and the blocked hip angle is fed back to its
+/// bisection). If even full flexion does not, the least knee extension that does (over a
+/// drop, straightening swings the shank off the nosing). Failing both, the leg is blocked:
+/// its toe stays where it was (two-link IK from the new hip position), and the blocked hip angle is fed back to its
 /// PG. What cannot be avoided even so is reported as penetration, never hidden. Returns
 /// whether the reflex cleared the ground.
 pub(crate) fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, prev_phi: f64, prev_toe: Vec2) -> bool {
@@ -106,6 +107,15 @@ pub(crate) fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, ph
             return true;
         }
         lo = k;
+    }
+    // Over a drop, straightening the knee swings the shank forward, off the nosing.
+    for i in 1..=12 {
+        let k = k0 * (1.0 - i as f64 / 12.0);
+        if ok(k) {
+            s.angles.knee[sw] = k;
+            s.knee_vel[sw] = s.knee_vel[sw].min(0.0);
+            return true;
+        }
     }
     // Blocked: the toe stays where it was.
     let (phi_b, k_b) = match leg_ik(body, prev_toe - hip) {
