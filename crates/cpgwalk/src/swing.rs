@@ -21,7 +21,7 @@ pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f6
         // Height of the toe's path where it crosses the face.
         let u = if (toe.x - prev_toe.x).abs() < 1e-15 { 1.0 } else { (x - prev_toe.x) / (toe.x - prev_toe.x) };
         let y = prev_toe.y + u * (toe.y - prev_toe.y);
-        rises == forward && y < top && x != prev_toe.x
+        rises == forward && y < top - NOSING_TOLERANCE && x != prev_toe.x
     });
     let (s0, s1) = (knee.x.min(toe.x), knee.x.max(toe.x));
     let shank = course.vertices_in(s0, s1).any(|v| {
@@ -57,6 +57,10 @@ pub(crate) const STEP_DOWN_MIN: f64 = 0.03;
 
 /// How close to the ground a blocked swing toe must be to count as landed, m.
 pub(crate) const LANDING_TOLERANCE: f64 = 0.005;
+
+/// A toe crossing a riser this little below its top catches the (rounded) nosing and lands
+/// on the tread instead of hitting the face, m.
+const NOSING_TOLERANCE: f64 = 0.005;
 
 /// Distance ahead of the swing toe within which a riser must already be cleared, m.
 const ANTICIPATION: f64 = 0.03;
