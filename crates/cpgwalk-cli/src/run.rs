@@ -6,11 +6,12 @@ use std::io::IsTerminal;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-/// A progress bar on stderr that appears only once a run has taken more than a second, and
-/// only when stderr is a terminal.
+/// A progress bar on stderr that appears only once a run has taken more than a second (or
+/// `CPGWALK_PROGRESS_AFTER` seconds), and only when stderr is a terminal.
 struct Progress {
     bar: ProgressBar,
     start: Instant,
+    after: Duration,
     shown: bool,
 }
 
@@ -20,11 +21,12 @@ impl Progress {
         if let Ok(style) = ProgressStyle::with_template("{bar:40} {percent:>3}% {pos}/{len} steps, eta {eta}") {
             bar.set_style(style);
         }
-        Progress { bar, start: Instant::now(), shown: false }
+        let after = std::env::var("CPGWALK_PROGRESS_AFTER").ok().and_then(|v| v.parse::<f64>().ok()).filter(|v| v.is_finite() && *v >= 0.0).unwrap_or(1.0);
+        Progress { bar, start: Instant::now(), after: Duration::from_secs_f64(after), shown: false }
     }
 
     fn update(&mut self, done: u64) {
-        if !self.shown && self.start.elapsed() > Duration::from_secs(1) && std::io::stderr().is_terminal() {
+        if !self.shown && self.start.elapsed() >= self.after && std::io::stderr().is_terminal() {
             self.bar.set_draw_target(ProgressDrawTarget::stderr());
             self.shown = true;
         }
