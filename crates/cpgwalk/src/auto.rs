@@ -1,5 +1,5 @@
-//! Terrain-adaptive control (paper §3-2): `c`, `k` and `b` of each hip PG set from the ground
-//! under the stance foot and where the swing foot will land, smoothly.
+//! Terrain-adaptive control (paper §3-2): `c` of all four PGs, `k` and `b` of each hip PG, set
+//! from the ground under the stance foot and where the swing foot will land, smoothly.
 //!
 //! The paper gives hand-found values only: 5° uphill `c` 1.0 → 1.5; stairs 0.15 × 0.30
 //! `k = 13`, `c = 1.7`; a left/right height difference `b = 0.4` on the hip of the higher
@@ -10,8 +10,9 @@
 //! This controller generalises them:
 //! - it looks at the ground over the next step (`lookahead` metres ahead of the stance toe)
 //!   and measures the grade (rise over run) and the largest vertical face there;
-//! - `c` and `k` are interpolated in tables over the grade, and stairs (a face of more than
-//!   `face_min`) use the stair table;
+//! - uphill, `c` rises linearly with the grade from `c_flat` to `c_uphill5` at 5° (capped at
+//!   twice that grade), downhill and level it is `c_flat`; stairs (a face of at least
+//!   `face_min` ahead) use the stair values, up or down;
 //! - `b` of each hip is lowered toward `b_high` for the foot whose footing is higher than the
 //!   other's by more than `side_min`;
 //! - every value moves toward its target with time constant `tau`, so changes are smooth.
@@ -111,23 +112,24 @@ fn targets(m: &WalkerModel, s: &WalkerState, p: &AutoParams) -> AutoState {
         let high = if side[0] > side[1] { 0 } else { 1 };
         b[high] = p.b_high;
     }
-    AutoState { grade, stairs, target: [c, k, b[0], b[1]] }
+    let (lo, hi) = Param::C.range();
+    AutoState { grade, stairs, target: [c.clamp(lo, hi), k, b[0], b[1]] }
 }
 
 /// Sets the parameters to their targets at once (cold start).
 pub(crate) fn init(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams) {
     s.auto = targets(m, s, p);
-    apply(m, s, 1.0);
+    apply(s, 1.0);
 }
 
 /// Moves the parameters toward the current targets.
 pub(crate) fn update(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams) {
     s.auto = targets(m, s, p);
     let a = (m.net.dt / p.tau).min(1.0);
-    apply(m, s, a);
+    apply(s, a);
 }
 
-fn apply(m: &WalkerModel, s: &mut WalkerState, a: f64) {
+fn apply(s: &mut WalkerState, a: f64) {
     let [c, k, b_l, b_r] = s.auto.target;
     for pg in 0..4 {
         let cur = s.net.params[pg];
@@ -138,5 +140,4 @@ fn apply(m: &WalkerModel, s: &mut WalkerState, a: f64) {
             s.net.write_param(pg, Param::Damping, mv(cur.joint.b, if pg == LH { b_l } else { b_r }));
         }
     }
-    let _ = m;
 }

@@ -79,9 +79,11 @@ impl BodyParams {
         let r = libm::hypot(a, b);
         let beta = libm::atan2(b, a);
         let u = dx / r;
-        if !(-1.0..=1.0).contains(&u) {
+        if !(-1.0 - 1e-12..=1.0 + 1e-12).contains(&u) {
             return None;
         }
+        // A chord made exactly to fit (`knee_for_chord`) may miss by an ulp.
+        let u = u.clamp(-1.0, 1.0);
         let p1 = beta + libm::asin(u);
         let p2 = beta + std::f64::consts::PI - libm::asin(u);
         Some(if (p1 - near).abs() <= (p2 - near).abs() { p1 } else { p2 })

@@ -1,7 +1,7 @@
 //! The allocation-free step of a PG network: schedule, disturbances, then RK4 or Euler.
 
 use crate::model::{Integrator, Model};
-use crate::oscillator::{self, Coeffs, OMEGA, STATE_LEN, THETA, X1, X2};
+use crate::oscillator::{self, Coeffs, OMEGA, STATE_LEN, THETA, V1, V2, X1, X2};
 use crate::schedule;
 use crate::state::{Fault, State};
 
@@ -101,7 +101,7 @@ fn advance(model: &Model, state: &mut State, events: bool) {
                 acc[i] = d;
             }
             for (yi, ki) in y.iter_mut().zip(acc.iter()) {
-                for v in [X1, X2, 2, 3, OMEGA] {
+                for v in [X1, X2, V1, V2, OMEGA] {
                     yi[v] += dt * ki[v];
                 }
                 yi[THETA] += dt * yi[OMEGA];

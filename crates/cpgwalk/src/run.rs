@@ -67,6 +67,11 @@ pub fn columns(model: &Model) -> Vec<String> {
 /// Appends the sampled row of `state` to `out` (`t` then the PG columns).
 pub fn push_row(model: &Model, state: &State, out: &mut Vec<f64>) {
     out.push(state.t(model));
+    push_pg_columns(model, state, out);
+}
+
+/// Appends the PG columns of `state` (`x1, x2, v1, v2, out, theta, omega, f` per PG).
+pub fn push_pg_columns(model: &Model, state: &State, out: &mut Vec<f64>) {
     for i in 0..model.pgs.len() {
         let s = state.pg(i);
         out.extend_from_slice(&s[X1..X1 + 4]);

@@ -81,8 +81,8 @@ pub(crate) fn leg_ik(body: &BodyParams, d: Vec2) -> Option<(f64, f64)> {
 }
 
 /// The knee reflex: the least extra knee flexion that clears the ground (a coarse scan, then
-/// bisection). If even full flexion does not, the least knee extension that does (over a
-/// drop, straightening swings the shank off the nosing). Failing both, the leg is blocked:
+/// bisection). If even full flexion does not, a knee extension that does (a coarse scan; over
+/// a drop, straightening swings the shank off the nosing). Failing both, the leg is blocked:
 /// its toe stays where it was (two-link IK from the new hip position), and the blocked hip angle is fed back to its
 /// PG. What cannot be avoided even so is reported as penetration, never hidden. Returns
 /// whether the reflex cleared the ground.
@@ -122,10 +122,14 @@ pub(crate) fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, ph
         }
     }
     // Blocked: the toe stays where it was.
+    let reach = (prev_toe - hip).length();
     let (phi_b, k_b) = match leg_ik(body, prev_toe - hip) {
         Some((p, k)) if k <= body.knee_max => (p, k),
-        _ => (prev_phi, body.knee_max),
+        // Out of reach: too close, fold the knee fully; too far, keep the leg's last shape.
+        _ if reach < body.chord(body.knee_max) => (prev_phi, body.knee_max),
+        _ => (prev_phi, k0),
     };
+    let phi_b = phi_b.clamp(body.hip_range.0, body.hip_range.1);
     s.angles.hip[sw] = phi_b;
     s.angles.knee[sw] = k_b;
     s.knee_vel[sw] = 0.0;

@@ -1,7 +1,7 @@
 //! Ground courses: a polyline of heights over x, built from flat, slope, stairs and profile
 //! segments. A course starts at x = 0, height 0, and continues flat after its last point.
 //! Stairs make vertical faces (two points with the same x); at such an x the ground is the
-//! upper height for x at or beyond it.
+//! height beyond the face (the upper one for a riser, the lower one for a drop).
 
 use crate::vec2::Vec2;
 

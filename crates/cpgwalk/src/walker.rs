@@ -116,8 +116,9 @@ pub struct WalkerState {
 }
 
 impl WalkerState {
-    /// The documented cold start: the network at its initial state, both legs vertical and
-    /// straight with the toes on the ground at x = 0, the first stance foot pinned there.
+    /// The documented start: the network run freely from its initial state to a mid-stance of
+    /// the first stance leg (see [`WalkerState::reset`]), that foot's toe pinned on the ground
+    /// at x = 0, the other leg where its PG puts it.
     pub fn new(m: &WalkerModel) -> WalkerState {
         let net = State::new(&m.net);
         let dt = m.net.dt;
@@ -149,7 +150,6 @@ impl WalkerState {
         self.auto = AutoState::default();
         self.stance = m.first_stance;
         self.stance_toe = Vec2::new(0.0, m.terrain.course(self.stance).height(0.0));
-        self.hip = self.stance_toe + Vec2::new(0.0, m.body.thigh + m.body.shank);
         if let Control::Auto(p) = m.control {
             auto::init(m, self, &p);
         }
@@ -175,8 +175,8 @@ impl WalkerState {
         for leg in 0..2 {
             self.angles.hip[leg] = (self.net.pg(leg)[THETA] + self.offset[leg]).clamp(body.hip_range.0, body.hip_range.1);
             self.angles.knee[leg] = (gait.k_f * (self.net.pg(leg)[OMEGA] + gait.a_f)).clamp(0.0, body.knee_max);
-            self.angles.shoulder[leg] = self.net.pg(LS + leg)[THETA];
         }
+        set_arms(m, self);
         self.hip = self.stance_toe - body.leg(self.angles.hip[st], self.angles.knee[st]);
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
@@ -202,6 +202,15 @@ impl WalkerState {
     /// Whether the walk has failed numerically.
     pub fn faulted(&self) -> bool {
         self.body_fault || self.net.fault.is_some()
+    }
+}
+
+/// Arms: shoulders follow their PGs' joint angles, elbows a multiple of them.
+fn set_arms(m: &WalkerModel, s: &mut WalkerState) {
+    for side in 0..2 {
+        let psi = s.net.pg(LS + side)[THETA];
+        s.angles.shoulder[side] = psi;
+        s.angles.elbow[side] = (m.gait.elbow_base + m.gait.elbow_gain * psi).clamp(0.0, m.body.elbow_max);
     }
 }
 
@@ -285,6 +294,8 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
             s.angles.knee[st] = kappa;
             s.knee_vel[st] = 0.0;
         }
+        // (The held angle may stray a fraction of a degree past the hip range: holding the body
+        // wins over the range, or clamping would let the hip slide back.)
         phi = body.hip_angle_for(d, kappa, phi_pg).unwrap_or(prev_phi);
         hip = s.stance_toe - body.leg(phi, kappa);
         // The ground-constrained angle is the hip joint's angle: feed it back to the PG. Only
@@ -307,38 +318,36 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     let ahead = toe.x >= s.stance_toe.x + gait.touchdown_ahead && s.angles.hip[sw] > s.angles.hip[st];
     let mut land = touching && !hit && ahead && s.swing_time >= gait.min_swing;
     if !clear && !land {
-        s.events.riser_contact = hit;
         s.events.reflex = true;
-        // A descending foot pressed into the ground ahead that no knee flexion can lift
-        // lands: the ground decides, even before the minimum swing time.
+        // A riser contact: the PG-driven leg would run into a riser (what the reflex or a block
+        // then does keeps it out; it is never drawn through).
+        s.events.riser_contact = hit;
         let descending = toe.y < prev_toe.y;
         let lifted = lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe);
-        // Only a foot that is really on the ground lands (a blocked foot may be held in the
-        // air, against a riser).
+        // A descending foot pressed into the ground ahead that no knee flexion can lift lands
+        // (after half the minimum swing time): the ground decides. Only a foot that is really
+        // on the ground lands (a blocked foot may be held in the air, against a riser).
         let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
         let on_ground = (held_toe.y - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
-        land = !lifted && !hit && ahead && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
+        let held_ahead = held_toe.x >= s.stance_toe.x + gait.touchdown_ahead && s.angles.hip[sw] > s.angles.hip[st];
+        land = !lifted && !hit && held_ahead && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
     }
     if land {
         // Touchdown: pin the toe on the ground where it landed; the legs swap.
         let toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
         let at = Vec2::new(toe.x, course.height(toe.x));
         // The toe is within one step's travel of the ground: move the body by that sliver
-        // so the new stance toe sits exactly on it.
+        // so the new stance toe sits exactly on it (a landing toe below the ground is still
+        // reported as this step's penetration).
+        s.events.penetration = s.events.penetration.max(at.y - toe.y);
         s.hip = s.hip + (at - toe);
-        s.events.penetration = 0.0;
         s.events.touchdown = Some(Touchdown { t: s.t(m), foot: sw, at });
         s.stance = sw;
         s.stance_toe = at;
         s.swing_time = 0.0;
     }
 
-    // Arms: shoulders follow their PGs' joint angles, elbows a multiple of them.
-    for side in 0..2 {
-        let psi = s.net.pg(LS + side)[THETA];
-        s.angles.shoulder[side] = psi;
-        s.angles.elbow[side] = (gait.elbow_base + gait.elbow_gain * psi).clamp(0.0, body.elbow_max);
-    }
+    set_arms(m, s);
 
     let finite = s.hip.x.is_finite() && s.hip.y.is_finite() && s.angles.knee.iter().chain(&s.angles.hip).all(|a| a.is_finite());
     if !finite {

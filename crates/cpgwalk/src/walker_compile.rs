@@ -7,7 +7,7 @@ use crate::compile::{compile, in_range, unit_of};
 use crate::error::ScenarioError;
 use crate::gait::GaitParams;
 use crate::params::Param;
-use crate::spec::{CouplingSpec, InitSpec, OscillatorSpec, Spec, Target};
+use crate::spec::{CouplingSpec, OscillatorSpec, Spec, Target};
 use crate::terrain::{Course, Segment, Terrain};
 use crate::walker::{Control, WalkerModel, PG_NAMES};
 use crate::walker_spec::{SegmentSpec, WalkerPgSpec, WalkerSpec};
@@ -241,7 +241,7 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
             c: each(Param::C, c, 4)?,
             feedback: Some(true),
             joint: Some(JointSpec { M: each(Param::M, M, 5)?, k: each(Param::K, k, 6)?, b: each(Param::Damping, b, 7)? }),
-            init: Some(InitSpec { ..init }),
+            init: Some(init),
         });
     }
     let link = |a: &str, b: &str| CouplingSpec { from: a.into(), to: b.into(), w: coupling, symmetric: Some(true) };
@@ -275,6 +275,18 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
         net.steady_from = STARTUP_S.min(0.5 * net.duration);
     }
     let gait = gait(w, net.dt)?;
+    // The automatic controller owns c, k and b: a schedule may not fight it.
+    if let Control::Auto(_) = control {
+        for (j, sch) in spec.schedule.iter().enumerate() {
+            if let Some(key) = ["c", "k", "b"].iter().find(|k| sch.set.contains_key(**k)) {
+                return Err(ScenarioError::invalid(
+                    format!("schedule[{j}].set.{key}"),
+                    sch.set[*key],
+                    "walker.control = \"auto\" sets c, k and b itself: schedule other parameters, or use manual control",
+                ));
+            }
+        }
+    }
     // The automatic controller's stiffest values must be stable too.
     if let Control::Auto(a) = control {
         for (i, pg) in net.pgs.iter().enumerate().take(2) {
@@ -283,7 +295,10 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
             p.joint.b = p.joint.b.max(a.b_high).max(a.b_low);
             let m = analysis::step_margin(net.integrator, &p, true, net.input_weight(i), net.dt);
             if m < 1.0 {
-                return Err(ScenarioError::invalid("walker.auto.k_stairs", a.k_stairs, format!("too stiff for dt = {} s (stability margin {m:.2} < 1)", net.dt)));
+                let (key, v) = [("walker.auto.k_stairs", a.k_stairs), ("walker.auto.k_stairs_down", a.k_stairs_down), ("walker.auto.k_flat", a.k_flat)]
+                    .into_iter()
+                    .fold(("walker.auto.k_stairs", a.k_stairs), |best, c| if c.1 > best.1 { c } else { best });
+                return Err(ScenarioError::invalid(key, v, format!("too stiff for dt = {} s (stability margin {m:.2} < 1)", net.dt)));
             }
         }
     }

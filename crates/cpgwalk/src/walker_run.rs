@@ -2,7 +2,7 @@
 
 use crate::metrics::{self, Metrics};
 use crate::model::Model;
-use crate::run::{push_row as push_pg_row, Run, RunError, PG_COLUMNS};
+use crate::run::{push_pg_columns, Run, RunError, PG_COLUMNS};
 use crate::walker::{step, Touchdown, WalkerModel, WalkerState, FOOT_NAMES, PG_NAMES};
 use crate::oscillator::VAR_NAMES;
 use serde::Serialize;
@@ -39,9 +39,7 @@ pub fn push_row(m: &WalkerModel, s: &WalkerState, out: &mut Vec<f64>) {
     out.extend_from_slice(&[(s.stance == 0) as u8 as f64, (s.stance == 1) as u8 as f64]);
     out.push(m.terrain.course(0).height(p.toe[0].x));
     out.push(m.terrain.course(1).height(p.toe[1].x));
-    let start = out.len();
-    push_pg_row(&m.net, &s.net, out);
-    out.remove(start); // push_pg_row starts with t, which this row already has
+    push_pg_columns(&m.net, &s.net, out);
     for pg in 0..4 {
         let q = s.net.params[pg];
         out.extend_from_slice(&[q.pg.c, q.joint.k, q.joint.b]);
@@ -88,9 +86,11 @@ pub struct WalkerMetrics {
     pub max_stance_slip_m: f64,
     /// Largest backward travel of the hip within one step, m.
     pub max_backward_travel_m_per_step: f64,
-    /// Swings in which the toe or shank ran into a riser.
+    /// Swings in which the PG-driven toe or shank would have run into a riser (the knee
+    /// reflex or a block then keeps it out: it is reported, never drawn through).
     pub riser_hits: usize,
-    /// Steps in which the no-backward-travel constraint held the stance hip.
+    /// Time steps (of `dt`, not walking steps) in which the no-backward-travel constraint held
+    /// the stance hip.
     pub held_steps: usize,
     /// Whether there was no touchdown for 2 s at some point.
     pub stalled: bool,

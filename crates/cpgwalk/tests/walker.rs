@@ -1,6 +1,7 @@
 //! Walker acceptance properties that hold today (flat ground, parameter monotonicity, slopes,
-//! a push, left/right uneven footing). Stairs and the automatic controller are not yet
-//! reliable and are not asserted here (see README, "Walker: status").
+//! a push, left/right uneven footing, stairs up at the stair values, riser hits reported).
+//! The paper's stair values, stairs down and the automatic controller on the mixed course do
+//! not yet meet their acceptance and are not asserted here (see README, "Walker: status").
 
 use cpgwalk::walker_run::{run_walker, WalkerMetrics};
 use cpgwalk::Compiled;
