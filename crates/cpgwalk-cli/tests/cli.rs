@@ -336,6 +336,7 @@ fn bad_walker_input() {
     rejects("terrain-profile", &format!("{WALK}[terrain]\ncourse = [{{ profile = [[0.0, 0.0], [0.0, 0.1]] }}]\n"), &["terrain.course[0].profile[1]", "increase"]);
     rejects("terrain-one-side", &format!("{WALK}[terrain.left]\ncourse = [{{ flat = 1.0 }}]\n"), &["terrain.right"]);
     rejects("terrain-no-walker", "duration = 2.0\n[[oscillator]]\nname = \"a\"\n[terrain]\ncourse = [{ flat = 1.0 }]\n", &["terrain", "[walker]"]);
+    rejects("auto-vs-schedule", &format!("duration = 2.0\n[walker]\ncontrol = \"auto\"\n[[schedule]]\nat = 1.0\ntarget = \"*\"\nset = {{ k = 7.0 }}\n"), &["schedule[0].set.k", "auto"]);
     rejects("walker-target", &format!("{WALK}[[schedule]]\nat = 1.0\ntarget = \"legs\"\nset = {{ c = 1.2 }}\n"), &["schedule[0].target", "legs"]);
     // A bad command-line value is bad input too.
     let dir = scratch("strobe-arg");
