@@ -2,22 +2,33 @@
 //! networks with schedules (steps and ramps) and disturbances.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 struct Counting;
 
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+std::thread_local! {
+    /// Allocations made by this thread (tests run in parallel threads: count per thread).
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+}
+
+fn allocs() -> usize {
+    ALLOCS.with(|c| c.get())
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -64,16 +75,36 @@ set = { c = 0.8 }
         let text = text.replace("\"rk4\"", &format!("\"{integrator}\""));
         let (_s, model) = cpgwalk::compile_toml(&text).unwrap();
         let mut state = cpgwalk::State::new(&model);
-        let before = ALLOCS.load(Ordering::SeqCst);
+        let before = allocs();
         for _ in 0..model.n_steps {
             cpgwalk::step(&model, &mut state);
         }
-        let after = ALLOCS.load(Ordering::SeqCst);
+        let after = allocs();
         assert!(state.fault.is_none());
         assert_eq!(after - before, 0, "{integrator}: step allocated {} times", after - before);
         // The schedule really ran: c ramped to 1.4 on a and c, then b stepped to 0.8.
         assert_eq!(state.params[0].pg.c, 1.4);
         assert_eq!(state.params[1].pg.c, 0.8);
         assert_eq!(state.params[2].joint.k, 7.0);
+    }
+}
+
+#[test]
+fn walker_step_does_not_allocate() {
+    for control in ["manual", "auto"] {
+        let text = format!(
+            "duration = 6.0\n[walker]\ncontrol = \"{control}\"\n[[disturbance]]\ntarget = \"hips\"\nstart = 2.0\nend = 2.2\nvalue = 0.4\n[terrain]\ncourse = [{{ flat = 1.5 }}, {{ slope = 5.0, length = 1.0 }}, {{ stairs = 4, rise = 0.15, run = 0.3 }}, {{ profile = [[0.5, 0.05], [1.0, 0.0]] }}]\n"
+        );
+        let (_s, c) = cpgwalk::compile_scenario_toml(&text).unwrap();
+        let cpgwalk::Compiled::Walker(m) = c else { unreachable!() };
+        let mut s = cpgwalk::walker::WalkerState::new(&m);
+        let before = allocs();
+        for _ in 0..m.net.n_steps {
+            cpgwalk::walker::step(&m, &mut s);
+        }
+        s.reset(&m);
+        let after = allocs();
+        assert!(!s.faulted());
+        assert_eq!(after - before, 0, "{control}: walker step or reset allocated {} times", after - before);
     }
 }
