@@ -91,7 +91,7 @@ fn golden_trajectories() {
     let golden = [
         ("scenarios/paper/fig03_feedback.toml", "cd90bad5ec4ba6da4e94e521832961384f36907eef51bfac24e6daa1733a96bf"),
         ("scenarios/networks/biped4.toml", "6d9df741a9ef3beb3ee5fcb6fc5681baeea6333197877454580a1065de05f3aa"),
-        ("scenarios/paper/fig08_flat_arms.toml", "fa46db84ea08a1b47e041a23fb52b7c6f663f79fbe4b41b813bd77d49d2232a1"),
+        ("scenarios/paper/fig08_flat_arms.toml", "7dee64c4724252e97b8e8cd28f80c7ea584a45d79554c3de9dd3473e24e1e57b"),
     ];
     let bless = std::env::var("CPGWALK_BLESS").is_ok();
     for (s, want) in golden {

@@ -4,17 +4,12 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use std::hint::black_box;
 
-fn load(rel: &str) -> cpgwalk::Model {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/");
-    let text = std::fs::read_to_string(format!("{path}{rel}")).expect("scenario file");
-    cpgwalk::compile_toml(&text).expect("valid scenario").1
-}
-
-fn with_integrator(rel: &str, integ: &str) -> cpgwalk::Model {
+/// A scenario from `scenarios/`, optionally with another integrator.
+fn load(rel: &str, integrator: &str) -> cpgwalk::Model {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/");
     let text = std::fs::read_to_string(format!("{path}{rel}")).expect("scenario file");
     let mut spec = cpgwalk::parse_toml(&text).expect("valid scenario");
-    spec.integrator = Some(integ.to_string());
+    spec.integrator = Some(integrator.to_string());
     cpgwalk::compile(&spec).expect("valid scenario")
 }
 
@@ -22,7 +17,7 @@ fn bench_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
     for (label, rel) in [("1pg", "paper/fig03_feedback.toml"), ("biped4", "networks/biped4.toml")] {
         for integ in ["rk4", "euler"] {
-            let model = if integ == "rk4" { load(rel) } else { with_integrator(rel, integ) };
+            let model = load(rel, integ);
             let mut state = cpgwalk::State::new(&model);
             // Start on the limit cycle, not in the start-up transient.
             for _ in 0..5000 {

@@ -32,13 +32,7 @@ fn main() {
         for leg in 0..2 {
             let c = m.terrain.course(leg);
             let (a, b) = (p.knee[leg], p.toe[leg]);
-            let mut pen = (c.height(b.x) - b.y).max(c.height(a.x) - a.y);
-            for v in c.vertices_in(a.x.min(b.x), a.x.max(b.x)) {
-                let u = (v.x - a.x) / (b.x - a.x);
-                if u > 0.0 && u < 1.0 {
-                    pen = pen.max(v.y - (a.y + u * (b.y - a.y)));
-                }
-            }
+            let pen = (c.height(b.x) - b.y).max(c.height(a.x) - a.y).max(c.depth_under_segment(a, b));
             if pen > 0.02 {
                 println!("t={:.3} penetration {pen:.3} leg {leg} (stance {}) knee ({:.3},{:.3}) toe ({:.3},{:.3})", s.t(&m), s.stance, a.x, a.y, b.x, b.y);
             }

@@ -49,9 +49,15 @@ impl Default for BodyParams {
 }
 
 impl BodyParams {
+    /// Knee and toe of a leg hanging from `hip` with hip angle `phi` and knee flexion `kappa`.
+    pub fn knee_toe(&self, hip: Vec2, phi: f64, kappa: f64) -> (Vec2, Vec2) {
+        let knee = hip + Vec2::down_at(phi) * self.thigh;
+        (knee, knee + Vec2::down_at(phi - kappa) * self.shank)
+    }
+
     /// Hip-to-toe vector of a leg with hip angle `phi` and knee flexion `kappa`.
     pub fn leg(&self, phi: f64, kappa: f64) -> Vec2 {
-        Vec2::down_at(phi) * self.thigh + Vec2::down_at(phi - kappa) * self.shank
+        self.knee_toe(Vec2::default(), phi, kappa).1
     }
 
     /// Hip–toe distance of a leg with knee flexion `kappa`, m.
@@ -128,8 +134,7 @@ impl Pose {
         let neck = hip + Vec2::new(0.0, body.torso);
         let mut p = Pose { hip, neck, head: neck + Vec2::new(0.0, body.neck), ..Pose::default() };
         for s in 0..2 {
-            p.knee[s] = hip + Vec2::down_at(a.hip[s]) * body.thigh;
-            p.toe[s] = p.knee[s] + Vec2::down_at(a.hip[s] - a.knee[s]) * body.shank;
+            (p.knee[s], p.toe[s]) = body.knee_toe(hip, a.hip[s], a.knee[s]);
             p.elbow[s] = neck + Vec2::down_at(a.shoulder[s]) * body.upper_arm;
             p.hand[s] = p.elbow[s] + Vec2::down_at(a.shoulder[s] + a.elbow[s]) * body.forearm;
         }

@@ -30,8 +30,7 @@ impl Run {
 
     /// One sampled column by name.
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        let j = self.columns.iter().position(|c| c == name)?;
-        Some(self.data.chunks_exact(self.columns.len()).map(|r| r[j]).collect())
+        column(&self.columns, &self.data, name)
     }
 
     /// The full-rate θ_out trace of PG `i`.
@@ -53,6 +52,12 @@ pub enum RunError {
         /// State variable name.
         var: &'static str,
     },
+}
+
+/// One column, by name, of row-major `data` with the given column names.
+pub fn column(columns: &[String], data: &[f64], name: &str) -> Option<Vec<f64>> {
+    let j = columns.iter().position(|c| c == name)?;
+    Some(data.chunks_exact(columns.len()).map(|r| r[j]).collect())
 }
 
 /// The trajectory column names of a model.

@@ -13,8 +13,7 @@ use crate::walker::{WalkerModel, WalkerState};
 /// whether a face (a riser, or a drop walked backward into) or the shank is the obstacle, and
 /// whether the toe touches the ground.
 pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64) -> Swing {
-    let knee = hip + Vec2::down_at(phi) * body.thigh;
-    let toe = knee + Vec2::down_at(phi - kappa) * body.shank;
+    let (knee, toe) = body.knee_toe(hip, phi, kappa);
     let (x0, x1) = (prev_toe.x.min(toe.x), prev_toe.x.max(toe.x));
     let forward = toe.x >= prev_toe.x;
     let face = course.faces_in(x0, x1).any(|(x, _, top, rises)| {
@@ -23,12 +22,7 @@ pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f6
         let y = prev_toe.y + u * (toe.y - prev_toe.y);
         rises == forward && y < top - NOSING_TOLERANCE && x != prev_toe.x
     });
-    let (s0, s1) = (knee.x.min(toe.x), knee.x.max(toe.x));
-    let shank = course.vertices_in(s0, s1).any(|v| {
-        let dx = toe.x - knee.x;
-        let u = if dx.abs() < 1e-12 { 1.0 } else { (v.x - knee.x) / dx };
-        u > 0.0 && u < 1.0 && v.y > knee.y + u * (toe.y - knee.y) + 1e-9
-    });
+    let shank = course.depth_under_segment(knee, toe) > 1e-9;
     let above = toe.y >= course.height(toe.x) + margin;
     // Anticipation: a riser just ahead of a toe moving forward must be cleared before the toe
     // gets there (people lift the foot over a step they see, they do not stub it first).

@@ -128,6 +128,19 @@ impl Course {
         self.points[start..].iter().take_while(move |p| p.x <= x1).copied()
     }
 
+    /// How far the highest ground vertex strictly between the ends of segment `a`–`b` (in x)
+    /// rises above the segment, m (≤ 0 when the segment passes above every vertex). This is
+    /// how a shank cuts a stair nosing while both its ends are above the ground.
+    pub fn depth_under_segment(&self, a: Vec2, b: Vec2) -> f64 {
+        let dx = b.x - a.x;
+        self.vertices_in(a.x.min(b.x), a.x.max(b.x))
+            .filter_map(|v| {
+                let u = if dx.abs() < 1e-12 { 1.0 } else { (v.x - a.x) / dx };
+                (u > 0.0 && u < 1.0).then(|| v.y - (a.y + u * (b.y - a.y)))
+            })
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
     /// Horizontal extent of the defined part, m.
     pub fn end_x(&self) -> f64 {
         self.points.last().map_or(0.0, |p| p.x)

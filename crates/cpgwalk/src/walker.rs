@@ -160,24 +160,21 @@ impl WalkerState {
         let mut prev_phi = f64::INFINITY;
         for i in 0..pre + extra {
             crate::integrator::free_step(&m.net, &mut self.net);
-            for leg in 0..2 {
-                self.offset_max[leg].push(self.net.theta_out(leg));
-                self.offset[leg] = m.gait.hip_offset * self.offset_max[leg].max().max(0.0);
-            }
+            update_offsets(m, self);
             let phi = self.net.pg(st)[THETA] + self.offset[st];
             if i >= pre && prev_phi > 0.0 && phi <= 0.0 {
                 break;
             }
             prev_phi = phi;
         }
-        let (body, gait) = (&m.body, &m.gait);
         self.angles = Angles::default();
+        enforce_hip_limits(m, self);
         for leg in 0..2 {
-            self.angles.hip[leg] = (self.net.pg(leg)[THETA] + self.offset[leg]).clamp(body.hip_range.0, body.hip_range.1);
-            self.angles.knee[leg] = (gait.k_f * (self.net.pg(leg)[OMEGA] + gait.a_f)).clamp(0.0, body.knee_max);
+            self.angles.hip[leg] = hip_angle(self, leg);
+            self.angles.knee[leg] = knee_rule(m, self, leg, 0.0);
         }
         set_arms(m, self);
-        self.hip = self.stance_toe - body.leg(self.angles.hip[st], self.angles.knee[st]);
+        self.hip = self.stance_toe - m.body.leg(self.angles.hip[st], self.angles.knee[st]);
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
         self.events = StepEvents::default();
@@ -203,6 +200,37 @@ impl WalkerState {
     pub fn faulted(&self) -> bool {
         self.body_fault || self.net.fault.is_some()
     }
+}
+
+/// Hip offsets: a fraction of the recent maximum of each hip PG's θ_out.
+fn update_offsets(m: &WalkerModel, s: &mut WalkerState) {
+    for leg in 0..2 {
+        s.offset_max[leg].push(s.net.theta_out(leg));
+        s.offset[leg] = m.gait.hip_offset * s.offset_max[leg].max().max(0.0);
+    }
+}
+
+/// The hip range is a joint limit: a hip joint driven past it stops there, and the PG feels
+/// the stopped angle through its feedback like any other constraint.
+fn enforce_hip_limits(m: &WalkerModel, s: &mut WalkerState) {
+    let (lo, hi) = m.body.hip_range;
+    for leg in 0..2 {
+        let phi = s.net.pg(leg)[THETA] + s.offset[leg];
+        if phi < lo || phi > hi {
+            s.net.y[leg][THETA] = phi.clamp(lo, hi) - s.offset[leg];
+        }
+    }
+}
+
+/// The hip angle the PG drives: its joint angle plus the offset (within the hip range once
+/// [`enforce_hip_limits`] has run).
+fn hip_angle(s: &WalkerState, leg: usize) -> f64 {
+    s.net.pg(leg)[THETA] + s.offset[leg]
+}
+
+/// The knee rule: flexion target `k_f·(ω_hip + a_f) + extra`, clamped to the knee range.
+fn knee_rule(m: &WalkerModel, s: &WalkerState, leg: usize, extra: f64) -> f64 {
+    (m.gait.k_f * (s.net.pg(leg)[OMEGA] + m.gait.a_f) + extra).clamp(0.0, m.body.knee_max)
 }
 
 /// Arms: shoulders follow their PGs' joint angles, elbows a multiple of them.
@@ -235,21 +263,8 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     s.swing_time += dt;
     let (st, sw) = (s.stance, s.swing());
 
-    // Hip offsets: a fraction of the recent maximum of each hip PG's θ_out.
-    for leg in 0..2 {
-        s.offset_max[leg].push(s.net.theta_out(leg));
-        s.offset[leg] = gait.hip_offset * s.offset_max[leg].max().max(0.0);
-    }
-    // The hip range is a joint limit: a hip joint driven past it stops there, and the PG feels
-    // the stopped angle through its feedback like any other constraint.
-    for leg in 0..2 {
-        let phi = s.net.pg(leg)[THETA] + s.offset[leg];
-        let lim = phi.clamp(body.hip_range.0, body.hip_range.1);
-        if lim != phi {
-            s.net.y[leg][THETA] = lim - s.offset[leg];
-        }
-    }
-    let hip_angle = |s: &WalkerState, leg: usize| (s.net.pg(leg)[THETA] + s.offset[leg]).clamp(body.hip_range.0, body.hip_range.1);
+    update_offsets(m, s);
+    enforce_hip_limits(m, s);
 
     // Stepping down: when the swing foot is in front over ground lower than the stance foot
     // and still above it, the stance knee yields in proportion to the gap, lowering the body
@@ -268,7 +283,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     // Knees: the knee rule through a stiff PD, clamped to the flexion range.
     for leg in 0..2 {
         let extra = if leg == st { lower } else { 0.0 };
-        let target = (gait.k_f * (s.net.pg(leg)[OMEGA] + gait.a_f) + extra).clamp(0.0, body.knee_max);
+        let target = knee_rule(m, s, leg, extra);
         let k = &mut s.angles.knee[leg];
         let v = &mut s.knee_vel[leg];
         *v += dt * (gait.knee_kp * (target - *k) - gait.knee_kd * *v);
@@ -311,7 +326,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     let course = m.terrain.course(sw);
     let prev_sw_phi = s.angles.hip[sw];
     let phi_sw = hip_angle(s, sw);
-    let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0);
+    let Swing { clear, hit, touching, mut toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0);
     s.angles.hip[sw] = phi_sw;
     // A foot lands only in front: ahead of the stance toe, and with its leg swung past the
     // stance leg (otherwise a toe grazing rising ground early in the swing would shuffle).
@@ -329,12 +344,12 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         // on the ground lands (a blocked foot may be held in the air, against a riser).
         let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
         let on_ground = (held_toe.y - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
+        toe = held_toe;
         let held_ahead = held_toe.x >= s.stance_toe.x + gait.touchdown_ahead && s.angles.hip[sw] > s.angles.hip[st];
         land = !lifted && !hit && held_ahead && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
     }
     if land {
         // Touchdown: pin the toe on the ground where it landed; the legs swap.
-        let toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
         let at = Vec2::new(toe.x, course.height(toe.x));
         // The toe is within one step's travel of the ground: move the body by that sliver
         // so the new stance toe sits exactly on it (a landing toe below the ground is still

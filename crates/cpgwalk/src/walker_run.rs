@@ -2,7 +2,7 @@
 
 use crate::metrics::{self, Metrics};
 use crate::model::Model;
-use crate::run::{push_pg_columns, Run, RunError, PG_COLUMNS};
+use crate::run::{column, push_pg_columns, Run, RunError, PG_COLUMNS};
 use crate::walker::{step, Touchdown, WalkerModel, WalkerState, FOOT_NAMES, PG_NAMES};
 use crate::oscillator::VAR_NAMES;
 use serde::Serialize;
@@ -115,8 +115,7 @@ pub struct WalkerRun {
 impl WalkerRun {
     /// One sampled column by name.
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        let j = self.columns.iter().position(|c| c == name)?;
-        Some(self.data.chunks_exact(self.columns.len()).map(|r| r[j]).collect())
+        column(&self.columns, &self.data, name)
     }
 }
 
@@ -166,13 +165,7 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
             for q in [p.toe[leg], p.knee[leg]] {
                 pen = pen.max(c.height(q.x) - q.y);
             }
-            let (a, b) = (p.knee[leg], p.toe[leg]);
-            for v in c.vertices_in(a.x.min(b.x), a.x.max(b.x)) {
-                let u = (v.x - a.x) / (b.x - a.x);
-                if u > 0.0 && u < 1.0 {
-                    pen = pen.max(v.y - (a.y + u * (b.y - a.y)));
-                }
-            }
+            pen = pen.max(c.depth_under_segment(p.knee[leg], p.toe[leg]));
         }
         if steady_hip.is_none() && s.t(m) >= steady_from {
             steady_hip = Some((s.t(m), s.hip.x));
