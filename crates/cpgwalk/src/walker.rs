@@ -330,7 +330,8 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     s.angles.hip[sw] = phi_sw;
     // A foot lands only in front: ahead of the stance toe, and with its leg swung past the
     // stance leg (otherwise a toe grazing rising ground early in the swing would shuffle).
-    let ahead = toe.x >= s.stance_toe.x + gait.touchdown_ahead && s.angles.hip[sw] > s.angles.hip[st];
+    let in_front = |s: &WalkerState, toe: Vec2| toe.x >= s.stance_toe.x + gait.touchdown_ahead && s.angles.hip[sw] > s.angles.hip[st];
+    let ahead = in_front(s, toe);
     let mut land = touching && !hit && ahead && s.swing_time >= gait.min_swing;
     if !clear && !land {
         s.events.reflex = true;
@@ -345,7 +346,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
         let on_ground = (held_toe.y - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
         toe = held_toe;
-        let held_ahead = held_toe.x >= s.stance_toe.x + gait.touchdown_ahead && s.angles.hip[sw] > s.angles.hip[st];
+        let held_ahead = in_front(s, held_toe);
         land = !lifted && !hit && held_ahead && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
     }
     if land {
