@@ -181,7 +181,7 @@ pub fn compile(spec: &Spec) -> R<Model> {
 }
 
 /// The first step whose start time is at or after `t` (with a tolerance for rounding).
-fn to_step(t: f64, dt: f64) -> u64 {
+pub(crate) fn to_step(t: f64, dt: f64) -> u64 {
     (t / dt - 1e-9).ceil().max(0.0) as u64
 }
 

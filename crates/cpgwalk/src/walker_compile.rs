@@ -26,7 +26,7 @@ pub const GROUPS: [(&str, &[&str]); 2] = [("hips", &["LH", "RH"]), ("shoulders",
 /// left/right symmetry in the direction of the gait's own phase pattern.
 pub const DEFAULT_INIT: [[f64; 2]; 4] = [[0.1, 0.0], [0.0, 0.1], [0.0, 0.1], [0.1, 0.0]];
 
-fn expand_groups(t: &Target) -> Target {
+pub(crate) fn expand_groups(t: &Target) -> Target {
     let expand = |n: &str| -> Vec<String> {
         GROUPS.iter().find(|(g, _)| *g == n).map(|(_, m)| m.iter().map(|s| s.to_string()).collect()).unwrap_or_else(|| vec![n.to_string()])
     };

@@ -108,3 +108,19 @@ fn walker_step_does_not_allocate() {
         assert_eq!(after - before, 0, "{control}: walker step or reset allocated {} times", after - before);
     }
 }
+
+#[test]
+fn live_sim_step_and_row_do_not_allocate() {
+    let mut sim = cpgwalk::Sim::from_toml("duration = 6.0\n[walker]\n").unwrap();
+    let mut row = Vec::with_capacity(sim.columns().len());
+    sim.push("hips", 0.5, 0.3).unwrap();
+    let before = allocs();
+    for _ in 0..4000 {
+        sim.step(1);
+        sim.row(&mut row);
+    }
+    let _ = sim.gait_stats();
+    let after = allocs();
+    assert!(!sim.faulted() && sim.gait_stats().steps > 2);
+    assert_eq!(after - before, 0, "Sim::step/row allocated {} times", after - before);
+}
