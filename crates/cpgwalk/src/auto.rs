@@ -97,7 +97,7 @@ fn targets(m: &WalkerModel, s: &WalkerState, p: &AutoParams) -> AutoState {
         side[foot] = c.height(0.5 * (x0 + x1));
     }
     let grade = 0.5 * grade_sum;
-    let up5 = 5f64.to_radians().tan();
+    let up5 = libm::tan(5f64.to_radians());
     let (c, k) = if stairs && grade > 0.0 {
         (p.c_stairs, p.k_stairs)
     } else if stairs {

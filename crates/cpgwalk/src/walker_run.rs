@@ -187,7 +187,7 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
     let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
     let step_length_m = mean(&lengths);
     let step_length_cv = step_length_m.filter(|_| lengths.len() >= 2).map(|mu| {
-        let var = lengths.iter().map(|l| (l - mu).powi(2)).sum::<f64>() / (lengths.len() - 1) as f64;
+        let var = lengths.iter().map(|l| (l - mu) * (l - mu)).sum::<f64>() / (lengths.len() - 1) as f64;
         var.sqrt() / mu.abs().max(1e-12)
     });
     let cadence_spm = (steady.len() >= 2).then(|| 60.0 * (steady.len() - 1) as f64 / (steady[steady.len() - 1].t - steady[0].t));
