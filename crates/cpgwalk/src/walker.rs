@@ -242,6 +242,16 @@ fn set_arms(m: &WalkerModel, s: &mut WalkerState) {
     }
 }
 
+/// Going down stairs: the far end (less a margin) of the first tread below the stance foot's
+/// level beyond it, when that tread ends in another drop.
+fn next_tread_end(course: &crate::terrain::Course, stance_toe: Vec2) -> Option<f64> {
+    const MARGIN: f64 = 0.05;
+    let mut drops = course.faces_in(stance_toe.x, stance_toe.x + 2.0).filter(|f| !f.3 && f.2 - f.1 >= STEP_DOWN_MIN);
+    let _first = drops.next()?;
+    let second = drops.next()?;
+    Some(second.0 - MARGIN)
+}
+
 /// Advances the walker by one time step. Never allocates, never fails: a non-finite state
 /// sets `body_fault` (or the network's fault) and further calls do nothing.
 pub fn step(m: &WalkerModel, s: &mut WalkerState) {
@@ -325,7 +335,22 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     // Swing leg: follows its PG; the knee reflex keeps it clear of the ground.
     let course = m.terrain.course(sw);
     let prev_sw_phi = s.angles.hip[sw];
-    let phi_sw = hip_angle(s, sw);
+    let mut phi_sw = hip_angle(s, sw);
+    // Stairs down: the swing toe lands on the next tread, never past it (it would overshoot
+    // it while the body is still high and hang on a lower nosing). The swing hip stops where
+    // the toe reaches the far end of that tread, and the stopped angle is fed back to its PG.
+    if let Some(cap) = next_tread_end(course, s.stance_toe) {
+        let kappa = s.angles.knee[sw];
+        let toe = s.hip + body.leg(phi_sw, kappa);
+        if toe.x > cap && course.height(toe.x) < s.stance_toe.y - STEP_DOWN_MIN {
+            if let Some(phi) = body.hip_angle_for(cap - s.hip.x, kappa, phi_sw) {
+                if phi < phi_sw {
+                    phi_sw = phi;
+                    s.net.y[sw][THETA] = phi - s.offset[sw];
+                }
+            }
+        }
+    }
     let Swing { clear, hit, touching, mut toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0);
     s.angles.hip[sw] = phi_sw;
     // A foot lands only in front: ahead of the stance toe, and with its leg swung past the

@@ -225,3 +225,20 @@ fn flat_values_on_stairs_report_riser_hits_without_drawing_through() {
     assert!(m.max_penetration_m < 0.01, "riser contacts are not drawn through: {}", m.max_penetration_m);
     eprintln!("stairs with flat values: {} riser hits", m.riser_hits);
 }
+
+#[test]
+fn stairs_down_are_descended_tread_by_tread() {
+    for c in [1.2, 1.5] {
+        let m = walk(&format!("duration = 10.0\n[walker]\nc = {c}\nk = 5.0\n[terrain]\ncourse = [{{ flat = 1.5 }}, {{ stairs = 15, rise = -0.15, run = 0.30 }}]\n"));
+        let treads = (-m.height_gain_m / 0.15).round();
+        let bottom = m.steps.iter().map(|s| s.y).fold(0.0, f64::min);
+        assert!((bottom + 2.25).abs() < 1e-9, "c = {c}: reached {bottom} m, not the bottom −2.25 m");
+        assert_eq!(m.riser_hits, 0, "c = {c}");
+        assert!(m.max_backward_travel_m_per_step < 0.01 && m.max_penetration_m < 0.01 && !m.stalled, "c = {c}: back {} pen {} stalled {}", m.max_backward_travel_m_per_step, m.max_penetration_m, m.stalled);
+        for s in m.steps.iter().filter(|s| s.x > 1.5) {
+            let tread = ((s.x - 1.5) / 0.3).floor() + 1.0;
+            assert!((s.y + 0.15 * tread.min(15.0)).abs() < 1e-9, "c = {c}: touchdown at ({}, {})", s.x, s.y);
+        }
+        eprintln!("stairs down c={c}: {treads} treads below the start, {} steps", m.steps.len());
+    }
+}
