@@ -1,0 +1,172 @@
+//! The exports, called natively: handles, strings in and out, buffers, errors, crowd.
+
+use cpgwalk_wasm::*;
+
+const FLAT: &str = "duration = 12.0\n[walker]\nc = 1.0\nk = 5.0\nb = 1.0\n";
+
+/// A string in linear memory (natively: the heap), freed on drop.
+struct S(*mut u8, usize);
+impl S {
+    fn new(s: &str) -> S {
+        let p = cw_alloc(s.len());
+        unsafe { std::ptr::copy_nonoverlapping(s.as_ptr(), p, s.len()) };
+        S(p, s.len())
+    }
+}
+impl Drop for S {
+    fn drop(&mut self) {
+        unsafe { cw_free(self.0, self.1) }
+    }
+}
+
+fn out(len: usize) -> String {
+    assert_eq!(len, cw_out_len());
+    String::from_utf8(unsafe { std::slice::from_raw_parts(cw_out_ptr(), len) }.to_vec()).unwrap()
+}
+
+fn new(text: &str) -> u32 {
+    let s = S::new(text);
+    unsafe { cw_sim_new(s.0, s.1) }
+}
+
+fn row(h: u32) -> Vec<f64> {
+    let p = cw_sim_row(h);
+    unsafe { std::slice::from_raw_parts(p, cw_sim_row_len(h)) }.to_vec()
+}
+
+#[test]
+fn a_walker_through_the_exports_equals_the_library() {
+    let h = new(FLAT);
+    assert!(h > 0);
+    assert_eq!(cw_sim_is_walker(h), 1);
+    let cols = out(cw_sim_columns(h));
+    let mut sim = cpgwalk::Sim::from_toml(FLAT).unwrap();
+    assert_eq!(cols, sim.columns().join(","));
+    assert_eq!(cw_sim_dt(h), 0.001);
+    assert_eq!(cw_sim_sample_every(h), 5);
+    assert_eq!(cw_sim_step(h, 1500), 0);
+    sim.step(1500);
+    let (t, c) = (S::new("hips"), S::new("c"));
+    assert_eq!(unsafe { cw_sim_set(h, t.0, t.1, c.0, c.1, 1.3) }, 0);
+    sim.set("hips", "c", 1.3).unwrap();
+    let p = S::new("*");
+    assert_eq!(unsafe { cw_sim_push(h, p.0, p.1, 0.5, 0.2) }, 0);
+    sim.push("*", 0.5, 0.2).unwrap();
+    cw_sim_step(h, 2500);
+    sim.step(2500);
+    let mut want = Vec::new();
+    sim.row(&mut want);
+    assert_eq!(row(h), want);
+    assert_eq!(cw_sim_steps(h), 4000.0);
+    assert_eq!(cw_sim_t(h), sim.t());
+    let lh = S::new("LH");
+    assert_eq!(unsafe { cw_sim_get(h, lh.0, lh.1, c.0, c.1) }, 1.3);
+    let st = unsafe { std::slice::from_raw_parts(cw_sim_stats(h), 4) };
+    let g = sim.gait_stats();
+    assert_eq!(st, [g.steps as f64, g.step_length, g.cadence, g.speed]);
+    assert!(cw_sim_head_radius(h) > 0.05);
+    let ph = cw_sim_phase(h);
+    assert!((ph - 180.0).abs() < 3.0, "legs in anti-phase: {ph}");
+    assert_eq!(cw_sim_terrain(h, 0), 1);
+    cw_sim_reset(h);
+    assert_eq!(cw_sim_t(h), 0.0);
+    cw_sim_free(h);
+    assert_eq!(cw_sim_step(h, 1), 1, "a freed handle is refused");
+}
+
+#[test]
+fn errors_come_back_as_readable_strings() {
+    assert_eq!(new("duration = 1.0\n[walker]\nc = 99.0\n"), 0);
+    let e = out(cw_out_len());
+    assert!(e.contains("walker.c") && e.contains("line 3"), "{e}");
+    let h = new(FLAT);
+    let (t, c) = (S::new("LX"), S::new("c"));
+    assert_eq!(unsafe { cw_sim_set(h, t.0, t.1, c.0, c.1, 1.0) }, 1);
+    let e = out(cw_out_len());
+    assert!(e.contains("LX") && e.contains("LH"), "{e}");
+    let k = S::new("k_f");
+    assert_eq!(unsafe { cw_sim_set_gait(h, k.0, k.1, 7.0) }, 1);
+    assert!(out(cw_out_len()).contains("walker.gait.k_f"));
+    let a = S::new("auto");
+    assert_eq!(unsafe { cw_sim_set_control(h, a.0, a.1) }, 0);
+    assert_eq!(cw_sim_is_auto(h), 1);
+    let tt = S::new("[terrain]\ncourse = [ { slope = 45.0, length = 1.0 } ]\n");
+    assert_eq!(unsafe { cw_sim_set_terrain(h, tt.0, tt.1) }, 1);
+    assert!(out(cw_out_len()).contains("terrain.course[0].slope"));
+    assert_eq!(cw_sim_fault(h), 0);
+    cw_sim_free(h);
+}
+
+#[test]
+fn terrain_outline_and_gait_values() {
+    let h = new(FLAT);
+    let tt =
+        S::new("[terrain]\ncourse = [ { flat = 2.0 }, { stairs = 2, rise = 0.15, run = 0.3 } ]\n");
+    assert_eq!(unsafe { cw_sim_set_terrain(h, tt.0, tt.1) }, 0);
+    let n = cw_sim_terrain(h, 1);
+    let pts = unsafe { std::slice::from_raw_parts(cw_sim_points_ptr(h), 2 * n) }.to_vec();
+    assert_eq!(n, 6, "{pts:?}");
+    assert_eq!(&pts[..4], &[0.0, 0.0, 2.0, 0.0]);
+    assert!((pts[5] - 0.15).abs() < 1e-12);
+    let k = S::new("k_f");
+    assert!(
+        unsafe { cw_sim_gait(h, k.0, k.1) }.is_nan(),
+        "default is not stated"
+    );
+    assert_eq!(unsafe { cw_sim_set_gait(h, k.0, k.1, 0.5) }, 0);
+    assert_eq!(unsafe { cw_sim_gait(h, k.0, k.1) }, 0.5);
+    cw_sim_free(h);
+}
+
+#[test]
+fn saved_spec_replays_the_session() {
+    // Live: 2 s, set c, 1 s more. Saved: the spec with duration 3 and a schedule entry.
+    let h = new(FLAT);
+    cw_sim_step(h, 2000);
+    let (t, c) = (S::new("*"), S::new("c"));
+    assert_eq!(unsafe { cw_sim_set(h, t.0, t.1, c.0, c.1, 1.4) }, 0);
+    cw_sim_step(h, 1000);
+    let toml = out(cw_sim_spec_toml(h, 3.0))
+        + "\n[[schedule]]\nat = 2.0\ntarget = \"*\"\nset = { c = 1.4 }\n";
+    let h2 = new(&toml);
+    assert!(h2 > 0, "{}", out(cw_out_len()));
+    cw_sim_step(h2, 3000);
+    assert_eq!(row(h), row(h2));
+    // A schedule change after the session's end is dropped (it never acted).
+    let h3 = new(
+        "duration = 12.0\n[walker]\n[[schedule]]\nat = 6.0\ntarget = \"*\"\nset = { c = 1.2 }\n",
+    );
+    let text = out(cw_sim_spec_toml(h3, 4.0));
+    assert!(
+        !text.contains("schedule") && text.contains("duration = 4.0"),
+        "{text}"
+    );
+}
+
+#[test]
+fn crowd_steps_every_walker_like_a_lone_sim() {
+    let s = S::new(FLAT);
+    let h = unsafe { cw_crowd_new(s.0, s.1, 9, 0.8, 1.6, 4.0, 7.0) };
+    assert!(h > 0, "{}", out(cw_out_len()));
+    assert_eq!(cw_crowd_len(h), 9);
+    assert_eq!(cw_crowd_step(h, 2000), 0);
+    let poses = unsafe { std::slice::from_raw_parts(cw_crowd_poses(h), 9 * POSE_LEN) };
+    let hips = unsafe { std::slice::from_raw_parts(cw_crowd_hips(h), 9) };
+    for i in [0usize, 4, 8] {
+        let mut sim = cpgwalk::Sim::from_toml(FLAT).unwrap();
+        let (c, k) = crowd_values(i, 9, (0.8, 1.6), (4.0, 7.0));
+        sim.set("*", "c", c).unwrap();
+        sim.set("*", "k", k).unwrap();
+        sim.step(2000);
+        let mut r = Vec::new();
+        sim.row(&mut r);
+        assert_eq!(hips[i], r[1]);
+        assert_eq!(poses[i * POSE_LEN + 13], r[14] as f32, "head y");
+        assert_eq!(poses[i * POSE_LEN + 22], r[32] as f32, "contact_l");
+    }
+    assert_eq!(crowd_values(0, 9, (0.8, 1.6), (4.0, 7.0)), (0.8, 4.0));
+    assert_eq!(crowd_values(8, 9, (0.8, 1.6), (4.0, 7.0)).0, 1.6);
+    cw_crowd_free(h);
+    assert_eq!(unsafe { cw_crowd_new(s.0, s.1, 0, 1.0, 1.0, 5.0, 5.0) }, 0);
+    assert!(out(cw_out_len()).contains("1 to 2000"));
+}
