@@ -1,7 +1,8 @@
 //! Walker acceptance properties that hold today (flat ground, parameter monotonicity, slopes,
-//! a push, left/right uneven footing, stairs up at the stair values, riser hits reported).
-//! The paper's stair values, stairs down and the automatic controller on the mixed course do
-//! not yet meet their acceptance and are not asserted here (see README, "Walker: status").
+//! a push, left/right uneven footing, stairs up at the stair values, riser hits reported,
+//! stairs down of several sizes). The paper's stair values, stairs up of other sizes and the
+//! automatic controller on the mixed course do not yet meet their acceptance and are not
+//! asserted here (see README, "Walker: status").
 
 use cpgwalk::walker_run::{run_walker, WalkerMetrics};
 use cpgwalk::Compiled;
@@ -240,5 +241,19 @@ fn stairs_down_are_descended_tread_by_tread() {
             assert!((s.y + 0.15 * tread.min(15.0)).abs() < 1e-9, "c = {c}: touchdown at ({}, {})", s.x, s.y);
         }
         eprintln!("stairs down c={c}: {treads} treads below the start, {} steps", m.steps.len());
+    }
+}
+
+#[test]
+fn auto_descends_stairs_of_other_sizes() {
+    for rise in [0.10, 0.15, 0.18] {
+        for run in [0.27, 0.30, 0.36] {
+            let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = -{rise}, run = {run} }}]\n"));
+            let label = format!("stairs down {rise} × {run}");
+            let bottom = m.steps.iter().map(|s| s.y).fold(0.0, f64::min);
+            assert!((bottom + 6.0 * rise).abs() < 1e-9, "{label}: reached {bottom} m");
+            assert_eq!(m.riser_hits, 0, "{label}");
+            assert!(m.max_penetration_m < 0.01 && m.max_backward_travel_m_per_step < 0.01 && !m.stalled, "{label}: pen {} back {} stalled {}", m.max_penetration_m, m.max_backward_travel_m_per_step, m.stalled);
+        }
     }
 }
