@@ -1,0 +1,72 @@
+// Live plots (uPlot) of the last seconds of trajectory rows: θ_out of the four PGs, joint
+// angles, and the phase lag RH behind LH. Values are copied from the core's rows.
+
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+
+export interface PlotSpec {
+  title: string;
+  unit: string;
+  /** Column names of the row, one series each (a name not in the row is skipped). */
+  columns: string[];
+  colors: string[];
+  range?: [number, number];
+}
+
+/** A fixed-length ring of samples drawn by one uPlot chart. */
+export class LivePlot {
+  readonly plot: uPlot;
+  private idx: number[];
+  private cap: number;
+  private t: number[] = [];
+  private ys: number[][];
+  private dirty = false;
+
+  constructor(el: HTMLElement, spec: PlotSpec, columns: string[], width: number, seconds: number, sampleRate: number) {
+    const present = spec.columns.map((c, i) => [c, i] as const).filter(([c]) => columns.includes(c));
+    this.idx = present.map(([c]) => columns.indexOf(c));
+    this.ys = present.map(() => []);
+    this.cap = Math.round(seconds * sampleRate);
+    const opts: uPlot.Options = {
+      title: `${spec.title} (${spec.unit})`,
+      width,
+      height: 150,
+      scales: { x: { time: false }, y: spec.range ? { range: spec.range } : { auto: true } },
+      legend: { show: true, live: false },
+      cursor: { show: false },
+      series: [{ label: 't (s)' }, ...present.map(([c, i]) => ({ label: c, stroke: spec.colors[i % spec.colors.length], width: 1.5, points: { show: false } }))],
+      axes: [{ size: 30 }, { size: 44 }],
+    };
+    this.plot = new uPlot(opts, [[], ...present.map(() => [])] as uPlot.AlignedData, el);
+  }
+
+  /** Adds one sample: `t` and the row it is read from (or, for a derived series, `values`). */
+  add(t: number, row: ArrayLike<number>): void {
+    this.t.push(t);
+    for (let j = 0; j < this.idx.length; j++) this.ys[j].push(row[this.idx[j]]);
+    if (this.t.length > this.cap) {
+      const drop = this.t.length - this.cap;
+      this.t.splice(0, drop);
+      for (const y of this.ys) y.splice(0, drop);
+    }
+    this.dirty = true;
+  }
+
+  clear(): void {
+    this.t = [];
+    this.ys = this.ys.map(() => []);
+    this.dirty = true;
+  }
+
+  redraw(): void {
+    if (!this.dirty) return;
+    this.dirty = false;
+    this.plot.setData([this.t, ...this.ys] as uPlot.AlignedData);
+  }
+
+  resize(width: number): void {
+    this.plot.setSize({ width, height: 150 });
+  }
+}
+
+export const PG_COLORS = ['#1c7ed6', '#e8590c', '#37b24d', '#ae3ec9'];

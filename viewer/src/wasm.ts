@@ -1,0 +1,266 @@
+// The cpgwalk core (bindings/wasm) loaded as plain WebAssembly: typed wrappers over its
+// `extern "C"` exports. No simulation logic here — every number comes from Rust.
+
+interface Exports {
+  memory: WebAssembly.Memory;
+  cw_alloc(len: number): number;
+  cw_free(ptr: number, len: number): void;
+  cw_out_ptr(): number;
+  cw_out_len(): number;
+  cw_sim_new(ptr: number, len: number): number;
+  cw_sim_free(h: number): void;
+  cw_sim_is_walker(h: number): number;
+  cw_sim_step(h: number, n: number): number;
+  cw_sim_reset(h: number): void;
+  cw_sim_t(h: number): number;
+  cw_sim_steps(h: number): number;
+  cw_sim_dt(h: number): number;
+  cw_sim_sample_every(h: number): number;
+  cw_sim_columns(h: number): number;
+  cw_sim_row(h: number): number;
+  cw_sim_row_len(h: number): number;
+  cw_sim_stats(h: number): number;
+  cw_sim_phase(h: number): number;
+  cw_sim_head_radius(h: number): number;
+  cw_sim_terrain(h: number, foot: number): number;
+  cw_sim_points_ptr(h: number): number;
+  cw_sim_set(h: number, tp: number, tl: number, pp: number, pl: number, v: number): number;
+  cw_sim_get(h: number, tp: number, tl: number, pp: number, pl: number): number;
+  cw_sim_push(h: number, tp: number, tl: number, v: number, d: number): number;
+  cw_sim_set_gait(h: number, kp: number, kl: number, v: number): number;
+  cw_sim_gait(h: number, kp: number, kl: number): number;
+  cw_sim_set_control(h: number, cp: number, cl: number): number;
+  cw_sim_is_auto(h: number): number;
+  cw_sim_set_terrain(h: number, tp: number, tl: number): number;
+  cw_sim_fault(h: number): number;
+  cw_sim_spec_toml(h: number, duration: number): number;
+  cw_crowd_new(p: number, l: number, n: number, c0: number, c1: number, k0: number, k1: number): number;
+  cw_crowd_free(h: number): void;
+  cw_crowd_step(h: number, n: number): number;
+  cw_crowd_poses(h: number): number;
+  cw_crowd_hips(h: number): number;
+  cw_crowd_len(h: number): number;
+  cw_crowd_set_terrain(h: number, tp: number, tl: number): number;
+}
+
+/** Values per walker in a crowd's pose buffer (bindings/wasm POSE_LEN). */
+export const POSE_LEN = 24;
+
+/** The loaded module: strings in and out of linear memory, typed-array views. */
+export class Core {
+  readonly x: Exports;
+  private enc = new TextEncoder();
+  private dec = new TextDecoder();
+
+  private constructor(instance: WebAssembly.Instance) {
+    this.x = instance.exports as unknown as Exports;
+  }
+
+  /** Instantiates the module from its bytes (Node, tests) or a fetch response (browser). */
+  static async load(source: BufferSource | Response | Promise<Response>): Promise<Core> {
+    const src = await source;
+    const bytes = src instanceof Response ? await src.arrayBuffer() : src;
+    const { instance } = await WebAssembly.instantiate(bytes, {});
+    return new Core(instance);
+  }
+
+  /** Calls `f` with a UTF-8 copy of `s` in linear memory, then frees it. */
+  str<T>(s: string, f: (ptr: number, len: number) => T): T {
+    const b = this.enc.encode(s);
+    const p = this.x.cw_alloc(b.length);
+    new Uint8Array(this.x.memory.buffer, p, b.length).set(b);
+    try {
+      return f(p, b.length);
+    } finally {
+      this.x.cw_free(p, b.length);
+    }
+  }
+
+  /** The string the last call left in the output buffer. */
+  out(len = this.x.cw_out_len()): string {
+    return this.dec.decode(new Uint8Array(this.x.memory.buffer, this.x.cw_out_ptr(), len).slice());
+  }
+
+  /** A fresh view (views detach when memory grows, so never keep one across calls). */
+  f64(ptr: number, len: number): Float64Array {
+    return new Float64Array(this.x.memory.buffer, ptr, len);
+  }
+
+  f32(ptr: number, len: number): Float32Array {
+    return new Float32Array(this.x.memory.buffer, ptr, len);
+  }
+
+  /** Throws the output buffer's message if `rc` is 1. */
+  check(rc: number): void {
+    if (rc !== 0) throw new Error(this.out());
+  }
+}
+
+/** Gait numbers over the last few touchdowns (Rust's `Sim::gait_stats`). */
+export interface GaitStats {
+  steps: number;
+  stepLength: number;
+  cadence: number;
+  speed: number;
+}
+
+/** One `cpgwalk::Sim`: a walker or a network, stepped and steered live. */
+export class Sim {
+  readonly core: Core;
+  readonly h: number;
+  readonly columns: string[];
+  readonly walker: boolean;
+  readonly dt: number;
+  readonly sampleEvery: number;
+  private freed = false;
+
+  /** Compiles scenario TOML; throws the core's message (with line numbers) on error. */
+  constructor(core: Core, toml: string) {
+    this.core = core;
+    const h = core.str(toml, (p, l) => core.x.cw_sim_new(p, l));
+    if (h === 0) throw new Error(core.out());
+    this.h = h;
+    this.columns = core.out(core.x.cw_sim_columns(h)).split(',');
+    this.walker = core.x.cw_sim_is_walker(h) === 1;
+    this.dt = core.x.cw_sim_dt(h);
+    this.sampleEvery = core.x.cw_sim_sample_every(h);
+  }
+
+  free(): void {
+    if (!this.freed) this.core.x.cw_sim_free(this.h);
+    this.freed = true;
+  }
+
+  /** Advances n steps; returns true if the state has become non-finite. */
+  step(n: number): boolean {
+    return this.core.x.cw_sim_step(this.h, n) === 1;
+  }
+
+  reset(): void {
+    this.core.x.cw_sim_reset(this.h);
+  }
+
+  get t(): number {
+    return this.core.x.cw_sim_t(this.h);
+  }
+
+  /** Steps taken since the start. */
+  get steps(): number {
+    return this.core.x.cw_sim_steps(this.h);
+  }
+
+  /** The current trajectory.csv row (a view: copy it to keep it). */
+  row(): Float64Array {
+    const p = this.core.x.cw_sim_row(this.h);
+    return this.core.f64(p, this.columns.length);
+  }
+
+  col(name: string): number {
+    const i = this.columns.indexOf(name);
+    if (i < 0) throw new Error(`no column ${name}`);
+    return i;
+  }
+
+  stats(): GaitStats {
+    const s = this.core.f64(this.core.x.cw_sim_stats(this.h), 4);
+    return { steps: s[0], stepLength: s[1], cadence: s[2], speed: s[3] };
+  }
+
+  /** Phase lag of RH behind LH, degrees (NaN until measured). */
+  phase(): number {
+    return this.core.x.cw_sim_phase(this.h);
+  }
+
+  get headRadius(): number {
+    return this.core.x.cw_sim_head_radius(this.h);
+  }
+
+  /** The ground outline under a foot (0 left, 1 right): x0, y0, x1, y1, … (a copy). */
+  terrain(foot: 0 | 1): Float64Array {
+    const n = this.core.x.cw_sim_terrain(this.h, foot);
+    return this.core.f64(this.core.x.cw_sim_points_ptr(this.h), 2 * n).slice();
+  }
+
+  set(target: string, param: string, value: number): void {
+    const c = this.core;
+    c.check(c.str(target, (tp, tl) => c.str(param, (pp, pl) => c.x.cw_sim_set(this.h, tp, tl, pp, pl, value))));
+  }
+
+  get(pg: string, param: string): number {
+    const c = this.core;
+    return c.str(pg, (tp, tl) => c.str(param, (pp, pl) => c.x.cw_sim_get(this.h, tp, tl, pp, pl)));
+  }
+
+  push(target: string, value: number, duration: number): void {
+    const c = this.core;
+    c.check(c.str(target, (p, l) => c.x.cw_sim_push(this.h, p, l, value, duration)));
+  }
+
+  setGait(key: string, value: number): void {
+    const c = this.core;
+    c.check(c.str(key, (p, l) => c.x.cw_sim_set_gait(this.h, p, l, value)));
+  }
+
+  /** A gait rule as the scenario states it, or NaN when left at its default. */
+  gait(key: string): number {
+    const c = this.core;
+    return c.str(key, (p, l) => c.x.cw_sim_gait(this.h, p, l));
+  }
+
+  setControl(control: 'manual' | 'auto'): void {
+    const c = this.core;
+    c.check(c.str(control, (p, l) => c.x.cw_sim_set_control(this.h, p, l)));
+  }
+
+  get auto(): boolean {
+    return this.core.x.cw_sim_is_auto(this.h) === 1;
+  }
+
+  setTerrain(toml: string): void {
+    const c = this.core;
+    c.check(c.str(toml, (p, l) => c.x.cw_sim_set_terrain(this.h, p, l)));
+  }
+
+  /** Why it stopped, or '' if it did not. */
+  fault(): string {
+    return this.core.out(this.core.x.cw_sim_fault(this.h));
+  }
+
+  /** The scenario as it stands, as TOML, with `duration` set (see cw_sim_spec_toml). */
+  specToml(duration: number): string {
+    return this.core.out(this.core.x.cw_sim_spec_toml(this.h, duration));
+  }
+}
+
+/** A batch of walkers stepped by one wasm call (crowd mode). */
+export class Crowd {
+  readonly core: Core;
+  readonly h: number;
+  readonly n: number;
+
+  constructor(core: Core, toml: string, n: number, c: [number, number], k: [number, number]) {
+    this.core = core;
+    const h = core.str(toml, (p, l) => core.x.cw_crowd_new(p, l, n, c[0], c[1], k[0], k[1]));
+    if (h === 0) throw new Error(core.out());
+    this.h = h;
+    this.n = core.x.cw_crowd_len(h);
+  }
+
+  /** Steps every walker n times; returns how many have faulted. */
+  step(n: number): number {
+    return this.core.x.cw_crowd_step(this.h, n);
+  }
+
+  /** POSE_LEN f32 per walker (a view: valid until the next call into the module). */
+  poses(): Float32Array {
+    return this.core.f32(this.core.x.cw_crowd_poses(this.h), this.n * POSE_LEN);
+  }
+
+  hips(): Float64Array {
+    return this.core.f64(this.core.x.cw_crowd_hips(this.h), this.n);
+  }
+
+  free(): void {
+    this.core.x.cw_crowd_free(this.h);
+  }
+}

@@ -1,0 +1,81 @@
+// The same scenario stepped by the core compiled to wasm (run here under Node) and by the native
+// `cpgwalk run` gives the same trajectory, bit for bit: every value of every sampled row.
+// Native numbers come from trajectory.csv, written in shortest round-trip form, so parsing them
+// gives back the exact f64 the native build computed.
+
+import { describe, expect, test, beforeAll } from 'vitest';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { Core, Sim } from '../../src/wasm';
+
+const ROOT = new URL('../../..', import.meta.url).pathname;
+const CLI = process.env.CPGWALK ?? join(ROOT, 'target/release/cpgwalk');
+const WASM = process.env.CPGWALK_WASM ?? join(ROOT, 'viewer/public/cpgwalk.wasm');
+
+let core: Core;
+beforeAll(async () => {
+  core = await Core.load(readFileSync(WASM));
+});
+
+function native(scenario: string): { columns: string[]; rows: number[][] } {
+  const dir = mkdtempSync(join(tmpdir(), 'cpgwalk-native-'));
+  try {
+    execFileSync(CLI, ['run', scenario, '--out', dir, '--quiet'], { stdio: ['ignore', 'ignore', 'inherit'] });
+    const lines = readFileSync(join(dir, 'trajectory.csv'), 'utf8').trimEnd().split('\n');
+    const columns = lines[0].split(',');
+    const rows = lines.slice(1).map((l) => l.split(',').map((v) => (v === 'l' ? 0 : v === 'r' ? 1 : Number(v))));
+    return { columns, rows };
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+/** The wasm run: the row at t = 0, then one every sample_every steps to the scenario's duration. */
+function wasm(text: string, nRows: number): { columns: string[]; rows: number[][] } {
+  const sim = new Sim(core, text);
+  const rows = [Array.from(sim.row())];
+  while (rows.length < nRows) {
+    sim.step(sim.sampleEvery);
+    rows.push(Array.from(sim.row()));
+  }
+  const columns = sim.columns;
+  sim.free();
+  return { columns, rows };
+}
+
+const SCENARIOS = [
+  'paper/fig08_flat_arms',
+  'paper/fig09_c_change',
+  'paper/fig13_uneven',
+  'paper/fig12_stairs',
+  'terrain/rough',
+  'terrain/mixed_course',
+  'paper/fig04_disturbance',
+  'networks/biped4',
+];
+
+describe('wasm under Node vs native cpgwalk run', () => {
+  for (const s of SCENARIOS) {
+    test(s, () => {
+      const file = join(ROOT, 'scenarios', `${s}.toml`);
+      const n = native(file);
+      const w = wasm(readFileSync(file, 'utf8'), n.rows.length);
+      expect(w.columns).toEqual(n.columns);
+      let diffs = 0, maxAbs = 0, values = 0;
+      for (let i = 0; i < n.rows.length; i++) {
+        for (let j = 0; j < n.columns.length; j++) {
+          const a = n.rows[i][j], b = w.rows[i][j];
+          values++;
+          if (!Object.is(a, b)) {
+            diffs++;
+            maxAbs = Math.max(maxAbs, Math.abs(a - b));
+          }
+        }
+      }
+      console.log(`${s}: ${n.rows.length} rows × ${n.columns.length} columns = ${values} values, ${diffs} differ (max |Δ| ${maxAbs})`);
+      expect(diffs, `max |Δ| ${maxAbs}`).toBe(0);
+    });
+  }
+});
