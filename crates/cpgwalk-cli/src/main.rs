@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+mod anim;
 mod bench;
 mod check;
 mod run;
@@ -39,6 +40,24 @@ enum Command {
         /// Walker scenarios: also write strobe.png.
         #[arg(long)]
         png: bool,
+        /// Walker scenarios: write the walk as BVH motion capture (Blender, MotionBuilder, …).
+        #[arg(long, value_name = "FILE")]
+        bvh: Option<PathBuf>,
+        /// Walker scenarios: write the walk as binary glTF 2.0 (Blender, Unity, Godot, …).
+        #[arg(long, value_name = "FILE")]
+        glb: Option<PathBuf>,
+        /// Walker scenarios: write an animated GIF of the walk.
+        #[arg(long, value_name = "FILE")]
+        gif: Option<PathBuf>,
+        /// Frame rate of the BVH/glTF animation (24, 30, 60 or 120), resampled from the run.
+        #[arg(long, default_value_t = 30, value_name = "N")]
+        fps: u32,
+        /// BVH/glTF: remove the root's forward travel (the character walks on the spot).
+        #[arg(long)]
+        in_place: bool,
+        /// BVH/glTF: length unit factor (1 = metres, 100 = centimetres).
+        #[arg(long, default_value_t = 1.0, value_name = "S")]
+        scale: f64,
     },
     /// Measure walker steps per second: one thread, and a batch across all cores.
     Bench {
@@ -92,8 +111,9 @@ fn main() -> ExitCode {
         }
     };
     let result = match cli.command {
-        Command::Run { scenario, out, quiet, strobe_interval, arms, png } => {
-            run::run(&scenario, &out, &run::Options { quiet, strobe: cpgwalk_export::strobe::StrobeOptions { interval: strobe_interval, arms, ..Default::default() }, png })
+        Command::Run { scenario, out, quiet, strobe_interval, arms, png, bvh, glb, gif, fps, in_place, scale } => {
+            let anim = anim::AnimOptions { bvh, glb, gif, fps, in_place, scale };
+            run::run(&scenario, &out, &run::Options { quiet, strobe: cpgwalk_export::strobe::StrobeOptions { interval: strobe_interval, arms, ..Default::default() }, png, anim })
         }
         Command::Check { scenario } => check::check(&scenario),
         Command::Bench { scenario, walkers, steps } => bench::bench(scenario.as_deref(), walkers, steps),

@@ -45,13 +45,19 @@ pub struct Options {
     pub quiet: bool,
     pub strobe: cpgwalk_export::strobe::StrobeOptions,
     pub png: bool,
+    /// `--bvh`, `--glb`, `--gif` and their settings.
+    pub anim: crate::anim::AnimOptions,
 }
 
 pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
     if !(opt.strobe.interval.is_finite() && opt.strobe.interval >= 0.001 && opt.strobe.interval <= 60.0) {
         return Err(Failure::input(format!("--strobe-interval = {}: must be from 0.001 to 60 s", opt.strobe.interval)));
     }
+    opt.anim.validate()?;
     let (_spec, compiled) = load(scenario)?;
+    if opt.anim.any() && matches!(compiled, cpgwalk::Compiled::Network(_)) {
+        return Err(Failure::input(format!("{}: {} need a walker scenario (a [walker] table); this is a network of oscillators", scenario.display(), opt.anim.names())));
+    }
     let render = |e: cpgwalk_export::ExportError| Failure::internal(e.to_string());
     let mut progress = Progress::new(compiled.net().n_steps);
     let (files, summary) = match &compiled {
@@ -67,7 +73,13 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
             (files, pg_summary(&metrics))
         }
         cpgwalk::Compiled::Walker(model) => {
-            let run = cpgwalk::walker_run::run_walker(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+            // The animations need every step; the other outputs get the ordinary sampled rows.
+            let full_rate = opt.anim.any().then(|| crate::anim::full_rate(model));
+            let run = cpgwalk::walker_run::run_walker(full_rate.as_ref().unwrap_or(model), |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+            let (run, anim_files) = match full_rate {
+                Some(_) => (crate::anim::thin(&run, model.net.sample_every), crate::anim::files(model, &run, &opt.anim)?),
+                None => (run, Vec::new()),
+            };
             let svg = cpgwalk_export::strobe::strobe(model, &run, &opt.strobe).map_err(render)?;
             let csv = cpgwalk_export::csv::table_labeled(&run.columns, &run.data, &[(cpgwalk::walker_run::STANCE_COLUMN, &cpgwalk::walker::FOOT_NAMES)]);
             let mut files = vec![
@@ -78,6 +90,7 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
                 files.push((out.join("strobe.png"), cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?));
             }
             files.push((out.join("strobe.svg"), svg.into_bytes()));
+            files.extend(anim_files);
             (files, walker_summary(&run.metrics))
         }
     };

@@ -37,11 +37,35 @@ fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
     path.with_file_name(format!(".{name}.{suffix}-{}", std::process::id()))
 }
 
+/// Creates `dir` and its missing parents, recording the ones it made (deepest last).
+fn create_dirs(dir: &Path, made: &mut Vec<PathBuf>) -> Result<(), ExportError> {
+    let missing: Vec<PathBuf> = dir.ancestors().take_while(|a| !a.as_os_str().is_empty() && !a.exists()).map(Path::to_path_buf).collect();
+    let result = fs::create_dir_all(dir).map_err(io(dir));
+    made.extend(missing.into_iter().rev().filter(|d| d.is_dir()));
+    result
+}
+
+/// Removes the directories `create_dirs` made, deepest first, if they are empty.
+fn remove_dirs(made: &[PathBuf]) {
+    for d in made.iter().rev() {
+        let _ = fs::remove_dir(d);
+    }
+}
+
 /// Writes every `(path, bytes)` atomically: parents are created, each file goes to a
 /// temporary name first, and all are moved into place only after all were written. If moving
-/// one fails, the ones already moved are put back: on error no new file is left behind and
-/// every existing file keeps its old content.
+/// one fails, the ones already moved are put back: on error no new file (nor a directory made
+/// for one) is left behind and every existing file keeps its old content.
 pub fn write_files(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ExportError> {
+    let mut made: Vec<PathBuf> = Vec::new();
+    let result = write_all(files, &mut made);
+    if result.is_err() {
+        remove_dirs(&made);
+    }
+    result
+}
+
+fn write_all(files: &[(PathBuf, Vec<u8>)], made: &mut Vec<PathBuf>) -> Result<(), ExportError> {
     let mut temps: Vec<PathBuf> = Vec::new();
     let written = (|| {
         for (path, bytes) in files {
@@ -49,7 +73,7 @@ pub fn write_files(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ExportError> {
                 return Err(ExportError::Io { path: path.clone(), source: std::io::Error::other("is a directory") });
             }
             if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                fs::create_dir_all(dir).map_err(io(dir))?;
+                create_dirs(dir, made)?;
             }
             let tmp = with_suffix(path, "tmp");
             let mut f = fs::File::create(&tmp).map_err(io(path))?;
@@ -135,6 +159,10 @@ mod tests {
         assert_eq!(fs::read(&ok).unwrap(), b"one");
         let leftovers: Vec<_> = fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().starts_with('.')).collect();
         assert!(leftovers.is_empty(), "{leftovers:?}");
+        // Directories made for a failed batch are removed again; ones that existed stay.
+        let deep = dir.join("made/deeper/c.txt");
+        assert!(write_files(&[(deep.clone(), b"c".to_vec()), (blocked.clone(), b"x".to_vec())]).is_err());
+        assert!(!dir.join("made").exists() && blocked.join("x").is_dir());
         // A successful batch replaces existing files and removes the set-aside old ones.
         let new = dir.join("new.txt");
         write_files(&[(new.clone(), b"n".to_vec()), (ok.clone(), b"three".to_vec())]).unwrap();

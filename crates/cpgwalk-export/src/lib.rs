@@ -5,9 +5,16 @@
 #![forbid(unsafe_code)]
 
 pub mod atomic;
+pub mod bvh;
+pub mod clip;
 pub mod csv;
+pub mod gif;
+pub mod gltf;
+pub mod gltf_mesh;
 pub mod json;
 pub mod png;
+pub mod quat;
+pub mod skeleton;
 pub mod strobe;
 pub mod svg;
 

@@ -1,0 +1,372 @@
+//! End-to-end tests of `cpgwalk run --bvh/--glb/--gif`: the glTF read back with an
+//! independent reader (the `gltf` crate, our own node-transform evaluation) matches the
+//! simulation's positions (a full-rate trajectory of the same scenario, interpolated at the
+//! frame times) within 1 cm at every frame for every paper walker scenario; the GIF
+//! decodes; the options' bad values and unwritable paths are exit code 2 with nothing
+//! written; outputs are deterministic and leave the ordinary outputs unchanged.
+//! (Blender's BVH import and the Khronos validator run in `make test-export`.)
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cpgwalk-export-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn cpgwalk(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cpgwalk")).args(args).output().unwrap()
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// The walker scenarios of scenarios/paper/ (those with a `[walker]` table).
+fn paper_walkers() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("scenarios/paper"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml") && std::fs::read_to_string(p).unwrap().lines().any(|l| l.trim() == "[walker]"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// The reference positions: the same scenario with `sample_rate = 1/dt`, so that its
+/// trajectory.csv has a row for every simulation step (the dynamics do not depend on the
+/// sampling; checked here: the ordinary run's rows are every n-th of these).
+fn full_rate_reference(scenario: &Path, ordinary_csv: &Path, dir: &Path) -> PathBuf {
+    let text = std::fs::read_to_string(scenario).unwrap();
+    let value = |key: &str| {
+        text.lines().find_map(|l| l.strip_prefix(key).and_then(|r| r.trim_start().strip_prefix('=')).map(|v| v.split('#').next().unwrap().trim().to_string()))
+    };
+    let dt: f64 = value("dt").expect("a dt line").parse().unwrap();
+    let rate = (1.0 / dt).round();
+    let every = (rate / value("sample_rate").map_or(200.0, |v| v.parse().unwrap())).round() as usize;
+    let body: String = text.lines().filter(|l| !l.starts_with("sample_rate")).map(|l| format!("{l}\n")).collect();
+    let copy = dir.join("full_rate.toml");
+    std::fs::write(&copy, format!("sample_rate = {rate}\n{body}")).unwrap();
+    let out = dir.join("full_rate");
+    let o = cpgwalk(&["run", s(&copy), "--out", s(&out), "--quiet"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = out.join("trajectory.csv");
+    let full = std::fs::read_to_string(&csv).unwrap();
+    let ordinary = std::fs::read_to_string(ordinary_csv).unwrap();
+    let thinned: Vec<&str> = full.lines().skip(1).step_by(every).collect();
+    assert!(ordinary.lines().skip(1).eq(thinned.iter().copied()), "the full-rate run differs from the ordinary one");
+    csv
+}
+
+/// trajectory.csv as columns of numbers (the `stance` labels are skipped).
+struct Trajectory(HashMap<String, Vec<f64>>);
+
+impl Trajectory {
+    fn read(path: &Path) -> Trajectory {
+        let text = std::fs::read_to_string(path).unwrap();
+        let mut lines = text.lines();
+        let names: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let mut cols: HashMap<String, Vec<f64>> = names.iter().map(|n| (n.to_string(), Vec::new())).collect();
+        for line in lines {
+            for (n, v) in names.iter().zip(line.split(',')) {
+                if let Ok(v) = v.parse() {
+                    cols.get_mut(*n).unwrap().push(v);
+                }
+            }
+        }
+        Trajectory(cols)
+    }
+
+    /// Column `name` linearly interpolated at time `t`.
+    fn at(&self, name: &str, t: f64) -> f64 {
+        let ts = &self.0["t"];
+        let v = &self.0[name];
+        let j = ts.partition_point(|&x| x <= t).clamp(1, ts.len() - 1) - 1;
+        let u = ((t - ts[j]) / (ts[j + 1] - ts[j])).clamp(0.0, 1.0);
+        v[j] + (v[j + 1] - v[j]) * u
+    }
+}
+
+// --- a small independent evaluation of glTF node transforms ---
+
+type M4 = [[f64; 4]; 4];
+
+fn trs(t: [f32; 3], r: [f32; 4], sc: [f32; 3]) -> M4 {
+    let [x, y, z, w] = r.map(f64::from);
+    let n = (x * x + y * y + z * z + w * w).sqrt();
+    let (x, y, z, w) = (x / n, y / n, z / n, w / n);
+    let rot = [
+        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
+        [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
+        [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
+    ];
+    let mut m = [[0.0; 4]; 4];
+    for i in 0..3 {
+        for j in 0..3 {
+            m[i][j] = rot[i][j] * sc[j] as f64;
+        }
+        m[i][3] = t[i] as f64;
+    }
+    m[3][3] = 1.0;
+    m
+}
+
+fn mul(a: &M4, b: &M4) -> M4 {
+    let mut m = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in 0..4 {
+            m[i][j] = (0..4).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    m
+}
+
+/// Per node: its animated translation/rotation keyframes (times, values), if any.
+#[derive(Default)]
+struct Tracks {
+    translation: Option<(Vec<f32>, Vec<[f32; 3]>)>,
+    rotation: Option<(Vec<f32>, Vec<[f32; 4]>)>,
+}
+
+fn key<const N: usize>(track: &Option<(Vec<f32>, Vec<[f32; N]>)>, frame: usize, t: f32) -> Option<[f32; N]> {
+    track.as_ref().map(|(times, vals)| {
+        assert!((times[frame] - t).abs() < 1e-6, "keyframe {frame} at {} s, expected {t}", times[frame]);
+        vals[frame]
+    })
+}
+
+/// World positions of every named node at every keyframe of the one animation, and the
+/// keyframe times.
+fn glb_world_positions(bytes: &[u8]) -> (Vec<f32>, HashMap<String, Vec<[f64; 3]>>) {
+    let doc = gltf::Gltf::from_slice(bytes).expect("a valid glb");
+    let blob = doc.blob.as_deref().expect("a BIN chunk");
+    let anims: Vec<_> = doc.animations().collect();
+    assert_eq!(anims.len(), 1, "one animation");
+    let mut tracks: HashMap<usize, Tracks> = HashMap::new();
+    let mut times: Vec<f32> = Vec::new();
+    for ch in anims[0].channels() {
+        assert_eq!(ch.sampler().interpolation(), gltf::animation::Interpolation::Linear);
+        let reader = ch.reader(|b| (b.index() == 0).then_some(blob));
+        let input: Vec<f32> = reader.read_inputs().unwrap().collect();
+        if times.is_empty() {
+            times = input.clone();
+        }
+        let tr = tracks.entry(ch.target().node().index()).or_default();
+        match reader.read_outputs().unwrap() {
+            gltf::animation::util::ReadOutputs::Translations(v) => tr.translation = Some((input, v.collect())),
+            gltf::animation::util::ReadOutputs::Rotations(v) => {
+                let q: Vec<[f32; 4]> = v.into_f32().collect();
+                for r in &q {
+                    let n = r.iter().map(|c| c * c).sum::<f32>().sqrt();
+                    assert!((n - 1.0).abs() < 1e-5, "rotation not a unit quaternion: {r:?}");
+                }
+                tr.rotation = Some((input, q));
+            }
+            other => panic!("unexpected channel {:?}", std::mem::discriminant(&other)),
+        }
+    }
+    let scene = doc.default_scene().or_else(|| doc.scenes().next()).unwrap();
+    let mut out: HashMap<String, Vec<[f64; 3]>> = HashMap::new();
+    for (f, &t) in times.iter().enumerate() {
+        let mut stack: Vec<(gltf::Node, M4)> =
+            scene.nodes().map(|n| (n, [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])).collect();
+        while let Some((node, parent)) = stack.pop() {
+            let (t0, r0, s0) = node.transform().decomposed();
+            let tr = tracks.get(&node.index());
+            let tt = tr.and_then(|x| key(&x.translation, f, t)).unwrap_or(t0);
+            let rr = tr.and_then(|x| key(&x.rotation, f, t)).unwrap_or(r0);
+            let world = mul(&parent, &trs(tt, rr, s0));
+            if let Some(name) = node.name() {
+                out.entry(name.to_string()).or_default().push([world[0][3], world[1][3], world[2][3]]);
+            }
+            stack.extend(node.children().map(|c| (c, world)));
+        }
+    }
+    (times, out)
+}
+
+/// The bones checked against trajectory points, with their constant lateral X (left = +X).
+const CHECKS: [(&str, &str, f64); 9] = [
+    ("Hips", "hip", 0.0),
+    ("LeftLeg", "knee_l", 0.09),
+    ("RightLeg", "knee_r", -0.09),
+    ("LeftFoot", "toe_l", 0.09),
+    ("RightFoot", "toe_r", -0.09),
+    ("Neck", "neck", 0.0),
+    ("Head", "head", 0.0),
+    ("LeftHand", "hand_l", 0.18),
+    ("RightHand", "hand_r", -0.18),
+];
+
+/// Largest distance (per axis, m) between the glb's joints and the trajectory.
+fn glb_fk_error(glb: &Path, csv: &Path, fps: f64, scale: f64, in_place: bool) -> (f64, usize) {
+    let (times, world) = glb_world_positions(&std::fs::read(glb).unwrap());
+    let sim = Trajectory::read(csv);
+    let t_end = *sim.0["t"].last().unwrap();
+    assert_eq!(times.len(), (t_end * fps + 1e-9).floor() as usize + 1, "one keyframe per frame");
+    let mut worst = 0.0f64;
+    for f in 0..times.len() {
+        let t = f as f64 / fps;
+        assert!((times[f] as f64 - t).abs() < 1e-5);
+        let dz = if in_place { sim.at("hip_x", t) } else { 0.0 };
+        for (bone, point, x) in CHECKS {
+            let p = world[bone][f];
+            let want = [x, sim.at(&format!("{point}_y"), t), sim.at(&format!("{point}_x"), t) - dz];
+            for k in 0..3 {
+                worst = worst.max((p[k] / scale - want[k]).abs());
+            }
+        }
+    }
+    (worst, times.len())
+}
+
+#[test]
+fn glb_matches_the_simulation_for_every_paper_walker() {
+    let walkers = paper_walkers();
+    assert!(walkers.len() >= 6, "{walkers:?}");
+    let dir = scratch("paper");
+    let mut report = Vec::new();
+    for sc in &walkers {
+        let name = sc.file_stem().unwrap().to_str().unwrap();
+        let out = dir.join(name);
+        let glb = out.join("walk.glb");
+        let o = cpgwalk(&["run", s(sc), "--out", s(&out), "--quiet", "--glb", s(&glb)]);
+        assert!(o.status.success(), "{name}: {}", String::from_utf8_lossy(&o.stderr));
+        let reference = full_rate_reference(sc, &out.join("trajectory.csv"), &out);
+        let (err, frames) = glb_fk_error(&glb, &reference, 30.0, 1.0, false);
+        report.push(format!("{name}: {frames} frames, max error {err:.2e} m"));
+        assert!(err < 0.01, "{name}: glTF joints {err} m from the simulation");
+    }
+    eprintln!("{}", report.join("\n"));
+}
+
+#[test]
+fn glb_in_place_scaled_at_120_fps() {
+    let dir = scratch("inplace");
+    let glb = dir.join("walk.glb");
+    let sc = root().join("scenarios/paper/fig11_slope_c15.toml");
+    let o = cpgwalk(&["run", s(&sc), "--out", s(&dir), "--quiet", "--glb", s(&glb), "--fps", "120", "--in-place", "--scale", "100"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let reference = full_rate_reference(&sc, &dir.join("trajectory.csv"), &dir);
+    let (err, frames) = glb_fk_error(&glb, &reference, 120.0, 100.0, true);
+    assert!(frames > 800 && err < 0.01, "{frames} frames, {err} m");
+    // In place really removes the travel: the root stays at Z = 0 while the walk goes uphill.
+    let (_, world) = glb_world_positions(&std::fs::read(&glb).unwrap());
+    assert!(world["Hips"].iter().all(|p| p[2].abs() < 1e-9 && p[0].abs() < 1e-9));
+    let ys: Vec<f64> = world["Hips"].iter().map(|p| p[1]).collect();
+    assert!(ys.last().unwrap() - ys[0] > 50.0, "the climb (cm) stays in the root's Y");
+}
+
+#[test]
+fn gif_decodes_to_a_moving_picture() {
+    let dir = scratch("gif");
+    let gif_path = dir.join("walk.gif");
+    let sc = root().join("scenarios/paper/fig08_flat_arms.toml");
+    let o = cpgwalk(&["run", s(&sc), "--out", s(&dir), "--quiet", "--gif", s(&gif_path), "--fps", "24"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut opts = gif::DecodeOptions::new();
+    opts.set_color_output(gif::ColorOutput::RGBA);
+    let mut dec = opts.read_info(std::fs::File::open(&gif_path).unwrap()).unwrap();
+    let (w, h) = (dec.width() as usize, dec.height() as usize);
+    assert!(w >= 320 && h >= 200, "{w}×{h}");
+    // Composite the frames (each stores the changed rectangle) and look at them.
+    let mut canvas = vec![0u8; w * h * 4];
+    let (mut frames, mut distinct, mut prev_hash, mut ink_min) = (0usize, 0usize, 0u64, usize::MAX);
+    while let Some(f) = dec.read_next_frame().unwrap() {
+        assert_eq!(f.delay, 4, "24 fps: 4 cs per frame");
+        for y in 0..f.height as usize {
+            for x in 0..f.width as usize {
+                let src = (y * f.width as usize + x) * 4;
+                let dst = ((y + f.top as usize) * w + x + f.left as usize) * 4;
+                canvas[dst..dst + 4].copy_from_slice(&f.buffer[src..src + 4]);
+            }
+        }
+        frames += 1;
+        // Pixels that are neither white nor the ground's grey: the body.
+        let ink = canvas.chunks(4).filter(|p| p[..3] != [255, 255, 255] && p[..3] != [204, 204, 204]).count();
+        ink_min = ink_min.min(ink);
+        let hash = canvas.iter().fold(1469598103934665603u64, |a, &b| (a ^ b as u64).wrapping_mul(1099511628211));
+        distinct += (hash != prev_hash) as usize;
+        prev_hash = hash;
+    }
+    assert_eq!(frames, 9 * 25 + 1, "9 s at 4 cs per frame");
+    assert!(ink_min > 1000, "every frame shows the body ({ink_min} px)");
+    assert!(distinct > frames * 9 / 10, "the picture moves ({distinct} of {frames} frames differ)");
+}
+
+#[test]
+fn animation_outputs_are_deterministic_and_leave_the_other_outputs_alone() {
+    let sc = root().join("scenarios/paper/fig13_uneven.toml");
+    let plain = scratch("plain");
+    assert!(cpgwalk(&["run", s(&sc), "--out", s(&plain), "--quiet"]).status.success());
+    let mut bytes = Vec::new();
+    for k in 0..2 {
+        let d = scratch(&format!("det{k}"));
+        let args = [
+            "run",
+            s(&sc),
+            "--out",
+            s(&d),
+            "--quiet",
+            "--bvh",
+            &format!("{}/a.bvh", s(&d)),
+            "--glb",
+            &format!("{}/a.glb", s(&d)),
+            "--gif",
+            &format!("{}/a.gif", s(&d)),
+        ];
+        let o = cpgwalk(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        bytes.push(["a.bvh", "a.glb", "a.gif", "trajectory.csv", "metrics.json", "strobe.svg"].map(|f| std::fs::read(d.join(f)).unwrap()));
+    }
+    assert!(bytes[0] == bytes[1], "same scenario, same bytes");
+    for (i, f) in ["trajectory.csv", "metrics.json", "strobe.svg"].iter().enumerate() {
+        assert!(bytes[0][3 + i] == std::fs::read(plain.join(f)).unwrap(), "{f} changed by the animation outputs");
+    }
+}
+
+#[test]
+fn bad_options_and_unwritable_paths_are_exit_2_with_nothing_written() {
+    let walker = root().join("scenarios/paper/fig08_flat_arms.toml");
+    let network = root().join("scenarios/paper/fig04_disturbance.toml");
+    let dir = scratch("bad");
+    let out = dir.join("out");
+    let bvh = dir.join("walk.bvh");
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (vec!["--bvh".into(), s(&bvh).into(), "--fps".into(), "25".into()], "--fps = 25"),
+        (vec!["--glb".into(), s(&bvh).into(), "--fps".into(), "abc".into()], "--fps"),
+        (vec!["--bvh".into(), s(&bvh).into(), "--scale".into(), "0".into()], "--scale = 0"),
+        (vec!["--bvh".into(), s(&bvh).into(), "--scale".into(), "NaN".into()], "--scale"),
+        // A file where a directory is needed: the BVH cannot be written, and neither is anything else.
+        (vec!["--bvh".into(), format!("{}/walk.bvh", s(&walker)), "--glb".into(), s(&dir.join("x.glb")).into()], "cannot write"),
+        (vec!["--gif".into(), "/proc/cpgwalk-no/walk.gif".into()], "cannot write"),
+    ];
+    for (extra, msg) in cases {
+        let mut args: Vec<String> = vec!["run".into(), s(&walker).into(), "--out".into(), s(&out).into(), "--quiet".into()];
+        args.extend(extra.clone());
+        let o = Command::new(env!("CARGO_BIN_EXE_cpgwalk")).args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(err.contains(msg), "{extra:?}: {err}");
+        assert!(!out.exists() && !bvh.exists() && !dir.join("x.glb").exists(), "{extra:?} left files behind");
+    }
+    let o = cpgwalk(&["run", s(&network), "--out", s(&out), "--bvh", s(&bvh)]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--bvh need a walker scenario"), "{err}");
+    assert!(!out.exists() && !bvh.exists());
+    // An existing file keeps its content when a later output of the same run fails.
+    std::fs::write(&bvh, "old").unwrap();
+    let o = cpgwalk(&["run", s(&walker), "--out", s(&out), "--quiet", "--bvh", s(&bvh), "--glb", "/proc/cpgwalk-no/x.glb"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&bvh).unwrap(), "old");
+    let leftovers: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).filter(|n| n.to_string_lossy().starts_with('.')).collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}

@@ -1,0 +1,128 @@
+//! Biovision Hierarchy (BVH) text of a walk: the [`Skeleton`] as `HIERARCHY`, the clip as
+//! `MOTION`.
+//!
+//! The root has six channels `Xposition Yposition Zposition Zrotation Xrotation Yrotation`,
+//! every other joint three, `Zrotation Xrotation Yrotation` (the rotation is
+//! `Rz·Rx·Ry`, Y applied first), in degrees; leaves end in an `End Site`. The root's `OFFSET`
+//! is zero, so its position channels are its world position however a reader combines the
+//! two. Numbers are plain decimals with six places (never exponents, never `-0`); the frame
+//! time has eight.
+
+use crate::clip::Clip;
+use crate::skeleton::Skeleton;
+use std::fmt::Write;
+
+/// BVH text of `clip` on `skeleton`.
+pub fn bvh(skeleton: &Skeleton, clip: &Clip) -> String {
+    let mut s = String::with_capacity(2048 + clip.frames.len() * skeleton.joints.len() * 33);
+    s.push_str("HIERARCHY\n");
+    write_joint(&mut s, skeleton, 0, 0);
+    let _ = writeln!(s, "MOTION\nFrames: {}\nFrame Time: {:.8}", clip.frames.len(), clip.frame_time);
+    for f in &clip.frames {
+        let pose = skeleton.pose(f);
+        let mut line = String::with_capacity(skeleton.joints.len() * 33);
+        for v in pose.root {
+            push_num(&mut line, v);
+        }
+        for q in &pose.local {
+            let (z, x, y) = q.to_euler_zxy();
+            for a in [z, x, y] {
+                push_num(&mut line, a.to_degrees());
+            }
+        }
+        s.push_str(line.trim_start());
+        s.push('\n');
+    }
+    s
+}
+
+/// Writes joint `i` and its subtree (children follow their parent in index order).
+fn write_joint(s: &mut String, sk: &Skeleton, i: usize, depth: usize) {
+    let j = &sk.joints[i];
+    let pad = "\t".repeat(depth);
+    let _ = writeln!(s, "{pad}{} {}", if j.parent.is_none() { "ROOT" } else { "JOINT" }, j.name);
+    let _ = writeln!(s, "{pad}{{");
+    let _ = writeln!(s, "{pad}\tOFFSET {}", triple(j.offset));
+    if j.parent.is_none() {
+        let _ = writeln!(s, "{pad}\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
+    } else {
+        let _ = writeln!(s, "{pad}\tCHANNELS 3 Zrotation Xrotation Yrotation");
+    }
+    let children: Vec<usize> = (i + 1..sk.joints.len()).filter(|&c| sk.joints[c].parent == Some(i)).collect();
+    for c in &children {
+        write_joint(s, sk, *c, depth + 1);
+    }
+    if children.is_empty() {
+        let end = j.end.unwrap_or([0.0; 3]);
+        let _ = writeln!(s, "{pad}\tEnd Site\n{pad}\t{{\n{pad}\t\tOFFSET {}\n{pad}\t}}", triple(end));
+    }
+    let _ = writeln!(s, "{pad}}}");
+}
+
+fn triple(v: [f64; 3]) -> String {
+    let mut s = String::new();
+    for x in v {
+        push_num(&mut s, x);
+    }
+    s.trim_start().to_string()
+}
+
+/// Appends ` v` with six decimals; a value that rounds to zero is written `0.000000`.
+fn push_num(s: &mut String, v: f64) {
+    let v = if v.abs() < 5e-7 { 0.0 } else { v };
+    let _ = write!(s, " {v:.6}");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::clip::Frame;
+    use crate::skeleton::SkeletonOptions;
+    use cpgwalk::body::{Angles, BodyParams};
+
+    fn clip() -> Clip {
+        let frames = (0..5)
+            .map(|i| {
+                let t = i as f64 / 30.0;
+                Frame { t, hip: [1.3 * t, 0.88], angles: Angles { hip: [0.3 - t, -0.2 + t], knee: [0.1, 0.6 * t], shoulder: [-0.2, 0.2], elbow: [0.3, 0.3] } }
+            })
+            .collect();
+        Clip { frame_time: 1.0 / 30.0, frames }
+    }
+
+    #[test]
+    fn structure_and_number_format() {
+        let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions::default());
+        let text = bvh(&sk, &clip());
+        assert!(text.starts_with(
+            "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0.000000 0.000000 0.000000\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+        ));
+        assert_eq!(text.matches("JOINT ").count(), 15);
+        assert_eq!(text.matches("End Site").count(), 5);
+        assert_eq!(text.matches('{').count(), text.matches('}').count());
+        assert!(text.contains("MOTION\nFrames: 5\nFrame Time: 0.03333333\n"));
+        let motion: Vec<&str> = text.split("Frame Time: 0.03333333\n").nth(1).unwrap().lines().collect();
+        assert_eq!(motion.len(), 5);
+        for line in &motion {
+            let vals: Vec<&str> = line.split(' ').collect();
+            assert_eq!(vals.len(), 6 + 3 * 15);
+            for v in vals {
+                assert!(!v.contains('e') && !v.contains('E') && v != "-0.000000", "{v}");
+                assert_eq!(v.split('.').nth(1).map(str::len), Some(6), "{v}");
+                v.parse::<f64>().unwrap();
+            }
+        }
+        // The root's world position: the hip, x → Z.
+        let last: Vec<f64> = motion[4].split(' ').map(|v| v.parse().unwrap()).collect();
+        assert_eq!(&last[..3], &[0.0, 0.88, 0.173333]);
+        // The left hip joint (first after the root) turns about X by minus the hip angle.
+        assert!((last[7] - (-(0.3 - 4.0 / 30.0f64).to_degrees())).abs() < 1e-6, "{}", last[7]);
+    }
+
+    #[test]
+    fn same_clip_same_bytes() {
+        let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions { scale: 100.0, in_place: true });
+        assert_eq!(bvh(&sk, &clip()), bvh(&sk, &clip()));
+        assert!(bvh(&sk, &clip()).contains("OFFSET 9.000000 0.000000 0.000000"));
+    }
+}

@@ -1,0 +1,208 @@
+//! An animated GIF of a walk: the body as a filled wireframe (left limbs blue, right limbs
+//! red, the far side lighter) on the terrain, with a camera that follows the hip and ground
+//! marks every 0.5 m so the travel shows.
+//!
+//! Frames are drawn with tiny-skia (through resvg) and mapped onto the fixed 6×6×6 colour
+//! cube, so no quantiser runs and the same clip gives the same bytes; each frame stores only
+//! the rectangle that changed since the previous one. GIF delays are whole centiseconds:
+//! [`delay_cs`] picks the one nearest the requested frame rate.
+
+use crate::clip::Clip;
+use crate::ExportError;
+use cpgwalk::body::Pose;
+use cpgwalk::terrain::Course;
+use cpgwalk::vec2::Vec2;
+use cpgwalk::walker::WalkerModel;
+use resvg::tiny_skia::{Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
+
+/// Picture options.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GifOptions {
+    /// Width, px. Default 480.
+    pub width: u16,
+    /// Height, px. Default 320.
+    pub height: u16,
+    /// Pixels per metre. Default 150.
+    pub pixels_per_metre: f64,
+}
+
+impl Default for GifOptions {
+    fn default() -> Self {
+        GifOptions { width: 480, height: 320, pixels_per_metre: 150.0 }
+    }
+}
+
+/// The GIF frame delay for a frame rate: `100 / fps` centiseconds, rounded, at least 2
+/// (browsers slow shorter delays down). 24 → 4, 30 → 3, 60 and 120 → 2.
+pub fn delay_cs(fps: u32) -> u16 {
+    ((100.0 / fps.max(1) as f64).round() as u16).max(2)
+}
+
+type Rgb = [u8; 3];
+const GROUND_FILL: Rgb = [204, 204, 204];
+const GROUND_LINE: Rgb = [102, 102, 102];
+const GROUND_RIGHT: Rgb = [153, 102, 51];
+const TORSO: Rgb = [51, 51, 51];
+const LIMB: [Rgb; 2] = [[0, 102, 204], [204, 51, 0]];
+const LIMB_FAR: [Rgb; 2] = [[153, 204, 255], [255, 153, 102]];
+
+/// Index of the nearest colour of the 6×6×6 cube.
+fn cube_index(r: u8, g: u8, b: u8) -> u8 {
+    let q = |v: u8| (v as u16 + 25) / 51;
+    (q(r) * 36 + q(g) * 6 + q(b)) as u8
+}
+
+fn palette() -> Vec<u8> {
+    let mut p = Vec::with_capacity(256 * 3);
+    for i in 0..256u16 {
+        let i = i.min(215);
+        p.extend([(i / 36) as u8 * 51, (i / 6 % 6) as u8 * 51, (i % 6) as u8 * 51]);
+    }
+    p
+}
+
+fn paint(c: Rgb) -> Paint<'static> {
+    let mut p = Paint::default();
+    p.set_color_rgba8(c[0], c[1], c[2], 255);
+    p.anti_alias = true;
+    p
+}
+
+/// Draws one pose with the camera centred on `(cx, cy)` (m).
+fn draw(pm: &mut Pixmap, m: &WalkerModel, pose: &Pose, cx: f64, cy: f64, opt: &GifOptions) {
+    let (w, h, k) = (opt.width as f64, opt.height as f64, opt.pixels_per_metre);
+    let px = |p: Vec2| (((p.x - cx) * k + w / 2.0) as f32, (h / 2.0 - (p.y - cy) * k) as f32);
+    let id = Transform::identity();
+    pm.fill(Color::WHITE);
+    let (x0, x1) = (cx - w / k, cx + w / k);
+    let courses: [&Course; 2] = [&m.terrain.left, &m.terrain.right];
+    let dual = m.terrain.left != m.terrain.right;
+    for (foot, c) in courses.iter().enumerate().take(if dual { 2 } else { 1 }) {
+        let mut pts = vec![Vec2::new(x0, c.height(x0))];
+        pts.extend(c.vertices_in(x0, x1));
+        pts.push(Vec2::new(x1, c.height(x1)));
+        let mut pb = PathBuilder::new();
+        let (sx, sy) = px(pts[0]);
+        pb.move_to(sx, sy);
+        for p in &pts[1..] {
+            let (x, y) = px(*p);
+            pb.line_to(x, y);
+        }
+        let line = pb.clone().finish();
+        if foot == 0 {
+            pb.line_to(px(Vec2::new(x1, 0.0)).0, h as f32 + 10.0);
+            pb.line_to(sx, h as f32 + 10.0);
+            pb.close();
+            if let Some(fill) = pb.finish() {
+                pm.fill_path(&fill, &paint(GROUND_FILL), FillRule::Winding, id, None);
+            }
+        }
+        let colour = if foot == 0 { GROUND_LINE } else { GROUND_RIGHT };
+        if let Some(line) = line {
+            pm.stroke_path(&line, &paint(colour), &Stroke { width: 2.0, ..Stroke::default() }, id, None);
+        }
+        // Marks every 0.5 m.
+        let mut pb = PathBuilder::new();
+        let mut x = (x0 / 0.5).ceil() * 0.5;
+        while x <= x1 {
+            let (mx, my) = px(Vec2::new(x, c.height(x)));
+            pb.move_to(mx, my);
+            pb.line_to(mx, my + 8.0);
+            x += 0.5;
+        }
+        if let Some(marks) = pb.finish() {
+            pm.stroke_path(&marks, &paint(colour), &Stroke { width: 2.0, ..Stroke::default() }, id, None);
+        }
+    }
+    let stroke = Stroke { width: 6.0, line_cap: LineCap::Round, line_join: LineJoin::Round, ..Stroke::default() };
+    let mut chain = |pts: &[Vec2], c: Rgb| {
+        let mut pb = PathBuilder::new();
+        let (x, y) = px(pts[0]);
+        pb.move_to(x, y);
+        for p in &pts[1..] {
+            let (x, y) = px(*p);
+            pb.line_to(x, y);
+        }
+        if let Some(path) = pb.finish() {
+            pm.stroke_path(&path, &paint(c), &stroke, id, None);
+        }
+    };
+    // Far side (right) first, then the torso, then the near side (left).
+    chain(&[pose.neck, pose.elbow[1], pose.hand[1]], LIMB_FAR[1]);
+    chain(&[pose.hip, pose.knee[1], pose.toe[1]], LIMB_FAR[1]);
+    chain(&[pose.hip, pose.neck, pose.head], TORSO);
+    chain(&[pose.hip, pose.knee[0], pose.toe[0]], LIMB[0]);
+    chain(&[pose.neck, pose.elbow[0], pose.hand[0]], LIMB[0]);
+    let (hx, hy) = px(pose.head);
+    if let Some(head) = PathBuilder::from_circle(hx, hy, (m.body.head_radius * k) as f32) {
+        pm.fill_path(&head, &paint(TORSO), FillRule::Winding, id, None);
+    }
+}
+
+/// GIF bytes of `clip` (its frame time should be `delay` centiseconds) for walker `m`.
+pub fn gif(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions) -> Result<Vec<u8>, ExportError> {
+    let err = |e: String| ExportError::Render { what: "GIF", message: e };
+    let (w, h) = (opt.width, opt.height);
+    if w < 16 || h < 16 || clip.frames.is_empty() {
+        return Err(err(format!("{w}×{h} px, {} frames: nothing to draw", clip.frames.len())));
+    }
+    let mut pm = Pixmap::new(w as u32, h as u32).ok_or_else(|| err("cannot allocate the picture".into()))?;
+    let mut out = Vec::new();
+    {
+        let mut enc = ::gif::Encoder::new(&mut out, w, h, &palette()).map_err(|e| err(e.to_string()))?;
+        enc.set_repeat(::gif::Repeat::Infinite).map_err(|e| err(e.to_string()))?;
+        let mut prev: Option<Vec<u8>> = None;
+        for f in &clip.frames {
+            let pose = Pose::from_angles(&m.body, Vec2::new(f.hip[0], f.hip[1]), &f.angles);
+            draw(&mut pm, m, &pose, f.hip[0], f.hip[1], opt);
+            let idx: Vec<u8> = pm.data().chunks_exact(4).map(|p| cube_index(p[0], p[1], p[2])).collect();
+            // The changed rectangle (the whole picture for the first frame).
+            let (mut l, mut t, mut r, mut b) = (0usize, 0usize, w as usize, h as usize);
+            if let Some(p) = &prev {
+                (l, t, r, b) = (w as usize, h as usize, 0, 0);
+                for (i, (a, c)) in idx.iter().zip(p).enumerate() {
+                    if a != c {
+                        let (x, y) = (i % w as usize, i / w as usize);
+                        (l, t, r, b) = (l.min(x), t.min(y), r.max(x + 1), b.max(y + 1));
+                    }
+                }
+                if r == 0 {
+                    (l, t, r, b) = (0, 0, 1, 1);
+                }
+            }
+            let mut buf = Vec::with_capacity((r - l) * (b - t));
+            for y in t..b {
+                buf.extend_from_slice(&idx[y * w as usize + l..y * w as usize + r]);
+            }
+            let frame = ::gif::Frame {
+                left: l as u16,
+                top: t as u16,
+                width: (r - l) as u16,
+                height: (b - t) as u16,
+                delay,
+                dispose: ::gif::DisposalMethod::Keep,
+                buffer: buf.into(),
+                ..::gif::Frame::default()
+            };
+            enc.write_frame(&frame).map_err(|e| err(e.to_string()))?;
+            prev = Some(idx);
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    const WHITE: Rgb = [255, 255, 255];
+
+    #[test]
+    fn delays_and_palette() {
+        assert_eq!([24, 30, 60, 120].map(delay_cs), [4, 3, 2, 2]);
+        let p = palette();
+        for c in [WHITE, GROUND_FILL, GROUND_LINE, GROUND_RIGHT, TORSO, LIMB[0], LIMB[1], LIMB_FAR[0], LIMB_FAR[1]] {
+            let i = cube_index(c[0], c[1], c[2]) as usize * 3;
+            assert_eq!(&p[i..i + 3], &c, "the drawing colours are exact palette entries");
+        }
+    }
+}

@@ -1,0 +1,245 @@
+//! The 3D humanoid skeleton the 2D walk is mapped onto, shared by the BVH and glTF writers.
+//!
+//! Axes: Y up, the character faces +Z, its left is +X (glTF's convention: right-handed,
+//! "+Z forward, −X right"); units are metres times [`SkeletonOptions::scale`]. The motion is
+//! sagittal: the simulation's x becomes Z, its y becomes Y, and every joint keeps a constant
+//! X (±[`HIP_HALF_WIDTH`] for the legs, ±[`SHOULDER_HALF_WIDTH`] for the arms, 0 otherwise).
+//!
+//! Rest pose: a standing T-pose — legs straight down, torso, neck and head straight up, arms
+//! straight out to the sides (left arm along +X), feet pointing forward (+Z) — with every
+//! joint's rest rotation the identity, so a joint's rest offset is also its direction in the
+//! world. The pelvis (`Hips`) is the root.
+
+use crate::clip::Frame;
+use crate::quat::Quat;
+use cpgwalk::body::BodyParams;
+use std::f64::consts::FRAC_PI_2;
+
+/// Half the distance between the hip joints, m (before scaling).
+pub const HIP_HALF_WIDTH: f64 = 0.09;
+/// Half the distance between the shoulder joints, m (before scaling).
+pub const SHOULDER_HALF_WIDTH: f64 = 0.18;
+/// Length of the display-only foot stub ahead of the toe (the `LeftFoot` end site), m.
+pub const FOOT_STUB: f64 = 0.10;
+/// Length of the display-only hand stub (the `LeftHand` end site), m.
+pub const HAND_STUB: f64 = 0.08;
+
+/// Joint indices, parents before children (the depth-first order of the BVH hierarchy).
+pub mod joint {
+    #![allow(missing_docs)]
+    pub const HIPS: usize = 0;
+    pub const LEFT_UP_LEG: usize = 1;
+    pub const LEFT_LEG: usize = 2;
+    pub const LEFT_FOOT: usize = 3;
+    pub const RIGHT_UP_LEG: usize = 4;
+    pub const RIGHT_LEG: usize = 5;
+    pub const RIGHT_FOOT: usize = 6;
+    pub const SPINE: usize = 7;
+    pub const NECK: usize = 8;
+    pub const HEAD: usize = 9;
+    pub const LEFT_ARM: usize = 10;
+    pub const LEFT_FORE_ARM: usize = 11;
+    pub const LEFT_HAND: usize = 12;
+    pub const RIGHT_ARM: usize = 13;
+    pub const RIGHT_FORE_ARM: usize = 14;
+    pub const RIGHT_HAND: usize = 15;
+    /// Number of joints.
+    pub const COUNT: usize = 16;
+    /// Bone names, in index order.
+    pub const NAMES: [&str; COUNT] = [
+        "Hips",
+        "LeftUpLeg",
+        "LeftLeg",
+        "LeftFoot",
+        "RightUpLeg",
+        "RightLeg",
+        "RightFoot",
+        "Spine",
+        "Neck",
+        "Head",
+        "LeftArm",
+        "LeftForeArm",
+        "LeftHand",
+        "RightArm",
+        "RightForeArm",
+        "RightHand",
+    ];
+}
+
+/// How the walk is mapped onto the skeleton.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SkeletonOptions {
+    /// Length unit factor: 1 for metres (default), 100 for centimetres.
+    pub scale: f64,
+    /// Remove the forward travel of the root (the vertical bob stays), for game engines that
+    /// move the character themselves.
+    pub in_place: bool,
+}
+
+impl Default for SkeletonOptions {
+    fn default() -> Self {
+        SkeletonOptions { scale: 1.0, in_place: false }
+    }
+}
+
+/// One joint of the hierarchy.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Joint {
+    /// Conventional humanoid bone name (`Hips`, `LeftUpLeg`, …).
+    pub name: &'static str,
+    /// Parent joint index; `None` for the root.
+    pub parent: Option<usize>,
+    /// Rest position relative to the parent joint (scaled).
+    pub offset: [f64; 3],
+    /// For a leaf: where its bone ends, relative to the joint (scaled; BVH's `End Site`).
+    pub end: Option<[f64; 3]>,
+}
+
+/// The skeleton: joints in [`joint`] order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Skeleton {
+    /// The joints, parents before children.
+    pub joints: Vec<Joint>,
+    /// The options it was built with.
+    pub options: SkeletonOptions,
+}
+
+/// A posed skeleton: the root's position and every joint's rotation relative to its parent.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SkeletonPose {
+    /// Position of the root joint (`Hips`) in the world (scaled).
+    pub root: [f64; 3],
+    /// Local rotation of each joint (relative to its parent's frame), in [`joint`] order.
+    pub local: Vec<Quat>,
+}
+
+impl Skeleton {
+    /// The skeleton for a walker body: segment lengths from `body`, widths from the
+    /// constants of this module, all times `options.scale`.
+    pub fn new(body: &BodyParams, options: SkeletonOptions) -> Skeleton {
+        use joint::*;
+        let s = options.scale;
+        let v = |x: f64, y: f64, z: f64| [x * s, y * s, z * s];
+        let mut joints = [Joint { name: "", parent: None, offset: [0.0; 3], end: None }; COUNT];
+        let mut set = |i: usize, parent: Option<usize>, offset, end| joints[i] = Joint { name: NAMES[i], parent, offset, end };
+        set(HIPS, None, v(0.0, 0.0, 0.0), None);
+        set(SPINE, Some(HIPS), v(0.0, body.torso / 2.0, 0.0), None);
+        set(NECK, Some(SPINE), v(0.0, body.torso / 2.0, 0.0), None);
+        set(HEAD, Some(NECK), v(0.0, body.neck, 0.0), Some(v(0.0, body.head_radius, 0.0)));
+        for (up, arm, x) in [(LEFT_UP_LEG, LEFT_ARM, 1.0), (RIGHT_UP_LEG, RIGHT_ARM, -1.0)] {
+            set(up, Some(HIPS), v(x * HIP_HALF_WIDTH, 0.0, 0.0), None);
+            set(up + 1, Some(up), v(0.0, -body.thigh, 0.0), None);
+            set(up + 2, Some(up + 1), v(0.0, -body.shank, 0.0), Some(v(0.0, 0.0, FOOT_STUB)));
+            set(arm, Some(SPINE), v(x * SHOULDER_HALF_WIDTH, body.torso / 2.0, 0.0), None);
+            set(arm + 1, Some(arm), v(x * body.upper_arm, 0.0, 0.0), None);
+            set(arm + 2, Some(arm + 1), v(x * body.forearm, 0.0, 0.0), Some(v(x * HAND_STUB, 0.0, 0.0)));
+        }
+        Skeleton { joints: joints.to_vec(), options }
+    }
+
+    /// Rest positions of every joint in the world (root at the origin).
+    pub fn rest_positions(&self) -> Vec<[f64; 3]> {
+        let mut p: Vec<[f64; 3]> = Vec::with_capacity(self.joints.len());
+        for j in &self.joints {
+            let base = j.parent.map(|q| p[q]).unwrap_or([0.0; 3]);
+            p.push([base[0] + j.offset[0], base[1] + j.offset[1], base[2] + j.offset[2]]);
+        }
+        p
+    }
+
+    /// The pose of one frame. World rotations: legs turn about X by minus the sagittal angle
+    /// (so positive = forward, towards +Z); arms first turn down from the T-pose (about Z),
+    /// then swing about X; the feet stay level; torso, neck and head stay upright.
+    pub fn pose(&self, f: &Frame) -> SkeletonPose {
+        use joint::*;
+        let a = &f.angles;
+        let mut world = [Quat::IDENTITY; COUNT];
+        for s in 0..2 {
+            let (up, arm) = if s == 0 { (LEFT_UP_LEG, LEFT_ARM) } else { (RIGHT_UP_LEG, RIGHT_ARM) };
+            let down = Quat::z(if s == 0 { -FRAC_PI_2 } else { FRAC_PI_2 });
+            world[up] = Quat::x(-a.hip[s]);
+            world[up + 1] = Quat::x(-(a.hip[s] - a.knee[s]));
+            world[arm] = Quat::x(-a.shoulder[s]) * down;
+            world[arm + 1] = Quat::x(-(a.shoulder[s] + a.elbow[s])) * down;
+            world[arm + 2] = world[arm + 1];
+        }
+        let local = self.joints.iter().enumerate().map(|(i, j)| match j.parent {
+            Some(p) => world[p].inverse() * world[i],
+            None => world[i],
+        });
+        let sc = self.options.scale;
+        let z = if self.options.in_place { 0.0 } else { f.hip[0] * sc };
+        SkeletonPose { root: [0.0, f.hip[1] * sc, z], local: local.collect() }
+    }
+
+    /// World positions of every joint in a pose (forward kinematics).
+    pub fn world_positions(&self, pose: &SkeletonPose) -> Vec<[f64; 3]> {
+        let mut rot: Vec<Quat> = Vec::with_capacity(self.joints.len());
+        let mut pos: Vec<[f64; 3]> = Vec::with_capacity(self.joints.len());
+        for (i, j) in self.joints.iter().enumerate() {
+            let (r, p) = match j.parent {
+                None => (pose.local[i], pose.root),
+                Some(q) => {
+                    let o = rot[q].rotate(j.offset);
+                    (rot[q] * pose.local[i], [pos[q][0] + o[0], pos[q][1] + o[1], pos[q][2] + o[2]])
+                }
+            };
+            rot.push(r);
+            pos.push(p);
+        }
+        pos
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cpgwalk::body::{Angles, Pose};
+    use cpgwalk::vec2::Vec2;
+
+    #[test]
+    fn forward_kinematics_matches_the_2d_body() {
+        let body = BodyParams::default();
+        let angles = Angles { hip: [0.4, -0.3], knee: [0.2, 0.9], shoulder: [-0.35, 0.3], elbow: [0.5, 0.1] };
+        let hip = Vec2::new(2.5, 0.87);
+        let p2 = Pose::from_angles(&body, hip, &angles);
+        for scale in [1.0, 100.0] {
+            let sk = Skeleton::new(&body, SkeletonOptions { scale, in_place: false });
+            let w = sk.world_positions(&sk.pose(&Frame { t: 0.0, hip: [hip.x, hip.y], angles }));
+            let check = |j: usize, x: f64, q: Vec2| {
+                let want = [x * scale, q.y * scale, q.x * scale];
+                let err = (0..3).map(|k| (w[j][k] - want[k]).abs()).fold(0.0, f64::max);
+                assert!(err < 1e-9 * scale, "{} {:?} {:?}", sk.joints[j].name, w[j], want);
+            };
+            use joint::*;
+            check(HIPS, 0.0, p2.hip);
+            check(NECK, 0.0, p2.neck);
+            check(HEAD, 0.0, p2.head);
+            for (s, x, xs) in [(0, HIP_HALF_WIDTH, SHOULDER_HALF_WIDTH), (1, -HIP_HALF_WIDTH, -SHOULDER_HALF_WIDTH)] {
+                let (up, arm) = if s == 0 { (LEFT_UP_LEG, LEFT_ARM) } else { (RIGHT_UP_LEG, RIGHT_ARM) };
+                check(up + 1, x, p2.knee[s]);
+                check(up + 2, x, p2.toe[s]);
+                check(arm, xs, p2.neck);
+                check(arm + 1, xs, p2.elbow[s]);
+                check(arm + 2, xs, p2.hand[s]);
+            }
+        }
+    }
+
+    #[test]
+    fn names_are_the_conventional_ones_and_parents_come_first() {
+        let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions::default());
+        assert_eq!(sk.joints.len(), joint::COUNT);
+        let names: Vec<_> = sk.joints.iter().map(|j| j.name).collect();
+        assert_eq!(names[joint::LEFT_FOOT], "LeftFoot");
+        assert_eq!(names[joint::RIGHT_FORE_ARM], "RightForeArm");
+        assert_eq!(names, joint::NAMES);
+        for (i, j) in sk.joints.iter().enumerate() {
+            assert!(j.parent.map_or(i == 0, |p| p < i));
+        }
+        // In place: no forward travel.
+        let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions { scale: 1.0, in_place: true });
+        let pose = sk.pose(&Frame { t: 0.0, hip: [3.0, 0.9], angles: Angles::default() });
+        assert_eq!(pose.root, [0.0, 0.9, 0.0]);
+    }
+}
