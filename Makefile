@@ -5,7 +5,7 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
-.PHONY: demo test build bench check-scenarios docs-images clean
+.PHONY: demo test build bench check-scenarios docs-images clean test-export
 
 ## demo: run every paper and network scenario, write figures and metrics to out/
 demo: build
@@ -19,10 +19,17 @@ demo: build
 build:
 	$(CARGO) build --release -p cpgwalk-cli
 
+## test-export: Blender imports every paper walker's BVH and glTF export (FK within 1 cm), the
+## Khronos glTF validator reports no errors; one `test result:` line is appended to target/test.log
+test-export:
+	@mkdir -p target
+	@bash tests/export/run.sh --append-to target/test.log
+
 ## test: every test of the workspace (doc tests, unit, integration, CLI), then a total
 test:
 	@mkdir -p target
 	@set -o pipefail; ( $(CARGO) test --workspace --doc && $(CARGO) test --workspace --all-targets ) 2>&1 | tee target/test.log
+	@$(MAKE) --no-print-directory test-export || true
 	@awk '/^test result:/ { p += $$4; f += $$6 } END { printf "tests: %d passed, %d failed\n", p, f; exit (f > 0) }' target/test.log
 
 ## bench: criterion benchmarks (ns per PG-step)
