@@ -145,6 +145,14 @@ fn key<const N: usize>(track: &Option<(Vec<f32>, Vec<[f32; N]>)>, frame: usize, 
 /// World positions of every named node at every keyframe of the one animation, and the
 /// keyframe times.
 fn glb_world_positions(bytes: &[u8]) -> (Vec<f32>, HashMap<String, Vec<[f64; 3]>>) {
+    let (times, _, out) = glb_world(bytes);
+    (times, out)
+}
+
+/// Keyframe times; per keyframe the world matrix of every node (by index); per node name
+/// its world positions.
+#[allow(clippy::type_complexity)]
+fn glb_world(bytes: &[u8]) -> (Vec<f32>, Vec<HashMap<usize, M4>>, HashMap<String, Vec<[f64; 3]>>) {
     let doc = gltf::Gltf::from_slice(bytes).expect("a valid glb");
     let blob = doc.blob.as_deref().expect("a BIN chunk");
     let anims: Vec<_> = doc.animations().collect();
@@ -174,7 +182,9 @@ fn glb_world_positions(bytes: &[u8]) -> (Vec<f32>, HashMap<String, Vec<[f64; 3]>
     }
     let scene = doc.default_scene().or_else(|| doc.scenes().next()).unwrap();
     let mut out: HashMap<String, Vec<[f64; 3]>> = HashMap::new();
+    let mut matrices = Vec::with_capacity(times.len());
     for (f, &t) in times.iter().enumerate() {
+        let mut frame: HashMap<usize, M4> = HashMap::new();
         let mut stack: Vec<(gltf::Node, M4)> =
             scene.nodes().map(|n| (n, [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])).collect();
         while let Some((node, parent)) = stack.pop() {
@@ -186,10 +196,75 @@ fn glb_world_positions(bytes: &[u8]) -> (Vec<f32>, HashMap<String, Vec<[f64; 3]>
             if let Some(name) = node.name() {
                 out.entry(name.to_string()).or_default().push([world[0][3], world[1][3], world[2][3]]);
             }
+            frame.insert(node.index(), world);
             stack.extend(node.children().map(|c| (c, world)));
         }
+        matrices.push(frame);
     }
-    (times, out)
+    (times, matrices, out)
+}
+
+fn apply(m: &M4, v: [f64; 3]) -> [f64; 3] {
+    [0, 1, 2].map(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2] + m[i][3])
+}
+
+/// Skins the body at every keyframe (vertex = Σ weight · joint world · inverse bind · bind
+/// position) and returns the largest distance of a vertex from the joint it follows, and the
+/// largest change of that distance from the bind pose (0 for a rigid binding).
+fn skinned_body_spread(bytes: &[u8]) -> (f64, f64) {
+    let doc = gltf::Gltf::from_slice(bytes).unwrap();
+    let blob = doc.blob.as_deref().unwrap();
+    let (_, matrices, _) = glb_world(bytes);
+    let node = doc.nodes().find(|n| n.skin().is_some()).expect("a skinned mesh node");
+    let skin = node.skin().unwrap();
+    let joints: Vec<usize> = skin.joints().map(|j| j.index()).collect();
+    let ibm: Vec<M4> = skin
+        .reader(|b| (b.index() == 0).then_some(blob))
+        .read_inverse_bind_matrices()
+        .unwrap()
+        .map(|m| {
+            // Column-major [[f32; 4]; 4] → row-major M4.
+            let mut r = [[0.0; 4]; 4];
+            for (c, col) in m.iter().enumerate() {
+                for (i, v) in col.iter().enumerate() {
+                    r[i][c] = *v as f64;
+                }
+            }
+            r
+        })
+        .collect();
+    let (mut far, mut stretch) = (0.0f64, 0.0f64);
+    let mut vertices = 0;
+    for prim in node.mesh().unwrap().primitives() {
+        let r = prim.reader(|b| (b.index() == 0).then_some(blob));
+        let pos: Vec<[f32; 3]> = r.read_positions().unwrap().collect();
+        let jnt: Vec<[u16; 4]> = r.read_joints(0).unwrap().into_u16().collect();
+        let wgt: Vec<[f32; 4]> = r.read_weights(0).unwrap().into_f32().collect();
+        vertices += pos.len();
+        for i in 0..pos.len() {
+            let main = (0..4).max_by(|&a, &b| wgt[i][a].total_cmp(&wgt[i][b])).unwrap();
+            let bound = joints[jnt[i][main] as usize];
+            let bind = pos[i].map(f64::from);
+            let bind_joint = apply(&ibm[jnt[i][main] as usize], bind);
+            let bind_dist = bind_joint.iter().map(|c| c * c).sum::<f64>().sqrt();
+            for frame in &matrices {
+                let mut v = [0.0; 3];
+                for k in 0..4 {
+                    let m = mul(&frame[&joints[jnt[i][k] as usize]], &ibm[jnt[i][k] as usize]);
+                    let p = apply(&m, bind);
+                    for c in 0..3 {
+                        v[c] += wgt[i][k] as f64 * p[c];
+                    }
+                }
+                let j = &frame[&bound];
+                let d = (0..3).map(|c| (v[c] - j[c][3]).powi(2)).sum::<f64>().sqrt();
+                far = far.max(d);
+                stretch = stretch.max((d - bind_dist).abs());
+            }
+        }
+    }
+    assert!(vertices > 100, "{vertices} vertices");
+    (far, stretch)
 }
 
 /// The bones checked against trajectory points, with their constant lateral X (left = +X).
@@ -243,6 +318,10 @@ fn glb_matches_the_simulation_for_every_paper_walker() {
         let (err, frames) = glb_fk_error(&glb, &reference, 30.0, 1.0, false);
         report.push(format!("{name}: {frames} frames, max error {err:.2e} m"));
         assert!(err < 0.01, "{name}: glTF joints {err} m from the simulation");
+        // The body follows its skeleton: every box stays on its bone (the longest bone, the
+        // thigh, is 0.45 m; boxes are at most 0.12 m thick) and does not deform.
+        let (far, stretch) = skinned_body_spread(&std::fs::read(&glb).unwrap());
+        assert!(far < 0.6 && stretch < 1e-4, "{name}: skinned vertex {far} m from its joint, distance changed by {stretch} m");
     }
     eprintln!("{}", report.join("\n"));
 }

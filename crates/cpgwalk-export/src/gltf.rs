@@ -120,7 +120,7 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str) -> Vec<u8> {
     }
     nodes.push(json!({ "name": "Body", "mesh": 0, "skin": 0 }));
 
-    let primitives: Vec<Value> = body_meshes(skeleton).iter().enumerate().map(|(m, g)| primitive(&mut bin, g, m)).collect();
+    let primitives: Vec<Value> = body_meshes(skeleton, [0.0, leg_length, 0.0]).iter().enumerate().map(|(m, g)| primitive(&mut bin, g, m)).collect();
     // Inverse bind matrices: rest rotations are the identity, so each is a translation by
     // minus the joint's rest position (column-major), measured from the standing root.
     let ibm: Vec<f32> = rest

@@ -76,9 +76,10 @@ fn unit(a: [f64; 3]) -> [f64; 3] {
     scaled(a, 1.0 / n)
 }
 
-/// The three group meshes (left, right, centre) of the skeleton's rest pose.
-pub fn body_meshes(sk: &Skeleton) -> [GroupMesh; 3] {
-    let rest = sk.rest_positions();
+/// The three group meshes (left, right, centre) of the skeleton's rest pose with the root
+/// joint at `root` (the bind pose of the skin).
+pub fn body_meshes(sk: &Skeleton, root: [f64; 3]) -> [GroupMesh; 3] {
+    let rest: Vec<[f64; 3]> = sk.rest_positions().iter().map(|p| [p[0] + root[0], p[1] + root[1], p[2] + root[2]]).collect();
     let mut groups: [GroupMesh; 3] = Default::default();
     for bone in bones(sk) {
         let g = &mut groups[bone.group as usize];
@@ -117,7 +118,7 @@ mod tests {
     #[test]
     fn boxes_are_closed_and_face_outwards() {
         let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions::default());
-        let groups = body_meshes(&sk);
+        let groups = body_meshes(&sk, [0.0; 3]);
         let total: usize = groups.iter().map(|g| g.positions.len()).sum();
         assert_eq!(total, 18 * 24);
         for g in &groups {
