@@ -5,10 +5,17 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
-.PHONY: demo test build bench check-scenarios docs-images clean test-export
+.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export
 
-## demo: run every paper and network scenario, write figures and metrics to out/
-demo: build
+## demo: build the CLI, the core as wasm and the viewer, then serve the viewer at http://127.0.0.1:8080/
+demo: build viewer-build
+	@echo ""
+	@echo "cpgwalk viewer: http://127.0.0.1:8080/   (Ctrl-C stops it)"
+	@echo ""
+	@cd $(VIEWER) && npx vite preview --host 127.0.0.1 --port 8080 --strictPort
+
+## figures: run every paper and network scenario, write figures and metrics to out/
+figures: build
 	@for s in $(SCENARIOS); do \
 	  n=$$(basename $$s .toml); \
 	  $(CPGWALK) run $$s --out $(OUT)/$$n --quiet --png || exit $$?; \
@@ -18,6 +25,38 @@ demo: build
 
 build:
 	$(CARGO) build --release -p cpgwalk-cli
+
+## wasm: the core for the browser (bindings/wasm), copied to viewer/public/cpgwalk.wasm
+VIEWER := viewer
+WASM_OUT := target/wasm32-unknown-unknown/release/cpgwalk_wasm.wasm
+wasm:
+	@rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
+	CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_PROFILE_RELEASE_STRIP=true $(CARGO) build --release --target wasm32-unknown-unknown -p cpgwalk-wasm
+	@mkdir -p $(VIEWER)/public && cp $(WASM_OUT) $(VIEWER)/public/cpgwalk.wasm
+
+## viewer-deps: the viewer's npm packages, exactly as package-lock.json says (npm ci)
+viewer-deps: $(VIEWER)/node_modules/.package-lock.json
+$(VIEWER)/node_modules/.package-lock.json: $(VIEWER)/package-lock.json
+	cd $(VIEWER) && npm ci --no-audit --no-fund
+
+## viewer-build: type-check and bundle the viewer into viewer/dist
+viewer-build: wasm viewer-deps
+	cd $(VIEWER) && npx tsc --noEmit && npx vite build --logLevel warn
+
+## test-viewer: vitest unit tests, the wasm-vs-native determinism test and the end-to-end tests in
+## headless chromium; one `test result:` line per suite is appended to target/test.log
+VITEST_SUITES := unit:test/unit determinism:test/determinism e2e:--config=vitest.e2e.config.ts
+test-viewer: build viewer-build
+	@set -o pipefail; mkdir -p target; fail=0; \
+	for s in $(VITEST_SUITES); do \
+	  name=$${s%%:*}; args=$${s#*:}; rm -f target/vitest-$$name.json; \
+	  ( cd $(VIEWER) && npx vitest run $$args --reporter=default --reporter=json --outputFile.json=../target/vitest-$$name.json ) || fail=1; \
+	  node $(VIEWER)/test/summary.mjs target/vitest-$$name.json "viewer $$name (vitest)" | tee -a target/test.log || fail=1; \
+	done; exit $$fail
+
+## bench-viewer: frames per second in headless chromium with 1, 100 and 1000 walkers (not a test)
+bench-viewer: viewer-build
+	cd $(VIEWER) && npx vitest run --config vitest.bench.config.ts
 
 ## test-export: Blender imports every paper walker's BVH and glTF export (FK within 1 cm), the
 ## Khronos glTF validator reports no errors; one `test result:` line is appended to target/test.log
@@ -29,6 +68,7 @@ test-export:
 test:
 	@mkdir -p target
 	@set -o pipefail; ( $(CARGO) test --workspace --doc && $(CARGO) test --workspace --all-targets ) 2>&1 | tee target/test.log
+	@$(MAKE) --no-print-directory test-viewer || grep -q '(viewer ' target/test.log || echo "test result: FAILED. 0 passed; 1 failed; (viewer: make test-viewer failed before its tests ran)" | tee -a target/test.log
 	@$(MAKE) --no-print-directory test-export || true
 	@awk '/^test result:/ { p += $$4; f += $$6 } END { printf "tests: %d passed, %d failed\n", p, f; exit (f > 0) }' target/test.log
 

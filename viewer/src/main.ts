@@ -2,7 +2,8 @@
 // the controls. Every simulated number comes from the core; this file only routes them.
 
 import './style.css';
-import { Core, Crowd, POSE_LEN, Sim } from './wasm';
+import { Core, POSE_LEN, Sim } from './wasm';
+import { CrowdClient } from './crowd-client';
 import { Renderer, strobeColor, type Look } from './render';
 import { LivePlot, PG_COLORS } from './plots';
 import { PRESETS, DEFAULT_PRESET, preset } from './presets';
@@ -89,6 +90,9 @@ const fmt = (v: number, d = 3) => (Number.isFinite(v) ? v.toFixed(d) : '–');
 
 // ------------------------------------------------------------------ the app
 
+/** Ghost poses kept in strobe mode (one every strobeDt = 0.1 s: the last 1.6 s). */
+const STROBE_POSES = 16;
+
 interface Ghost {
   pose: Float64Array;
   t: number;
@@ -100,7 +104,7 @@ class App {
   sim!: Sim;
   presetId = DEFAULT_PRESET;
   recorder!: SessionRecorder;
-  crowd: Crowd | null = null;
+  crowd: CrowdClient | null = null;
   crowdN = 100;
   crowdC: [number, number] = [0.8, 1.6];
   crowdK: [number, number] = [4, 7];
@@ -315,7 +319,7 @@ class App {
     this.state.speed = this.speed === 1 ? undefined : this.speed;
     this.state.look = this.look === 'wire' ? undefined : this.look;
     this.state.strobe = this.strobe || undefined;
-    this.state.crowd = this.crowd ? this.crowd.n : undefined;
+    this.state.crowd = this.crowd ? this.crowdN : undefined;
     const h = encodeHash(this.state);
     if (location.hash !== h) history.replaceState(null, '', h);
   }
@@ -348,15 +352,24 @@ class App {
   startCrowd(): void {
     const base = preset(this.presetId)?.toml ?? '';
     const text = this.terrainChoice.kind === 'preset' ? base : replaceTerrain(base, terrainToml(this.terrainChoice, START, this.bundled()));
-    let made: Crowd | null = null;
-    if (!this.attempt(() => (made = new Crowd(this.core, text, this.crowdN, this.crowdC, this.crowdK)))) return;
+    const client = new CrowdClient(this.core.module, text, this.crowdN, this.crowdC, this.crowdK);
+    client.onError = (m) => {
+      this.showError(m);
+      if (!client.ready && this.crowd === client) this.stopCrowd();
+    };
+    client.onReady = () => {
+      this.showError('');
+      this.syncControls();
+      this.updateHash();
+    };
     this.crowd?.free();
-    this.crowd = made;
+    this.crowd = client;
     this.acc = 0;
     const probe = new Sim(this.core, text);
     this.terrainPts = [probe.terrain(0), probe.terrain(1)];
     probe.free();
     this.r.cam.scale = 60;
+    document.getElementById('plots')!.hidden = true;
     this.syncControls();
     this.updateHash();
   }
@@ -365,6 +378,7 @@ class App {
     this.crowd?.free();
     this.crowd = null;
     this.r.cam.scale = 150;
+    document.getElementById('plots')!.hidden = false;
     if (this.sim) this.readTerrain();
     if (hash) this.updateHash();
     this.syncControls();
@@ -408,7 +422,7 @@ class App {
     const lastGhost = this.ghosts[this.ghosts.length - 1];
     if (!lastGhost || t - lastGhost.t >= this.strobeDt - 1e-9) {
       this.ghosts.push({ pose: row.slice(1, 23), t });
-      if (this.ghosts.length > 40) this.ghosts.shift();
+      if (this.ghosts.length > STROBE_POSES) this.ghosts.shift();
     }
   }
 
@@ -480,6 +494,11 @@ class App {
   drawCrowd(frameDt: number): void {
     const r = this.r, crowd = this.crowd!;
     const hips = crowd.hips();
+    if (!crowd.ready || hips.length === 0) {
+      r.grid();
+      document.getElementById('hud')!.textContent = `starting a crowd of ${this.crowdN} walkers…`;
+      return;
+    }
     let sum = 0;
     for (let i = 0; i < crowd.n; i++) sum += hips[i];
     const poses = crowd.poses();
@@ -499,10 +518,10 @@ class App {
     }
     const fps = this.fps();
     document.getElementById('hud')!.textContent =
-      `crowd: ${crowd.n} walkers   t = ${fmt(this.sim.t, 2)} s\n` +
+      `crowd: ${crowd.n} walkers   t = ${fmt(crowd.steps * this.sim.dt, 2)} s${crowd.dropped ? `  (${fmt(crowd.dropped * this.sim.dt, 1)} s behind real time)` : ''}\n` +
       `c ${this.crowdC[0]}–${this.crowdC[1]} (blue → red), k ${this.crowdK[0]}–${this.crowdK[1]}\n` +
       `hips from x = ${fmt(lo, 2)} to ${fmt(hi, 2)} m\n` +
-      `${fmt(fps, 0)} fps   sim ${fmt(mean(this.simMs), 1)} ms   draw ${fmt(mean(this.drawMs), 1)} ms`;
+      `${fmt(fps, 0)} fps   step (worker) ${fmt(mean(crowd.workerMs), 1)} ms   draw ${fmt(mean(this.drawMs), 1)} ms`;
   }
 
   hud(row: Float64Array): void {
@@ -749,6 +768,7 @@ class App {
 
   /** Shows the core's current values in the controls. */
   syncControls(): void {
+    if (!this.sim) return;
     const walker = this.sim?.walker ?? true;
     const auto = walker && this.sim?.auto;
     for (const { input, out, s } of this.inputs.values()) {

@@ -52,17 +52,21 @@ export class Core {
   private enc = new TextEncoder();
   private dec = new TextDecoder();
 
-  private constructor(instance: WebAssembly.Instance) {
+  private constructor(instance: WebAssembly.Instance, module: WebAssembly.Module) {
     this.x = instance.exports as unknown as Exports;
+    this.module = module;
   }
 
-  /** Instantiates the module from its bytes (Node, tests) or a fetch response (browser). */
-  static async load(source: BufferSource | Response | Promise<Response>): Promise<Core> {
+  /** Instantiates the module from its bytes (Node, tests), a fetch response (browser) or a compiled module (a worker). */
+  static async load(source: BufferSource | Response | Promise<Response> | WebAssembly.Module): Promise<Core> {
     const src = await source;
-    const bytes = src instanceof Response ? await src.arrayBuffer() : src;
-    const { instance } = await WebAssembly.instantiate(bytes, {});
-    return new Core(instance);
+    const module = src instanceof WebAssembly.Module ? src : await WebAssembly.compile(src instanceof Response ? await src.arrayBuffer() : src);
+    const instance = await WebAssembly.instantiate(module, {});
+    return new Core(instance, module);
   }
+
+  /** The compiled module (to start more instances, e.g. in a worker). */
+  readonly module: WebAssembly.Module;
 
   /** Calls `f` with a UTF-8 copy of `s` in linear memory, then frees it. */
   str<T>(s: string, f: (ptr: number, len: number) => T): T {

@@ -1,0 +1,271 @@
+// End to end: the built viewer in Debian's chromium (headless), driven by playwright-core.
+// State is read through the page's test hook `window.cpgwalk` (numbers straight from the core).
+
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import type { Page } from 'playwright-core';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import type { Server } from 'node:http';
+import { launch, serve, ROOT } from './harness';
+
+let server: Server;
+let url: string;
+let close: () => Promise<void>;
+let newPage: () => Promise<Page>;
+const problems: string[] = [];
+const SHOTS = join(ROOT, 'target', 'e2e');
+
+beforeAll(async () => {
+  ({ server, url } = await serve());
+  const b = await launch();
+  close = b.close;
+  newPage = async () => {
+    const page = await b.context.newPage();
+    page.on('console', (m) => {
+      if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
+    });
+    page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+    return page;
+  };
+  mkdirSync(SHOTS, { recursive: true });
+});
+
+afterAll(async () => {
+  await close?.();
+  server?.close();
+});
+
+async function open(hash = ''): Promise<Page> {
+  const page = await newPage();
+  await page.goto(url + hash);
+  await page.waitForFunction(() => (window as any).cpgwalk?.ready === true, null, { timeout: 30_000 });
+  return page;
+}
+
+type State = { t: number; steps: number; row: Record<string, number>; stats: { steps: number; stepLength: number; cadence: number; speed: number }; phase: number; fault: string; paused: boolean; crowd: number; preset: string; auto: boolean; exact: boolean };
+const state = (p: Page): Promise<State> => p.evaluate(() => (window as any).cpgwalk.state());
+const advance = (p: Page, n: number) => p.evaluate((k) => (window as any).cpgwalk.advance(k), n);
+const pause = (p: Page) => p.evaluate(() => (window as any).cpgwalk.pause(true));
+
+/** Sets a range input as a person dragging it would (an input event per change). */
+async function slide(p: Page, id: string, value: number): Promise<void> {
+  await p.evaluate(([i, v]) => {
+    const el = document.getElementById(i as string) as HTMLInputElement;
+    el.value = String(v);
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  }, [id, value] as const);
+}
+
+/** Distinct colours in a PNG, counted by drawing it into a canvas in the page. */
+async function colours(p: Page, png: Buffer): Promise<number> {
+  return p.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const x = c.getContext('2d')!;
+    x.drawImage(img, 0, 0);
+    const d = x.getImageData(0, 0, c.width, c.height).data;
+    const seen = new Set<number>();
+    for (let i = 0; i < d.length; i += 4 * 7) seen.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+    return seen.size;
+  }, png.toString('base64'));
+}
+
+describe('viewer in headless chromium', () => {
+  test('loads without console errors, the walker advances, the screenshot is not blank', async () => {
+    const page = await open();
+    const a = await state(page);
+    await page.waitForTimeout(1500);
+    const b = await state(page);
+    expect(b.t).toBeGreaterThan(a.t + 0.5);
+    expect(b.row.hip_x).toBeGreaterThan(a.row.hip_x + 0.3);
+    expect(b.fault).toBe('');
+    const png = await page.screenshot({ path: join(SHOTS, 'viewer.png') });
+    expect(png.length).toBeGreaterThan(20_000);
+    const canvasPng = await page.locator('#view').screenshot();
+    expect(await colours(page, canvasPng)).toBeGreaterThan(8);
+    expect(await page.locator('#error').isHidden()).toBe(true);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  test('raising c with the arrow keys lengthens the steps', async () => {
+    const page = await open();
+    await pause(page);
+    await advance(page, 5000);
+    const s1 = (await state(page)).stats;
+    expect(s1.steps).toBeGreaterThanOrEqual(6);
+    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    for (let i = 0; i < 8; i++) await page.keyboard.press('ArrowRight');
+    const mid = await state(page);
+    expect(mid.row['LH.c']).toBeCloseTo(1.4, 10);
+    expect(mid.row['RS.c']).toBeCloseTo(1.4, 10);
+    await advance(page, 5000);
+    const s2 = (await state(page)).stats;
+    expect(s2.stepLength).toBeGreaterThan(s1.stepLength * 1.1);
+    // ↑ raises k; space pauses/resumes.
+    await page.keyboard.press('ArrowUp');
+    expect((await state(page)).row['LH.k']).toBeCloseTo(5.5, 10);
+    await page.keyboard.press(' ');
+    expect((await state(page)).paused).toBe(false);
+    await page.close();
+  });
+
+  test('a push into the hips is recovered', async () => {
+    const page = await open();
+    await pause(page);
+    await advance(page, 4000);
+    const before = await state(page);
+    await page.fill('#push-value', '0.6');
+    await page.fill('#push-duration', '0.2');
+    await page.click('#push-plus');
+    await advance(page, 100);
+    expect((await state(page)).row['LH.f']).not.toBeCloseTo(before.row['LH.f'], 1);
+    await advance(page, 4000);
+    const after = await state(page);
+    expect(after.fault).toBe('');
+    expect(Math.abs(after.stats.stepLength - before.stats.stepLength) / before.stats.stepLength).toBeLessThan(0.05);
+    expect(Math.abs(after.phase - 180)).toBeLessThan(5);
+    await page.close();
+  });
+
+  test('a preset loads from the bundled scenario files (stairs up: it climbs)', async () => {
+    const page = await open();
+    await page.selectOption('#preset', 'terrain/stairs_up');
+    await pause(page);
+    const s = await state(page);
+    expect(s.preset).toBe('terrain/stairs_up');
+    expect(s.row['LH.c']).toBe(2);
+    expect(await page.evaluate(() => location.hash)).toContain('preset=terrain%2Fstairs_up');
+    await advance(page, 8000);
+    expect((await state(page)).row.hip_y).toBeGreaterThan(1.5);
+    await page.close();
+  });
+
+  test('terrain picked live: the character adapts while walking', async () => {
+    const page = await open();
+    await pause(page);
+    await advance(page, 2000);
+    const y0 = (await state(page)).row.hip_y;
+    await page.fill('#terrain-rise', '0.12');
+    await page.selectOption('#terrain-kind', 'stairs_up');
+    await advance(page, 9000);
+    const s = await state(page);
+    expect(s.fault).toBe('');
+    expect(s.row.hip_y).toBeGreaterThan(y0 + 0.5);
+    expect(s.exact).toBe(false);
+    await page.selectOption('#terrain-kind', 'uneven');
+    await advance(page, 3000);
+    expect((await state(page)).fault).toBe('');
+    await page.screenshot({ path: join(SHOTS, 'terrain.png') });
+    await page.close();
+  });
+
+  test('the URL hash round-trips parameters, terrain and view', async () => {
+    const page = await open();
+    await pause(page);
+    await slide(page, 'in-c', 1.25);
+    await slide(page, 'in-RH.b', 0.6);
+    await page.fill('#terrain-slope', '4');
+    await page.selectOption('#terrain-kind', 'slope');
+    await page.selectOption('#look', 'filled');
+    const hash = await page.evaluate(() => location.hash);
+    expect(hash).toContain('c=1.25');
+    expect(hash).toContain('RH.b=0.6');
+    expect(hash).toContain('terrain=slope&slope=4');
+    await page.close();
+    const again = await open(hash);
+    await pause(again);
+    const s = await state(again);
+    expect(s.row['LH.c']).toBe(1.25);
+    expect(s.row['RH.b']).toBe(0.6);
+    expect(s.row['LH.b']).toBe(1);
+    expect(await again.inputValue('#terrain-kind')).toBe('slope');
+    expect(await again.inputValue('#look')).toBe('filled');
+    expect(await again.evaluate(() => location.hash)).toBe(hash);
+    await advance(again, 6000);
+    expect((await state(again)).row.hip_y).toBeGreaterThan(0.95);
+    await again.close();
+  });
+
+  test('a saved session, replayed by cpgwalk run, is the same walk', async () => {
+    const page = await open();
+    await pause(page);
+    await page.click('#reset');
+    await advance(page, 1500);
+    await slide(page, 'in-c', 1.3);
+    await advance(page, 1237);
+    await slide(page, 'in-LH.b', 0.7);
+    await page.click('#push-plus');
+    await advance(page, 1500);
+    await page.keyboard.press('ArrowUp');
+    await advance(page, 763);
+    const [tomlDl] = await Promise.all([page.waitForEvent('download'), page.click('#save-toml')]);
+    const [csvDl] = await Promise.all([page.waitForEvent('download'), page.click('#save-csv')]);
+    const dir = mkdtempSync(join(tmpdir(), 'cpgwalk-session-'));
+    try {
+      const toml = join(dir, 'session.toml');
+      await tomlDl.saveAs(toml);
+      await csvDl.saveAs(join(dir, 'session.csv'));
+      const text = readFileSync(toml, 'utf8');
+      expect(text).toContain('duration = 5.0');
+      expect(text.match(/^\[\[schedule\]\]/gm)?.length).toBe(3);
+      expect(text).toContain('[[disturbance]]');
+      execFileSync(join(ROOT, 'target/release/cpgwalk'), ['run', toml, '--out', join(dir, 'out'), '--quiet'], { stdio: 'inherit' });
+      const parse = (f: string) => readFileSync(f, 'utf8').trimEnd().split('\n').map((l) => l.split(','));
+      const cli = parse(join(dir, 'out', 'trajectory.csv'));
+      const viewer = parse(join(dir, 'session.csv'));
+      expect(viewer[0]).toEqual(cli[0]);
+      expect(viewer.length).toBe(cli.length);
+      expect(viewer.length).toBe(1002); // header, t = 0, then every 5 ms to 5 s
+      let differ = 0;
+      for (let i = 1; i < cli.length; i++) for (let j = 0; j < cli[i].length; j++) if (!Object.is(Number(cli[i][j]), Number(viewer[i][j])) && cli[i][j] !== viewer[i][j]) differ++;
+      expect(differ).toBe(0);
+      writeFileSync(join(SHOTS, 'session.toml'), text);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+    await page.close();
+  });
+
+  test('errors from the core are shown; auto control owns c, k, b; single step and reset', async () => {
+    const page = await open();
+    await pause(page);
+    await slide(page, 'in-b', 5);
+    await page.evaluate(() => (window as any).cpgwalk.set('LH', 'b', 900));
+    await expect.poll(() => page.locator('#error').textContent()).toContain('unstable');
+    await page.click('#control-auto');
+    expect((await state(page)).auto).toBe(true);
+    expect(await page.locator('#in-c').isDisabled()).toBe(true);
+    const t0 = (await state(page)).t;
+    await page.click('#step');
+    expect((await state(page)).t).toBeCloseTo(t0 + 0.005, 12);
+    await page.click('#reset');
+    expect((await state(page)).t).toBe(0);
+    const tip = await page.getAttribute('#in-k', 'title');
+    expect(tip).toContain('N·m/rad');
+    await page.close();
+  });
+
+  test('crowd mode: many walkers stepped by one wasm call per frame', async () => {
+    const page = await open();
+    await page.fill('#crowd-n', '200');
+    await page.click('#crowd-start');
+    await page.waitForTimeout(1500);
+    const s = await state(page);
+    expect(s.crowd).toBe(200);
+    const perf = await page.evaluate(() => (window as any).cpgwalk.perf());
+    expect(perf.frames).toBeGreaterThan(20);
+    expect(await page.evaluate(() => location.hash)).toContain('crowd=200');
+    await page.screenshot({ path: join(SHOTS, 'crowd.png') });
+    await page.click('#crowd-stop');
+    expect((await state(page)).crowd).toBe(0);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+});
