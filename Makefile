@@ -31,7 +31,7 @@ VIEWER := viewer
 WASM_OUT := target/wasm32-unknown-unknown/release/cpgwalk_wasm.wasm
 wasm:
 	@rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
-	CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_PROFILE_RELEASE_STRIP=true $(CARGO) build --release --target wasm32-unknown-unknown -p cpgwalk-wasm
+	CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_PROFILE_RELEASE_STRIP=true CARGO_PROFILE_RELEASE_LTO=fat CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1 $(CARGO) build --release --target wasm32-unknown-unknown -p cpgwalk-wasm
 	@mkdir -p $(VIEWER)/public && cp $(WASM_OUT) $(VIEWER)/public/cpgwalk.wasm
 
 ## viewer-deps: the viewer's npm packages, exactly as package-lock.json says (npm ci)

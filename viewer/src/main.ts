@@ -489,6 +489,8 @@ class App {
     r.contacts(row, 1, this.colIdx.contact_l);
     this.hud(row);
     if (this.frames % 3 === 0) this.redrawPlots();
+    // Under auto control c, k and b move by themselves: keep their (disabled) sliders current.
+    if (this.frames % 15 === 0 && this.sim.auto) this.syncControls();
   }
 
   drawCrowd(frameDt: number): void {
