@@ -69,7 +69,7 @@ impl Clip {
             cols.push(data.chunks_exact(w).map(|row| row[c]).collect());
         }
         let t = &cols[0];
-        if t.len() < 2 || t.windows(2).any(|w| !(w[1] > w[0])) {
+        if t.len() < 2 || t.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
             return Err(ClipError::TooShort);
         }
         let (t0, t1) = (t[0], t[t.len() - 1]);

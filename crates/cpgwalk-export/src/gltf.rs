@@ -31,7 +31,7 @@ struct Bin {
 impl Bin {
     /// Appends a buffer view of `data` (4-byte aligned) and returns its index.
     fn view(&mut self, data: &[u8], target: Option<u32>) -> usize {
-        while self.bytes.len() % 4 != 0 {
+        while self.bytes.len() & 3 != 0 {
             self.bytes.push(0);
         }
         let mut v = json!({ "buffer": 0, "byteOffset": self.bytes.len(), "byteLength": data.len() });
@@ -153,7 +153,7 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str) -> Vec<u8> {
         .zip(COLOURS)
         .map(|(m, c)| json!({ "name": m, "pbrMetallicRoughness": { "baseColorFactor": c, "metallicFactor": 0.0, "roughnessFactor": 0.8 } }))
         .collect();
-    while bin.bytes.len() % 4 != 0 {
+    while bin.bytes.len() & 3 != 0 {
         bin.bytes.push(0);
     }
     let doc = json!({
@@ -175,7 +175,7 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str) -> Vec<u8> {
 /// The GLB container: 12-byte header, JSON chunk (space-padded), BIN chunk (zero-padded).
 fn container(json: &str, bin: &[u8]) -> Vec<u8> {
     let mut j = json.as_bytes().to_vec();
-    while j.len() % 4 != 0 {
+    while j.len() & 3 != 0 {
         j.push(b' ');
     }
     let total = 12 + 8 + j.len() + 8 + bin.len();

@@ -131,7 +131,7 @@ mod tests {
 
     #[test]
     fn euler_zxy_round_trips() {
-        for &(z, x, y) in &[(0.3, -0.4, 1.2), (-1.5707, 0.0, 0.7), (2.5, 1.2, -2.9), (0.0, 0.0, 0.0)] {
+        for &(z, x, y) in &[(0.3, -0.4, 1.2), (-1.2, 0.0, 0.7), (2.5, 1.2, -2.9), (0.0, 0.0, 0.0)] {
             let q = Quat::z(z) * Quat::x(x) * Quat::y(y);
             let (z2, x2, y2) = q.to_euler_zxy();
             let back = Quat::z(z2) * Quat::x(x2) * Quat::y(y2);

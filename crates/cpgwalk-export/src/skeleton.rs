@@ -26,22 +26,37 @@ pub const HAND_STUB: f64 = 0.08;
 
 /// Joint indices, parents before children (the depth-first order of the BVH hierarchy).
 pub mod joint {
-    #![allow(missing_docs)]
+    /// The pelvis, the root (the simulation's hip point).
     pub const HIPS: usize = 0;
+    /// Left hip joint.
     pub const LEFT_UP_LEG: usize = 1;
+    /// Left knee.
     pub const LEFT_LEG: usize = 2;
+    /// Left toe (the shank's end).
     pub const LEFT_FOOT: usize = 3;
+    /// Right hip joint.
     pub const RIGHT_UP_LEG: usize = 4;
+    /// Right knee.
     pub const RIGHT_LEG: usize = 5;
+    /// Right toe.
     pub const RIGHT_FOOT: usize = 6;
+    /// Mid-torso.
     pub const SPINE: usize = 7;
+    /// Top of the torso, at shoulder height.
     pub const NECK: usize = 8;
+    /// Head centre.
     pub const HEAD: usize = 9;
+    /// Left shoulder.
     pub const LEFT_ARM: usize = 10;
+    /// Left elbow.
     pub const LEFT_FORE_ARM: usize = 11;
+    /// Left hand (wrist).
     pub const LEFT_HAND: usize = 12;
+    /// Right shoulder.
     pub const RIGHT_ARM: usize = 13;
+    /// Right elbow.
     pub const RIGHT_FORE_ARM: usize = 14;
+    /// Right hand.
     pub const RIGHT_HAND: usize = 15;
     /// Number of joints.
     pub const COUNT: usize = 16;
