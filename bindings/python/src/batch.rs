@@ -1,0 +1,213 @@
+//! `cpgwalk.run` and `cpgwalk.batch`: whole runs in Rust, the GIL released, a batch on a rayon
+//! pool; progress reported and Ctrl-C honoured from the calling thread.
+
+use crate::result::{Output, RunResult};
+use crate::scenario::Scenario;
+use crate::RunError;
+use cpgwalk::Compiled;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyList;
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::mpsc;
+use std::sync::Arc;
+use std::time::Duration;
+
+/// Runs one compiled scenario to its end exactly as `cpgwalk run` does and returns what the CLI
+/// writes to `trajectory.csv` and `metrics.json`.
+fn run_compiled(c: &Compiled, progress: impl FnMut(u64, u64)) -> Result<Output, String> {
+    match c {
+        Compiled::Network(m) => {
+            let run = cpgwalk::run(m, progress).map_err(|e| e.to_string())?;
+            let metrics = cpgwalk::metrics::compute(m, &run);
+            let metrics_json = serde_json::to_string(&metrics).map_err(|e| e.to_string())?;
+            Ok(Output { columns: run.columns, data: run.data, metrics_json })
+        }
+        Compiled::Walker(m) => {
+            let run = cpgwalk::walker_run::run_walker(m, progress).map_err(|e| e.to_string())?;
+            let metrics_json = serde_json::to_string(&run.metrics).map_err(|e| e.to_string())?;
+            Ok(Output { columns: run.columns, data: run.data, metrics_json })
+        }
+    }
+}
+
+/// How to show progress.
+enum Progress {
+    None,
+    Bar(ProgressBar),
+    Callback(Py<PyAny>),
+}
+
+fn progress_from(py: Python<'_>, p: Option<&Bound<'_, PyAny>>, total: u64) -> PyResult<Progress> {
+    let Some(p) = p else { return Ok(Progress::None) };
+    if p.is_none() {
+        return Ok(Progress::None);
+    }
+    if p.is_instance_of::<pyo3::types::PyBool>() {
+        if !p.is_truthy()? {
+            return Ok(Progress::None);
+        }
+        let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {percent:>3}% {pos}/{len} steps, eta {eta}") {
+            bar.set_style(style);
+        }
+        return Ok(Progress::Bar(bar));
+    }
+    if p.is_callable() {
+        return Ok(Progress::Callback(p.clone().unbind()));
+    }
+    let _ = py;
+    Err(PyTypeError::new_err("progress must be True, False, None or a callable progress(done_steps, total_steps)"))
+}
+
+/// Runs `jobs` on `threads` threads (all cores if `None`) with the GIL released. The calling
+/// thread reports progress every 100 ms and checks for Ctrl-C (then no further run starts and
+/// `KeyboardInterrupt` is raised). Each entry is the run's output or its error message.
+fn run_jobs(py: Python<'_>, jobs: &[Arc<Compiled>], threads: Option<usize>, progress: &Progress) -> PyResult<Vec<Result<Output, String>>> {
+    let total: u64 = jobs.iter().map(|c| c.net().n_steps).sum();
+    let pool = match threads {
+        Some(n) if n == 0 || n > 1024 => return Err(PyValueError::new_err(format!("threads = {n}: must be from 1 to 1024 (or None for all cores)"))),
+        _ => rayon::ThreadPoolBuilder::new().num_threads(threads.unwrap_or(0)).build().map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?,
+    };
+    let done = AtomicU64::new(0);
+    let cancel = AtomicBool::new(false);
+    let one = |c: &Arc<Compiled>| -> Result<Output, String> {
+        if cancel.load(Ordering::Relaxed) {
+            return Err("cancelled".into());
+        }
+        let mut last = 0;
+        run_compiled(c, |d, _| {
+            done.fetch_add(d - last, Ordering::Relaxed);
+            last = d;
+        })
+    };
+    let outcome: Result<Vec<Result<Output, String>>, PyErr> = py.detach(|| {
+        let (tx, rx) = mpsc::channel();
+        std::thread::scope(|s| {
+            s.spawn(move || {
+                let r: Vec<Result<Output, String>> = if jobs.len() == 1 { vec![one(&jobs[0])] } else { pool.install(|| jobs.par_iter().map(one).collect()) };
+                let _ = tx.send(r);
+            });
+            let mut pending_err: Option<PyErr> = None;
+            loop {
+                match rx.recv_timeout(Duration::from_millis(100)) {
+                    Ok(r) => {
+                        return match pending_err {
+                            Some(e) => Err(e),
+                            None => Ok(r),
+                        }
+                    }
+                    Err(mpsc::RecvTimeoutError::Timeout) => {
+                        if pending_err.is_some() {
+                            continue;
+                        }
+                        let d = done.load(Ordering::Relaxed);
+                        if let Progress::Bar(b) = progress {
+                            b.set_position(d);
+                        }
+                        let r = Python::attach(|py| -> PyResult<()> {
+                            py.check_signals()?;
+                            if let Progress::Callback(cb) = progress {
+                                cb.bind(py).call1((d, total))?;
+                            }
+                            Ok(())
+                        });
+                        if let Err(e) = r {
+                            cancel.store(true, Ordering::Relaxed);
+                            pending_err = Some(e);
+                        }
+                    }
+                    // The worker panicked: the scope re-raises its panic.
+                    Err(mpsc::RecvTimeoutError::Disconnected) => return Ok(Vec::new()),
+                }
+            }
+        })
+    });
+    let results = outcome?;
+    match progress {
+        Progress::Bar(b) => b.finish_and_clear(),
+        Progress::Callback(cb) => {
+            cb.bind(py).call1((total, total))?;
+        }
+        Progress::None => {}
+    }
+    Ok(results)
+}
+
+fn scenarios_from(items: &Bound<'_, PyAny>) -> PyResult<Vec<Py<Scenario>>> {
+    let iter = items.try_iter().map_err(|_| PyTypeError::new_err("scenarios must be an iterable of cpgwalk.Scenario"))?;
+    let mut out = Vec::new();
+    for (i, item) in iter.enumerate() {
+        let item = item?;
+        let s = item.cast::<Scenario>().map_err(|_| {
+            let t = item.get_type().name().map(|n| n.to_string()).unwrap_or_default();
+            PyTypeError::new_err(format!("scenarios[{i}] is a {t}, not a cpgwalk.Scenario"))
+        })?;
+        out.push(s.clone().unbind());
+    }
+    Ok(out)
+}
+
+/// Runs a scenario to its end; the same numbers as the CLI's `trajectory.csv` and
+/// `metrics.json`. `progress`: `True` for a bar on stderr, or a callable
+/// `progress(done_steps, total_steps)`.
+#[pyfunction]
+#[pyo3(signature = (scenario, *, progress = None))]
+pub fn run(py: Python<'_>, scenario: &Bound<'_, PyAny>, progress: Option<&Bound<'_, PyAny>>) -> PyResult<RunResult> {
+    let s = scenario.cast::<Scenario>().map_err(|_| {
+        let t = scenario.get_type().name().map(|n| n.to_string()).unwrap_or_default();
+        PyTypeError::new_err(format!("run() needs a cpgwalk.Scenario, not a {t} (use Scenario.from_file, from_toml, from_dict or walker)"))
+    })?;
+    let job = s.get().compiled.clone();
+    let p = progress_from(py, progress, job.net().n_steps)?;
+    let mut r = run_jobs(py, &[job], Some(1), &p)?;
+    match r.pop() {
+        Some(Ok(out)) => RunResult::new(py, out, s.clone().unbind()),
+        Some(Err(e)) => Err(RunError::new_err(e)),
+        None => Err(pyo3::exceptions::PyRuntimeError::new_err("the run did not finish")),
+    }
+}
+
+/// Runs many scenarios in parallel (rayon, `threads` threads, all cores if `None`), the GIL
+/// released; results in the order given, each equal to `run(s)`. `errors="raise"` raises
+/// `RunError` for the first scenario (by index) that could not finish; `errors="return"` puts
+/// the `RunError` in its place instead.
+#[pyfunction]
+#[pyo3(signature = (scenarios, threads = None, *, progress = None, errors = "raise"))]
+pub fn batch<'py>(py: Python<'py>, scenarios: &Bound<'py, PyAny>, threads: Option<&Bound<'py, PyAny>>, progress: Option<&Bound<'py, PyAny>>, errors: &str) -> PyResult<Bound<'py, PyList>> {
+    let raise = match errors {
+        "raise" => true,
+        "return" => false,
+        other => return Err(PyValueError::new_err(format!("errors = {other:?}: must be \"raise\" or \"return\""))),
+    };
+    let threads = match threads {
+        None => None,
+        Some(t) if t.is_none() => None,
+        Some(t) => {
+            if t.is_instance_of::<pyo3::types::PyBool>() {
+                return Err(PyTypeError::new_err("threads must be an int from 1 to 1024 or None"));
+            }
+            let n: i64 = t.extract().map_err(|_| PyTypeError::new_err("threads must be an int from 1 to 1024 or None"))?;
+            if !(1..=1024).contains(&n) {
+                return Err(PyValueError::new_err(format!("threads = {n}: must be from 1 to 1024 (or None for all cores)")));
+            }
+            Some(n as usize)
+        }
+    };
+    let list = scenarios_from(scenarios)?;
+    let jobs: Vec<Arc<Compiled>> = list.iter().map(|s| s.get().compiled.clone()).collect();
+    let total: u64 = jobs.iter().map(|c| c.net().n_steps).sum();
+    let p = progress_from(py, progress, total)?;
+    let results = run_jobs(py, &jobs, threads, &p)?;
+    let out = PyList::empty(py);
+    for (i, (r, s)) in results.into_iter().zip(list).enumerate() {
+        match r {
+            Ok(o) => out.append(RunResult::new(py, o, s)?)?,
+            Err(e) if raise => return Err(RunError::new_err(format!("scenarios[{i}]: {e}"))),
+            Err(e) => out.append(RunError::new_err(format!("scenarios[{i}]: {e}")).value(py))?,
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,103 @@
+"""batch() equals running one by one, in order; sweep() is a grid of batch runs."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import cpgwalk
+from conftest import NETWORKS, WALKERS
+
+
+def same(a: cpgwalk.Result, b: cpgwalk.Result) -> bool:
+    return a.columns == b.columns and a.data.tobytes() == b.data.tobytes() and a.metrics == b.metrics
+
+
+@pytest.mark.parametrize("threads", [1, 2, None])
+def test_batch_equals_one_by_one(threads: int | None) -> None:
+    scenarios = [cpgwalk.Scenario.from_file(p) for p in (WALKERS[:4] + NETWORKS[:3])]
+    # Different parameters of one scenario too, so that an order mix-up would show.
+    base = cpgwalk.Scenario.walker(duration=4.0)
+    scenarios += [base.replace(c=c) for c in (0.9, 1.2, 1.5, 1.8)]
+    singles = [cpgwalk.run(s) for s in scenarios]
+    results = cpgwalk.batch(scenarios, threads)
+    assert len(results) == len(scenarios)
+    for s, a, b in zip(scenarios, singles, results):
+        assert same(a, b)
+        assert b.scenario == s
+    assert not same(results[-1], results[-2])
+
+
+def test_batch_accepts_any_iterable_and_empty() -> None:
+    base = cpgwalk.Scenario.walker(duration=1.0)
+    assert cpgwalk.batch([]) == []
+    assert len(cpgwalk.batch(base.replace(c=c) for c in (1.0, 1.1))) == 2
+
+
+def test_progress_callback_counts_steps() -> None:
+    base = cpgwalk.Scenario.walker(duration=3.0)
+    scenarios = [base.replace(c=c) for c in (1.0, 1.2, 1.4)]
+    seen: list[tuple[int, int]] = []
+    cpgwalk.batch(scenarios, 2, progress=lambda d, t: seen.append((d, t)))
+    total = sum(s.n_steps for s in scenarios)
+    assert seen[-1] == (total, total)
+    assert all(t == total for _, t in seen)
+    assert [d for d, _ in seen] == sorted(d for d, _ in seen)
+    # A bar on stderr (hidden when stderr is not a terminal) must not change the results.
+    assert same(cpgwalk.run(scenarios[0], progress=True), cpgwalk.run(scenarios[0]))
+
+
+def test_an_exception_in_the_progress_callback_stops_the_batch() -> None:
+    base = cpgwalk.Scenario.walker(duration=20.0)
+
+    def boom(done: int, total: int) -> None:
+        raise KeyError("stop")
+
+    # Called every 100 ms while running and once at the end: either way it must propagate.
+    with pytest.raises(KeyError):
+        cpgwalk.batch([base.replace(c=1.0 + i / 100) for i in range(8)], 1, progress=boom)
+
+
+def test_sweep_table_matches_single_runs() -> None:
+    base = cpgwalk.Scenario.walker(duration=6.0)
+    c = np.linspace(0.9, 1.5, 3)
+    table = cpgwalk.sweep(base, c=c, k=[5, 9], threads=2)
+    assert isinstance(table, dict)
+    n = len(c) * 2
+    assert list(table["c"]) == [0.9, 0.9, 1.2, 1.2, 1.5, 1.5]
+    assert list(table["k"]) == [5, 9] * 3
+    assert table["ok"].all() and table["error"] == [None] * n
+    for i in range(n):
+        m = cpgwalk.run(base.replace(c=float(table["c"][i]), k=int(table["k"][i]))).metrics
+        assert table["step_length_m"][i] == m["step_length_m"]
+        assert table["oscillators.LH.frequency_hz"][i] == m["oscillators"][0]["frequency_hz"]
+        assert table["stalled"][i] == m["stalled"]
+    assert table["stalled"].dtype == bool and table["riser_hits"].dtype == np.int64
+    # c scales the stride at equal cadence (the core's property; here just seen through).
+    assert table["step_length_m"][0] < table["step_length_m"][4]
+
+
+def test_sweep_over_a_network_grid() -> None:
+    net = cpgwalk.Scenario.from_toml('duration = 8.0\n[[oscillator]]\nname = "pg"\n')
+    table = cpgwalk.sweep(net, {"oscillator.*.joint.k": [2.0, 5.0, 10.0]})
+    f = table["oscillators.pg.frequency_hz"]
+    assert np.all(np.diff(f) > 0), f  # stiffer joint, faster rhythm
+
+
+def test_sweep_rejects_bad_grids() -> None:
+    base = cpgwalk.Scenario.walker(duration=1.0)
+    with pytest.raises(ValueError):
+        cpgwalk.sweep(base)
+    with pytest.raises(ValueError):
+        cpgwalk.sweep(base, c=[])
+    with pytest.raises(cpgwalk.ScenarioError):
+        cpgwalk.sweep(base, c=[1.0, 99.0])
+    with pytest.raises(TypeError):
+        cpgwalk.sweep("base", c=[1.0])  # type: ignore[arg-type]
+
+
+def test_sweep_frame() -> None:
+    pd = pytest.importorskip("pandas")
+    base = cpgwalk.Scenario.walker(duration=2.0)
+    df = cpgwalk.sweep(base, c=[1.0, 1.2], frame=True)
+    assert isinstance(df, pd.DataFrame) and len(df) == 2 and list(df["c"]) == [1.0, 1.2]
