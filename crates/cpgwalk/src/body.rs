@@ -23,7 +23,8 @@ pub struct BodyParams {
     pub upper_arm: f64,
     /// Forearm (elbow to hand), m. Default 0.28.
     pub forearm: f64,
-    /// Largest knee flexion, rad. Default 75° (1.309 rad).
+    /// Largest knee flexion, rad. Default 90° (1.571 rad): enough to lift the toe over a
+    /// 0.18 m riser from under the hip (with 75° only about half of such stairs were climbed).
     pub knee_max: f64,
     /// Hip angle range, rad: (most extended, most flexed). Default (−40°, +70°).
     pub hip_range: (f64, f64),
@@ -41,7 +42,7 @@ impl Default for BodyParams {
             head_radius: 0.11,
             upper_arm: 0.30,
             forearm: 0.28,
-            knee_max: 75f64.to_radians(),
+            knee_max: 90f64.to_radians(),
             hip_range: (-40f64.to_radians(), 70f64.to_radians()),
             elbow_max: 100f64.to_radians(),
         }

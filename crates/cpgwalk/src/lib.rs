@@ -46,6 +46,7 @@ pub mod scenario;
 mod schedule;
 pub mod spec;
 pub mod state;
+mod stairs;
 mod swing;
 pub mod terrain;
 pub mod vec2;

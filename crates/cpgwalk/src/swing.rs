@@ -11,8 +11,9 @@ use crate::walker::{WalkerModel, WalkerState};
 /// step before: whether it is clear (the toe at least `margin` above the ground, not run into
 /// a face since `prev_toe`, no ground vertex above the shank, no riser looming just ahead),
 /// whether a face (a riser, or a drop walked backward into) or the shank is the obstacle, and
-/// whether the toe touches the ground.
-pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64) -> Swing {
+/// whether the toe touches the ground. Risers beyond `horizon` do not loom (on stairs up the
+/// toe lands before the next riser: see `stairs.rs`).
+pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64, horizon: f64) -> Swing {
     let (knee, toe) = body.knee_toe(hip, phi, kappa);
     let (x0, x1) = (prev_toe.x.min(toe.x), prev_toe.x.max(toe.x));
     let forward = toe.x >= prev_toe.x;
@@ -27,7 +28,7 @@ pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f6
     // Anticipation: a riser just ahead of a toe moving forward must be cleared before the toe
     // gets there (people lift the foot over a step they see, they do not stub it first).
     let reach = ANTICIPATION + (toe.x - prev_toe.x).max(0.0) * ANTICIPATION_STEPS;
-    let looming = forward && course.faces_in(toe.x, toe.x + reach).any(|(x, _, top, rises)| rises && x > toe.x && toe.y < top + margin);
+    let looming = forward && course.faces_in(toe.x, (toe.x + reach).min(horizon)).any(|(x, _, top, rises)| rises && x > toe.x && toe.y < top + margin);
     let clear = above && !face && !shank && !looming;
     Swing { clear, hit: face || shank, touching: toe.y <= course.height(toe.x), toe }
 }
@@ -80,12 +81,12 @@ pub(crate) fn leg_ik(body: &BodyParams, d: Vec2) -> Option<(f64, f64)> {
 /// its toe stays where it was (two-link IK from the new hip position), and the blocked hip angle is fed back to its
 /// PG. What cannot be avoided even so is reported as penetration, never hidden. Returns
 /// whether the reflex cleared the ground.
-pub(crate) fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, prev_phi: f64, prev_toe: Vec2) -> bool {
+pub(crate) fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, prev_phi: f64, prev_toe: Vec2, horizon: f64) -> bool {
     let (body, gait) = (&m.body, &m.gait);
     let course = m.terrain.course(sw);
     let k0 = s.angles.knee[sw];
     let hip = s.hip;
-    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, gait.clearance).clear;
+    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, gait.clearance, horizon).clear;
     let steps = 24;
     let mut lo = k0;
     for i in 1..=steps {

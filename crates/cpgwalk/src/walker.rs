@@ -19,6 +19,7 @@ use crate::model::Model;
 use crate::oscillator::{OMEGA, THETA};
 use crate::state::State;
 use crate::terrain::Terrain;
+use crate::stairs::{step_up_ahead, swing_onto};
 use crate::swing::{check_swing, lift_swing_leg, Swing, LANDING_TOLERANCE, STEP_DOWN_MIN};
 use crate::vec2::Vec2;
 
@@ -351,7 +352,18 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
             }
         }
     }
-    let Swing { clear, hit, touching, mut toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0);
+    // Stairs up: the toe's path rises over the riser ahead and comes down on the tread.
+    let up = step_up_ahead(course, s.stance_toe);
+    let horizon = up.map_or(f64::INFINITY, |u| u.x + 1e-9);
+    if let Some(up) = up {
+        if let Some((phi, kappa)) = swing_onto(body, course, &up, s.hip, phi_sw, s.angles.knee[sw]) {
+            phi_sw = phi;
+            s.angles.knee[sw] = kappa;
+            s.knee_vel[sw] = 0.0;
+            s.net.y[sw][THETA] = phi - s.offset[sw];
+        }
+    }
+    let Swing { clear, hit, touching, mut toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon);
     s.angles.hip[sw] = phi_sw;
     // A foot lands only in front: ahead of the stance toe, and with its leg swung past the
     // stance leg (otherwise a toe grazing rising ground early in the swing would shuffle).
@@ -364,7 +376,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         // then does keeps it out; it is never drawn through).
         s.events.riser_contact = hit;
         let descending = toe.y < prev_toe.y;
-        let lifted = lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe);
+        let lifted = lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe, horizon);
         // A descending foot pressed into the ground ahead that no knee flexion can lift lands
         // (after half the minimum swing time): the ground decides. Only a foot that is really
         // on the ground lands (a blocked foot may be held in the air, against a riser).

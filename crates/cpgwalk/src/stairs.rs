@@ -1,0 +1,128 @@
+//! Stairs up: the swing toe's path over the next riser onto the next tread.
+//!
+//! The PG still sets the pace: the toe's forward position is the one its hip angle and the
+//! knee rule give. What the stairs change is the height: approaching the riser in front of
+//! the stance foot, the toe rises (a ramp) to clear its top by `clearance_up`, carries that
+//! height over the nosing, then comes down onto the tread; it never goes past the tread's far
+//! end (less a margin). The hip angle and knee flexion that put the toe there come from
+//! two-link inverse kinematics, and the hip angle is fed back to the PG as its joint angle,
+//! like every other ground constraint.
+
+use crate::body::BodyParams;
+use crate::swing::{leg_ik, STEP_DOWN_MIN};
+use crate::terrain::Course;
+use crate::vec2::Vec2;
+
+/// Height above the riser's top the toe keeps while crossing it, m.
+const CLEARANCE_UP: f64 = 0.04;
+/// Distance before the riser at which the toe has reached that height, m.
+const APPROACH: f64 = 0.12;
+/// Slope of the ramps up to that height and down onto the tread (rise over run).
+const RAMP: f64 = 1.2;
+/// The toe lands at least this far past the nosing and this far before the next face, m.
+const MARGIN: f64 = 0.05;
+/// How far ahead of the stance toe a riser counts as the next one, m.
+const LOOK: f64 = 1.2;
+
+/// The next step up ahead of the stance toe: the riser's x and top, and where the tread on
+/// top of it ends (the next face, or infinity).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct StepUp {
+    /// x of the riser, m.
+    pub x: f64,
+    /// Height of the tread on top, m.
+    pub top: f64,
+    /// x of the face that ends that tread, m.
+    pub end: f64,
+}
+
+/// The first riser (at least `STEP_DOWN_MIN` high) ahead of the stance toe.
+pub(crate) fn step_up_ahead(course: &Course, stance_toe: Vec2) -> Option<StepUp> {
+    let mut faces = course.faces_in(stance_toe.x + 1e-9, stance_toe.x + LOOK).filter(|f| f.2 - f.1 >= STEP_DOWN_MIN);
+    let (x, _, top, rises) = faces.next()?;
+    if !rises || top < stance_toe.y + STEP_DOWN_MIN {
+        return None;
+    }
+    let end = faces.next().map_or(f64::INFINITY, |f| f.0);
+    Some(StepUp { x, top, end })
+}
+
+/// The lowest height the toe may have at `x` on its way onto the step `up`.
+fn envelope(course: &Course, up: &StepUp, x: f64) -> f64 {
+    let peak = up.top + CLEARANCE_UP;
+    let rising = peak - RAMP * (up.x - APPROACH - x).max(0.0);
+    let falling = peak - RAMP * (x - up.x - MARGIN).max(0.0);
+    rising.min(falling).max(course.height(x))
+}
+
+/// Hip angle and knee flexion for the swing leg on its way onto the step `up`, given where
+/// the PG and the knee rule would put it (`phi`, `kappa` from `hip`). `None` when the PG's
+/// own toe is already high enough and short of the tread's end, or when no leg
+/// configuration within the joint ranges reaches the path without cutting the ground.
+pub(crate) fn swing_onto(body: &BodyParams, course: &Course, up: &StepUp, hip: Vec2, phi: f64, kappa: f64) -> Option<(f64, f64)> {
+    let natural = hip + body.leg(phi, kappa);
+    let x = natural.x.min(up.end - MARGIN);
+    // Past the nosing the toe comes down onto the tread along the ramp, whatever the PG's
+    // own toe height: it lands there rather than hovering on toward the next riser.
+    let y = if x >= up.x + MARGIN { envelope(course, up, x) } else { natural.y.max(envelope(course, up, x)) };
+    if x == natural.x && y == natural.y {
+        return None;
+    }
+    let (lo, hi) = body.hip_range;
+    let (p, k) = leg_ik(body, Vec2::new(x, y) - hip)?;
+    let (knee, toe) = body.knee_toe(hip, p, k);
+    let free = course.depth_under_segment(knee, toe) <= 1e-9 && knee.y > course.height(knee.x);
+    (k <= body.knee_max && p >= lo && p <= hi && free).then_some((p, k))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::terrain::Segment;
+
+    fn stairs() -> Course {
+        Course::from_segments(&[Segment::Flat { length: 1.0 }, Segment::Stairs { count: 3, rise: 0.15, run: 0.3 }])
+    }
+
+    #[test]
+    fn finds_the_next_riser_and_its_tread() {
+        let c = stairs();
+        let up = step_up_ahead(&c, Vec2::new(0.7, 0.0)).unwrap();
+        assert_eq!(up, StepUp { x: 1.0, top: 0.15, end: 1.3 });
+        // On the last tread there is no riser ahead.
+        assert!(step_up_ahead(&c, Vec2::new(1.7, 0.45)).is_none());
+        // Flat ground: none.
+        assert!(step_up_ahead(&Course::flat(), Vec2::new(0.0, 0.0)).is_none());
+    }
+
+    #[test]
+    fn envelope_clears_the_riser_and_comes_down_on_the_tread() {
+        let c = stairs();
+        let up = step_up_ahead(&c, Vec2::new(0.7, 0.0)).unwrap();
+        assert!(envelope(&c, &up, 1.0 - APPROACH) >= 0.15 + CLEARANCE_UP - 1e-12);
+        assert!(envelope(&c, &up, 1.0 + MARGIN) >= 0.15 + CLEARANCE_UP - 1e-12);
+        assert!((envelope(&c, &up, 1.2) - 0.15).abs() < 1e-12);
+        assert!((envelope(&c, &up, 0.3) - 0.0).abs() < 1e-12);
+        // Continuous: no jump anywhere the toe may go (up to the tread's end).
+        let mut prev = envelope(&c, &up, 0.0);
+        for i in 1..=((up.end - MARGIN) * 1000.0) as usize {
+            let e = envelope(&c, &up, i as f64 * 0.001);
+            assert!((e - prev).abs() <= RAMP * 0.001 + 1e-12, "jump at x = {}", i as f64 * 0.001);
+            prev = e;
+        }
+    }
+
+    #[test]
+    fn the_leg_reaches_the_path() {
+        let b = BodyParams::default();
+        let c = stairs();
+        let up = step_up_ahead(&c, Vec2::new(0.7, 0.0)).unwrap();
+        // Hip above the stance toe, the PG's toe just before the riser and too low.
+        let hip = Vec2::new(0.75, 0.88);
+        let (phi, kappa) = (0.3, 0.6);
+        let (p, k) = swing_onto(&b, &c, &up, hip, phi, kappa).unwrap();
+        let toe = hip + b.leg(p, k);
+        assert!(toe.y >= envelope(&c, &up, toe.x) - 1e-9);
+        assert!((toe.x - (hip + b.leg(phi, kappa)).x).abs() < 1e-9);
+    }
+}
