@@ -1,12 +1,11 @@
 //! The animation outputs of `cpgwalk run` for walker scenarios: `--bvh`, `--glb`, `--gif`.
 //!
-//! They are resampled from a full-rate run (one row per `dt`); the trajectory and the strobe
-//! picture are made from the same run thinned to the scenario's `sample_rate`, which gives
-//! exactly the rows of an ordinary run.
+//! They are resampled from the simulation itself, not from the sampled trajectory: the rows
+//! of the two steps around each frame time, linearly interpolated.
 
 use crate::Failure;
-use cpgwalk::walker::WalkerModel;
-use cpgwalk::walker_run::WalkerRun;
+use cpgwalk::walker::{step, WalkerModel, WalkerState};
+use cpgwalk::walker_run;
 use cpgwalk_export::clip::{Clip, FPS_CHOICES};
 use cpgwalk_export::skeleton::{Skeleton, SkeletonOptions};
 use std::path::PathBuf;
@@ -57,26 +56,48 @@ impl AnimOptions {
     }
 }
 
-/// `m` sampling every step.
-pub fn full_rate(m: &WalkerModel) -> WalkerModel {
-    let mut full = m.clone();
-    full.net.sample_every = 1;
-    full
+/// Trajectory rows (as in `WalkerRun`) at just the simulation steps around every frame time
+/// `i·frame_time`: the step at or before it and the one after, so that [`Clip::every`]
+/// interpolates across one `dt`. The walker is run again for this — it is deterministic, and
+/// a run is milliseconds per simulated second — which keeps memory proportional to the frames
+/// instead of to every step.
+pub fn rows_around_frames(m: &WalkerModel, frame_time: f64) -> (Vec<String>, Vec<f64>) {
+    let (dt, n) = (m.net.dt, m.net.n_steps);
+    let mut wanted: Vec<u64> = Vec::new();
+    let mut i = 0u64;
+    loop {
+        let k = (i as f64 * frame_time / dt + 1e-9).floor() as u64;
+        if k > n {
+            break;
+        }
+        wanted.extend([k, (k + 1).min(n)]);
+        i += 1;
+    }
+    wanted.sort_unstable();
+    wanted.dedup();
+    let columns = walker_run::columns();
+    let mut data = Vec::with_capacity(wanted.len() * columns.len());
+    let mut s = WalkerState::new(m);
+    let mut next = wanted.iter().peekable();
+    for k in 0..=n {
+        if k > 0 {
+            step(m, &mut s);
+        }
+        if next.peek() == Some(&&k) {
+            walker_run::push_row(m, &s, &mut data);
+            next.next();
+        }
+    }
+    (columns, data)
 }
 
-/// The ordinary run's rows: every `every`-th row of a full-rate run.
-pub fn thin(full: &WalkerRun, every: u64) -> WalkerRun {
-    let w = full.columns.len();
-    let data = full.data.chunks_exact(w).step_by(every.max(1) as usize).flatten().copied().collect();
-    WalkerRun { columns: full.columns.clone(), data, steps: full.steps.clone(), metrics: full.metrics.clone() }
-}
-
-/// The requested animation files, from a full-rate run of `m`.
-pub fn files(m: &WalkerModel, full: &WalkerRun, opt: &AnimOptions) -> Result<Vec<(PathBuf, Vec<u8>)>, Failure> {
+/// The requested animation files of walker `m` (already run once without a fault).
+pub fn files(m: &WalkerModel, opt: &AnimOptions) -> Result<Vec<(PathBuf, Vec<u8>)>, Failure> {
     let internal = |e: &dyn std::fmt::Display| Failure::internal(e.to_string());
     let mut files = Vec::new();
     if opt.bvh.is_some() || opt.glb.is_some() {
-        let clip = Clip::at_fps(&full.columns, &full.data, opt.fps).map_err(|e| internal(&e))?;
+        let (columns, data) = rows_around_frames(m, 1.0 / opt.fps as f64);
+        let clip = Clip::at_fps(&columns, &data, opt.fps).map_err(|e| internal(&e))?;
         let sk = Skeleton::new(&m.body, SkeletonOptions { scale: opt.scale, in_place: opt.in_place });
         if let Some(p) = &opt.bvh {
             files.push((p.clone(), cpgwalk_export::bvh::bvh(&sk, &clip).into_bytes()));
@@ -88,7 +109,8 @@ pub fn files(m: &WalkerModel, full: &WalkerRun, opt: &AnimOptions) -> Result<Vec
     }
     if let Some(p) = &opt.gif {
         let delay = cpgwalk_export::gif::delay_cs(opt.fps);
-        let clip = Clip::every(&full.columns, &full.data, delay as f64 / 100.0).map_err(|e| internal(&e))?;
+        let (columns, data) = rows_around_frames(m, delay as f64 / 100.0);
+        let clip = Clip::every(&columns, &data, delay as f64 / 100.0).map_err(|e| internal(&e))?;
         let bytes = cpgwalk_export::gif::gif(m, &clip, delay, &Default::default()).map_err(|e| internal(&e))?;
         files.push((p.clone(), bytes));
     }

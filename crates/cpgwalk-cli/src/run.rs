@@ -73,13 +73,7 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
             (files, pg_summary(&metrics))
         }
         cpgwalk::Compiled::Walker(model) => {
-            // The animations need every step; the other outputs get the ordinary sampled rows.
-            let full_rate = opt.anim.any().then(|| crate::anim::full_rate(model));
-            let run = cpgwalk::walker_run::run_walker(full_rate.as_ref().unwrap_or(model), |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
-            let (run, anim_files) = match full_rate {
-                Some(_) => (crate::anim::thin(&run, model.net.sample_every), crate::anim::files(model, &run, &opt.anim)?),
-                None => (run, Vec::new()),
-            };
+            let run = cpgwalk::walker_run::run_walker(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
             let svg = cpgwalk_export::strobe::strobe(model, &run, &opt.strobe).map_err(render)?;
             let csv = cpgwalk_export::csv::table_labeled(&run.columns, &run.data, &[(cpgwalk::walker_run::STANCE_COLUMN, &cpgwalk::walker::FOOT_NAMES)]);
             let mut files = vec![
@@ -90,7 +84,7 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
                 files.push((out.join("strobe.png"), cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?));
             }
             files.push((out.join("strobe.svg"), svg.into_bytes()));
-            files.extend(anim_files);
+            files.extend(crate::anim::files(model, &opt.anim)?);
             (files, walker_summary(&run.metrics))
         }
     };
