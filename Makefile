@@ -5,7 +5,7 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
-.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export
+.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python
 
 ## demo: build the CLI, the core as wasm and the viewer, then serve the viewer at http://127.0.0.1:8080/
 demo: build viewer-build
@@ -64,12 +64,35 @@ test-export:
 	@mkdir -p target
 	@bash tests/export/run.sh --append-to target/test.log
 
+## test-python: the Python package (bindings/python) installed into a venv (target/venv) the way the
+## README says (pip install ./bindings/python), then its pytest suite, which compares against the
+## CLI; one `test result:` line is appended to target/test.log
+PY_VENV := target/venv
+PYTHON ?= python3
+PY_PIP := $(PY_VENV)/bin/python -m pip --disable-pip-version-check
+test-python:
+	@mkdir -p target
+	@[ -x $(PY_VENV)/bin/python ] || $(PYTHON) -m venv $(PY_VENV)
+	@$(PY_PIP) install -q maturin numpy pytest matplotlib mypy pandas
+	@$(PY_PIP) install -q --force-reinstall --no-deps ./bindings/python
+	@$(CARGO) build -q -p cpgwalk-cli
+	@rm -f target/pytest.xml; rc=0; \
+	CPGWALK_CLI=$(CURDIR)/target/debug/cpgwalk MPLBACKEND=Agg $(PY_VENV)/bin/python -m pytest bindings/python/tests -q -p no:cacheprovider --junitxml=target/pytest.xml || rc=$$?; \
+	$(PY_VENV)/bin/python -c 'import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); s = r if r.tag == "testsuite" else r[0]; t, f, e, k = (int(s.get(a, 0)) for a in ("tests", "failures", "errors", "skipped")); print("test result: %s. %d passed; %d failed; %d skipped (python: pytest)" % ("ok" if f + e == 0 else "FAILED", t - f - e - k, f + e, k))' target/pytest.xml | tee -a target/test.log; \
+	exit $$rc
+
+## bench-python: batch speed-up of the Python package, 200 ten-second walker runs on 1 vs 2 threads (not a test)
+bench-python:
+	@[ -x $(PY_VENV)/bin/python ] || $(MAKE) --no-print-directory test-python
+	$(PY_VENV)/bin/python bindings/python/benchmarks/batch_speedup.py
+
 ## test: every test of the workspace (doc tests, unit, integration, CLI), then a total
 test:
 	@mkdir -p target
 	@set -o pipefail; ( $(CARGO) test --workspace --doc && $(CARGO) test --workspace --all-targets ) 2>&1 | tee target/test.log
 	@$(MAKE) --no-print-directory test-viewer || grep -q '(viewer ' target/test.log || echo "test result: FAILED. 0 passed; 1 failed; (viewer: make test-viewer failed before its tests ran)" | tee -a target/test.log
 	@$(MAKE) --no-print-directory test-export || true
+	@$(MAKE) --no-print-directory test-python || grep -q '(python: pytest)' target/test.log || echo "test result: FAILED. 0 passed; 1 failed; (python: make test-python failed before its tests ran)" | tee -a target/test.log
 	@awk '/^test result:/ { p += $$4; f += $$6 } END { printf "tests: %d passed, %d failed\n", p, f; exit (f > 0) }' target/test.log
 
 ## bench: criterion benchmarks (ns per PG-step)
