@@ -11,9 +11,12 @@ trajectory (a full-rate trajectory.csv, linearly interpolated at the frame time)
 Expected, in the file's axes divided by the scale: Z = sim x (minus the hip's x in place),
 Y = sim y, X = the constant lateral offset of the joint (left side +X).
 
-Writes RESULT.json ({"cases": [{name, frames, max_error_m, max_error_on_rows_m, worst}]}) and
-exits 1 if any error is 1 cm or more (0.1 mm at frames that fall on a trajectory row, where the
-reference needs no interpolation), or if a case cannot be imported.
+For BVH it also checks the leaf bones, which end at the file's end sites: the feet stay level
+and point forward, the hands point along the forearm (within 0.01 rad).
+
+Writes RESULT.json ({"cases": [{name, frames, max_error_m, max_error_on_rows_m, worst, ...}]})
+and exits 1 if any error is 1 cm or more (0.1 mm at frames that fall on a trajectory row, where
+the reference needs no interpolation), or if a case cannot be imported.
 """
 
 import builtins
@@ -23,6 +26,7 @@ import json
 import sys
 
 import bpy
+from mathutils import Vector
 
 # Blender 3.4's BVH importer opens files with mode 'rU', which Python 3.11 rejects.
 _open = builtins.open
@@ -49,6 +53,8 @@ TOLERANCE_M = 0.01
 # At frames whose time is a trajectory row's, no interpolation of the reference is involved:
 # only the export and Blender's single-precision arithmetic.
 ROW_TOLERANCE_M = 1e-4
+# Direction of the BVH leaf bones (feet, hands), rad.
+LEAF_TOLERANCE_RAD = 0.01
 # Lateral offsets of the skeleton (crates/cpgwalk-export/src/skeleton.rs), metres.
 HIP_HALF_WIDTH = 0.09
 SHOULDER_HALF_WIDTH = 0.18
@@ -70,7 +76,7 @@ def read_csv(path):
     header = rows[0]
     cols = {name: i for i, name in enumerate(header)}
     data = {}
-    for name in ["t"] + [p + "_" + a for p, _ in CHECKS.values() for a in ("x", "y")]:
+    for name in ["t", "elbow_l_x", "elbow_l_y", "elbow_r_x", "elbow_r_y"] + [p + "_" + a for p, _ in CHECKS.values() for a in ("x", "y")]:
         data[name] = [float(r[cols[name]]) for r in rows[1:]]
     return data
 
@@ -115,7 +121,7 @@ def check(case):
     frames = int(round(last - first)) + 1
     if frames != expected_frames:
         raise RuntimeError("%d frames imported, expected %d" % (frames, expected_frames))
-    worst, on_rows = (0.0, None), 0.0
+    worst, on_rows, leaf_angle = (0.0, None), 0.0, 0.0
     row_times = set(round(t * 1e6) for t in sim["t"])
     for i in range(frames):
         scene.frame_set(int(round(first)) + i)
@@ -132,7 +138,28 @@ def check(case):
                 worst = (err, {"frame": i, "t": t, "bone": bone, "got": got, "want": want})
             if round(t * 1e6) in row_times:
                 on_rows = max(on_rows, err)
-    return {"name": case["name"], "frames": frames, "max_error_m": worst[0], "max_error_on_rows_m": on_rows, "worst": worst[1]}
+        if case["kind"] == "bvh":
+            # The leaves' orientation (their bones end at the BVH end sites): feet level and
+            # pointing forward, hands along the forearm.
+            for bone, want in LEAVES(sim, t).items():
+                b = arm.pose.bones[bone]
+                d = arm.matrix_world.to_3x3() @ (b.tail - b.head)
+                got = Vector((d.x, d.z, -d.y))
+                leaf_angle = max(leaf_angle, got.angle(Vector(want)))
+    result = {"name": case["name"], "frames": frames, "max_error_m": worst[0], "max_error_on_rows_m": on_rows, "worst": worst[1]}
+    if case["kind"] == "bvh":
+        result["max_leaf_angle_rad"] = leaf_angle
+    return result
+
+
+def LEAVES(sim, t):
+    """Expected directions (file axes) of the leaf bones at time t."""
+    hand = {}
+    for side in ("l", "r"):
+        dx = at(sim, "hand_%s_x" % side, t) - at(sim, "elbow_%s_x" % side, t)
+        dy = at(sim, "hand_%s_y" % side, t) - at(sim, "elbow_%s_y" % side, t)
+        hand[side] = (0.0, dy, dx)
+    return {"LeftFoot": (0.0, 0.0, 1.0), "RightFoot": (0.0, 0.0, 1.0), "LeftHand": hand["l"], "RightHand": hand["r"]}
 
 
 def main():
@@ -144,14 +171,15 @@ def main():
     for case in cases:
         try:
             r = check(case)
-            r["ok"] = r["max_error_m"] < TOLERANCE_M and r["max_error_on_rows_m"] < ROW_TOLERANCE_M
+            r["ok"] = r["max_error_m"] < TOLERANCE_M and r["max_error_on_rows_m"] < ROW_TOLERANCE_M and r.get("max_leaf_angle_rad", 0.0) < LEAF_TOLERANCE_RAD
         except Exception as e:  # report every case, then fail
             r = {"name": case["name"], "ok": False, "error": repr(e)}
         failed += not r["ok"]
         results.append(r)
         r["kind"] = case["kind"]
         if r["ok"]:
-            print("ok blender-%s %s: %d frames, max error %.2e m (%.2e m at trajectory rows)" % (case["kind"], r["name"], r["frames"], r["max_error_m"], r["max_error_on_rows_m"]))
+            leaf = ", leaf bones within %.1e rad" % r["max_leaf_angle_rad"] if "max_leaf_angle_rad" in r else ""
+            print("ok blender-%s %s: %d frames, max error %.2e m (%.2e m at trajectory rows)%s" % (case["kind"], r["name"], r["frames"], r["max_error_m"], r["max_error_on_rows_m"], leaf))
         else:
             print("FAIL blender-%s %s: %s" % (case["kind"], r["name"], r.get("error") or r))
     with _open(result_path, "w") as f:
