@@ -73,7 +73,11 @@ function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string,
 function button(label: string, tip: string, onClick: () => void, id?: string): HTMLButtonElement {
   const b = el('button', { title: tip, type: 'button', text: label });
   if (id) b.id = id;
-  b.addEventListener('click', onClick);
+  b.addEventListener('click', () => {
+    onClick();
+    // Keys belong to the shortcuts, not to the last button clicked (space would click it again).
+    b.blur();
+  });
   return b;
 }
 
