@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { Core, Sim } from '../../src/wasm';
+import { Core, Crowd, POSE_LEN, Sim } from '../../src/wasm';
 
 const ROOT = new URL('../../..', import.meta.url).pathname;
 const CLI = process.env.CPGWALK ?? join(ROOT, 'target/release/cpgwalk');
@@ -78,4 +78,25 @@ describe('wasm under Node vs native cpgwalk run', () => {
       expect(diffs, `max |Δ| ${maxAbs}`).toBe(0);
     });
   }
+});
+
+describe('the wasm wrapper', () => {
+  test('views are made fresh after memory grows; errors come back as the core\'s messages', () => {
+    const text = readFileSync(join(ROOT, 'scenarios/paper/fig08_flat_arms.toml'), 'utf8');
+    const sim = new Sim(core, text);
+    sim.step(1000);
+    const before = Array.from(sim.row());
+    const pages = core.x.memory.buffer.byteLength;
+    const crowd = new Crowd(core, text, 2000, [1, 1.2], [5, 6]);
+    expect(core.x.memory.buffer.byteLength).toBeGreaterThan(pages);
+    expect(Array.from(sim.row())).toEqual(before);
+    crowd.step(10);
+    expect(crowd.poses().length).toBe(2000 * POSE_LEN);
+    crowd.free();
+    expect(() => sim.set('LX', 'c', 1)).toThrow(/LX/);
+    expect(() => sim.set('*', 'c', 11)).toThrow(/out of range/);
+    expect(() => new Sim(core, 'duration = 1.0\n[walker]\nc = 99.0\n')).toThrow(/line 3/);
+    expect(() => new Crowd(core, text, 0, [1, 1], [5, 5])).toThrow(/1 to 2000/);
+    sim.free();
+  });
 });
