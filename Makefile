@@ -105,7 +105,7 @@ check-scenarios: build
 	@for s in $(SCENARIOS); do $(CPGWALK) check $$s > /dev/null || exit $$?; done; echo "all scenarios valid"
 
 ## docs-images: regenerate the strobe pictures shown in the README (docs/img/*.svg)
-DOC_IMAGES := paper/fig08_flat_arms paper/fig11_slope_c10 paper/fig11_slope_c15 terrain/stairs_up paper/fig13_uneven
+DOC_IMAGES := paper/fig08_flat_arms paper/fig11_slope_c10 paper/fig11_slope_c15 terrain/stairs_up paper/fig12_stairs terrain/stairs_down paper/fig13_uneven
 docs-images: build
 	@mkdir -p docs/img
 	@for s in $(DOC_IMAGES); do \

@@ -1,8 +1,7 @@
-//! Walker acceptance properties that hold today (flat ground, parameter monotonicity, slopes,
-//! a push, left/right uneven footing, stairs up at the stair values, riser hits reported,
-//! stairs down of several sizes). The paper's stair values, stairs up of other sizes and the
-//! automatic controller on the mixed course do not yet meet their acceptance and are not
-//! asserted here (see README, "Walker: status").
+//! Walker acceptance properties: flat ground, parameter monotonicity, slopes, a push,
+//! left/right uneven footing, stairs up at the paper's and this project's stair values, riser
+//! hits reported, stairs up and down of several sizes, the automatic controller on the mixed
+//! course.
 
 use cpgwalk::walker_run::{run_walker, WalkerMetrics};
 use cpgwalk::Compiled;
@@ -256,4 +255,42 @@ fn auto_descends_stairs_of_other_sizes() {
             assert!(m.max_penetration_m < 0.01 && m.max_backward_travel_m_per_step < 0.01 && !m.stalled, "{label}: pen {} back {} stalled {}", m.max_penetration_m, m.max_backward_travel_m_per_step, m.stalled);
         }
     }
+}
+
+#[test]
+fn paper_stair_values_climb_without_riser_hits() {
+    let m = stairs(1.7, 13.0);
+    let treads = (m.height_gain_m / 0.15).round();
+    assert!(treads >= 10.0, "climbed {treads} treads");
+    assert_eq!(m.riser_hits, 0);
+    assert!(m.max_backward_travel_m_per_step < 0.01 && m.max_penetration_m < 0.01 && !m.stalled, "back {} pen {}", m.max_backward_travel_m_per_step, m.max_penetration_m);
+    eprintln!("stairs c=1.7 k=13: {treads} treads, {} steps", m.steps.len());
+}
+
+#[test]
+fn auto_climbs_stairs_of_other_sizes() {
+    // Steeper flights (0.18 × 0.30 and 0.18 × 0.27) are not climbed yet: see README.
+    for (rise, run) in [(0.10, 0.27), (0.10, 0.30), (0.10, 0.36), (0.15, 0.27), (0.15, 0.30), (0.15, 0.36), (0.18, 0.36)] {
+        let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
+        let label = format!("stairs up {rise} × {run}");
+        let top = m.steps.iter().map(|s| s.y).fold(0.0, f64::max);
+        assert!((top - 6.0 * rise).abs() < 1e-9, "{label}: reached {top} m");
+        assert_eq!(m.riser_hits, 0, "{label}");
+        assert!(m.max_penetration_m < 0.01 && m.max_backward_travel_m_per_step < 0.01 && !m.stalled, "{label}: pen {} back {} stalled {}", m.max_penetration_m, m.max_backward_travel_m_per_step, m.stalled);
+    }
+}
+
+#[test]
+fn auto_walks_the_mixed_course_end_to_end() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/terrain/mixed_course.toml")).unwrap();
+    let m = walk(&text);
+    // The course: 2 + 4 + 1.8 + 2 + 1.8 + 4 + 1 + 6 + 10 m.
+    assert!(m.distance_m > 32.6, "walked {} m of 32.6", m.distance_m);
+    assert_eq!(m.riser_hits, 0);
+    assert!(m.max_penetration_m < 0.01, "penetration {}", m.max_penetration_m);
+    assert!(!m.stalled);
+    assert!(m.max_backward_travel_m_per_step < 0.01, "back {}", m.max_backward_travel_m_per_step);
+    // It went up and came back down: the highest touchdown is on the top tread (0.35 + 0.9 m).
+    let top = m.steps.iter().map(|s| s.y).fold(f64::NEG_INFINITY, f64::max);
+    assert!((top - (4.0 * 5f64.to_radians().tan() + 0.9)).abs() < 1e-6, "highest touchdown {top}");
 }
