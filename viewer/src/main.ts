@@ -132,6 +132,7 @@ class App {
   drawMs: number[] = [];
   frames = 0;
   hashTimer = 0;
+  hashWritten = -Infinity;
   state: ViewState = emptyState();
   inputs = new Map<string, { input: HTMLInputElement; out: HTMLOutputElement; s: Slider }>();
   headR = 0.11;
@@ -324,6 +325,20 @@ class App {
     this.state.look = this.look === 'wire' ? undefined : this.look;
     this.state.strobe = this.strobe || undefined;
     this.state.crowd = this.crowd ? this.crowdN : undefined;
+    this.writeHash();
+  }
+
+  /** Writes the hash at most every 200 ms (browsers throttle frequent history updates, and a slider sends many). */
+  private writeHash(): void {
+    const now = performance.now();
+    if (now - this.hashWritten < 200) {
+      if (!this.hashTimer) this.hashTimer = window.setTimeout(() => {
+        this.hashTimer = 0;
+        this.writeHash();
+      }, 200);
+      return;
+    }
+    this.hashWritten = now;
     const h = encodeHash(this.state);
     if (location.hash !== h) history.replaceState(null, '', h);
   }

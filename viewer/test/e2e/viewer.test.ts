@@ -141,7 +141,7 @@ describe('viewer in headless chromium', () => {
     const s = await state(page);
     expect(s.preset).toBe('terrain/stairs_up');
     expect(s.row['LH.c']).toBe(2);
-    expect(await page.evaluate(() => location.hash)).toContain('preset=terrain%2Fstairs_up');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('preset=terrain%2Fstairs_up');
     await advance(page, 8000);
     expect((await state(page)).row.hip_y).toBeGreaterThan(1.5);
     await page.close();
@@ -152,12 +152,16 @@ describe('viewer in headless chromium', () => {
     await pause(page);
     await advance(page, 2000);
     const y0 = (await state(page)).row.hip_y;
+    // Auto control: c, k, b follow the ground ahead (at c = 1 these 12 cm stairs stall the walker).
+    await page.click('#control-auto');
     await page.fill('#terrain-rise', '0.12');
     await page.selectOption('#terrain-kind', 'stairs_up');
-    await advance(page, 9000);
+    await advance(page, 3000);
+    expect((await state(page)).row['LH.c']).toBeGreaterThan(1.5);
+    await advance(page, 6000);
     const s = await state(page);
     expect(s.fault).toBe('');
-    expect(s.row.hip_y).toBeGreaterThan(y0 + 0.5);
+    expect(s.row.hip_y).toBeGreaterThan(y0 + 1.0);
     expect(s.exact).toBe(false);
     await page.selectOption('#terrain-kind', 'uneven');
     await advance(page, 3000);
@@ -174,6 +178,7 @@ describe('viewer in headless chromium', () => {
     await page.fill('#terrain-slope', '4');
     await page.selectOption('#terrain-kind', 'slope');
     await page.selectOption('#look', 'filled');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('look=filled');
     const hash = await page.evaluate(() => location.hash);
     expect(hash).toContain('c=1.25');
     expect(hash).toContain('RH.b=0.6');
@@ -187,7 +192,7 @@ describe('viewer in headless chromium', () => {
     expect(s.row['LH.b']).toBe(1);
     expect(await again.inputValue('#terrain-kind')).toBe('slope');
     expect(await again.inputValue('#look')).toBe('filled');
-    expect(await again.evaluate(() => location.hash)).toBe(hash);
+    await expect.poll(() => again.evaluate(() => location.hash)).toBe(hash);
     await advance(again, 6000);
     expect((await state(again)).row.hip_y).toBeGreaterThan(0.95);
     await again.close();
@@ -261,7 +266,7 @@ describe('viewer in headless chromium', () => {
     expect(s.crowd).toBe(200);
     const perf = await page.evaluate(() => (window as any).cpgwalk.perf());
     expect(perf.frames).toBeGreaterThan(20);
-    expect(await page.evaluate(() => location.hash)).toContain('crowd=200');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('crowd=200');
     await page.screenshot({ path: join(SHOTS, 'crowd.png') });
     await page.click('#crowd-stop');
     expect((await state(page)).crowd).toBe(0);
