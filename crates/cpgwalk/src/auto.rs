@@ -4,9 +4,10 @@
 //! The paper gives hand-found values only: 5° uphill `c` 1.0 → 1.5; stairs 0.15 × 0.30
 //! `k = 13`, `c = 1.7`; a left/right height difference `b = 0.4` on the hip of the higher
 //! footing and 1.0 on the lower. The slope and left/right values carry over to this project's
-//! reference oscillator; the stair values do not (with `T1 = 0.05, T2 = 0.6, B = 2.5, W = 2`
-//! they give a 1.3 m stride at 180 steps/min that stalls at the first riser), so the stair
-//! defaults are the ones measured to climb here: `c = 2.0, k = 5` up, `c = 1.5, k = 5` down.
+//! reference oscillator. The stair values climb the paper's 0.15 × 0.30 stairs here too (in
+//! manual control), but under this controller on stairs of other sizes the fast `k = 13`
+//! rhythm folds the loaded knee (see README), so the stair defaults are the ones measured to
+//! climb every tested size: `c = 2.0, k = 5` up, `c = 1.5, k = 5` down.
 //! This controller generalises them:
 //! - it looks at the ground over the next step (`lookahead` metres ahead of the stance toe)
 //!   and measures the grade (rise over run) and the largest vertical face there;
@@ -33,8 +34,8 @@ pub struct AutoParams {
     pub c_uphill5: f64,
     /// `k` on level ground and slopes. Default 5.0.
     pub k_flat: f64,
-    /// `c` on stairs up (0.15 × 0.30). Default 2.0 (the paper's 1.7 with k = 13 does not climb
-    /// with this project's reference oscillator).
+    /// `c` on stairs up. Default 2.0 (with `k_stairs = 5`; the paper's 1.7 with k = 13 climbs
+    /// 0.15 × 0.30 but not the other sizes tested).
     pub c_stairs: f64,
     /// `k` on stairs up. Default 5.0.
     pub k_stairs: f64,
