@@ -5,9 +5,9 @@ map — the study the paper did by hand, for every grid point at once.
     python examples/stairs_map.py --out out/stairs_map            # 15 x 6 grid
     python examples/stairs_map.py --out out/stairs_map --svg docs/img/python_stairs_map.svg
 
-A run counts as a clean climb when the walker never stalls, no swing runs into a riser and no
-part of the leg goes more than 1 cm into the ground; as a climb with contacts when it does not
-stall but hits risers or penetrates; else as failed. The numbers are the run's own metrics.
+A run counts as a climb when the walker never stalls and rises at least half the flight; as a
+clean climb when, besides, no swing runs into a riser and no part of the leg goes more than
+1 cm into the ground; else as failed. The numbers are the run's own metrics.
 """
 
 from __future__ import annotations
@@ -27,11 +27,12 @@ from matplotlib.colors import ListedColormap  # noqa: E402
 import cpgwalk  # noqa: E402
 
 STAIRS = [{"flat": 1.0}, {"stairs": 20, "rise": 0.15, "run": 0.3}]
-LABELS = ["failed (stalled)", "climbed, with riser hits / penetration", "clean climb"]
+LABELS = ["failed (stalled, or below half the flight)", "climbed, with riser hits / penetration", "clean climb"]
+HALF_FLIGHT = 0.5 * 20 * 0.15  # m
 
 
 def outcome(table: Dict[str, Any]) -> np.ndarray:
-    stalled = ~table["ok"] | table["stalled"]
+    stalled = ~table["ok"] | table["stalled"] | ~(table["height_gain_m"] >= HALF_FLIGHT)
     clean = (table["riser_hits"] == 0) & (table["max_penetration_m"] < 0.01)
     return np.where(stalled, 0, np.where(clean, 2, 1))
 
@@ -66,6 +67,7 @@ def main(argv: List[str] | None = None) -> None:
             w.writerow([table["c"][i], table["k"][i], LABELS[flat_outcome[i]]] + [table[c][i] for c in cols[3:]])
 
     plt.rcParams["svg.hashsalt"] = "cpgwalk"  # reproducible SVG ids
+    plt.rcParams["svg.fonttype"] = "none"  # text as text: a small SVG
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 3.8), constrained_layout=True)
     edges_c = np.concatenate([[cs[0] - (cs[1] - cs[0]) / 2], (cs[1:] + cs[:-1]) / 2, [cs[-1] + (cs[-1] - cs[-2]) / 2]])
     edges_k = np.concatenate([[ks[0] - (ks[1] - ks[0]) / 2], (ks[1:] + ks[:-1]) / 2, [ks[-1] + (ks[-1] - ks[-2]) / 2]])

@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import signal
+import subprocess
+import sys
+import time
+
 import numpy as np
 import pytest
 
@@ -101,3 +106,25 @@ def test_sweep_frame() -> None:
     base = cpgwalk.Scenario.walker(duration=2.0)
     df = cpgwalk.sweep(base, c=[1.0, 1.2], frame=True)
     assert isinstance(df, pd.DataFrame) and len(df) == 2 and list(df["c"]) == [1.0, 1.2]
+
+
+def test_ctrl_c_stops_a_batch() -> None:
+    # A batch that would take a while on one thread; SIGINT (Ctrl-C) must stop it soon with
+    # KeyboardInterrupt instead of running to the end.
+    code = (
+        "import cpgwalk, sys\n"
+        "base = cpgwalk.Scenario.walker(duration=60.0)\n"
+        "batch = [base.replace(c=1.0 + i / 1000) for i in range(100)]\n"
+        "print('start', flush=True)\n"
+        "cpgwalk.batch(batch, 1)\n"
+        "print('finished', flush=True)\n"
+    )
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert p.stdout is not None and p.stdout.readline().strip() == "start"
+    time.sleep(0.5)
+    t0 = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert "KeyboardInterrupt" in err and "finished" not in out, err
+    # Within a run or two (one run is 60 000 steps), not the whole batch of 100.
+    assert time.monotonic() - t0 < 5.0
