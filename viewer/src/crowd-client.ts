@@ -1,59 +1,76 @@
-// The page's side of crowd mode: sends step requests to the crowd worker and keeps the last
-// poses it returned. While the worker is busy, steps accumulate (up to `maxBehind`; beyond that
-// the crowd runs slower than real time, and `steps` shows by how much).
+// The page's side of crowd mode: the crowd is split over one or more workers (crowd-worker.ts),
+// each stepping its part with one wasm call per request while the page draws the poses they sent
+// last. While a worker is busy, steps accumulate (up to `maxBehind`; beyond that the crowd runs
+// slower than real time, and `dropped` says by how much). All parts always advance by the same
+// steps: a new request goes out only when every part has answered the last one.
 
 import type { FromWorker, ToWorker } from './crowd-worker';
 import { POSE_LEN } from './wasm';
 
+/** Workers for a crowd of n: one per 500 walkers, at most one fewer than the cores (at least one). */
+export function workersFor(n: number, cores: number): number {
+  return Math.max(1, Math.min(Math.ceil(n / 500), cores - 1, 4));
+}
+
 export class CrowdClient {
-  readonly worker: Worker;
+  readonly workers: Worker[] = [];
+  readonly parts: { first: number; count: number }[] = [];
   n = 0;
   ready = false;
-  busy = false;
+  private started = 0;
+  private waiting = 0;
   pending = 0;
-  /** Steps the worker has completed. */
+  /** Steps every part has completed. */
   steps = 0;
-  /** Steps requested but dropped because the worker fell behind. */
+  /** Steps requested but dropped because the workers fell behind. */
   dropped = 0;
+  /** Wall time of each request, from sending it to the last part's answer, ms. */
   workerMs: number[] = [];
-  private posesBuf: Float32Array = new Float32Array(0);
-  private hipsBuf: Float64Array = new Float64Array(0);
+  private sentAt = 0;
+  private posesBuf: Float32Array;
+  private hipsBuf: Float64Array;
   onError: (msg: string) => void = () => undefined;
   onReady: () => void = () => undefined;
 
-  constructor(module: WebAssembly.Module, toml: string, n: number, c: [number, number], k: [number, number], readonly maxBehind = 200) {
-    this.worker = new Worker(new URL('./crowd-worker.ts', import.meta.url), { type: 'module' });
-    this.worker.onmessage = (e: MessageEvent<FromWorker>) => this.receive(e.data);
-    this.worker.onerror = (e) => this.onError(`crowd worker: ${e.message}`);
-    this.send({ kind: 'start', module, toml, n, c, k });
+  constructor(module: WebAssembly.Module, toml: string, n: number, c: [number, number], k: [number, number], workers = 1, readonly maxBehind = 200) {
+    const w = Math.max(1, Math.min(workers, n));
+    this.posesBuf = new Float32Array(n * POSE_LEN);
+    this.hipsBuf = new Float64Array(n);
+    for (let i = 0; i < w; i++) {
+      const first = Math.floor((i * n) / w), count = Math.floor(((i + 1) * n) / w) - first;
+      const worker = new Worker(new URL('./crowd-worker.ts', import.meta.url), { type: 'module' });
+      worker.onmessage = (e: MessageEvent<FromWorker>) => this.receive(i, e.data);
+      worker.onerror = (e) => this.onError(`crowd worker: ${e.message}`);
+      this.workers.push(worker);
+      this.parts.push({ first, count });
+      const m: ToWorker = { kind: 'start', module, toml, n, first, count, c, k };
+      worker.postMessage(m);
+    }
   }
 
-  private send(m: ToWorker): void {
-    this.worker.postMessage(m);
-  }
-
-  private receive(m: FromWorker): void {
+  private receive(i: number, m: FromWorker): void {
     if (m.kind === 'error') {
-      this.busy = false;
       this.onError(m.message);
       return;
     }
-    this.posesBuf = m.poses;
-    this.hipsBuf = m.hips;
-    this.busy = false;
+    const { first } = this.parts[i];
+    this.posesBuf.set(m.poses, first * POSE_LEN);
+    this.hipsBuf.set(m.hips, first);
     if (m.kind === 'started') {
-      this.n = m.n;
-      this.ready = true;
-      this.onReady();
-    } else {
+      if (++this.started === this.workers.length) {
+        this.n = this.hipsBuf.length;
+        this.ready = true;
+        this.onReady();
+      }
+    } else if (--this.waiting === 0) {
       this.steps = m.steps;
-      this.workerMs.push(m.ms);
+      this.workerMs.push(performance.now() - this.sentAt);
       if (this.workerMs.length > 240) this.workerMs.shift();
     }
     this.flush();
   }
 
-  /** Asks for n more steps (sent now if the worker is idle, else when it answers). */
+  /** Asks for n more steps (sent now if the workers are idle, else when they have all answered). */
   step(n: number): void {
     this.pending += n;
     if (this.pending > this.maxBehind) {
@@ -64,9 +81,11 @@ export class CrowdClient {
   }
 
   private flush(): void {
-    if (!this.ready || this.busy || this.pending <= 0) return;
-    this.busy = true;
-    this.send({ kind: 'step', n: this.pending });
+    if (!this.ready || this.waiting > 0 || this.pending <= 0) return;
+    this.waiting = this.workers.length;
+    this.sentAt = performance.now();
+    const m: ToWorker = { kind: 'step', n: this.pending };
+    for (const w of this.workers) w.postMessage(m);
     this.pending = 0;
   }
 
@@ -78,11 +97,7 @@ export class CrowdClient {
     return this.hipsBuf;
   }
 
-  get poseLen(): number {
-    return POSE_LEN;
-  }
-
   free(): void {
-    this.worker.terminate();
+    for (const w of this.workers) w.terminate();
   }
 }

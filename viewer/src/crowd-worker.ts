@@ -5,7 +5,7 @@
 import { Core, Crowd } from './wasm';
 
 export type ToWorker =
-  | { kind: 'start'; module: WebAssembly.Module; toml: string; n: number; c: [number, number]; k: [number, number] }
+  | { kind: 'start'; module: WebAssembly.Module; toml: string; n: number; first: number; count: number; c: [number, number]; k: [number, number] }
   | { kind: 'step'; n: number };
 
 export type FromWorker =
@@ -25,7 +25,7 @@ self.onmessage = async (e: MessageEvent<ToWorker>) => {
     if (m.kind === 'start') {
       core ??= await Core.load(m.module);
       crowd?.free();
-      crowd = new Crowd(core, m.toml, m.n, m.c, m.k);
+      crowd = new Crowd(core, m.toml, m.n, m.c, m.k, m.first, m.count);
       steps = 0;
       crowd.step(0);
       const poses = crowd.poses().slice(), hips = crowd.hips().slice();

@@ -3,7 +3,7 @@
 
 import './style.css';
 import { Core, POSE_LEN, Sim } from './wasm';
-import { CrowdClient } from './crowd-client';
+import { CrowdClient, workersFor } from './crowd-client';
 import { Renderer, strobeColor, type Look } from './render';
 import { LivePlot, PG_COLORS } from './plots';
 import { PRESETS, DEFAULT_PRESET, preset } from './presets';
@@ -112,6 +112,8 @@ class App {
   crowdN = 100;
   crowdC: [number, number] = [0.8, 1.6];
   crowdK: [number, number] = [4, 7];
+  /** Workers for the crowd (0: chosen from the crowd size and the cores; `#workers=N` in the URL sets it). */
+  crowdWorkers = 0;
   paused = false;
   speed = 1;
   acc = 0;
@@ -371,7 +373,7 @@ class App {
   startCrowd(): void {
     const base = preset(this.presetId)?.toml ?? '';
     const text = this.terrainChoice.kind === 'preset' ? base : replaceTerrain(base, terrainToml(this.terrainChoice, START, this.bundled()));
-    const client = new CrowdClient(this.core.module, text, this.crowdN, this.crowdC, this.crowdK);
+    const client = new CrowdClient(this.core.module, text, this.crowdN, this.crowdC, this.crowdK, this.crowdWorkers || workersFor(this.crowdN, navigator.hardwareConcurrency || 2));
     client.onError = (m) => {
       this.showError(m);
       if (!client.ready && this.crowd === client) this.stopCrowd();
@@ -542,7 +544,7 @@ class App {
       `crowd: ${crowd.n} walkers   t = ${fmt(crowd.steps * this.sim.dt, 2)} s${crowd.dropped ? `  (${fmt(crowd.dropped * this.sim.dt, 1)} s behind real time)` : ''}\n` +
       `c ${this.crowdC[0]}–${this.crowdC[1]} (blue → red), k ${this.crowdK[0]}–${this.crowdK[1]}\n` +
       `hips from x = ${fmt(lo, 2)} to ${fmt(hi, 2)} m\n` +
-      `${fmt(fps, 0)} fps   step (worker) ${fmt(mean(crowd.workerMs), 1)} ms   draw ${fmt(mean(this.drawMs), 1)} ms`;
+      `${fmt(fps, 0)} fps   step (${crowd.workers.length} worker${crowd.workers.length > 1 ? 's' : ''}) ${fmt(mean(crowd.workerMs), 1)} ms   draw ${fmt(mean(this.drawMs), 1)} ms`;
   }
 
   hud(row: Float64Array): void {
@@ -831,6 +833,7 @@ async function main(): Promise<void> {
   try {
     const core = await Core.load(fetch(new URL('cpgwalk.wasm', document.baseURI)));
     const app = new App(core);
+    app.crowdWorkers = Math.max(0, Math.min(8, Number(new URLSearchParams(location.hash.slice(1)).get('workers')) || 0));
     const s = decodeHash(location.hash);
     if (location.hash.length > 1) app.restore(s);
     else app.load(DEFAULT_PRESET);

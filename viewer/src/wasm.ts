@@ -35,6 +35,7 @@ interface Exports {
   cw_sim_fault(h: number): number;
   cw_sim_spec_toml(h: number, duration: number): number;
   cw_crowd_new(p: number, l: number, n: number, c0: number, c1: number, k0: number, k1: number): number;
+  cw_crowd_new_part(p: number, l: number, n: number, first: number, count: number, c0: number, c1: number, k0: number, k1: number): number;
   cw_crowd_free(h: number): void;
   cw_crowd_step(h: number, n: number): number;
   cw_crowd_poses(h: number): number;
@@ -242,9 +243,10 @@ export class Crowd {
   readonly h: number;
   readonly n: number;
 
-  constructor(core: Core, toml: string, n: number, c: [number, number], k: [number, number]) {
+  /** Walkers `first .. first + count` of a crowd of n (all of it by default) with c and k spread across it. */
+  constructor(core: Core, toml: string, n: number, c: [number, number], k: [number, number], first = 0, count = n) {
     this.core = core;
-    const h = core.str(toml, (p, l) => core.x.cw_crowd_new(p, l, n, c[0], c[1], k[0], k[1]));
+    const h = core.str(toml, (p, l) => core.x.cw_crowd_new_part(p, l, n, first, count, c[0], c[1], k[0], k[1]));
     if (h === 0) throw new Error(core.out());
     this.h = h;
     this.n = core.x.cw_crowd_len(h);

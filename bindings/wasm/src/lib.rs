@@ -569,7 +569,30 @@ pub unsafe extern "C" fn cw_crowd_new(
     k_hi: f64,
 ) -> u32 {
     // SAFETY: forwarded from the caller.
-    let res = unsafe { text(ptr, len) }.and_then(|t| crowd(t, n, (c_lo, c_hi), (k_lo, k_hi)));
+    unsafe { cw_crowd_new_part(ptr, len, n, 0, n, c_lo, c_hi, k_lo, k_hi) }
+}
+
+/// Walkers `first .. first + count` of the crowd of `n` that [`cw_crowd_new`] describes (the
+/// same `c` and `k` per walker), so that a crowd can be split over several workers.
+///
+/// # Safety
+/// `(ptr, len)` must be a string written by the caller (see the module docs).
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn cw_crowd_new_part(
+    ptr: *const u8,
+    len: usize,
+    n: u32,
+    first: u32,
+    count: u32,
+    c_lo: f64,
+    c_hi: f64,
+    k_lo: f64,
+    k_hi: f64,
+) -> u32 {
+    // SAFETY: forwarded from the caller.
+    let res = unsafe { text(ptr, len) }
+        .and_then(|t| crowd(t, n, first, count, (c_lo, c_hi), (k_lo, k_hi)));
     with(|r| match res {
         Ok(c) => insert(&mut r.crowds, c),
         Err(m) => {
@@ -595,17 +618,29 @@ pub fn crowd_values(i: usize, n: usize, c: (f64, f64), k: (f64, f64)) -> (f64, f
     )
 }
 
-fn crowd(text: &str, n: u32, c: (f64, f64), k: (f64, f64)) -> Result<Crowd, String> {
+fn crowd(
+    text: &str,
+    n: u32,
+    first: u32,
+    count: u32,
+    c: (f64, f64),
+    k: (f64, f64),
+) -> Result<Crowd, String> {
     if !(1..=2000).contains(&n) {
         return Err(format!("crowd size = {n}: must be from 1 to 2000"));
+    }
+    if count == 0 || first.checked_add(count).map_or(true, |end| end > n) {
+        return Err(format!(
+            "crowd part {first} + {count}: must be a non-empty part of the {n} walkers"
+        ));
     }
     let base = Sim::from_toml(text).map_err(|e| e.to_string())?;
     if !base.is_walker() {
         return Err("crowd mode needs a walker scenario".into());
     }
-    let n = n as usize;
-    let mut sims = Vec::with_capacity(n);
-    for i in 0..n {
+    let (n, first, count) = (n as usize, first as usize, count as usize);
+    let mut sims = Vec::with_capacity(count);
+    for i in first..first + count {
         let mut s = base.clone();
         let (ci, ki) = crowd_values(i, n, c, k);
         s.set("*", "c", ci)
@@ -618,8 +653,8 @@ fn crowd(text: &str, n: u32, c: (f64, f64), k: (f64, f64)) -> Result<Crowd, Stri
     Ok(Crowd {
         sims,
         row: Vec::with_capacity(cols),
-        poses: vec![0.0; n * POSE_LEN],
-        hips: vec![0.0; n],
+        poses: vec![0.0; count * POSE_LEN],
+        hips: vec![0.0; count],
     })
 }
 

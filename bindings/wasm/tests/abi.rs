@@ -166,6 +166,19 @@ fn crowd_steps_every_walker_like_a_lone_sim() {
     }
     assert_eq!(crowd_values(0, 9, (0.8, 1.6), (4.0, 7.0)), (0.8, 4.0));
     assert_eq!(crowd_values(8, 9, (0.8, 1.6), (4.0, 7.0)).0, 1.6);
+    // A part of the same crowd: walkers 4..9, the same values and the same walk.
+    let part = unsafe { cw_crowd_new_part(s.0, s.1, 9, 4, 5, 0.8, 1.6, 4.0, 7.0) };
+    assert!(part > 0, "{}", out(cw_out_len()));
+    assert_eq!(cw_crowd_len(part), 5);
+    cw_crowd_step(part, 2000);
+    let part_hips = unsafe { std::slice::from_raw_parts(cw_crowd_hips(part), 5) };
+    assert_eq!(part_hips, &hips[4..9]);
+    assert_eq!(
+        unsafe { cw_crowd_new_part(s.0, s.1, 9, 5, 5, 0.8, 1.6, 4.0, 7.0) },
+        0
+    );
+    assert!(out(cw_out_len()).contains("part"));
+    cw_crowd_free(part);
     cw_crowd_free(h);
     assert_eq!(unsafe { cw_crowd_new(s.0, s.1, 0, 1.0, 1.0, 5.0, 5.0) }, 0);
     assert!(out(cw_out_len()).contains("1 to 2000"));

@@ -1,6 +1,6 @@
 // Frame-time benchmark (make bench-viewer; not a test): frames per second of the viewer in
 // headless chromium with 1 walker (the full view: figure, plots, HUD) and crowds of 100, 1000 and
-// 2000 walkers, each at 1× real time. Writes target/bench-viewer.json.
+// 2000 walkers (stepped by one worker, or split over two), each at 1× real time. Writes target/bench-viewer.json.
 
 import { test } from 'vitest';
 import { writeFileSync, mkdirSync } from 'node:fs';
@@ -14,7 +14,7 @@ test('frames per second', async () => {
   const b = await launch();
   const results: Record<string, unknown>[] = [];
   try {
-    for (const [label, hash] of [['1 walker', ''], ['100 walkers', '#crowd=100'], ['1000 walkers', '#crowd=1000'], ['2000 walkers', '#crowd=2000']] as const) {
+    for (const [label, hash] of [['1 walker', ''], ['100 walkers', '#crowd=100'], ['1000 walkers', '#crowd=1000&workers=1'], ['1000, 2 workers', '#crowd=1000&workers=2'], ['2000 walkers', '#crowd=2000&workers=1'], ['2000, 2 workers', '#crowd=2000&workers=2']] as const) {
       const page = await b.context.newPage();
       await page.goto(url + hash);
       await page.waitForFunction(() => (window as any).cpgwalk?.ready === true, null, { timeout: 60_000 });
@@ -50,7 +50,7 @@ test('frames per second', async () => {
         };
       }, SECONDS);
       results.push({ label, ...r });
-      console.log(`${label.padEnd(13)} ${r.fps.toFixed(1).padStart(6)} fps   frame ${r.frame_ms_mean.toFixed(1)} ms (p95 ${r.frame_ms_p95.toFixed(1)})   main-thread sim ${r.sim_ms_mean.toFixed(2)} ms   worker step ${r.worker_step_ms_mean.toFixed(2)} ms   draw ${r.draw_ms_mean.toFixed(2)} ms   ${r.sim_seconds_per_second.toFixed(2)} sim-s per s`);
+      console.log(`${label.padEnd(16)} ${r.fps.toFixed(1).padStart(6)} fps   frame ${r.frame_ms_mean.toFixed(1)} ms (p95 ${r.frame_ms_p95.toFixed(1)})   main-thread sim ${r.sim_ms_mean.toFixed(2)} ms   worker step ${r.worker_step_ms_mean.toFixed(2)} ms   draw ${r.draw_ms_mean.toFixed(2)} ms   ${r.sim_seconds_per_second.toFixed(2)} sim-s per s`);
       await page.close();
     }
   } finally {
