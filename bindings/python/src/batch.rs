@@ -6,7 +6,7 @@ use crate::scenario::Scenario;
 use crate::RunError;
 use cpgwalk::Compiled;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyMemoryError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyList;
 use rayon::prelude::*;
@@ -32,6 +32,56 @@ fn run_compiled(c: &Compiled, progress: impl FnMut(u64, u64)) -> Result<Output, 
         }
     }
 }
+
+/// Bytes a run of `c` keeps while it runs (its sampled rows and the full-rate θ_out trace the
+/// core records for the metrics), and of them the rows it hands back.
+fn run_bytes(c: &Compiled) -> (u128, u128) {
+    let m = c.net();
+    let cols = match c {
+        Compiled::Network(m) => cpgwalk::run::columns(m).len(),
+        Compiled::Walker(_) => cpgwalk::walker_run::columns().len(),
+    } as u128;
+    let rows = (m.n_steps / m.sample_every.max(1) + 1) as u128;
+    let data = rows * cols * 8;
+    let trace = (m.n_steps as u128 + 1) * m.pgs.len() as u128 * 8;
+    (data + trace, data)
+}
+
+/// Memory the machine has available (Linux `MemAvailable`), or 8 GiB where it cannot tell.
+fn available_bytes() -> u128 {
+    std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|t| t.lines().find(|l| l.starts_with("MemAvailable:")).and_then(|l| l.split_whitespace().nth(1)).and_then(|k| k.parse::<u128>().ok()))
+        .map(|kib| kib * 1024)
+        .unwrap_or(8 << 30)
+}
+
+/// A `MemoryError` instead of an allocation failure (which would abort the interpreter) when
+/// the runs would not fit: all results are kept, and each running run also has its trace.
+fn check_memory(jobs: &[Arc<Compiled>], threads: usize) -> PyResult<()> {
+    let mut kept = 0u128;
+    let mut peak: Vec<u128> = jobs.iter().map(|c| run_bytes(c).0 - run_bytes(c).1).collect();
+    for c in jobs {
+        kept += run_bytes(c).1;
+    }
+    peak.sort_unstable_by(|a, b| b.cmp(a));
+    let need = kept + peak.iter().take(threads.max(1)).sum::<u128>();
+    let have = available_bytes();
+    if need > have {
+        let gb = |b: u128| b as f64 / 1e9;
+        let what = if jobs.len() == 1 { "this run".to_string() } else { format!("these {} runs", jobs.len()) };
+        return Err(PyMemoryError::new_err(format!(
+            "{what} would need about {:.1} GB (trajectory rows and the full-rate θ_out trace of the metrics), more than the {:.1} GB available: shorten `duration`, raise `dt` or lower `sample_rate`",
+            gb(need),
+            gb(have)
+        )));
+    }
+    Ok(())
+}
+
+/// Raised inside a run's progress callback to stop it early (unwinds out of the core's run
+/// loop without the panic hook; caught in [`run_jobs`]).
+struct Cancelled;
 
 /// How to show progress.
 enum Progress {
@@ -71,6 +121,7 @@ fn run_jobs(py: Python<'_>, jobs: &[Arc<Compiled>], threads: Option<usize>, prog
         Some(n) if n == 0 || n > 1024 => return Err(PyValueError::new_err(format!("threads = {n}: must be from 1 to 1024 (or None for all cores)"))),
         _ => rayon::ThreadPoolBuilder::new().num_threads(threads.unwrap_or(0)).build().map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?,
     };
+    check_memory(jobs, if jobs.len() == 1 { 1 } else { pool.current_num_threads() })?;
     let done = AtomicU64::new(0);
     let cancel = AtomicBool::new(false);
     let one = |c: &Arc<Compiled>| -> Result<Output, String> {
@@ -78,10 +129,20 @@ fn run_jobs(py: Python<'_>, jobs: &[Arc<Compiled>], threads: Option<usize>, prog
             return Err("cancelled".into());
         }
         let mut last = 0;
-        run_compiled(c, |d, _| {
-            done.fetch_add(d - last, Ordering::Relaxed);
-            last = d;
-        })
+        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            run_compiled(c, |d, _| {
+                done.fetch_add(d - last, Ordering::Relaxed);
+                last = d;
+                if cancel.load(Ordering::Relaxed) {
+                    std::panic::resume_unwind(Box::new(Cancelled));
+                }
+            })
+        }));
+        match r {
+            Ok(r) => r,
+            Err(p) if p.is::<Cancelled>() => Err("cancelled".into()),
+            Err(p) => std::panic::resume_unwind(p),
+        }
     };
     let outcome: Result<Vec<Result<Output, String>>, PyErr> = py.detach(|| {
         let (tx, rx) = mpsc::channel();

@@ -128,3 +128,23 @@ def test_ctrl_c_stops_a_batch() -> None:
     assert "KeyboardInterrupt" in err and "finished" not in out, err
     # Within a run or two (one run is 60 000 steps), not the whole batch of 100.
     assert time.monotonic() - t0 < 5.0
+
+
+def test_ctrl_c_stops_a_single_long_run() -> None:
+    # One run of an hour of walking (3.6 M steps, seconds of work): SIGINT stops it within the
+    # run, not at its end.
+    code = (
+        "import cpgwalk\n"
+        "s = cpgwalk.Scenario.walker(duration=3600.0, sample_rate=1.0)\n"
+        "print('start', flush=True)\n"
+        "cpgwalk.run(s)\n"
+        "print('finished', flush=True)\n"
+    )
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert p.stdout is not None and p.stdout.readline().strip() == "start"
+    time.sleep(0.5)
+    t0 = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    assert "KeyboardInterrupt" in err and "finished" not in out, err
+    assert time.monotonic() - t0 < 2.0

@@ -7,6 +7,7 @@ import math
 import pathlib
 import random
 import subprocess
+import sys
 from typing import Any
 
 import numpy as np
@@ -244,3 +245,21 @@ def test_replace_paths() -> None:
     assert w.replace(c=None) == cpgwalk.Scenario.walker()
     assert w.replace({"walker.c": 1.5}) == w.replace(c=1.5) == w
     assert w.replace(dt=0.0005).dt == 0.0005
+
+
+def test_a_run_too_large_for_memory_is_a_memory_error() -> None:
+    # Valid, but 3.6e9 steps at 1 MHz sampling: hundreds of GB. In a subprocess, so that a
+    # failure (an aborted allocation) cannot take the test session down.
+    code = (
+        "import cpgwalk\n"
+        "s = cpgwalk.Scenario.from_dict({'duration': 3600, 'dt': 1e-6, 'sample_rate': 1e6, 'oscillator': [{'name': 'a'}]})\n"
+        "for f in (lambda: cpgwalk.run(s), lambda: cpgwalk.batch([s, s], 2)):\n"
+        "    try:\n"
+        "        f()\n"
+        "    except MemoryError as e:\n"
+        "        print('MemoryError:', e)\n"
+    )
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.splitlines()
+    assert len(lines) == 2 and all("GB" in line and "sample_rate" in line for line in lines), p.stdout
