@@ -134,6 +134,8 @@ class App {
   drawMs: number[] = [];
   frames = 0;
   hashTimer = 0;
+  note = '';
+  noteUntil = 0;
   hashWritten = -Infinity;
   state: ViewState = emptyState();
   inputs = new Map<string, { input: HTMLInputElement; out: HTMLOutputElement; s: Slider }>();
@@ -555,6 +557,8 @@ class App {
       lines.push(`step length ${fmt(s.stepLength, 3)} m   steps ${s.steps}`);
       for (const pg of ['LH', 'RH', 'LS', 'RS']) lines.push(`${pg}  c ${fmt(row[c[`${pg}.c`]], 2)}  k ${fmt(row[c[`${pg}.k`]], 2)}  b ${fmt(row[c[`${pg}.b`]], 2)}`);
     }
+    if (this.recorder.truncated) lines.push('session CSV full (10 min): later rows are not kept');
+    if (this.note && performance.now() < this.noteUntil) lines.push(this.note);
     lines.push(`phase ${this.sim.columns[1]?.split('.')[0] === 'hip_x' ? 'LH–RH' : '2nd–1st'} ${fmt(this.sim.phase(), 1)}°   ${fmt(this.fps(), 0)} fps`);
     document.getElementById('hud')!.textContent = lines.join('\n');
   }
@@ -714,7 +718,8 @@ class App {
     const url = location.href;
     navigator.clipboard?.writeText(url).catch(() => undefined);
     this.showError('');
-    document.getElementById('hud')!.textContent += `\nlink copied: ${url}`;
+    this.note = `link: ${url}`;
+    this.noteUntil = performance.now() + 4000;
   }
 
   buildControls(): void {
