@@ -71,7 +71,7 @@ def test_sweep_table_matches_single_runs() -> None:
     n = len(c) * 2
     assert list(table["c"]) == [0.9, 0.9, 1.2, 1.2, 1.5, 1.5]
     assert list(table["k"]) == [5, 9] * 3
-    assert table["ok"].all() and table["error"] == [None] * n
+    assert table["ok"].all() and list(table["error"]) == [None] * n
     for i in range(n):
         m = cpgwalk.run(base.replace(c=float(table["c"][i]), k=int(table["k"][i]))).metrics
         assert table["step_length_m"][i] == m["step_length_m"]

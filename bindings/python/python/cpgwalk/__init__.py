@@ -129,7 +129,7 @@ def sweep(
         col = [p[i] for p in points]
         table[k] = np.array(col)
     table["ok"] = np.array([isinstance(r, Result) for r in results], dtype=bool)
-    table["error"] = [None if isinstance(r, Result) else str(r) for r in results]
+    table["error"] = np.array([None if isinstance(r, Result) else str(r) for r in results], dtype=object)
     for n in names:
         if n in table:
             continue
