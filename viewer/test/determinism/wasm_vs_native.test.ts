@@ -2,6 +2,8 @@
 // `cpgwalk run` gives the same trajectory, bit for bit: every value of every sampled row.
 // Native numbers come from trajectory.csv, written in shortest round-trip form, so parsing them
 // gives back the exact f64 the native build computed.
+// Also here, since they need the wasm build under Node: the wrapper (views after memory growth,
+// error messages) and every terrain choice of the picker laid mid-walk.
 
 import { describe, expect, test, beforeAll } from 'vitest';
 import { execFileSync } from 'node:child_process';
@@ -9,6 +11,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Core, Crowd, POSE_LEN, Sim } from '../../src/wasm';
+import { DEFAULT_TERRAIN, TERRAIN_KINDS, terrainToml } from '../../src/terrain';
 
 const ROOT = new URL('../../..', import.meta.url).pathname;
 const CLI = process.env.CPGWALK ?? join(ROOT, 'target/release/cpgwalk');
@@ -98,5 +101,32 @@ describe('the wasm wrapper', () => {
     expect(() => new Sim(core, 'duration = 1.0\n[walker]\nc = 99.0\n')).toThrow(/line 3/);
     expect(() => new Crowd(core, text, 0, [1, 1], [5, 5])).toThrow(/1 to 2000/);
     sim.free();
+  });
+});
+
+describe('terrain choices', () => {
+  test('every choice of the picker is accepted by the core mid-walk and walked without fault', () => {
+    const text = readFileSync(join(ROOT, 'scenarios/paper/fig08_flat_arms.toml'), 'utf8');
+    const bundled = {
+      rough: readFileSync(join(ROOT, 'scenarios/terrain/rough.toml'), 'utf8'),
+      mixed: readFileSync(join(ROOT, 'scenarios/terrain/mixed_course.toml'), 'utf8'),
+    };
+    for (const kind of TERRAIN_KINDS.filter((k) => k !== 'preset')) {
+      for (const control of ['manual', 'auto'] as const) {
+        const sim = new Sim(core, text);
+        sim.step(2500);
+        sim.setControl(control);
+        const r = sim.row(), c = (n: string) => r[sim.col(n)];
+        const x0 = c('hip_x');
+        const here = { x: Math.max(c('toe_l_x'), c('toe_r_x')), groundL: c('ground_l'), groundR: c('ground_r'), stance: c('stance') };
+        sim.setTerrain(terrainToml({ ...DEFAULT_TERRAIN, kind }, here, bundled));
+        // The ground under the feet did not move.
+        const after = sim.row();
+        expect([after[sim.col('ground_l')], after[sim.col('ground_r')]]).toEqual([here.groundL, here.groundR]);
+        expect(sim.step(3000), `${kind}, ${control}: ${sim.fault()}`).toBe(false);
+        expect(sim.row()[sim.col('hip_x')], `${kind}, ${control}`).toBeGreaterThan(x0 + 1);
+        sim.free();
+      }
+    }
   });
 });
