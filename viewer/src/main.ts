@@ -733,7 +733,9 @@ class App {
         else this.setGait(s.key, v);
       });
       this.inputs.set(s.id, { input, out, s });
-      return el('div', { class: 'row', title: input.title }, el('label', { for: input.id, text: `${s.label}${s.unit ? ` (${s.unit})` : ''}` }), input, out);
+      const label = el('label', { for: input.id, text: s.label });
+      if (s.unit) label.append(el('span', { class: 'unit', text: s.unit }));
+      return el('div', { class: 'row', title: input.title }, label, input, out);
     };
     const section = (title: string, tip: string, ...kids: Node[]) => box.append(el('h2', { text: title, title: tip }), ...kids);
 
