@@ -94,7 +94,7 @@ const fmt = (v: number, d = 3) => (Number.isFinite(v) ? v.toFixed(d) : '–');
 
 // ------------------------------------------------------------------ the app
 
-/** Ghost poses kept in strobe mode (one every strobeDt = 0.1 s: the last 1.6 s). */
+/** Ghost poses kept in strobe mode (one every strobeDt, 0.1 s by default: the last 1.6 s). */
 const STROBE_POSES = 16;
 
 interface Ghost {
@@ -695,6 +695,13 @@ class App {
       this.ghosts = [];
       this.updateHash();
     });
+    const sdt = el('input', { id: 'strobe-dt', class: 'num', type: 'number', min: '0.02', max: '2', step: '0.05', value: String(this.strobeDt), title: 'Strobe interval Δt: time between ghost poses, s' });
+    sdt.addEventListener('change', () => {
+      const v = Number(sdt.value);
+      if (Number.isFinite(v) && v >= 0.02 && v <= 2) this.strobeDt = v;
+      sdt.value = String(this.strobeDt);
+      this.ghosts = [];
+    });
     const exportSlot = el('span', { id: 'export-slot' });
     for (const x of EXPORTERS) exportSlot.append(button(x.label, x.tip, () => download(x.file, x.make(this), x.type)));
     bar.append(
@@ -706,6 +713,7 @@ class App {
       el('label', { title: speed.title }, 'speed', speed, el('output', { id: 'speed-out', text: '1×' })),
       look,
       el('label', { title: strobe.title }, strobe, 'strobe'),
+      el('label', { title: sdt.title }, 'Δt', sdt, 's'),
       button('Share', 'Copy a link whose #hash holds the preset, parameters, terrain and view', () => this.share(), 'share'),
       button('Save TOML', 'Download this session as a scenario: `cpgwalk run session.toml --out DIR` replays the walk (slider changes become its [[schedule]], pushes its [[disturbance]])', () => download('session.toml', this.sessionToml(), 'application/toml'), 'save-toml'),
       button('Save CSV', 'Download this session\'s trajectory (the columns of trajectory.csv, every 5 ms)', () => download('session.csv', this.sessionCsv(), 'text/csv'), 'save-csv'),
