@@ -58,8 +58,8 @@ impl Default for Phase {
 impl Phase {
     /// After one step: `t` is the time now, `out` the two θ_out values.
     fn update(&mut self, t: f64, dt: f64, out: [f64; 2]) {
-        for i in 0..2 {
-            let (a, b) = (self.prev[i], out[i]);
+        for (i, &b) in out.iter().enumerate() {
+            let a = self.prev[i];
             if a < 0.0 && b >= 0.0 {
                 let tc = t - dt + dt * (-a) / (b - a);
                 if i == 0 {
@@ -629,7 +629,10 @@ fn crowd(
     if !(1..=2000).contains(&n) {
         return Err(format!("crowd size = {n}: must be from 1 to 2000"));
     }
-    if count == 0 || first.checked_add(count).map_or(true, |end| end > n) {
+    let end = first
+        .checked_add(count)
+        .filter(|&end| count > 0 && end <= n);
+    if end.is_none() {
         return Err(format!(
             "crowd part {first} + {count}: must be a non-empty part of the {n} walkers"
         ));
