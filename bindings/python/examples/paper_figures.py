@@ -78,10 +78,11 @@ def strobe(ax: Any, r: cpgwalk.Result, interval: float = 0.1, arms: bool = False
     x_end = float(np.max(r.column("toe_l_x")) + 1.0)
     for foot, style in (("l", "k-"), ("r", "k--")):
         g = s.terrain(foot)
-        gx = np.append(g[:, 0], max(x_end, g[-1, 0]))
+        # The polyline up to x_end (level after its last point), cut at x_end.
+        gx = np.append(g[:, 0], max(x_end, g[-1, 0]) + 1.0)
         gy = np.append(g[:, 1], g[-1, 1])
-        keep = gx <= x_end + 1e-9
-        ax.plot(gx[keep], gy[keep], style, lw=1.0)
+        keep = gx < x_end
+        ax.plot(np.append(gx[keep], x_end), np.append(gy[keep], np.interp(x_end, gx, gy)), style, lw=1.0)
     steps = r.metrics["steps"]
     ax.plot([p["x"] for p in steps], [p["y"] for p in steps], "k.", ms=4)
     ax.set_aspect("equal")
