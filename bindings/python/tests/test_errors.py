@@ -247,19 +247,26 @@ def test_replace_paths() -> None:
     assert w.replace(dt=0.0005).dt == 0.0005
 
 
-def test_a_run_too_large_for_memory_is_a_memory_error() -> None:
-    # Valid, but 3.6e9 steps at 1 MHz sampling: hundreds of GB. In a subprocess, so that a
-    # failure (an aborted allocation) cannot take the test session down.
+def test_a_run_too_large_to_hold_is_a_scenario_error() -> None:
+    # 3.6e9 steps at 1 MHz sampling: hundreds of GB. The core refuses it when compiling,
+    # naming the key, as the CLI does.
+    with pytest.raises(cpgwalk.ScenarioError) as e:
+        cpgwalk.Scenario.from_dict({"duration": 3600, "dt": 1e-6, "sample_rate": 1e6, "oscillator": [{"name": "a"}]})
+    assert e.value.key == "sample_rate" and "values" in str(e.value)
+
+
+def test_a_batch_too_large_for_memory_is_a_memory_error() -> None:
+    # Each run is allowed (under a GB), but 200 of them (190 GB) are more than a machine holds. In a
+    # subprocess, so that a failure (an aborted allocation) cannot take the test session down.
     code = (
         "import cpgwalk\n"
-        "s = cpgwalk.Scenario.from_dict({'duration': 3600, 'dt': 1e-6, 'sample_rate': 1e6, 'oscillator': [{'name': 'a'}]})\n"
-        "for f in (lambda: cpgwalk.run(s), lambda: cpgwalk.batch([s, s], 2)):\n"
-        "    try:\n"
-        "        f()\n"
-        "    except MemoryError as e:\n"
-        "        print('MemoryError:', e)\n"
+        "s = cpgwalk.Scenario.from_dict({'duration': 3600, 'dt': 1e-4, 'sample_rate': 2500, 'oscillator': [{'name': 'a'}]})\n"
+        "try:\n"
+        "    cpgwalk.batch([s] * 200, 2)\n"
+        "except MemoryError as e:\n"
+        "    print('MemoryError:', e)\n"
     )
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert p.returncode == 0, p.stderr
     lines = p.stdout.splitlines()
-    assert len(lines) == 2 and all("GB" in line and "sample_rate" in line for line in lines), p.stdout
+    assert len(lines) == 1 and "GB" in lines[0] and "sample_rate" in lines[0], p.stdout

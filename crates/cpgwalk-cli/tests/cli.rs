@@ -152,6 +152,9 @@ fn bad_values() {
     rejects("integrator", &format!("integrator = \"rk45\"\n{OK_PG}"), &["integrator", "rk45", "euler"]);
     rejects("sample-rate", &format!("sample_rate = 300\n{OK_PG}"), &["sample_rate", "300", "whole number"]);
     rejects("init-range", "duration = 2.0\n[[oscillator]]\nname = \"a\"\ninit = { x1 = 1e9 }\n", &["oscillator[0].init.x1"]);
+    // Valid values whose run would not fit in memory (hundreds of GB): refused before running.
+    rejects("too-many-rows", "duration = 3600.0\ndt = 0.000001\nsample_rate = 1000000.0\n[[oscillator]]\nname = \"a\"\n", &["sample_rate", "values", "lower sample_rate or duration", "line 3"]);
+    rejects("too-many-steps", "duration = 3600.0\ndt = 0.000001\nsample_rate = 10.0\n[walker]\n", &["dt", "full-rate values", "raise dt", "line 2"]);
     rejects(
         "unstable-dt",
         "duration = 2.0\ndt = 0.01\nsample_rate = 100\n[[oscillator]]\nname = \"a\"\njoint = { M = 0.01, k = 1000.0, b = 0.0 }\n",

@@ -112,6 +112,7 @@ pub fn compile(spec: &Spec) -> R<Model> {
     let n_steps = (duration / dt).round() as u64;
 
     let pgs = compile_pgs(spec)?;
+    check_run_size(n_steps, dt, sample_every as u64, 1 + pgs.len() * crate::run::PG_COLUMNS.len(), pgs.len())?;
     let names: Vec<&str> = pgs.iter().map(|p| p.name.as_str()).collect();
     let links = compile_links(spec, &names)?;
 
@@ -181,6 +182,34 @@ pub fn compile(spec: &Spec) -> R<Model> {
 }
 
 /// The first step whose start time is at or after `t` (with a tolerance for rounding).
+/// The most values a run may keep in memory in either of its tables (the sampled trajectory,
+/// and the full-rate θ_out trace the metrics read): 10⁸ (800 MB).
+pub const MAX_RUN_VALUES: u64 = 100_000_000;
+
+/// Rejects a run whose trajectory (`n_steps / sample_every + 1` rows of `columns`) or full-rate
+/// trace (`n_steps + 1` rows of `pgs`) would not fit in [`MAX_RUN_VALUES`].
+pub(crate) fn check_run_size(n_steps: u64, dt: f64, sample_every: u64, columns: usize, pgs: usize) -> R<()> {
+    let sample_rate = 1.0 / (sample_every as f64 * dt);
+    let rows = n_steps / sample_every.max(1) + 1;
+    let table = rows.saturating_mul(columns as u64);
+    if table > MAX_RUN_VALUES {
+        return Err(ScenarioError::invalid(
+            "sample_rate",
+            sample_rate,
+            format!("gives {rows} rows × {columns} columns = {table} values, more than the {MAX_RUN_VALUES} a run may hold: lower sample_rate or duration"),
+        ));
+    }
+    let trace = (n_steps + 1).saturating_mul(pgs as u64);
+    if trace > MAX_RUN_VALUES {
+        return Err(ScenarioError::invalid(
+            "dt",
+            dt,
+            format!("gives {n_steps} steps × {pgs} PGs = {trace} full-rate values, more than the {MAX_RUN_VALUES} a run may hold: raise dt or shorten duration"),
+        ));
+    }
+    Ok(())
+}
+
 pub(crate) fn to_step(t: f64, dt: f64) -> u64 {
     (t / dt - 1e-9).ceil().max(0.0) as u64
 }

@@ -274,6 +274,7 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
         // A walker's steady part starts after the start-up steps.
         net.steady_from = STARTUP_S.min(0.5 * net.duration);
     }
+    crate::compile::check_run_size(net.n_steps, net.dt, net.sample_every, crate::walker_run::columns().len(), 4)?;
     let gait = gait(w, net.dt)?;
     // The automatic controller owns c, k and b: a schedule may not fight it.
     if let Control::Auto(_) = control {
