@@ -56,10 +56,10 @@ pub fn bench(scenario: Option<&Path>, walkers: usize, steps: u64) -> Result<(), 
     std::hint::black_box((0..walkers).into_par_iter().map(|_| walk(&m, per)).sum::<f64>());
     let batch_n = t2.elapsed().as_secs_f64();
     let total = per as f64 * walkers as f64;
-    println!("{:<34} {:>16} {:>14}", "run", "walker-steps/s", "ns/step");
-    println!("{:<34} {:>16.0} {:>14.1}", "1 walker, 1 thread", steps as f64 / single, single * 1e9 / steps as f64);
-    println!("{:<34} {:>16.0} {:>14.1}", format!("{walkers} walkers, 1 thread"), total / batch1, batch1 * 1e9 / total);
-    println!("{:<34} {:>16.0} {:>14.1}", format!("{walkers} walkers, {threads} threads"), total / batch_n, batch_n * 1e9 / total);
-    println!("batch speed-up on {threads} threads: {:.2}x", batch1 / batch_n);
+    outln!("{:<34} {:>16} {:>14}", "run", "walker-steps/s", "ns/step");
+    outln!("{:<34} {:>16.0} {:>14.1}", "1 walker, 1 thread", steps as f64 / single, single * 1e9 / steps as f64);
+    outln!("{:<34} {:>16.0} {:>14.1}", format!("{walkers} walkers, 1 thread"), total / batch1, batch1 * 1e9 / total);
+    outln!("{:<34} {:>16.0} {:>14.1}", format!("{walkers} walkers, {threads} threads"), total / batch_n, batch_n * 1e9 / total);
+    outln!("batch speed-up on {threads} threads: {:.2}x", batch1 / batch_n);
     Ok(())
 }

@@ -8,12 +8,12 @@ pub fn check(scenario: &Path) -> Result<(), Failure> {
     let (_spec, compiled) = load(scenario)?;
     let m = compiled.net();
     let rows = m.n_steps / m.sample_every + 1;
-    println!("{}: {}", scenario.display(), if m.name.is_empty() { "(unnamed)" } else { &m.name });
-    println!("  duration {} s, dt {} s, {}, {} steps, {} rows at {} Hz", m.duration, m.dt, m.integrator.key(), m.n_steps, rows, 1.0 / (m.dt * m.sample_every as f64));
-    println!("oscillators ({}):", m.pgs.len());
+    outln!("{}: {}", scenario.display(), if m.name.is_empty() { "(unnamed)" } else { &m.name });
+    outln!("  duration {} s, dt {} s, {}, {} steps, {} rows at {} Hz", m.duration, m.dt, m.integrator.key(), m.n_steps, rows, 1.0 / (m.dt * m.sample_every as f64));
+    outln!("oscillators ({}):", m.pgs.len());
     for (i, pg) in m.pgs.iter().enumerate() {
         let (p, j) = (pg.params.pg, pg.params.joint);
-        println!(
+        outln!(
             "  {}: T1={} T2={} B={} W={} c={} | joint M={} k={} b={} | feedback {}",
             pg.name,
             p.t1,
@@ -34,39 +34,39 @@ pub fn check(scenario: &Path) -> Result<(), Failure> {
             (false, false) => "does not hold: no sustained oscillation expected (feedback is off)".to_string(),
             (false, true) => "does not hold for the PG alone; with the joint feedback it may still oscillate (run it to see)".to_string(),
         };
-        println!("    Matsuoka condition {lo:.3} < W = {} < {hi:.3}: {verdict}", p.w_mutual);
+        outln!("    Matsuoka condition {lo:.3} < W = {} < {hi:.3}: {verdict}", p.w_mutual);
         match analysis::matsuoka_frequency_hz(&p) {
-            Some(f) => println!("    predicted free frequency {f:.3} Hz (Matsuoka's estimate, without feedback; about 17 % high at the reference values)"),
-            None => println!("    predicted free frequency: undefined for these values"),
+            Some(f) => outln!("    predicted free frequency {f:.3} Hz (Matsuoka's estimate, without feedback; about 17 % high at the reference values)"),
+            None => outln!("    predicted free frequency: undefined for these values"),
         }
         if p.c <= 0.0 {
-            println!("    c = 0: no excitation, the PG stays at rest");
+            outln!("    c = 0: no excitation, the PG stays at rest");
         }
         let margin = analysis::step_margin(m.integrator, &pg.params, pg.feedback, m.input_weight(i), m.dt);
-        println!("    time step: stability margin {margin:.1} (dt could be {margin:.1}x larger before {} goes unstable)", m.integrator.key());
+        outln!("    time step: stability margin {margin:.1} (dt could be {margin:.1}x larger before {} goes unstable)", m.integrator.key());
     }
     if !m.links.is_empty() {
-        println!("couplings ({} directed links):", m.links.len());
+        outln!("couplings ({} directed links):", m.links.len());
         for l in &m.links {
             let kind = if l.w < 0.0 { "inhibitory" } else if l.w > 0.0 { "excitatory" } else { "zero" };
-            println!("  {} -> {}: w = {} ({kind})", m.pgs[l.from].name, m.pgs[l.to].name, l.w);
+            outln!("  {} -> {}: w = {} ({kind})", m.pgs[l.from].name, m.pgs[l.to].name, l.w);
         }
     }
     for d in &m.disturbances {
-        println!("disturbance[{}]: {} += {} rad on f during [{}, {}) s", d.source, m.pgs[d.pg].name, d.value, d.start, d.end);
+        outln!("disturbance[{}]: {} += {} rad on f during [{}, {}) s", d.source, m.pgs[d.pg].name, d.value, d.start, d.end);
     }
     for s in &m.schedule {
         let ramp = if s.ramp_steps == 0 { "step".to_string() } else { format!("ramp over {} s", s.ramp_steps as f64 * m.dt) };
-        println!("schedule[{}]: at {} s set {}.{} = {} ({ramp})", s.source, m.time(s.at_step), m.pgs[s.pg].name, s.param.key(), s.value);
+        outln!("schedule[{}]: at {} s set {}.{} = {} ({ramp})", s.source, m.time(s.at_step), m.pgs[s.pg].name, s.param.key(), s.value);
     }
     if let cpgwalk::Compiled::Walker(w) = &compiled {
         let control = match w.control {
             cpgwalk::walker::Control::Manual => "manual",
             cpgwalk::walker::Control::Auto(_) => "auto (terrain-adaptive c, k, b)",
         };
-        println!("walker: control {control}, first stance {}, terrain to x = {:.2} m (left) / {:.2} m (right)", cpgwalk::walker::FOOT_NAMES[w.first_stance], w.terrain.left.end_x(), w.terrain.right.end_x());
+        outln!("walker: control {control}, first stance {}, terrain to x = {:.2} m (left) / {:.2} m (right)", cpgwalk::walker::FOOT_NAMES[w.first_stance], w.terrain.left.end_x(), w.terrain.right.end_x());
     }
-    println!("steady part for metrics from {} s", m.steady_from);
-    println!("OK");
+    outln!("steady part for metrics from {} s", m.steady_from);
+    outln!("OK");
     Ok(())
 }

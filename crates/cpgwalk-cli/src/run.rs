@@ -92,10 +92,10 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
     cpgwalk_export::write_files(&files).map_err(|e| Failure::input(e.to_string()))?;
     if !opt.quiet {
         let m = compiled.net();
-        println!("{}: {} steps", scenario.display(), m.n_steps);
-        print!("{summary}");
+        outln!("{}: {} steps", scenario.display(), m.n_steps);
+        crate::emit(&summary);
         for (p, _) in &files {
-            println!("wrote {}", p.display());
+            outln!("wrote {}", p.display());
         }
     }
     Ok(())

@@ -390,3 +390,20 @@ fn progress_bar_only_on_a_terminal_for_long_runs() {
     assert!(piped.status.success());
     assert!(piped.stderr.is_empty(), "{}", String::from_utf8_lossy(&piped.stderr));
 }
+
+#[test]
+fn a_closed_stdout_pipe_is_not_a_panic() {
+    // `cpgwalk check s.toml | head -0`: the reader is gone before anything is written.
+    let mut child = bin()
+        .arg("check")
+        .arg(root().join("scenarios/paper/fig08_flat_arms.toml"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(0), "{err}");
+}
