@@ -8,14 +8,18 @@ pub mod atomic;
 pub mod bvh;
 pub mod clip;
 pub mod csv;
+#[cfg(feature = "figures")]
 pub mod gif;
 pub mod gltf;
 pub mod gltf_mesh;
 pub mod json;
+#[cfg(feature = "figures")]
 pub mod png;
 pub mod quat;
 pub mod skeleton;
+#[cfg(feature = "figures")]
 pub mod strobe;
+#[cfg(feature = "figures")]
 pub mod svg;
 
 pub use atomic::{write_files, ExportError};
