@@ -23,6 +23,9 @@
 use cpgwalk::Sim;
 use std::cell::RefCell;
 
+pub mod export;
+pub use export::{cw_export_bvh, cw_export_glb};
+
 /// One live simulation and its buffers.
 struct Entry {
     sim: Sim,

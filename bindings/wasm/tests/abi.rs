@@ -183,3 +183,58 @@ fn crowd_steps_every_walker_like_a_lone_sim() {
     assert_eq!(unsafe { cw_crowd_new(s.0, s.1, 0, 1.0, 1.0, 5.0, 5.0) }, 0);
     assert!(out(cw_out_len()).contains("1 to 2000"));
 }
+
+fn bytes(len: usize) -> Vec<u8> {
+    assert_eq!(len, cw_out_len());
+    unsafe { std::slice::from_raw_parts(cw_out_ptr(), len) }.to_vec()
+}
+
+#[test]
+fn export_writes_bvh_and_glb_of_a_walker_or_says_why_not() {
+    // 2 s at 30 fps: 61 frames.
+    let s = S::new("duration = 2.0\n[walker]\nc = 1.0\nk = 5.0\nb = 1.0\n");
+    assert_eq!(
+        unsafe { cw_export_bvh(s.0, s.1, 30, 0) },
+        0,
+        "{}",
+        out(cw_out_len())
+    );
+    let bvh = String::from_utf8(bytes(cw_out_len())).unwrap();
+    assert!(bvh.starts_with("HIERARCHY\nROOT Hips"), "{}", &bvh[..40]);
+    assert!(bvh.contains("MOTION\nFrames: 61\nFrame Time: 0.03333333\n"));
+    // In place: the root's x stays 0 in every frame (first channel of each motion line).
+    assert_eq!(unsafe { cw_export_bvh(s.0, s.1, 60, 1) }, 0);
+    let still = String::from_utf8(bytes(cw_out_len())).unwrap();
+    assert!(still.contains("Frames: 121\n"));
+    let motion = still.split("Frame Time: 0.01666667\n").nth(1).unwrap();
+    let xs: Vec<f64> = motion
+        .lines()
+        .map(|l| l.split(' ').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(xs.len(), 121);
+    assert!(xs.iter().all(|&x| x.abs() < 1e-9), "{:?}", &xs[..5]);
+    assert_eq!(unsafe { cw_export_glb(s.0, s.1, 30, 0) }, 0);
+    let glb = bytes(cw_out_len());
+    assert_eq!(&glb[..4], b"glTF");
+    assert_eq!(
+        u32::from_le_bytes(glb[8..12].try_into().unwrap()) as usize,
+        glb.len()
+    );
+
+    let net = S::new(include_str!("../../../scenarios/networks/biped4.toml"));
+    assert_eq!(unsafe { cw_export_glb(net.0, net.1, 30, 0) }, 1);
+    assert!(
+        out(cw_out_len()).contains("need a walker scenario"),
+        "{}",
+        out(cw_out_len())
+    );
+    assert_eq!(unsafe { cw_export_bvh(s.0, s.1, 25, 0) }, 1);
+    assert_eq!(out(cw_out_len()), "fps = 25: must be 24, 30, 60 or 120");
+    let bad = S::new("duration = 1.0\n[walker]\nc = 99.0\n");
+    assert_eq!(unsafe { cw_export_bvh(bad.0, bad.1, 30, 0) }, 1);
+    assert!(
+        out(cw_out_len()).contains("line 3"),
+        "{}",
+        out(cw_out_len())
+    );
+}
