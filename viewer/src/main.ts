@@ -10,7 +10,8 @@ import { PRESETS, DEFAULT_PRESET, preset } from './presets';
 import { SessionRecorder } from './session';
 import { DEFAULT_TERRAIN, START, TERRAIN_KINDS, terrainToml, replaceTerrain, type Here, type TerrainChoice, type TerrainKind } from './terrain';
 import { decodeHash, encodeHash, emptyState, type ViewState } from './urlstate';
-import { EXPORTERS } from './exporters';
+import { exportControls } from './exporters';
+import { button, download, el, fmt, mean } from './dom';
 
 // ------------------------------------------------------------------ control definitions
 
@@ -57,40 +58,6 @@ const GAIT_SLIDERS: Slider[] = [
   { id: 'hip_offset', target: '', key: 'hip_offset', label: 'hip offset', unit: '', min: 0, max: 1, step: 0.01, kind: 'gait', walkerOnly: true, tip: 'Hip angle = θ + hip_offset·max(θ_out) over the recent window: leans the stride forward.' },
 ];
 
-
-// ------------------------------------------------------------------ small DOM helpers
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string, string> = {}, ...kids: (Node | string)[]): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === 'text') e.textContent = v;
-    else e.setAttribute(k, v);
-  }
-  e.append(...kids);
-  return e;
-}
-
-function button(label: string, tip: string, onClick: () => void, id?: string): HTMLButtonElement {
-  const b = el('button', { title: tip, type: 'button', text: label });
-  if (id) b.id = id;
-  b.addEventListener('click', () => {
-    onClick();
-    // Keys belong to the shortcuts, not to the last button clicked (space would click it again).
-    b.blur();
-  });
-  return b;
-}
-
-function download(name: string, text: string, type: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
-  const a = el('a', { href: url, download: name });
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
-}
-
-const fmt = (v: number, d = 3) => (Number.isFinite(v) ? v.toFixed(d) : '–');
 
 // ------------------------------------------------------------------ the app
 
@@ -314,6 +281,10 @@ class App {
   sessionToml(): string {
     const steps = this.sim.steps;
     return this.recorder.toToml(this.sim.specToml(steps * this.sim.dt), steps);
+  }
+
+  sessionSteps(): number {
+    return this.sim.steps;
   }
 
   sessionCsv(): string {
@@ -702,8 +673,6 @@ class App {
       sdt.value = String(this.strobeDt);
       this.ghosts = [];
     });
-    const exportSlot = el('span', { id: 'export-slot' });
-    for (const x of EXPORTERS) exportSlot.append(button(x.label, x.tip, () => download(x.file, x.make(this), x.type)));
     bar.append(
       el('h1', { text: 'cpgwalk' }),
       sel,
@@ -717,7 +686,7 @@ class App {
       button('Share', 'Copy a link whose #hash holds the preset, parameters, terrain and view', () => this.share(), 'share'),
       button('Save TOML', 'Download this session as a scenario: `cpgwalk run session.toml --out DIR` replays the walk (slider changes become its [[schedule]], pushes its [[disturbance]])', () => download('session.toml', this.sessionToml(), 'application/toml'), 'save-toml'),
       button('Save CSV', 'Download this session\'s trajectory (the columns of trajectory.csv, every 5 ms)', () => download('session.csv', this.sessionCsv(), 'text/csv'), 'save-csv'),
-      exportSlot,
+      exportControls(this),
     );
   }
 
@@ -829,10 +798,6 @@ class App {
     (document.getElementById('strobe') as HTMLInputElement).checked = this.strobe;
     (document.getElementById('terrain-kind') as HTMLSelectElement).value = this.terrainChoice.kind;
   }
-}
-
-function mean(a: number[]): number {
-  return a.length ? a.reduce((x, y) => x + y, 0) / a.length : NaN;
 }
 
 // ------------------------------------------------------------------ start, and the test hook

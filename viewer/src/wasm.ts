@@ -42,7 +42,12 @@ interface Exports {
   cw_crowd_hips(h: number): number;
   cw_crowd_len(h: number): number;
   cw_crowd_set_terrain(h: number, tp: number, tl: number): number;
+  cw_export_bvh(p: number, l: number, fps: number, inPlace: number): number;
+  cw_export_glb(p: number, l: number, fps: number, inPlace: number): number;
 }
+
+/** The animation formats of `cpgwalk run --bvh/--glb`. */
+export type AnimFormat = 'bvh' | 'glb';
 
 /** Values per walker in a crowd's pose buffer (bindings/wasm POSE_LEN). */
 export const POSE_LEN = 24;
@@ -93,6 +98,23 @@ export class Core {
 
   f32(ptr: number, len: number): Float32Array {
     return new Float32Array(this.x.memory.buffer, ptr, len);
+  }
+
+  /** A copy of the bytes the last call left in the output buffer. */
+  bytes(): Uint8Array<ArrayBuffer> {
+    return new Uint8Array(this.x.memory.buffer, this.x.cw_out_ptr(), this.x.cw_out_len()).slice();
+  }
+
+  /**
+   * The walk of walker scenario `toml` as a BVH (text) or binary glTF file at `fps`, written by
+   * cpgwalk-export from a run of the scenario from its start (bindings/wasm/src/export.rs): the
+   * bytes `cpgwalk run toml --bvh F --glb F --fps N [--in-place]` writes. Throws the core's message.
+   */
+  animation(toml: string, format: AnimFormat, fps: number, inPlace: boolean): Uint8Array<ArrayBuffer> {
+    const x = this.x;
+    const rc = this.str(toml, (p, l) => (format === 'bvh' ? x.cw_export_bvh(p, l, fps, inPlace ? 1 : 0) : x.cw_export_glb(p, l, fps, inPlace ? 1 : 0)));
+    this.check(rc);
+    return this.bytes();
   }
 
   /** Throws the output buffer's message if `rc` is 1. */

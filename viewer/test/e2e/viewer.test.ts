@@ -4,7 +4,7 @@
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Server } from 'node:http';
@@ -196,6 +196,55 @@ describe('viewer in headless chromium', () => {
     await advance(again, 6000);
     expect((await state(again)).row.hip_y).toBeGreaterThan(0.95);
     await again.close();
+  });
+
+  test('Download BVH / glTF give the files cpgwalk run writes for the saved session; the glb passes the Khronos validator', async () => {
+    const page = await open();
+    await pause(page);
+    await page.click('#reset');
+    await advance(page, 1200);
+    await slide(page, 'in-c', 1.3);
+    await advance(page, 1800);
+    await page.selectOption('#export-fps', '60');
+    await page.check('#export-in-place');
+    const [bvhDl] = await Promise.all([page.waitForEvent('download'), page.click('#download-bvh')]);
+    const [glbDl] = await Promise.all([page.waitForEvent('download'), page.click('#download-glb')]);
+    const [tomlDl] = await Promise.all([page.waitForEvent('download'), page.click('#save-toml')]);
+    expect([bvhDl.suggestedFilename(), glbDl.suggestedFilename()]).toEqual(['session.bvh', 'session.glb']);
+    const dir = mkdtempSync(join(tmpdir(), 'cpgwalk-anim-'));
+    try {
+      const [bvh, glb, toml] = ['session.bvh', 'session.glb', 'session.toml'].map((f) => join(dir, f));
+      await bvhDl.saveAs(bvh);
+      await glbDl.saveAs(glb);
+      await tomlDl.saveAs(toml);
+      const b = readFileSync(bvh), g = readFileSync(glb);
+      expect(b.subarray(0, 9).toString('latin1')).toBe('HIERARCHY');
+      expect(g.subarray(0, 4).toString('latin1')).toBe('glTF');
+      expect(g.readUInt32LE(4)).toBe(2); // glTF version
+      expect(g.readUInt32LE(8)).toBe(g.length); // total length in the header
+      // 3 s at 60 fps: 181 frames.
+      expect(b.toString('latin1')).toMatch(/^Frames: 181$/m);
+      execFileSync(join(ROOT, 'target/release/cpgwalk'), ['run', toml, '--out', join(dir, 'out'), '--quiet', '--bvh', join(dir, 'cli.bvh'), '--glb', join(dir, 'cli.glb'), '--fps', '60', '--in-place'], { stdio: 'inherit' });
+      expect(b.equals(readFileSync(join(dir, 'cli.bvh'))), 'downloaded BVH = cpgwalk run --bvh').toBe(true);
+      expect(g.equals(readFileSync(join(dir, 'cli.glb'))), 'downloaded glb = cpgwalk run --glb').toBe(true);
+      const validator = join(ROOT, 'tests/export/validate.mjs');
+      if (!existsSync(join(ROOT, 'tests/export/node_modules/gltf-validator'))) throw new Error('the Khronos glTF validator is not installed: run `npm ci` in tests/export');
+      const report = execFileSync('node', [validator, glb], { encoding: 'utf8' });
+      expect(report).toMatch(/^ok .*: 0 errors/);
+      writeFileSync(join(SHOTS, 'validator-viewer-glb.txt'), report);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+    // A network has no body to export: the error bar says so, nothing is downloaded.
+    await page.selectOption('#preset', 'paper/fig02_no_feedback');
+    await pause(page);
+    await page.click('#reset');
+    await page.click('#download-glb');
+    await expect.poll(() => page.textContent('#error')).toMatch(/^Download glTF: the session is empty/);
+    await advance(page, 100);
+    await page.click('#download-bvh');
+    await expect.poll(() => page.textContent('#error')).toMatch(/^Download BVH: .*need a walker scenario/);
+    await page.close();
   });
 
   test('a saved session, replayed by cpgwalk run, is the same walk', async () => {
