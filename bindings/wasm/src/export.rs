@@ -4,7 +4,8 @@
 //! [--in-place]` does, so the downloaded file equals the command line's byte for byte (tested
 //! under Node by `viewer/test/determinism/export_vs_native.test.ts`).
 
-use crate::{text, with};
+use crate::registry::with;
+use crate::strings::text;
 use cpgwalk::walker::{step, WalkerModel, WalkerState};
 use cpgwalk::walker_run;
 use cpgwalk::Compiled;

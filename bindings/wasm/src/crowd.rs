@@ -1,0 +1,212 @@
+//! Crowd mode: a batch of walkers (or one worker's part of it) with `c` and `k` spread across
+//! them, stepped by one call, their poses in a preallocated `f32` buffer.
+
+use crate::registry::{insert, with};
+use crate::strings::text;
+use cpgwalk::Sim;
+
+/// A batch of walkers stepped together (crowd mode) and their poses.
+pub(crate) struct Crowd {
+    pub(crate) sims: Vec<Sim>,
+    pub(crate) row: Vec<f64>,
+    pub(crate) poses: Vec<f32>,
+    pub(crate) hips: Vec<f64>,
+}
+
+/// Values per walker in [`cw_crowd_poses`]: 11 body points (x, y) then `contact_l, contact_r`.
+pub const POSE_LEN: usize = 24;
+
+/// Creates a crowd of `n` walkers (1–2000) from walker scenario TOML: walker `i` gets
+/// `c = c_lo + (c_hi − c_lo)·u` and `k = k_lo + (k_hi − k_lo)·v` for all four PGs, with `u`
+/// running over `0..1` across the crowd and `v` over `0..1` repeating every ⌈√n⌉ walkers (so both
+/// spreads are covered), set live at t = 0 after the common start. Returns the handle or 0 with
+/// the error (also if a value is out of range or the scenario uses auto control).
+///
+/// # Safety
+/// `(ptr, len)` must be a string written by the caller (see the module docs).
+#[no_mangle]
+pub unsafe extern "C" fn cw_crowd_new(
+    ptr: *const u8,
+    len: usize,
+    n: u32,
+    c_lo: f64,
+    c_hi: f64,
+    k_lo: f64,
+    k_hi: f64,
+) -> u32 {
+    // SAFETY: forwarded from the caller.
+    unsafe { cw_crowd_new_part(ptr, len, n, 0, n, c_lo, c_hi, k_lo, k_hi) }
+}
+
+/// Walkers `first .. first + count` of the crowd of `n` that [`cw_crowd_new`] describes (the
+/// same `c` and `k` per walker), so that a crowd can be split over several workers.
+///
+/// # Safety
+/// `(ptr, len)` must be a string written by the caller (see the module docs).
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn cw_crowd_new_part(
+    ptr: *const u8,
+    len: usize,
+    n: u32,
+    first: u32,
+    count: u32,
+    c_lo: f64,
+    c_hi: f64,
+    k_lo: f64,
+    k_hi: f64,
+) -> u32 {
+    // SAFETY: forwarded from the caller.
+    let res = unsafe { text(ptr, len) }
+        .and_then(|t| crowd(t, n, first, count, (c_lo, c_hi), (k_lo, k_hi)));
+    with(|r| match res {
+        Ok(c) => insert(&mut r.crowds, c),
+        Err(m) => {
+            r.say(&m);
+            0
+        }
+    })
+}
+
+/// The `(c, k)` of crowd walker `i` of `n` (see [`cw_crowd_new`]).
+pub fn crowd_values(i: usize, n: usize, c: (f64, f64), k: (f64, f64)) -> (f64, f64) {
+    let frac = |j: usize, m: usize| {
+        if m > 1 {
+            j as f64 / (m - 1) as f64
+        } else {
+            0.5
+        }
+    };
+    let side = (n as f64).sqrt().ceil() as usize;
+    (
+        c.0 + (c.1 - c.0) * frac(i, n),
+        k.0 + (k.1 - k.0) * frac(i % side, side.min(n)),
+    )
+}
+
+fn crowd(
+    text: &str,
+    n: u32,
+    first: u32,
+    count: u32,
+    c: (f64, f64),
+    k: (f64, f64),
+) -> Result<Crowd, String> {
+    if !(1..=2000).contains(&n) {
+        return Err(format!("crowd size = {n}: must be from 1 to 2000"));
+    }
+    let end = first
+        .checked_add(count)
+        .filter(|&end| count > 0 && end <= n);
+    if end.is_none() {
+        return Err(format!(
+            "crowd part {first} + {count}: must be a non-empty part of the {n} walkers"
+        ));
+    }
+    let base = Sim::from_toml(text).map_err(|e| e.to_string())?;
+    if !base.is_walker() {
+        return Err("crowd mode needs a walker scenario".into());
+    }
+    let (n, first, count) = (n as usize, first as usize, count as usize);
+    let mut sims = Vec::with_capacity(count);
+    for i in first..first + count {
+        let mut s = base.clone();
+        let (ci, ki) = crowd_values(i, n, c, k);
+        s.set("*", "c", ci)
+            .map_err(|e| format!("crowd walker {i}: {e}"))?;
+        s.set("*", "k", ki)
+            .map_err(|e| format!("crowd walker {i}: {e}"))?;
+        sims.push(s);
+    }
+    let cols = base.columns().len();
+    Ok(Crowd {
+        sims,
+        row: Vec::with_capacity(cols),
+        poses: vec![0.0; count * POSE_LEN],
+        hips: vec![0.0; count],
+    })
+}
+
+/// Drops a crowd.
+#[no_mangle]
+pub extern "C" fn cw_crowd_free(h: u32) {
+    with(|r| {
+        if let Some(s) = (h as usize)
+            .checked_sub(1)
+            .and_then(|i| r.crowds.get_mut(i))
+        {
+            *s = None;
+        }
+    })
+}
+
+/// Steps every walker of the crowd `n` times, then writes their poses (see [`cw_crowd_poses`]).
+/// Returns the number of walkers that have faulted (they stand still).
+#[no_mangle]
+pub extern "C" fn cw_crowd_step(h: u32, n: u32) -> u32 {
+    with(|r| {
+        let Some(c) = r.crowd(h) else { return 0 };
+        let mut faulted = 0;
+        for (i, s) in c.sims.iter_mut().enumerate() {
+            s.step(n as u64);
+            faulted += s.faulted() as u32;
+            s.row(&mut c.row);
+            let p = &mut c.poses[i * POSE_LEN..(i + 1) * POSE_LEN];
+            for (j, v) in c.row[1..23].iter().enumerate() {
+                p[j] = *v as f32;
+            }
+            p[22] = c.row[32] as f32;
+            p[23] = c.row[33] as f32;
+            c.hips[i] = c.row[1];
+        }
+        faulted
+    })
+}
+
+/// Pointer to the crowd's poses: [`POSE_LEN`] `f32` per walker — `hip, knee_l, knee_r, toe_l,
+/// toe_r, neck, head, elbow_l, elbow_r, hand_l, hand_r` as (x, y) in m, then `contact_l,
+/// contact_r`. Preallocated at creation: it never moves.
+#[no_mangle]
+pub extern "C" fn cw_crowd_poses(h: u32) -> *const f32 {
+    with(|r| r.crowd(h).map_or(std::ptr::null(), |c| c.poses.as_ptr()))
+}
+
+/// Pointer to the walkers' hip x (`f64`, m, full precision), updated by [`cw_crowd_step`].
+#[no_mangle]
+pub extern "C" fn cw_crowd_hips(h: u32) -> *const f64 {
+    with(|r| r.crowd(h).map_or(std::ptr::null(), |c| c.hips.as_ptr()))
+}
+
+/// Number of walkers in the crowd.
+#[no_mangle]
+pub extern "C" fn cw_crowd_len(h: u32) -> u32 {
+    with(|r| r.crowd(h).map_or(0, |c| c.sims.len() as u32))
+}
+
+/// Replaces the terrain of every walker of the crowd (as [`crate::cw_sim_set_terrain`]).
+///
+/// # Safety
+/// The string must be written by the caller (see the module docs).
+#[no_mangle]
+pub unsafe extern "C" fn cw_crowd_set_terrain(h: u32, tp: *const u8, tl: usize) -> u32 {
+    // SAFETY: forwarded from the caller.
+    let t = unsafe { text(tp, tl) };
+    with(|r| {
+        let res = match (t, r.crowd(h)) {
+            (Ok(t), Some(c)) => c
+                .sims
+                .iter_mut()
+                .try_for_each(|s| s.set_terrain_toml(t))
+                .map_err(|e| e.to_string()),
+            (Err(e), _) => Err(e),
+            (_, None) => Err(format!("no crowd with handle {h}")),
+        };
+        res.map_or_else(
+            |m| {
+                r.say(&m);
+                1
+            },
+            |()| 0,
+        )
+    })
+}
