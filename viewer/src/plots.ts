@@ -70,3 +70,59 @@ export class LivePlot {
 }
 
 export const PG_COLORS = ['#1c7ed6', '#e8590c', '#37b24d', '#ae3ec9'];
+
+/** The row of live plots under the stage: θ_out of the PGs, joint angles and (with two PGs or more) the phase. */
+export class PlotPanel {
+  plots: LivePlot[] = [];
+  phasePlot: LivePlot | null = null;
+  private host: HTMLElement;
+
+  constructor(host: HTMLElement) {
+    this.host = host;
+  }
+
+  /** New plots for a simulation with these columns (walker: hips and knees; network: every θ). */
+  build(columns: string[], walker: boolean, sampleRate: number): void {
+    const host = this.host;
+    host.replaceChildren();
+    for (const p of this.plots) p.plot.destroy();
+    this.phasePlot?.plot.destroy();
+    const cols = columns;
+    const w = PlotPanel.width();
+    const outs = cols.filter((c) => c.endsWith('.out')).slice(0, 4);
+    const angles = walker ? ['hip_l', 'hip_r', 'knee_l', 'knee_r'] : cols.filter((c) => c.endsWith('.theta')).slice(0, 4);
+    const mk = (title: string, unit: string, columns: string[], from: string[], range?: [number, number]) => {
+      const d = document.createElement('div');
+      host.append(d);
+      return new LivePlot(d, { title, unit, columns, colors: PG_COLORS, range }, from, w, 8, sampleRate);
+    };
+    this.plots = [mk('θ_out of the PGs', 'rad', outs, cols), mk(walker ? 'joint angles' : 'joint angles θ', 'rad', angles, cols)];
+    this.phasePlot = cols.filter((c) => c.endsWith('.out')).length >= 2 ? mk(walker ? 'phase RH behind LH' : 'phase 2nd behind 1st PG', '°', ['phase'], ['phase'], [0, 360]) : null;
+  }
+
+  static width(): number {
+    return Math.max(260, Math.floor((window.innerWidth - 40) / 3));
+  }
+
+  /** One sample: the row, and the phase (degrees) for the phase plot. */
+  add(t: number, row: ArrayLike<number>, phase: number): void {
+    for (const p of this.plots) p.add(t, row);
+    this.phasePlot?.add(t, [phase]);
+  }
+
+  clear(): void {
+    for (const p of this.plots) p.clear();
+    this.phasePlot?.clear();
+  }
+
+  layout(): void {
+    const w = PlotPanel.width();
+    for (const p of this.plots) p.resize(w);
+    this.phasePlot?.resize(w);
+  }
+
+  redraw(): void {
+    for (const p of this.plots) p.redraw();
+    this.phasePlot?.redraw();
+  }
+}
