@@ -203,19 +203,44 @@ fn stairs(c: f64, k: f64) -> WalkerMetrics {
     walk(&format!("duration = 12.0\n[walker]\nc = {c}\nk = {k}\n[terrain]\ncourse = [{{ flat = 1.5 }}, {{ stairs = 20, rise = 0.15, run = 0.30 }}]\n"))
 }
 
+/// A clean walk: no riser hit, no penetration, no backward travel, no stall.
+fn assert_clean(m: &WalkerMetrics, label: &str) {
+    assert_eq!(m.riser_hits, 0, "{label}: riser hits");
+    assert!(
+        m.max_backward_travel_m_per_step < 0.01 && m.max_penetration_m < 0.01 && !m.stalled,
+        "{label}: back {} pen {} stalled {}",
+        m.max_backward_travel_m_per_step,
+        m.max_penetration_m,
+        m.stalled
+    );
+}
+
+/// Every touchdown past `start` is on a tread of the flight (`count` treads of `rise` × `run`
+/// from x = `start`), not on a riser or in mid-air; returns the treads climbed (or descended).
+fn assert_on_treads(m: &WalkerMetrics, start: f64, count: usize, rise: f64, run: f64, label: &str) -> f64 {
+    for s in m.steps.iter().filter(|s| s.x > start) {
+        let tread = (((s.x - start) / run).floor() + 1.0).min(count as f64);
+        assert!((s.y - rise * tread).abs() < 1e-9, "{label}: touchdown at ({}, {})", s.x, s.y);
+    }
+    m.steps.iter().map(|s| (s.y / rise).round()).fold(0.0, f64::max)
+}
+
 #[test]
 fn stairs_up_are_climbed_with_the_stair_values() {
     let m = stairs(2.0, 5.0);
-    let treads = (m.height_gain_m / 0.15).round();
+    assert_clean(&m, "c = 2, k = 5");
+    let treads = assert_on_treads(&m, 1.5, 20, 0.15, 0.3, "c = 2, k = 5");
     assert!(treads >= 10.0, "climbed {treads} treads");
-    assert_eq!(m.riser_hits, 0);
-    assert!(m.max_backward_travel_m_per_step < 0.01 && m.max_penetration_m < 0.01 && !m.stalled, "back {} pen {}", m.max_backward_travel_m_per_step, m.max_penetration_m);
-    // Every touchdown on the stairs is on a tread, not on a riser or in mid-air.
-    for s in m.steps.iter().filter(|s| s.x > 1.5) {
-        let tread = ((s.x - 1.5) / 0.3).floor() + 1.0;
-        assert!((s.y - 0.15 * tread.min(20.0)).abs() < 1e-9, "touchdown at ({}, {})", s.x, s.y);
-    }
     eprintln!("stairs c=2 k=5: {treads} treads, {} steps", m.steps.len());
+}
+
+#[test]
+fn paper_stair_values_climb_without_riser_hits() {
+    let m = stairs(1.7, 13.0);
+    assert_clean(&m, "c = 1.7, k = 13");
+    let treads = assert_on_treads(&m, 1.5, 20, 0.15, 0.3, "c = 1.7, k = 13");
+    assert!(treads >= 10.0, "climbed {treads} treads");
+    eprintln!("stairs c=1.7 k=13: {treads} treads, {} steps", m.steps.len());
 }
 
 #[test]
@@ -230,53 +255,38 @@ fn flat_values_on_stairs_report_riser_hits_without_drawing_through() {
 fn stairs_down_are_descended_tread_by_tread() {
     for c in [1.2, 1.5] {
         let m = walk(&format!("duration = 10.0\n[walker]\nc = {c}\nk = 5.0\n[terrain]\ncourse = [{{ flat = 1.5 }}, {{ stairs = 15, rise = -0.15, run = 0.30 }}]\n"));
-        let treads = (-m.height_gain_m / 0.15).round();
-        let bottom = m.steps.iter().map(|s| s.y).fold(0.0, f64::min);
-        assert!((bottom + 2.25).abs() < 1e-9, "c = {c}: reached {bottom} m, not the bottom −2.25 m");
-        assert_eq!(m.riser_hits, 0, "c = {c}");
-        assert!(m.max_backward_travel_m_per_step < 0.01 && m.max_penetration_m < 0.01 && !m.stalled, "c = {c}: back {} pen {} stalled {}", m.max_backward_travel_m_per_step, m.max_penetration_m, m.stalled);
-        for s in m.steps.iter().filter(|s| s.x > 1.5) {
-            let tread = ((s.x - 1.5) / 0.3).floor() + 1.0;
-            assert!((s.y + 0.15 * tread.min(15.0)).abs() < 1e-9, "c = {c}: touchdown at ({}, {})", s.x, s.y);
-        }
+        let label = format!("stairs down at c = {c}");
+        assert_clean(&m, &label);
+        let treads = assert_on_treads(&m, 1.5, 15, -0.15, 0.3, &label);
+        assert_eq!(treads, 15.0, "{label}: reached tread {treads}, not the bottom");
         eprintln!("stairs down c={c}: {treads} treads below the start, {} steps", m.steps.len());
     }
+}
+
+/// `auto` over 6 treads of `rise` × `run` after 1.7 m of flat ground: clean, tread by tread,
+/// to the last tread.
+fn auto_flight(rise: f64, run: f64) {
+    let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
+    let label = format!("stairs {rise} × {run}");
+    assert_clean(&m, &label);
+    let treads = assert_on_treads(&m, 1.7, 6, rise, run, &label);
+    assert_eq!(treads, 6.0, "{label}: reached tread {treads}");
 }
 
 #[test]
 fn auto_descends_stairs_of_other_sizes() {
     for rise in [0.10, 0.15, 0.18] {
         for run in [0.27, 0.30, 0.36] {
-            let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = -{rise}, run = {run} }}]\n"));
-            let label = format!("stairs down {rise} × {run}");
-            let bottom = m.steps.iter().map(|s| s.y).fold(0.0, f64::min);
-            assert!((bottom + 6.0 * rise).abs() < 1e-9, "{label}: reached {bottom} m");
-            assert_eq!(m.riser_hits, 0, "{label}");
-            assert!(m.max_penetration_m < 0.01 && m.max_backward_travel_m_per_step < 0.01 && !m.stalled, "{label}: pen {} back {} stalled {}", m.max_penetration_m, m.max_backward_travel_m_per_step, m.stalled);
+            auto_flight(-rise, run);
         }
     }
-}
-
-#[test]
-fn paper_stair_values_climb_without_riser_hits() {
-    let m = stairs(1.7, 13.0);
-    let treads = (m.height_gain_m / 0.15).round();
-    assert!(treads >= 10.0, "climbed {treads} treads");
-    assert_eq!(m.riser_hits, 0);
-    assert!(m.max_backward_travel_m_per_step < 0.01 && m.max_penetration_m < 0.01 && !m.stalled, "back {} pen {}", m.max_backward_travel_m_per_step, m.max_penetration_m);
-    eprintln!("stairs c=1.7 k=13: {treads} treads, {} steps", m.steps.len());
 }
 
 #[test]
 fn auto_climbs_stairs_of_other_sizes() {
     // Steeper flights (0.18 × 0.30 and 0.18 × 0.27) are not climbed yet: see README.
     for (rise, run) in [(0.10, 0.27), (0.10, 0.30), (0.10, 0.36), (0.15, 0.27), (0.15, 0.30), (0.15, 0.36), (0.18, 0.36)] {
-        let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
-        let label = format!("stairs up {rise} × {run}");
-        let top = m.steps.iter().map(|s| s.y).fold(0.0, f64::max);
-        assert!((top - 6.0 * rise).abs() < 1e-9, "{label}: reached {top} m");
-        assert_eq!(m.riser_hits, 0, "{label}");
-        assert!(m.max_penetration_m < 0.01 && m.max_backward_travel_m_per_step < 0.01 && !m.stalled, "{label}: pen {} back {} stalled {}", m.max_penetration_m, m.max_backward_travel_m_per_step, m.stalled);
+        auto_flight(rise, run);
     }
 }
 
@@ -286,10 +296,7 @@ fn auto_walks_the_mixed_course_end_to_end() {
     let m = walk(&text);
     // The course: 2 + 4 + 1.8 + 2 + 1.8 + 4 + 1 + 6 + 10 m.
     assert!(m.distance_m > 32.6, "walked {} m of 32.6", m.distance_m);
-    assert_eq!(m.riser_hits, 0);
-    assert!(m.max_penetration_m < 0.01, "penetration {}", m.max_penetration_m);
-    assert!(!m.stalled);
-    assert!(m.max_backward_travel_m_per_step < 0.01, "back {}", m.max_backward_travel_m_per_step);
+    assert_clean(&m, "mixed course");
     // It went up and came back down: the highest touchdown is on the top tread (0.35 + 0.9 m).
     let top = m.steps.iter().map(|s| s.y).fold(f64::NEG_INFINITY, f64::max);
     assert!((top - (4.0 * 5f64.to_radians().tan() + 0.9)).abs() < 1e-6, "highest touchdown {top}");
