@@ -6,91 +6,19 @@
 
 use crate::registry::with;
 use crate::strings::text;
-use cpgwalk::walker::{step, WalkerModel, WalkerState};
-use cpgwalk::walker_run;
 use cpgwalk::Compiled;
-use cpgwalk_export::clip::Clip;
-use cpgwalk_export::skeleton::{Skeleton, SkeletonOptions};
-
-/// The two animation formats.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Format {
-    /// BVH motion capture (text).
-    Bvh,
-    /// Binary glTF 2.0.
-    Glb,
-}
-
-/// Trajectory rows at the simulation steps around every frame time `i·frame_time` (the step at
-/// or before it and the one after), as `cpgwalk run` picks them for its `--bvh`/`--glb`
-/// (`crates/cpgwalk-cli/src/anim.rs`, `rows_around_frames`: the same selection, so that
-/// [`Clip`] interpolates between the same two rows). An error if the walk becomes non-finite.
-fn rows_around_frames(m: &WalkerModel, frame_time: f64) -> Result<(Vec<String>, Vec<f64>), String> {
-    let (dt, n) = (m.net.dt, m.net.n_steps);
-    let mut wanted: Vec<u64> = Vec::new();
-    let mut i = 0u64;
-    loop {
-        let k = (i as f64 * frame_time / dt + 1e-9).floor() as u64;
-        if k > n {
-            break;
-        }
-        wanted.extend([k, (k + 1).min(n)]);
-        i += 1;
-    }
-    wanted.sort_unstable();
-    wanted.dedup();
-    let columns = walker_run::columns();
-    let mut data = Vec::with_capacity(wanted.len() * columns.len());
-    let mut s = WalkerState::new(m);
-    let mut next = wanted.iter().peekable();
-    for k in 0..=n {
-        if k > 0 {
-            step(m, &mut s);
-            if s.net.fault.is_some() || s.body_fault {
-                return Err(format!(
-                    "the walk became non-finite at t = {} s: there is no animation to export",
-                    s.t(m)
-                ));
-            }
-        }
-        if next.peek() == Some(&&k) {
-            walker_run::push_row(m, &s, &mut data);
-            next.next();
-        }
-    }
-    Ok((columns, data))
-}
+pub use cpgwalk_export::anim::Format;
+use cpgwalk_export::skeleton::SkeletonOptions;
 
 /// The animation file of walker scenario `toml` at `fps` (24, 30, 60 or 120), in metres;
-/// `in_place` removes the root's forward travel.
+/// `in_place` removes the root's forward travel. The export crate's own pipeline, the one
+/// `cpgwalk run --bvh/--glb` uses: the same bytes.
 pub fn animation(toml: &str, format: Format, fps: u32, in_place: bool) -> Result<Vec<u8>, String> {
     let (_, compiled) = cpgwalk::compile_scenario_toml(toml).map_err(|e| e.to_string())?;
     let Compiled::Walker(m) = compiled else {
         return Err("BVH and glTF export need a walker scenario (a [walker] table); this is a network of oscillators".into());
     };
-    if !cpgwalk_export::clip::FPS_CHOICES.contains(&fps) {
-        return Err(format!("fps = {fps}: must be 24, 30, 60 or 120"));
-    }
-    let (columns, data) = rows_around_frames(&m, 1.0 / fps as f64)?;
-    let clip = Clip::at_fps(&columns, &data, fps).map_err(|e| e.to_string())?;
-    let sk = Skeleton::new(
-        &m.body,
-        SkeletonOptions {
-            scale: 1.0,
-            in_place,
-        },
-    );
-    Ok(match format {
-        Format::Bvh => cpgwalk_export::bvh::bvh(&sk, &clip).into_bytes(),
-        Format::Glb => {
-            let name = if m.net.name.is_empty() {
-                "cpgwalk walk"
-            } else {
-                &m.net.name
-            };
-            cpgwalk_export::gltf::glb(&sk, &clip, name)
-        }
-    })
+    cpgwalk_export::anim::animation(&m, format, fps, SkeletonOptions { scale: 1.0, in_place }).map_err(|e| e.to_string())
 }
 
 /// # Safety

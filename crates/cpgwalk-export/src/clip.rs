@@ -12,7 +12,7 @@ pub const FPS_CHOICES: [u32; 4] = [24, 30, 60, 120];
 #[derive(Debug, Error, PartialEq)]
 pub enum ClipError {
     /// A frame rate other than [`FPS_CHOICES`].
-    #[error("--fps = {0}: must be 24, 30, 60 or 120")]
+    #[error("fps = {0}: must be 24, 30, 60 or 120")]
     Fps(u32),
     /// A frame interval that is not a positive finite number of seconds.
     #[error("frame interval {0} s: must be positive and finite")]

@@ -4,6 +4,7 @@
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+pub mod anim;
 pub mod atomic;
 pub mod bvh;
 pub mod clip;

@@ -122,6 +122,53 @@ impl WalkerRun {
 /// Time without a touchdown that counts as a stall, s.
 pub const STALL_S: f64 = 2.0;
 
+/// The fault of a walker state as a [`RunError`], if it has one.
+fn fault_of(m: &WalkerModel, s: &WalkerState) -> Option<RunError> {
+    if let Some(f) = s.net.fault {
+        return Some(RunError::NonFinite { t: f.t, pg: m.net.pgs[f.pg].name.clone(), var: VAR_NAMES[f.var] });
+    }
+    s.body_fault.then(|| RunError::NonFinite { t: s.t(m), pg: "body".into(), var: "hip" })
+}
+
+/// Trajectory rows (the columns of [`columns`]) at just the steps around every frame time
+/// `i·frame_time`: the step at or before it and the one after, so that an animation clip can
+/// interpolate across one `dt`. The walker is run again from its start for this — it is
+/// deterministic, and a run is milliseconds per simulated second — which keeps memory
+/// proportional to the frames instead of to every step. `cpgwalk run --bvh/--glb/--gif` and the
+/// viewer's downloads both take their rows from here, so their files are the same bytes.
+pub fn rows_around_frames(m: &WalkerModel, frame_time: f64) -> Result<(Vec<String>, Vec<f64>), RunError> {
+    let (dt, n) = (m.net.dt, m.net.n_steps);
+    let mut wanted: Vec<u64> = Vec::new();
+    let mut i = 0u64;
+    loop {
+        let k = (i as f64 * frame_time / dt + 1e-9).floor() as u64;
+        if k > n {
+            break;
+        }
+        wanted.extend([k, (k + 1).min(n)]);
+        i += 1;
+    }
+    wanted.sort_unstable();
+    wanted.dedup();
+    let columns = columns();
+    let mut data = Vec::with_capacity(wanted.len() * columns.len());
+    let mut s = WalkerState::new(m);
+    let mut next = wanted.iter().peekable();
+    for k in 0..=n {
+        if k > 0 {
+            step(m, &mut s);
+            if let Some(e) = fault_of(m, &s) {
+                return Err(e);
+            }
+        }
+        if next.peek() == Some(&&k) {
+            push_row(m, &s, &mut data);
+            next.next();
+        }
+    }
+    Ok((columns, data))
+}
+
 /// Runs a walker from its cold start to the end of its duration.
 pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result<WalkerRun, RunError> {
     let net: &Model = &m.net;
@@ -139,11 +186,8 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
     let steady_from = m.net.steady_from;
     for k in 1..=net.n_steps {
         step(m, &mut s);
-        if let Some(f) = s.net.fault {
-            return Err(RunError::NonFinite { t: f.t, pg: net.pgs[f.pg].name.clone(), var: VAR_NAMES[f.var] });
-        }
-        if s.body_fault {
-            return Err(RunError::NonFinite { t: s.t(m), pg: "body".into(), var: "hip" });
+        if let Some(e) = fault_of(m, &s) {
+            return Err(e);
         }
         let ev = s.events;
         if let Some(td) = ev.touchdown {
