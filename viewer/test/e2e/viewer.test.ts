@@ -94,6 +94,19 @@ describe('viewer in headless chromium', () => {
     await page.close();
   });
 
+  test('the README picture: the paper Fig. 12 stairs preset, strobe on, after 4 s of walking', async () => {
+    const page = await open('#preset=paper%2Ffig12_stairs&strobe=1');
+    await pause(page);
+    await advance(page, 4000);
+    const s = await state(page);
+    expect(s.row.hip_y).toBeGreaterThan(1.2); // well up the stairs
+    await page.waitForTimeout(1500); // the camera eases toward the walker on display frames
+    const png = await page.screenshot({ path: join(SHOTS, 'viewer-stairs.png') });
+    expect(await colours(page, png)).toBeGreaterThan(8);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
   test('raising c with the arrow keys lengthens the steps', async () => {
     const page = await open();
     await pause(page);
