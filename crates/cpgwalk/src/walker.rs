@@ -176,6 +176,23 @@ impl WalkerState {
         }
         set_arms(m, self);
         self.hip = self.stance_toe - m.body.leg(self.angles.hip[st], self.angles.knee[st]);
+        // A swing leg that starts in the ground (extreme parameters put it far back) is moved
+        // toward the stance leg — whose toe is on the ground — until it is clear, and its PG
+        // feels the moved angle.
+        let sw = 1 - st;
+        let (phi0, k0) = (self.angles.hip[sw], self.angles.knee[sw]);
+        let (phi1, k1) = (self.angles.hip[st], self.angles.knee[st]);
+        if legs_depth(m, self.hip, &self.angles) > 0.0 {
+            for i in 1..=START_TRIES {
+                let u = i as f64 / START_TRIES as f64;
+                self.angles.hip[sw] = phi0 + u * (phi1 - phi0);
+                self.angles.knee[sw] = k0 + u * (k1 - k0);
+                if legs_depth(m, self.hip, &self.angles) <= 0.0 {
+                    break;
+                }
+            }
+            self.net.y[sw][THETA] = self.angles.hip[sw] - self.offset[sw];
+        }
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
         self.events = StepEvents::default();
@@ -253,6 +270,23 @@ fn next_tread_end(course: &crate::terrain::Course, stance_toe: Vec2) -> Option<f
     Some(second.0 - MARGIN)
 }
 
+/// Steps from the swing leg's start pose to the stance leg's, for a start in the ground.
+const START_TRIES: usize = 24;
+
+/// How far a leg may be in the ground before the body is stopped, m.
+const DEPTH_TOLERANCE: f64 = 0.001;
+
+/// How deep any point of either leg (knee, toe, shank) is in its ground, m (≤ 0 when clear).
+fn legs_depth(m: &WalkerModel, hip: Vec2, a: &Angles) -> f64 {
+    let mut depth = f64::NEG_INFINITY;
+    for leg in 0..2 {
+        let c = m.terrain.course(leg);
+        let (knee, toe) = m.body.knee_toe(hip, a.hip[leg], a.knee[leg]);
+        depth = depth.max(c.height(toe.x) - toe.y).max(c.height(knee.x) - knee.y).max(c.depth_under_segment(knee, toe));
+    }
+    depth
+}
+
 /// Advances the walker by one time step. Never allocates, never fails: a non-finite state
 /// sets `body_fault` (or the network's fault) and further calls do nothing.
 pub fn step(m: &WalkerModel, s: &mut WalkerState) {
@@ -267,6 +301,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     }
     // Where the swing toe was at the end of the last step (for the face-crossing test).
     let prev_toe = s.hip + body.leg(s.angles.hip[s.swing()], s.angles.knee[s.swing()]);
+    let (prev_hip, prev_angles, prev_depth) = (s.hip, s.angles, legs_depth(m, s.hip, &s.angles));
     crate::integrator::step(&m.net, &mut s.net);
     if s.net.fault.is_some() {
         return;
@@ -398,6 +433,23 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         s.stance = sw;
         s.stance_toe = at;
         s.swing_time = 0.0;
+    }
+
+    // Last resort: a body that was clear of the ground and would now go into it (beyond a
+    // millimetre) stops where it was this step — the legs keep their angles, fed back to the
+    // hip PGs, and the rhythm goes on against them. A stall is reported; a leg drawn through
+    // a step is not allowed.
+    if s.events.touchdown.is_none() {
+        let depth = legs_depth(m, s.hip, &s.angles);
+        if depth > DEPTH_TOLERANCE && prev_depth <= DEPTH_TOLERANCE {
+            s.hip = prev_hip;
+            s.angles = prev_angles;
+            s.knee_vel = [0.0; 2];
+            for leg in 0..2 {
+                s.net.y[leg][THETA] = s.angles.hip[leg] - s.offset[leg];
+            }
+            s.events.held = true;
+        }
     }
 
     set_arms(m, s);

@@ -301,3 +301,14 @@ fn auto_walks_the_mixed_course_end_to_end() {
     let top = m.steps.iter().map(|s| s.y).fold(f64::NEG_INFINITY, f64::max);
     assert!((top - (4.0 * 5f64.to_radians().tan() + 0.9)).abs() < 1e-6, "highest touchdown {top}");
 }
+
+#[test]
+fn steeper_stairs_fail_visibly_but_nothing_goes_through_them() {
+    // Not climbed yet (README, "Walker: status"); the failure must be reported (a riser hit or
+    // a stall) with no leg drawn into the steps.
+    for (rise, run) in [(0.18, 0.27), (0.18, 0.30), (0.25, 0.25)] {
+        let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
+        assert!(m.riser_hits > 0 || m.stalled, "stairs {rise} × {run}: no failure reported");
+        assert!(m.max_penetration_m < 0.002, "stairs {rise} × {run}: {} m into the steps", m.max_penetration_m);
+    }
+}
