@@ -114,6 +114,8 @@ pub struct WalkerState {
     pub offset: [f64; 2],
     /// State of the terrain-adaptive controller.
     pub auto: AutoState,
+    /// How deep the legs are in the ground after the last step, m (≤ 0 when clear).
+    depth: f64,
 }
 
 impl WalkerState {
@@ -136,6 +138,7 @@ impl WalkerState {
             offset_max: [WindowMax::new(m.gait.offset_window, dt), WindowMax::new(m.gait.offset_window, dt)],
             offset: [0.0; 2],
             auto: AutoState::default(),
+            depth: 0.0,
         };
         s.reset(m);
         s
@@ -193,6 +196,7 @@ impl WalkerState {
             }
             self.net.y[sw][THETA] = self.angles.hip[sw] - self.offset[sw];
         }
+        self.depth = legs_depth(m, self.hip, &self.angles);
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
         self.events = StepEvents::default();
@@ -301,7 +305,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     }
     // Where the swing toe was at the end of the last step (for the face-crossing test).
     let prev_toe = s.hip + body.leg(s.angles.hip[s.swing()], s.angles.knee[s.swing()]);
-    let (prev_hip, prev_angles, prev_depth) = (s.hip, s.angles, legs_depth(m, s.hip, &s.angles));
+    let (prev_hip, prev_angles, prev_depth) = (s.hip, s.angles, s.depth);
     crate::integrator::step(&m.net, &mut s.net);
     if s.net.fault.is_some() {
         return;
@@ -440,8 +444,8 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     // hip PGs, and the rhythm goes on against them. A stall is reported; a leg drawn through
     // a step is not allowed.
     if s.events.touchdown.is_none() {
-        let depth = legs_depth(m, s.hip, &s.angles);
-        if depth > DEPTH_TOLERANCE && prev_depth <= DEPTH_TOLERANCE {
+        s.depth = legs_depth(m, s.hip, &s.angles);
+        if s.depth > DEPTH_TOLERANCE && prev_depth <= DEPTH_TOLERANCE {
             s.hip = prev_hip;
             s.angles = prev_angles;
             s.knee_vel = [0.0; 2];
@@ -449,7 +453,10 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
                 s.net.y[leg][THETA] = s.angles.hip[leg] - s.offset[leg];
             }
             s.events.held = true;
+            s.depth = prev_depth;
         }
+    } else {
+        s.depth = legs_depth(m, s.hip, &s.angles);
     }
 
     set_arms(m, s);
