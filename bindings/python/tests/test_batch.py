@@ -108,17 +108,10 @@ def test_sweep_frame() -> None:
     assert isinstance(df, pd.DataFrame) and len(df) == 2 and list(df["c"]) == [1.0, 1.2]
 
 
-def test_ctrl_c_stops_a_batch() -> None:
-    # A batch that would take a while on one thread; SIGINT (Ctrl-C) must stop it soon with
-    # KeyboardInterrupt instead of running to the end.
-    code = (
-        "import cpgwalk, sys\n"
-        "base = cpgwalk.Scenario.walker(duration=60.0)\n"
-        "batch = [base.replace(c=1.0 + i / 1000) for i in range(100)]\n"
-        "print('start', flush=True)\n"
-        "cpgwalk.batch(batch, 1)\n"
-        "print('finished', flush=True)\n"
-    )
+def assert_ctrl_c_stops(work: str, within_s: float) -> None:
+    """Runs `work` (Python using cpgwalk) in a subprocess, sends SIGINT (Ctrl-C) 0.5 s in, and
+    checks it stops with KeyboardInterrupt within `within_s` seconds, not at its end."""
+    code = f"import cpgwalk\nprint('start', flush=True)\n{work}\nprint('finished', flush=True)\n"
     p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert p.stdout is not None and p.stdout.readline().strip() == "start"
     time.sleep(0.5)
@@ -126,25 +119,15 @@ def test_ctrl_c_stops_a_batch() -> None:
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
     assert "KeyboardInterrupt" in err and "finished" not in out, err
-    # Within a run or two (one run is 60 000 steps), not the whole batch of 100.
-    assert time.monotonic() - t0 < 5.0
+    assert time.monotonic() - t0 < within_s
+
+
+def test_ctrl_c_stops_a_batch() -> None:
+    # A batch of 100 runs of 60 000 steps on one thread: stopped within a run or two.
+    base = "cpgwalk.Scenario.walker(duration=60.0)"
+    assert_ctrl_c_stops(f"cpgwalk.batch([{base}.replace(c=1.0 + i / 1000) for i in range(100)], 1)", 5.0)
 
 
 def test_ctrl_c_stops_a_single_long_run() -> None:
-    # One run of an hour of walking (3.6 M steps, seconds of work): SIGINT stops it within the
-    # run, not at its end.
-    code = (
-        "import cpgwalk\n"
-        "s = cpgwalk.Scenario.walker(duration=3600.0, sample_rate=1.0)\n"
-        "print('start', flush=True)\n"
-        "cpgwalk.run(s)\n"
-        "print('finished', flush=True)\n"
-    )
-    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    assert p.stdout is not None and p.stdout.readline().strip() == "start"
-    time.sleep(0.5)
-    t0 = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    out, err = p.communicate(timeout=60)
-    assert "KeyboardInterrupt" in err and "finished" not in out, err
-    assert time.monotonic() - t0 < 2.0
+    # One run of an hour of walking (3.6 M steps, seconds of work): stopped within the run.
+    assert_ctrl_c_stops("cpgwalk.run(cpgwalk.Scenario.walker(duration=3600.0, sample_rate=1.0))", 2.0)

@@ -9,15 +9,13 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Core, Sim } from '../../src/wasm';
+import { CLI, ROOT, loadCore } from './common';
 import { SessionRecorder } from '../../src/session';
 
-const ROOT = new URL('../../..', import.meta.url).pathname;
-const CLI = process.env.CPGWALK ?? join(ROOT, 'target/release/cpgwalk');
-const WASM = process.env.CPGWALK_WASM ?? join(ROOT, 'viewer/public/cpgwalk.wasm');
 
 let core: Core;
 beforeAll(async () => {
-  core = await Core.load(readFileSync(WASM));
+  core = await loadCore();
 });
 
 /** A live session on `preset`: `live` steers the sim (recording into the recorder); returns the Save TOML text. */

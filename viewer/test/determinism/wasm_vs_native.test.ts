@@ -11,15 +11,13 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Core, Crowd, POSE_LEN, Sim } from '../../src/wasm';
+import { CLI, ROOT, loadCore } from './common';
 import { DEFAULT_TERRAIN, TERRAIN_KINDS, terrainToml } from '../../src/terrain';
 
-const ROOT = new URL('../../..', import.meta.url).pathname;
-const CLI = process.env.CPGWALK ?? join(ROOT, 'target/release/cpgwalk');
-const WASM = process.env.CPGWALK_WASM ?? join(ROOT, 'viewer/public/cpgwalk.wasm');
 
 let core: Core;
 beforeAll(async () => {
-  core = await Core.load(readFileSync(WASM));
+  core = await loadCore();
 });
 
 function native(scenario: string): { columns: string[]; rows: number[][] } {
