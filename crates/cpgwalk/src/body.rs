@@ -81,8 +81,9 @@ impl BodyParams {
     /// `β = atan2(L2·sin κ, L1 + L2·cos κ)`.
     pub fn hip_angle_for(&self, dx: f64, kappa: f64, near: f64) -> Option<f64> {
         let (l1, l2) = (self.thigh, self.shank);
-        let a = l1 + l2 * libm::cos(kappa);
-        let b = l2 * libm::sin(kappa);
+        let (sk, ck) = libm::sincos(kappa);
+        let a = l1 + l2 * ck;
+        let b = l2 * sk;
         let r = libm::hypot(a, b);
         let beta = libm::atan2(b, a);
         let u = dx / r;

@@ -71,7 +71,8 @@ pub(crate) fn leg_ik(body: &BodyParams, d: Vec2) -> Option<(f64, f64)> {
     }
     let kappa = body.knee_for_chord(r);
     let (l1, l2) = (body.thigh, body.shank);
-    let beta = libm::atan2(l2 * libm::sin(kappa), l1 + l2 * libm::cos(kappa));
+    let (sk, ck) = libm::sincos(kappa);
+    let beta = libm::atan2(l2 * sk, l1 + l2 * ck);
     Some((beta + libm::atan2(d.x, -d.y), kappa))
 }
 
