@@ -32,6 +32,10 @@ pub struct GaitParams {
     /// Stance knee flexion per metre of gap between the swing toe and lower ground ahead
     /// (stepping down), rad/m. Default 6.
     pub step_down_gain: f64,
+    /// Stairs up: how far the hip may move ahead of the stance toe before the swing foot has
+    /// landed on the next tread, m. Default 0.2 (without it risers of 0.18 m on runs of 0.30 m
+    /// or less were not climbed: the hip was too low when the swing foot got there).
+    pub stair_lean: f64,
 }
 
 impl Default for GaitParams {
@@ -50,6 +54,7 @@ impl Default for GaitParams {
             clearance: 0.005,
             preroll: 3.0,
             step_down_gain: 6.0,
+            stair_lean: 0.2,
         }
     }
 }

@@ -369,6 +369,18 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         // measured, it turns a regular uphill gait into an irregular one).
         s.net.y[st][THETA] = phi - s.offset[st];
     }
+    // Stairs up: the body waits over the stance foot (at most `stair_lean` ahead of it) until
+    // the swing foot is up, so the hip stays high enough to put that foot on the next tread;
+    // the held angle is fed back to the stance hip's PG.
+    let lean = gait.stair_lean;
+    if hip.x > s.stance_toe.x + lean && step_up_ahead(m.terrain.course(1 - st), s.stance_toe).is_some() {
+        let kappa = s.angles.knee[st];
+        if let Some(p) = body.hip_angle_for(s.stance_toe.x - (s.stance_toe.x + lean).max(s.hip.x), kappa, phi) {
+            phi = p;
+            hip = s.stance_toe - body.leg(phi, kappa);
+            s.net.y[st][THETA] = phi - s.offset[st];
+        }
+    }
     s.angles.hip[st] = phi;
     s.hip = hip;
 

@@ -88,6 +88,7 @@ fn gait(w: &WalkerSpec, dt: f64) -> R<GaitParams> {
         clearance: opt("walker.gait.clearance", g.clearance, d.clearance, (0.0, 0.1), "m")?,
         preroll: opt("walker.gait.preroll", g.preroll, d.preroll, (0.0, 60.0), "s")?,
         step_down_gain: opt("walker.gait.step_down_gain", g.step_down_gain, d.step_down_gain, (0.0, 100.0), "rad/m")?,
+        stair_lean: opt("walker.gait.stair_lean", g.stair_lean, d.stair_lean, (0.0, 2.0), "m")?,
     };
     // The knee PD is integrated with semi-implicit Euler: Jury's conditions (as for the joints).
     let (a, q) = (dt * gait.knee_kd, dt * dt * gait.knee_kp);

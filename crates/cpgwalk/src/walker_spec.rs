@@ -127,6 +127,8 @@ pub struct GaitSpec {
     pub preroll: Option<f64>,
     /// Stance knee flexion per metre of step-down gap, rad/m.
     pub step_down_gain: Option<f64>,
+    /// Stairs up: how far the hip may lead the stance toe before the swing foot lands, m.
+    pub stair_lean: Option<f64>,
 }
 
 /// `[walker.auto]`.

@@ -244,11 +244,18 @@ fn paper_stair_values_climb_without_riser_hits() {
 }
 
 #[test]
-fn flat_values_on_stairs_report_riser_hits_without_drawing_through() {
+fn flat_values_on_stairs_report_their_failure_without_drawing_through() {
+    // The flat values do not climb (the paper's observation): the walk stalls at the first
+    // riser (the stair lean holds the body over the stance foot while the weak swing cannot
+    // get the foot up), or, without the stair lean, stubs a riser. Either way it is reported.
     let m = stairs(1.0, 5.0);
-    assert!(m.riser_hits > 0, "the failure must be reported");
+    assert!(m.riser_hits > 0 || m.stalled, "the failure must be reported");
     assert!(m.max_penetration_m < 0.01, "riser contacts are not drawn through: {}", m.max_penetration_m);
-    eprintln!("stairs with flat values: {} riser hits", m.riser_hits);
+    let text = "duration = 12.0\n[walker]\nc = 1.0\nk = 5.0\n[walker.gait]\nstair_lean = 2.0\n[terrain]\ncourse = [{ flat = 1.5 }, { stairs = 20, rise = 0.15, run = 0.30 }]\n";
+    let free = walk(text);
+    assert!(free.riser_hits > 0, "without the stair lean: a riser hit");
+    assert!(free.max_penetration_m < 0.01, "not drawn through: {}", free.max_penetration_m);
+    eprintln!("stairs with flat values: stalled {} ({} riser hits); without the lean {} riser hits", m.stalled, m.riser_hits, free.riser_hits);
 }
 
 #[test]
@@ -284,8 +291,8 @@ fn auto_descends_stairs_of_other_sizes() {
 
 #[test]
 fn auto_climbs_stairs_of_other_sizes() {
-    // Steeper flights (0.18 × 0.30 and 0.18 × 0.27) are not climbed yet: see README.
-    for (rise, run) in [(0.10, 0.27), (0.10, 0.30), (0.10, 0.36), (0.15, 0.27), (0.15, 0.30), (0.15, 0.36), (0.18, 0.36)] {
+    // Steeper flights (0.25 × 0.25, 45°) are not climbed yet: see README.
+    for (rise, run) in [(0.10, 0.27), (0.10, 0.30), (0.10, 0.36), (0.15, 0.27), (0.15, 0.30), (0.15, 0.36), (0.18, 0.27), (0.18, 0.30), (0.18, 0.36), (0.20, 0.25), (0.22, 0.28)] {
         auto_flight(rise, run);
     }
 }
@@ -306,7 +313,7 @@ fn auto_walks_the_mixed_course_end_to_end() {
 fn steeper_stairs_fail_visibly_but_nothing_goes_through_them() {
     // Not climbed yet (README, "Walker: status"); the failure must be reported (a riser hit or
     // a stall) with no leg drawn into the steps.
-    for (rise, run) in [(0.18, 0.27), (0.18, 0.30), (0.25, 0.25)] {
+    for (rise, run) in [(0.25, 0.25), (0.30, 0.25)] {
         let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
         assert!(m.riser_hits > 0 || m.stalled, "stairs {rise} × {run}: no failure reported");
         assert!(m.max_penetration_m < 0.002, "stairs {rise} × {run}: {} m into the steps", m.max_penetration_m);
