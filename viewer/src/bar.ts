@@ -35,6 +35,7 @@ export function buildBar(app: App): void {
     if (Number.isFinite(v) && v >= 0.02 && v <= 2) app.strobeDt = v;
     sdt.value = String(app.strobeDt);
     app.ghosts = [];
+    app.updateHash();
   });
   bar.append(
     el('h1', { text: 'cpgwalk' }),

@@ -103,6 +103,7 @@ export function syncControls(app: App): void {
   (document.getElementById('pause') as HTMLButtonElement).textContent = app.paused ? 'Run' : 'Pause';
   (document.getElementById('look') as HTMLSelectElement).value = app.look;
   (document.getElementById('strobe') as HTMLInputElement).checked = app.strobe;
+  (document.getElementById('strobe-dt') as HTMLInputElement).value = String(app.strobeDt);
   (document.getElementById('terrain-kind') as HTMLSelectElement).value = app.terrainChoice.kind;
 }
 

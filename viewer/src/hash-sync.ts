@@ -11,6 +11,7 @@ export function updateHash(app: App): void {
   app.state.speed = app.speed === 1 ? undefined : app.speed;
   app.state.look = app.look === 'wire' ? undefined : app.look;
   app.state.strobe = app.strobe || undefined;
+  app.state.strobeDt = app.strobeDt === 0.1 ? undefined : app.strobeDt;
   app.state.crowd = app.crowd ? app.crowdN : undefined;
   writeHash(app);
 }
@@ -45,6 +46,7 @@ export function restore(app: App, s: ViewState): void {
   if (s.speed !== undefined) app.setSpeed(s.speed);
   if (s.look) app.look = s.look;
   app.strobe = !!s.strobe;
+  if (s.strobeDt !== undefined) app.strobeDt = s.strobeDt;
   if (s.crowd !== undefined) {
     app.crowdN = s.crowd;
     app.startCrowd();

@@ -20,6 +20,8 @@ export interface ViewState {
   speed?: number;
   look?: Look;
   strobe?: boolean;
+  /** Strobe interval Δt, s (0.02–2; absent: the default 0.1). */
+  strobeDt?: number;
   crowd?: number;
 }
 
@@ -61,6 +63,7 @@ export function encodeHash(s: ViewState): string {
   if (s.speed !== undefined) q.set('speed', String(s.speed));
   if (s.look) q.set('look', s.look);
   if (s.strobe) q.set('strobe', '1');
+  if (s.strobeDt !== undefined) q.set('dt', String(s.strobeDt));
   if (s.crowd !== undefined) q.set('crowd', String(s.crowd));
   return '#' + q.toString();
 }
@@ -97,6 +100,8 @@ export function decodeHash(hash: string): ViewState {
   const look = q.get('look');
   if (look === 'wire' || look === 'filled') s.look = look;
   if (q.get('strobe') === '1') s.strobe = true;
+  const dt = num(q.get('dt'));
+  if (dt !== undefined) s.strobeDt = Math.min(2, Math.max(0.02, dt));
   const crowd = num(q.get('crowd'));
   if (crowd !== undefined) s.crowd = Math.min(2000, Math.max(1, Math.round(crowd)));
   return s;

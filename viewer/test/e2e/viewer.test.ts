@@ -191,6 +191,9 @@ describe('viewer in headless chromium', () => {
     await page.fill('#terrain-slope', '4');
     await page.selectOption('#terrain-kind', 'slope');
     await page.selectOption('#look', 'filled');
+    await page.fill('#strobe-dt', '0.25');
+    await page.dispatchEvent('#strobe-dt', 'change');
+    await expect.poll(() => page.evaluate(() => location.hash)).toContain('dt=0.25');
     await expect.poll(() => page.evaluate(() => location.hash)).toContain('look=filled');
     const hash = await page.evaluate(() => location.hash);
     expect(hash).toContain('c=1.25');
@@ -205,6 +208,7 @@ describe('viewer in headless chromium', () => {
     expect(s.row['LH.b']).toBe(1);
     expect(await again.inputValue('#terrain-kind')).toBe('slope');
     expect(await again.inputValue('#look')).toBe('filled');
+    expect(await again.inputValue('#strobe-dt')).toBe('0.25');
     await expect.poll(() => again.evaluate(() => location.hash)).toBe(hash);
     await advance(again, 6000);
     expect((await state(again)).row.hip_y).toBeGreaterThan(0.95);
