@@ -36,15 +36,9 @@ fn run_compiled(c: &Compiled, progress: impl FnMut(u64, u64)) -> Result<Output, 
 /// Bytes a run of `c` keeps while it runs (its sampled rows and the full-rate θ_out trace the
 /// core records for the metrics), and of them the rows it hands back.
 fn run_bytes(c: &Compiled) -> (u128, u128) {
-    let m = c.net();
-    let cols = match c {
-        Compiled::Network(m) => cpgwalk::run::columns(m).len(),
-        Compiled::Walker(_) => cpgwalk::walker_run::columns().len(),
-    } as u128;
-    let rows = (m.n_steps / m.sample_every.max(1) + 1) as u128;
-    let data = rows * cols * 8;
-    let trace = (m.n_steps as u128 + 1) * m.pgs.len() as u128 * 8;
-    (data + trace, data)
+    let (table, trace) = c.run_values();
+    let data = table as u128 * 8;
+    (data + trace as u128 * 8, data)
 }
 
 /// Memory the machine has available (Linux `MemAvailable`), or 8 GiB where it cannot tell.

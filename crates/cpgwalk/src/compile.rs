@@ -181,17 +181,23 @@ pub fn compile(spec: &Spec) -> R<Model> {
     Ok(model)
 }
 
-/// The first step whose start time is at or after `t` (with a tolerance for rounding).
 /// The most values a run may keep in memory in either of its tables (the sampled trajectory,
 /// and the full-rate θ_out trace the metrics read): 10⁸ (800 MB).
 pub const MAX_RUN_VALUES: u64 = 100_000_000;
 
-/// Rejects a run whose trajectory (`n_steps / sample_every + 1` rows of `columns`) or full-rate
-/// trace (`n_steps + 1` rows of `pgs`) would not fit in [`MAX_RUN_VALUES`].
+/// How many values a run keeps: its trajectory (`n_steps / sample_every + 1` rows of
+/// `columns`) and its full-rate trace (`n_steps + 1` rows of `pgs`).
+pub fn run_values(n_steps: u64, sample_every: u64, columns: usize, pgs: usize) -> (u64, u64) {
+    let rows = n_steps / sample_every.max(1) + 1;
+    (rows.saturating_mul(columns as u64), (n_steps + 1).saturating_mul(pgs as u64))
+}
+
+/// Rejects a run whose trajectory or full-rate trace ([`run_values`]) would not fit in
+/// [`MAX_RUN_VALUES`].
 pub(crate) fn check_run_size(n_steps: u64, dt: f64, sample_every: u64, columns: usize, pgs: usize) -> R<()> {
     let sample_rate = 1.0 / (sample_every as f64 * dt);
     let rows = n_steps / sample_every.max(1) + 1;
-    let table = rows.saturating_mul(columns as u64);
+    let (table, trace) = run_values(n_steps, sample_every, columns, pgs);
     if table > MAX_RUN_VALUES {
         return Err(ScenarioError::invalid(
             "sample_rate",
@@ -199,7 +205,6 @@ pub(crate) fn check_run_size(n_steps: u64, dt: f64, sample_every: u64, columns: 
             format!("gives {rows} rows × {columns} columns = {table} values, more than the {MAX_RUN_VALUES} a run may hold: lower sample_rate or duration"),
         ));
     }
-    let trace = (n_steps + 1).saturating_mul(pgs as u64);
     if trace > MAX_RUN_VALUES {
         return Err(ScenarioError::invalid(
             "dt",
@@ -210,6 +215,7 @@ pub(crate) fn check_run_size(n_steps: u64, dt: f64, sample_every: u64, columns: 
     Ok(())
 }
 
+/// The first step whose start time is at or after `t` (with a tolerance for rounding).
 pub(crate) fn to_step(t: f64, dt: f64) -> u64 {
     (t / dt - 1e-9).ceil().max(0.0) as u64
 }

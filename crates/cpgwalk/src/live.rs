@@ -261,13 +261,12 @@ impl Sim {
             Sim::Network { model, state, .. } => (&**model, &mut **state),
             Sim::Walker { model, state, .. } => (&model.net, &mut state.net),
         };
-        // Validate on a copy first: all or nothing.
-        let mut trial = state.clone();
+        // All or nothing: every PG is checked before any changes.
         for &i in &pgs {
-            trial.set_param(model, i, p, value).map_err(|e| ScenarioError::invalid(format!("{}.{}", model.pgs[i].name, p.key()), value, e))?;
+            state.check_param(model, i, p, value).map_err(|e| ScenarioError::invalid(format!("{}.{}", model.pgs[i].name, p.key()), value, e))?;
         }
         for &i in &pgs {
-            state.set_param(model, i, p, value).expect("validated above");
+            state.write_param(i, p, value);
         }
         Ok(())
     }

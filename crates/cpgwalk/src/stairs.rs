@@ -1,4 +1,7 @@
-//! Stairs up: the swing toe's path over the next riser onto the next tread.
+//! Stairs: the swing toe lands on the next tread, up or down.
+//!
+//! Going down, the swing hip stops where the toe reaches the far end of the next tread (it
+//! would otherwise overshoot it while the body is still high and hang on a lower nosing).
 //!
 //! The PG still sets the pace: the toe's forward position is the one its hip angle and the
 //! knee rule give. What the stairs change is the height: approaching the riser in front of
@@ -34,6 +37,20 @@ pub(crate) struct StepUp {
     pub top: f64,
     /// x of the face that ends that tread, m.
     pub end: f64,
+}
+
+/// Going down stairs: the hip angle that stops the swing toe at the far end (less `MARGIN`)
+/// of the first tread below the stance foot, when the PG's toe (`phi`, `kappa` from `hip`)
+/// would pass it over lower ground; `None` when it does not.
+pub(crate) fn stop_over_lower_tread(body: &BodyParams, course: &Course, stance_toe: Vec2, hip: Vec2, phi: f64, kappa: f64) -> Option<f64> {
+    let mut drops = course.faces_in(stance_toe.x, stance_toe.x + 2.0).filter(|f| !f.3 && f.2 - f.1 >= STEP_DOWN_MIN);
+    let _first = drops.next()?;
+    let cap = drops.next()?.0 - MARGIN;
+    let toe = hip + body.leg(phi, kappa);
+    if toe.x <= cap || course.height(toe.x) >= stance_toe.y - STEP_DOWN_MIN {
+        return None;
+    }
+    body.hip_angle_for(cap - hip.x, kappa, phi).filter(|&p| p < phi)
 }
 
 /// The first riser (at least `STEP_DOWN_MIN` high) ahead of the stance toe.

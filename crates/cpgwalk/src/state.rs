@@ -117,6 +117,14 @@ impl State {
     /// Sets a parameter of PG `i` now (a live change). The value is checked against the
     /// parameter's range and against the time step's stability limit; on error nothing changes.
     pub fn set_param(&mut self, model: &Model, i: usize, p: Param, v: f64) -> Result<(), String> {
+        self.check_param(model, i, p, v)?;
+        self.write_param(i, p, v);
+        Ok(())
+    }
+
+    /// Whether [`State::set_param`] would accept `v` for parameter `p` of PG `i` now (changes
+    /// nothing).
+    pub fn check_param(&self, model: &Model, i: usize, p: Param, v: f64) -> Result<(), String> {
         let (lo, hi) = p.range();
         if !(v.is_finite() && v >= lo && v <= hi) {
             return Err(format!("{} = {v} is out of range: allowed {lo} to {hi}", p.key()));
@@ -132,7 +140,6 @@ impl State {
                 model.pgs[i].name
             ));
         }
-        self.write_param(i, p, v);
         Ok(())
     }
 

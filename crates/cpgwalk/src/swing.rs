@@ -2,7 +2,6 @@
 //! ahead), two-link inverse kinematics, and the knee reflex that lifts or blocks the foot.
 
 use crate::body::BodyParams;
-use crate::oscillator::THETA;
 use crate::terrain::Course;
 use crate::vec2::Vec2;
 use crate::walker::{WalkerModel, WalkerState};
@@ -129,7 +128,7 @@ pub(crate) fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, ph
     s.angles.hip[sw] = phi_b;
     s.angles.knee[sw] = k_b;
     s.knee_vel[sw] = 0.0;
-    s.net.y[sw][THETA] = phi_b - s.offset[sw];
+    crate::walker::impose_hip(s, sw, phi_b);
     let toe = hip + body.leg(phi_b, k_b);
     s.events.penetration = (course.height(toe.x) - toe.y).max(0.0);
     false

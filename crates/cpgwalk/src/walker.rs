@@ -19,7 +19,7 @@ use crate::model::Model;
 use crate::oscillator::{OMEGA, THETA};
 use crate::state::State;
 use crate::terrain::Terrain;
-use crate::stairs::{step_up_ahead, swing_onto};
+use crate::stairs::{step_up_ahead, stop_over_lower_tread, swing_onto};
 use crate::swing::{check_swing, lift_swing_leg, Swing, LANDING_TOLERANCE, STEP_DOWN_MIN};
 use crate::vec2::Vec2;
 
@@ -165,7 +165,7 @@ impl WalkerState {
         for i in 0..pre + extra {
             crate::integrator::free_step(&m.net, &mut self.net);
             update_offsets(m, self);
-            let phi = self.net.pg(st)[THETA] + self.offset[st];
+            let phi = hip_angle(self, st);
             if i >= pre && prev_phi > 0.0 && phi <= 0.0 {
                 break;
             }
@@ -185,18 +185,19 @@ impl WalkerState {
         let sw = 1 - st;
         let (phi0, k0) = (self.angles.hip[sw], self.angles.knee[sw]);
         let (phi1, k1) = (self.angles.hip[st], self.angles.knee[st]);
-        if legs_depth(m, self.hip, &self.angles) > 0.0 {
+        self.depth = legs_depth(m, self.hip, &self.angles);
+        if self.depth > 0.0 {
             for i in 1..=START_TRIES {
                 let u = i as f64 / START_TRIES as f64;
                 self.angles.hip[sw] = phi0 + u * (phi1 - phi0);
                 self.angles.knee[sw] = k0 + u * (k1 - k0);
-                if legs_depth(m, self.hip, &self.angles) <= 0.0 {
+                self.depth = legs_depth(m, self.hip, &self.angles);
+                if self.depth <= 0.0 {
                     break;
                 }
             }
-            self.net.y[sw][THETA] = self.angles.hip[sw] - self.offset[sw];
+            impose_hip(self, sw, self.angles.hip[sw]);
         }
-        self.depth = legs_depth(m, self.hip, &self.angles);
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
         self.events = StepEvents::default();
@@ -218,6 +219,12 @@ impl WalkerState {
         Pose::from_angles(&m.body, self.hip, &self.angles)
     }
 
+    /// How deep any point of either leg (knee, toe, shank) is in its ground now, m (≤ 0 when
+    /// clear).
+    pub fn depth(&self) -> f64 {
+        self.depth
+    }
+
     /// Whether the walk has failed numerically.
     pub fn faulted(&self) -> bool {
         self.body_fault || self.net.fault.is_some()
@@ -237,9 +244,9 @@ fn update_offsets(m: &WalkerModel, s: &mut WalkerState) {
 fn enforce_hip_limits(m: &WalkerModel, s: &mut WalkerState) {
     let (lo, hi) = m.body.hip_range;
     for leg in 0..2 {
-        let phi = s.net.pg(leg)[THETA] + s.offset[leg];
+        let phi = hip_angle(s, leg);
         if phi < lo || phi > hi {
-            s.net.y[leg][THETA] = phi.clamp(lo, hi) - s.offset[leg];
+            impose_hip(s, leg, phi.clamp(lo, hi));
         }
     }
 }
@@ -255,6 +262,12 @@ fn knee_rule(m: &WalkerModel, s: &WalkerState, leg: usize, extra: f64) -> f64 {
     (m.gait.k_f * (s.net.pg(leg)[OMEGA] + m.gait.a_f) + extra).clamp(0.0, m.body.knee_max)
 }
 
+/// A hip angle the ground, a joint limit or a rule imposes becomes the hip joint's angle in
+/// its PG, which feels it through its feedback like any other constraint (paper §2-3).
+pub(crate) fn impose_hip(s: &mut WalkerState, leg: usize, phi: f64) {
+    s.net.y[leg][THETA] = phi - s.offset[leg];
+}
+
 /// Arms: shoulders follow their PGs' joint angles, elbows a multiple of them.
 fn set_arms(m: &WalkerModel, s: &mut WalkerState) {
     for side in 0..2 {
@@ -262,16 +275,6 @@ fn set_arms(m: &WalkerModel, s: &mut WalkerState) {
         s.angles.shoulder[side] = psi;
         s.angles.elbow[side] = (m.gait.elbow_base + m.gait.elbow_gain * psi).clamp(0.0, m.body.elbow_max);
     }
-}
-
-/// Going down stairs: the far end (less a margin) of the first tread below the stance foot's
-/// level beyond it, when that tread ends in another drop.
-fn next_tread_end(course: &crate::terrain::Course, stance_toe: Vec2) -> Option<f64> {
-    const MARGIN: f64 = 0.05;
-    let mut drops = course.faces_in(stance_toe.x, stance_toe.x + 2.0).filter(|f| !f.3 && f.2 - f.1 >= STEP_DOWN_MIN);
-    let _first = drops.next()?;
-    let second = drops.next()?;
-    Some(second.0 - MARGIN)
 }
 
 /// Steps from the swing leg's start pose to the stance leg's, for a start in the ground.
@@ -367,51 +370,41 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         // the angle is constrained; the joint keeps its own velocity (writing the constrained
         // rate, or zero, instead injects velocity jumps that tear the hips out of anti-phase:
         // measured, it turns a regular uphill gait into an irregular one).
-        s.net.y[st][THETA] = phi - s.offset[st];
+        impose_hip(s, st, phi);
     }
     // Stairs up: the body waits over the stance foot (at most `stair_lean` ahead of it) until
     // the swing foot is up, so the hip stays high enough to put that foot on the next tread;
     // the held angle is fed back to the stance hip's PG.
+    let course = m.terrain.course(sw);
+    let up = step_up_ahead(course, s.stance_toe);
     let lean = gait.stair_lean;
-    if hip.x > s.stance_toe.x + lean && step_up_ahead(m.terrain.course(1 - st), s.stance_toe).is_some() {
+    if hip.x > s.stance_toe.x + lean && up.is_some() {
         let kappa = s.angles.knee[st];
         if let Some(p) = body.hip_angle_for(s.stance_toe.x - (s.stance_toe.x + lean).max(s.hip.x), kappa, phi) {
             phi = p;
             hip = s.stance_toe - body.leg(phi, kappa);
-            s.net.y[st][THETA] = phi - s.offset[st];
+            impose_hip(s, st, phi);
         }
     }
     s.angles.hip[st] = phi;
     s.hip = hip;
 
-    // Swing leg: follows its PG; the knee reflex keeps it clear of the ground.
-    let course = m.terrain.course(sw);
+    // Swing leg: follows its PG; the knee reflex keeps it clear of the ground. On stairs
+    // (`stairs.rs`) the toe lands on the next tread: going down the swing hip stops where the
+    // toe reaches that tread's far end; going up the toe follows a path over the riser.
     let prev_sw_phi = s.angles.hip[sw];
     let mut phi_sw = hip_angle(s, sw);
-    // Stairs down: the swing toe lands on the next tread, never past it (it would overshoot
-    // it while the body is still high and hang on a lower nosing). The swing hip stops where
-    // the toe reaches the far end of that tread, and the stopped angle is fed back to its PG.
-    if let Some(cap) = next_tread_end(course, s.stance_toe) {
-        let kappa = s.angles.knee[sw];
-        let toe = s.hip + body.leg(phi_sw, kappa);
-        if toe.x > cap && course.height(toe.x) < s.stance_toe.y - STEP_DOWN_MIN {
-            if let Some(phi) = body.hip_angle_for(cap - s.hip.x, kappa, phi_sw) {
-                if phi < phi_sw {
-                    phi_sw = phi;
-                    s.net.y[sw][THETA] = phi - s.offset[sw];
-                }
-            }
-        }
+    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip, phi_sw, s.angles.knee[sw]) {
+        phi_sw = phi;
+        impose_hip(s, sw, phi);
     }
-    // Stairs up: the toe's path rises over the riser ahead and comes down on the tread.
-    let up = step_up_ahead(course, s.stance_toe);
     let horizon = up.map_or(f64::INFINITY, |u| u.x + 1e-9);
     if let Some(up) = up {
         if let Some((phi, kappa)) = swing_onto(body, course, &up, s.hip, phi_sw, s.angles.knee[sw]) {
             phi_sw = phi;
             s.angles.knee[sw] = kappa;
             s.knee_vel[sw] = 0.0;
-            s.net.y[sw][THETA] = phi - s.offset[sw];
+            impose_hip(s, sw, phi);
         }
     }
     let Swing { clear, hit, touching, mut toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon);
@@ -455,20 +448,16 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     // millimetre) stops where it was this step — the legs keep their angles, fed back to the
     // hip PGs, and the rhythm goes on against them. A stall is reported; a leg drawn through
     // a step is not allowed.
-    if s.events.touchdown.is_none() {
-        s.depth = legs_depth(m, s.hip, &s.angles);
-        if s.depth > DEPTH_TOLERANCE && prev_depth <= DEPTH_TOLERANCE {
-            s.hip = prev_hip;
-            s.angles = prev_angles;
-            s.knee_vel = [0.0; 2];
-            for leg in 0..2 {
-                s.net.y[leg][THETA] = s.angles.hip[leg] - s.offset[leg];
-            }
-            s.events.held = true;
-            s.depth = prev_depth;
+    s.depth = legs_depth(m, s.hip, &s.angles);
+    if s.events.touchdown.is_none() && s.depth > DEPTH_TOLERANCE && prev_depth <= DEPTH_TOLERANCE {
+        s.hip = prev_hip;
+        s.angles = prev_angles;
+        s.knee_vel = [0.0; 2];
+        for leg in 0..2 {
+            impose_hip(s, leg, s.angles.hip[leg]);
         }
-    } else {
-        s.depth = legs_depth(m, s.hip, &s.angles);
+        s.events.held = true;
+        s.depth = prev_depth;
     }
 
     set_arms(m, s);

@@ -204,13 +204,7 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
         back = back.max(back_run_max - s.hip.x);
         let p = s.pose(m);
         slip = slip.max((p.toe[s.stance] - s.stance_toe).length());
-        for leg in 0..2 {
-            let c = m.terrain.course(leg);
-            for q in [p.toe[leg], p.knee[leg]] {
-                pen = pen.max(c.height(q.x) - q.y);
-            }
-            pen = pen.max(c.depth_under_segment(p.knee[leg], p.toe[leg]));
-        }
+        pen = pen.max(s.depth());
         if steady_hip.is_none() && s.t(m) >= steady_from {
             steady_hip = Some((s.t(m), s.hip.x));
         }
