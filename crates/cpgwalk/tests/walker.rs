@@ -225,22 +225,24 @@ fn assert_on_treads(m: &WalkerMetrics, start: f64, count: usize, rise: f64, run:
     m.steps.iter().map(|s| (s.y / rise).round()).fold(0.0, f64::max)
 }
 
+/// The 20 stairs of [`stairs`] at `c`, `k`: at least 10 treads, clean, every touchdown on a tread.
+fn assert_climbs(c: f64, k: f64) {
+    let label = format!("c = {c}, k = {k}");
+    let m = stairs(c, k);
+    assert_clean(&m, &label);
+    let treads = assert_on_treads(&m, 1.5, 20, 0.15, 0.3, &label);
+    assert!(treads >= 10.0, "{label}: climbed {treads} treads");
+    eprintln!("stairs {label}: {treads} treads, {} steps", m.steps.len());
+}
+
 #[test]
 fn stairs_up_are_climbed_with_the_stair_values() {
-    let m = stairs(2.0, 5.0);
-    assert_clean(&m, "c = 2, k = 5");
-    let treads = assert_on_treads(&m, 1.5, 20, 0.15, 0.3, "c = 2, k = 5");
-    assert!(treads >= 10.0, "climbed {treads} treads");
-    eprintln!("stairs c=2 k=5: {treads} treads, {} steps", m.steps.len());
+    assert_climbs(2.0, 5.0);
 }
 
 #[test]
 fn paper_stair_values_climb_without_riser_hits() {
-    let m = stairs(1.7, 13.0);
-    assert_clean(&m, "c = 1.7, k = 13");
-    let treads = assert_on_treads(&m, 1.5, 20, 0.15, 0.3, "c = 1.7, k = 13");
-    assert!(treads >= 10.0, "climbed {treads} treads");
-    eprintln!("stairs c=1.7 k=13: {treads} treads, {} steps", m.steps.len());
+    assert_climbs(1.7, 13.0);
 }
 
 #[test]
