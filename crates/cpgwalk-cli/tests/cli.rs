@@ -83,27 +83,58 @@ fn same_scenario_same_bytes() {
     }
 }
 
-/// Golden hashes of canonical trajectories (two networks and a walker). They change only when the model, the
-/// integrator or the CSV format changes on purpose: then run with CPGWALK_BLESS=1, check the
-/// new figures, and paste the printed hashes here.
-#[test]
-fn golden_trajectories() {
-    let golden = [
-        ("scenarios/paper/fig03_feedback.toml", "cd90bad5ec4ba6da4e94e521832961384f36907eef51bfac24e6daa1733a96bf"),
-        ("scenarios/networks/biped4.toml", "6d9df741a9ef3beb3ee5fcb6fc5681baeea6333197877454580a1065de05f3aa"),
-        ("scenarios/paper/fig08_flat_arms.toml", "7dee64c4724252e97b8e8cd28f80c7ea584a45d79554c3de9dd3473e24e1e57b"),
-    ];
-    let bless = std::env::var("CPGWALK_BLESS").is_ok();
-    for (s, want) in golden {
-        let out = scratch(&format!("golden-{}", s.replace('/', "_")));
-        assert!(run_scenario(&root().join(s), &out).status.success());
-        let got = sha256(&out.join("trajectory.csv"));
-        if bless {
-            eprintln!("{s}: {got}");
-        } else {
-            assert_eq!(got, want, "golden hash of {s} changed");
+/// Every scenario file under `scenarios/`, sorted, as paths relative to the repository root.
+fn all_scenarios() -> Vec<String> {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|x| x == "toml") {
+                out.push(p);
+            }
         }
     }
+    let mut files = Vec::new();
+    walk(&root().join("scenarios"), &mut files);
+    let mut names: Vec<String> = files.iter().map(|p| p.strip_prefix(root()).unwrap().to_string_lossy().replace('\\', "/")).collect();
+    names.sort();
+    names
+}
+
+/// Golden SHA-256 hashes of `trajectory.csv` and `metrics.json` of every scenario under
+/// `scenarios/` (a new scenario without a hash fails too), kept in `tests/golden.txt`. They change
+/// only when the model, the integrator or an output format changes on purpose: then run this
+/// test with `CPGWALK_BLESS=1` (and only `1`): it rewrites the file and fails, so a blessing run
+/// never passes; look at the figures, re-run without it, and commit the new file.
+#[test]
+fn golden_outputs_of_every_scenario() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden.txt");
+    let bless = std::env::var("CPGWALK_BLESS").as_deref() == Ok("1");
+    let text = std::fs::read_to_string(&file).unwrap_or_default();
+    let want: std::collections::BTreeMap<String, String> =
+        text.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()).filter_map(|l| l.split_once(' ')).map(|(k, v)| (k.to_string(), v.trim().to_string())).collect();
+    let mut got = std::collections::BTreeMap::new();
+    for s in all_scenarios() {
+        let out = scratch(&format!("golden-{}", s.replace('/', "_")));
+        let o = run_scenario(&root().join(&s), &out);
+        assert!(o.status.success(), "{s}: {}", String::from_utf8_lossy(&o.stderr));
+        for f in ["trajectory.csv", "metrics.json"] {
+            got.insert(format!("{s}:{f}"), sha256(&out.join(f)));
+        }
+        let _ = std::fs::remove_dir_all(&out);
+    }
+    if bless {
+        let mut body = String::from("# SHA-256 of each scenario's outputs; rewrite with CPGWALK_BLESS=1 cargo test -p cpgwalk-cli --test cli golden\n");
+        for (k, v) in &got {
+            body.push_str(&format!("{k} {v}\n"));
+        }
+        std::fs::write(&file, body).unwrap();
+        panic!("blessed {} hashes into {}: look at the changed figures, then run again without CPGWALK_BLESS", got.len(), file.display());
+    }
+    let changed: Vec<&String> = got.keys().filter(|k| want.get(*k) != got.get(*k)).collect();
+    let stale: Vec<&String> = want.keys().filter(|k| !got.contains_key(*k)).collect();
+    assert!(changed.is_empty() && stale.is_empty(), "golden hashes changed: {changed:?}; no longer produced: {stale:?}");
 }
 
 /// Runs a scenario text that must be rejected: exit code 2, every `needles` in stderr, and
