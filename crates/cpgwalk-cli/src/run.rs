@@ -58,6 +58,8 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
     if opt.anim.any() && matches!(compiled, cpgwalk::Compiled::Network(_)) {
         return Err(Failure::input(format!("{}: {} need a walker scenario (a [walker] table); this is a network of oscillators", scenario.display(), opt.anim.names())));
     }
+    let walker = matches!(compiled, cpgwalk::Compiled::Walker(_));
+    cpgwalk_export::check_targets(&targets(out, walker, opt)).map_err(|e| Failure::input(e.to_string()))?;
     let render = |e: cpgwalk_export::ExportError| Failure::internal(e.to_string());
     let mut progress = Progress::new(compiled.net().n_steps);
     let (files, summary) = match &compiled {
@@ -89,7 +91,7 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
         }
     };
     drop(progress);
-    cpgwalk_export::write_files(&files).map_err(|e| Failure::input(e.to_string()))?;
+    cpgwalk_export::write_files(&files).map_err(|e| if e.is_bad_input() { Failure::input(e.to_string()) } else { Failure::internal(e.to_string()) })?;
     if !opt.quiet {
         let m = compiled.net();
         outln!("{}: {} steps", scenario.display(), m.n_steps);
@@ -99,6 +101,23 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
         }
     }
     Ok(())
+}
+
+/// Every file `cpgwalk run` will write, with the option that names it, checked before the run
+/// starts (devices, FIFOs, two outputs on one file: exit 2 at once, not after a long run).
+fn targets(out: &Path, walker: bool, opt: &Options) -> Vec<(String, std::path::PathBuf)> {
+    let mut names = vec!["trajectory.csv", "metrics.json"];
+    match (walker, opt.png) {
+        (false, _) => names.push("waveforms.svg"),
+        (true, png) => names.extend(if png { &["strobe.png", "strobe.svg"][..] } else { &["strobe.svg"][..] }),
+    }
+    let mut t: Vec<(String, std::path::PathBuf)> = names.into_iter().map(|n| (format!("--out {n}"), out.join(n))).collect();
+    for (flag, path) in [("--bvh", &opt.anim.bvh), ("--glb", &opt.anim.glb), ("--gif", &opt.anim.gif)] {
+        if let Some(p) = path {
+            t.push((flag.to_string(), p.clone()));
+        }
+    }
+    t
 }
 
 fn pg_summary(metrics: &cpgwalk::metrics::Metrics) -> String {

@@ -1,8 +1,14 @@
 //! All-or-nothing output: every file goes to a temporary name beside its target, and only
 //! when all of them are written are they renamed into place.
+//!
+//! Each directory written into is locked (an exclusive `flock` on the directory) for the whole
+//! write, so two runs into the same place never leave a mix of their files: the set that ends
+//! up there is the last writer's. Holding the lock, a writer removes the temporary files a killed
+//! run left there (and puts back a file it had set aside). Targets are checked by
+//! [`crate::targets::resolve`]: devices, FIFOs and sockets are refused, symlinks written through.
 
 use std::fs;
-use std::io::Write;
+use std::io::{ErrorKind, Write};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -17,6 +23,14 @@ pub enum ExportError {
         /// The cause.
         source: std::io::Error,
     },
+    /// A target that may not be written (a device, a FIFO, two outputs on one file, ...).
+    #[error("cannot write {path}: {reason}")]
+    Target {
+        /// The path as given.
+        path: PathBuf,
+        /// What it is and what is allowed.
+        reason: String,
+    },
     /// A renderer failed.
     #[error("cannot render {what}: {message}")]
     Render {
@@ -27,14 +41,78 @@ pub enum ExportError {
     },
 }
 
+impl ExportError {
+    /// Whether the user's input is at fault (a target that may not be written, or a path that
+    /// cannot be: no permission, read-only, not a directory, bad name): exit code 2. A full disk
+    /// or any other IO failure is the environment's: exit code 1.
+    pub fn is_bad_input(&self) -> bool {
+        match self {
+            ExportError::Target { .. } => true,
+            ExportError::Io { source, .. } => matches!(
+                source.kind(),
+                ErrorKind::PermissionDenied | ErrorKind::ReadOnlyFilesystem | ErrorKind::NotADirectory | ErrorKind::IsADirectory | ErrorKind::InvalidFilename | ErrorKind::NotFound
+            ),
+            ExportError::Render { .. } => false,
+        }
+    }
+
+    /// The same error with the option that named the path in front (`--bvh: cannot write ...`).
+    pub fn named(self, what: &str) -> Self {
+        match self {
+            ExportError::Target { path, reason } => ExportError::Target { path: PathBuf::from(format!("{what} {}", path.display())), reason },
+            other => other,
+        }
+    }
+}
+
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ExportError + '_ {
     move |source| ExportError::Io { path: path.to_path_buf(), source }
 }
+
+/// The marker in the hidden names of temporary and set-aside files: `.NAME.cpgwalk-tmp-PID`.
+const TMP: &str = "cpgwalk-tmp";
+const BAK: &str = "cpgwalk-bak";
 
 /// A hidden sibling name: `.NAME.SUFFIX-PID`.
 fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     path.with_file_name(format!(".{name}.{suffix}-{}", std::process::id()))
+}
+
+/// If `name` is a temporary or set-aside file of some run, `(target name, is a backup)`. The
+/// names before the `cpgwalk-` marker (`.NAME.tmp-PID`, `.NAME.bak-PID`) count only for the
+/// targets being written now (`ours`), since other programs may use them.
+fn leftover<'a>(name: &'a str, ours: &[&str]) -> Option<(&'a str, bool)> {
+    let rest = name.strip_prefix('.')?;
+    let (stem, pid) = rest.rsplit_once('-')?;
+    if pid.is_empty() || !pid.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    let (target, kind) = stem.rsplit_once('.')?;
+    match kind {
+        TMP => Some((target, false)),
+        BAK => Some((target, true)),
+        "tmp" if ours.contains(&target) => Some((target, false)),
+        "bak" if ours.contains(&target) => Some((target, true)),
+        _ => None,
+    }
+}
+
+/// Removes what killed runs left in `dir` (called with `dir` locked, so no live writer's files
+/// are there): temporary files go; a set-aside file whose target is missing is put back.
+fn clean_leftovers(dir: &Path, ours: &[&str]) {
+    let Ok(entries) = fs::read_dir(dir) else { return };
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        if let Some((target, backup)) = leftover(&name, ours) {
+            let target = dir.join(target);
+            if backup && fs::symlink_metadata(&target).is_err() {
+                let _ = fs::rename(e.path(), &target);
+            } else {
+                let _ = fs::remove_file(e.path());
+            }
+        }
+    }
 }
 
 /// Creates `dir` and its missing parents, recording the ones it made (deepest last).
@@ -52,49 +130,101 @@ fn remove_dirs(made: &[PathBuf]) {
     }
 }
 
-/// Writes every `(path, bytes)` atomically: parents are created, each file goes to a
-/// temporary name first, and all are moved into place only after all were written. If moving
-/// one fails, the ones already moved are put back: on error no new file (nor a directory made
-/// for one) is left behind and every existing file keeps its old content.
+/// Creates and locks every directory of `paths` (in sorted order, so two writers cannot
+/// deadlock), then cleans what killed runs left there. The locks last as long as the files.
+fn lock_dirs(paths: &[PathBuf], made: &mut Vec<PathBuf>) -> Result<Vec<fs::File>, ExportError> {
+    let mut dirs: Vec<PathBuf> = paths.iter().map(|p| p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf()).collect();
+    dirs.sort();
+    dirs.dedup();
+    let mut locks = Vec::with_capacity(dirs.len());
+    for d in &dirs {
+        create_dirs(d, made)?;
+        let f = fs::File::open(d).map_err(io(d))?;
+        f.lock().map_err(io(d))?;
+        let ours: Vec<&str> = paths.iter().filter(|p| p.parent().filter(|x| !x.as_os_str().is_empty()).unwrap_or(Path::new(".")) == d).filter_map(|p| p.file_name()?.to_str()).collect();
+        clean_leftovers(d, &ours);
+        locks.push(f);
+    }
+    Ok(locks)
+}
+
+/// A point inside [`write_files`] where tests inject a failure or a pause.
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// Before the temporary file of this target is written.
+    Write,
+    /// Before this target is moved into place.
+    Rename,
+}
+
+/// Writes every `(path, bytes)` atomically: each target is checked ([`crate::targets`]), its
+/// directory created and locked, each file goes to a temporary name first, and all are moved into
+/// place only after all were written. If moving one fails, the ones already moved are put back:
+/// on error no new file (nor a directory made for one) is left behind and every existing file
+/// keeps its old content. A symlink target is written through, the link kept.
 pub fn write_files(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ExportError> {
+    write_files_with(files, &mut |_, _| Ok(()))
+}
+
+/// [`write_files`] with `hook` called at each [`Stage`]; an error it returns is taken as that
+/// step's IO error. For tests of the rollback and the lock.
+#[doc(hidden)]
+pub fn write_files_with(files: &[(PathBuf, Vec<u8>)], hook: &mut dyn FnMut(Stage, &Path) -> std::io::Result<()>) -> Result<(), ExportError> {
+    let mut real = Vec::with_capacity(files.len());
+    for (path, _) in files {
+        real.push(crate::targets::resolve(path)?);
+    }
+    let labels: Vec<(String, PathBuf)> = files.iter().map(|(p, _)| (p.display().to_string(), p.clone())).collect();
+    crate::targets::check_targets(&labels)?;
     let mut made: Vec<PathBuf> = Vec::new();
-    let result = write_all(files, &mut made);
+    let result = lock_dirs(&real, &mut made).and_then(|_locks| {
+        let bytes: Vec<&[u8]> = files.iter().map(|(_, b)| b.as_slice()).collect();
+        write_all(&real, &bytes, hook)
+    });
     if result.is_err() {
         remove_dirs(&made);
     }
     result
 }
 
-fn write_all(files: &[(PathBuf, Vec<u8>)], made: &mut Vec<PathBuf>) -> Result<(), ExportError> {
+/// Writes each file to its temporary name; on failure removes the ones written.
+fn write_temps(paths: &[PathBuf], bytes: &[&[u8]], hook: &mut dyn FnMut(Stage, &Path) -> std::io::Result<()>) -> Result<Vec<PathBuf>, ExportError> {
     let mut temps: Vec<PathBuf> = Vec::new();
     let written = (|| {
-        for (path, bytes) in files {
-            if path.is_dir() {
-                return Err(ExportError::Io { path: path.clone(), source: std::io::Error::other("is a directory") });
-            }
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                create_dirs(dir, made)?;
-            }
-            let tmp = with_suffix(path, "tmp");
+        for (path, b) in paths.iter().zip(bytes) {
+            hook(Stage::Write, path).map_err(io(path))?;
+            let tmp = with_suffix(path, TMP);
             let mut f = fs::File::create(&tmp).map_err(io(path))?;
             temps.push(tmp.clone());
-            f.write_all(bytes).map_err(io(path))?;
+            f.write_all(b).map_err(io(path))?;
             f.sync_all().map_err(io(path))?;
         }
         Ok(())
     })();
-    if let Err(e) = written {
-        for t in &temps {
-            let _ = fs::remove_file(t);
+    match written {
+        Ok(()) => Ok(temps),
+        Err(e) => {
+            for t in &temps {
+                let _ = fs::remove_file(t);
+            }
+            Err(e)
         }
-        return Err(e);
     }
+}
+
+fn write_all(paths: &[PathBuf], bytes: &[&[u8]], hook: &mut dyn FnMut(Stage, &Path) -> std::io::Result<()>) -> Result<(), ExportError> {
+    let temps = write_temps(paths, bytes, hook)?;
     // Move into place, keeping the old files aside until every move has worked.
     let mut done: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
     let mut failure = None;
-    for ((path, _), tmp) in files.iter().zip(&temps) {
+    for (path, tmp) in paths.iter().zip(&temps) {
+        if let Err(e) = hook(Stage::Rename, path) {
+            failure = Some(ExportError::Io { path: path.clone(), source: e });
+            break;
+        }
         let backup = if path.exists() {
-            let b = with_suffix(path, "bak");
+            let b = with_suffix(path, BAK);
             if let Err(e) = fs::rename(path, &b) {
                 failure = Some(ExportError::Io { path: path.clone(), source: e });
                 break;
@@ -122,21 +252,27 @@ fn write_all(files: &[(PathBuf, Vec<u8>)], made: &mut Vec<PathBuf>) -> Result<()
             Ok(())
         }
         Some(e) => {
-            for (path, b) in done.into_iter().rev() {
-                match b {
-                    Some(b) => {
-                        let _ = fs::rename(b, &path);
-                    }
-                    None => {
-                        let _ = fs::remove_file(&path);
-                    }
-                }
-            }
-            for t in &temps {
-                let _ = fs::remove_file(t);
-            }
+            roll_back(done, &temps);
             Err(e)
         }
+    }
+}
+
+/// Puts back what was moved (old files from their backups, new ones removed) and removes the
+/// temporary files.
+fn roll_back(done: Vec<(PathBuf, Option<PathBuf>)>, temps: &[PathBuf]) {
+    for (path, b) in done.into_iter().rev() {
+        match b {
+            Some(b) => {
+                let _ = fs::rename(b, &path);
+            }
+            None => {
+                let _ = fs::remove_file(&path);
+            }
+        }
+    }
+    for t in temps {
+        let _ = fs::remove_file(t);
     }
 }
 
@@ -170,5 +306,122 @@ mod tests {
         assert_eq!(fs::read(&new).unwrap(), b"n");
         assert!(fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).all(|e| !e.file_name().to_string_lossy().starts_with('.')));
         fs::remove_dir_all(&dir).unwrap();
+    }
+
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("cpgwalk-atomic-{}-{name}", std::process::id()));
+        let _ = fs::remove_dir_all(&d);
+        fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    fn hidden(dir: &Path) -> Vec<String> {
+        fs::read_dir(dir).unwrap().filter_map(|e| e.ok()).map(|e| e.file_name().to_string_lossy().into_owned()).filter(|n| n.starts_with('.')).collect()
+    }
+
+    #[test]
+    fn a_failed_rename_rolls_every_file_back() {
+        let d = scratch("rollback");
+        let (a, b, c) = (d.join("a"), d.join("b"), d.join("c"));
+        write_files(&[(a.clone(), b"old a".to_vec()), (b.clone(), b"old b".to_vec())]).unwrap();
+        let mut n = 0;
+        let mut fail_third = |stage: Stage, _: &Path| {
+            n += (stage == Stage::Rename) as u32;
+            if n == 3 { Err(std::io::Error::other("injected")) } else { Ok(()) }
+        };
+        let e = write_files_with(&[(a.clone(), b"new a".to_vec()), (c.clone(), b"new c".to_vec()), (b.clone(), b"new b".to_vec())], &mut fail_third).unwrap_err();
+        assert!(e.to_string().contains("injected"), "{e}");
+        assert_eq!(fs::read(&a).unwrap(), b"old a");
+        assert_eq!(fs::read(&b).unwrap(), b"old b");
+        assert!(!c.exists(), "a file new in the failed set is removed");
+        assert!(hidden(&d).is_empty(), "{:?}", hidden(&d));
+    }
+
+    #[test]
+    fn a_full_disk_is_not_bad_input_and_no_permission_is() {
+        let d = scratch("full");
+        let mut full = |_: Stage, _: &Path| Err(std::io::Error::from(ErrorKind::StorageFull));
+        let e = write_files_with(&[(d.join("x"), b"x".to_vec())], &mut full).unwrap_err();
+        assert!(!e.is_bad_input(), "{e}");
+        let mut denied = |_: Stage, _: &Path| Err(std::io::Error::from(ErrorKind::PermissionDenied));
+        assert!(write_files_with(&[(d.join("x"), b"x".to_vec())], &mut denied).unwrap_err().is_bad_input());
+        assert!(!d.join("x").exists() && hidden(&d).is_empty());
+    }
+
+    /// Writer A pauses between its two renames; writer B starts writing the same two files then.
+    /// Without the directory lock B would finish inside A's pause and A's second rename would
+    /// leave a.txt from B beside b.txt from A. With it B waits, and both files are B's.
+    #[test]
+    fn two_writers_into_one_place_never_mix() {
+        let d = scratch("lock");
+        let (a, b) = (d.join("a.txt"), d.join("b.txt"));
+        let (tx, rx) = std::sync::mpsc::channel();
+        let (a1, b1) = (a.clone(), b.clone());
+        let first = std::thread::spawn(move || {
+            let mut renames = 0;
+            let mut pause = |stage: Stage, _: &Path| {
+                if stage == Stage::Rename {
+                    renames += 1;
+                    if renames == 2 {
+                        tx.send(()).unwrap();
+                        std::thread::sleep(std::time::Duration::from_millis(300));
+                    }
+                }
+                Ok(())
+            };
+            write_files_with(&[(a1, b"A".to_vec()), (b1, b"A".to_vec())], &mut pause).unwrap();
+        });
+        rx.recv().unwrap();
+        write_files(&[(a.clone(), b"B".to_vec()), (b.clone(), b"B".to_vec())]).unwrap();
+        first.join().unwrap();
+        assert_eq!((fs::read(&a).unwrap(), fs::read(&b).unwrap()), (b"B".to_vec(), b"B".to_vec()));
+    }
+
+    #[test]
+    fn what_a_killed_run_left_is_cleaned_by_the_next() {
+        let d = scratch("killed");
+        fs::write(d.join(".trajectory.csv.cpgwalk-tmp-4194301"), b"half").unwrap();
+        fs::write(d.join(".other.png.cpgwalk-tmp-12"), b"half").unwrap();
+        // Killed between setting metrics.json aside and moving the new one in: it is put back.
+        fs::write(d.join(".metrics.json.cpgwalk-bak-4194301"), b"old metrics").unwrap();
+        fs::write(d.join(".keep.tmp"), b"not ours").unwrap();
+        fs::write(d.join(".notes.txt.tmp-12"), b"another program's").unwrap();
+        write_files(&[(d.join("trajectory.csv"), b"t".to_vec())]).unwrap();
+        let mut left = hidden(&d);
+        left.sort();
+        assert_eq!(left, vec![".keep.tmp".to_string(), ".notes.txt.tmp-12".to_string()]);
+        assert_eq!(fs::read(d.join("metrics.json")).unwrap(), b"old metrics");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn symlinks_are_written_through_and_kept() {
+        let d = scratch("symlink");
+        std::os::unix::fs::symlink("real.bvh", d.join("link.bvh")).unwrap();
+        write_files(&[(d.join("link.bvh"), b"one".to_vec())]).unwrap();
+        write_files(&[(d.join("link.bvh"), b"two".to_vec())]).unwrap();
+        assert!(fs::symlink_metadata(d.join("link.bvh")).unwrap().file_type().is_symlink());
+        assert_eq!(fs::read(d.join("real.bvh")).unwrap(), b"two");
+    }
+
+    /// The reproducer of the issue: a device node as a target. It is refused and stays a device.
+    #[cfg(unix)]
+    #[test]
+    fn devices_and_fifos_are_refused_and_left_alone() {
+        use std::os::unix::fs::FileTypeExt;
+        let d = scratch("devices");
+        assert!(std::process::Command::new("mkfifo").arg(d.join("fifo")).status().unwrap().success());
+        let root = std::process::Command::new("id").arg("-u").output().map(|o| o.stdout == b"0\n").unwrap_or(false);
+        if root {
+            assert!(std::process::Command::new("mknod").arg(d.join("null")).args(["c", "1", "3"]).status().unwrap().success());
+        }
+        let names: &[&str] = if root { &["fifo", "null"] } else { &["fifo"] };
+        for n in names {
+            let e = write_files(&[(d.join("ok"), b"x".to_vec()), (d.join(n), b"x".to_vec())]).unwrap_err();
+            assert!(e.is_bad_input() && e.to_string().contains(n), "{e}");
+            let ft = fs::symlink_metadata(d.join(n)).unwrap().file_type();
+            assert!(ft.is_fifo() || ft.is_char_device());
+        }
+        assert!(!d.join("ok").exists(), "nothing is written when one target is refused");
     }
 }

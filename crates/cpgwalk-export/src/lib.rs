@@ -6,6 +6,7 @@
 
 pub mod anim;
 pub mod atomic;
+pub mod targets;
 pub mod bvh;
 pub mod clip;
 pub mod csv;
@@ -24,3 +25,4 @@ pub mod strobe;
 pub mod svg;
 
 pub use atomic::{write_files, ExportError};
+pub use targets::check_targets;
