@@ -30,6 +30,7 @@ mod anim;
 mod bench;
 mod check;
 mod run;
+mod tune;
 
 /// Real-time gait generation with neural-oscillator pattern generators.
 #[derive(Parser)]
@@ -78,6 +79,37 @@ enum Command {
         /// BVH/glTF: length unit factor (1 = metres, 100 = centimetres).
         #[arg(long, default_value_t = 1.0, value_name = "S")]
         scale: f64,
+    },
+    /// Tune scenario keys towards goals with CMA-ES and write the tuned scenario (see docs/tune.md).
+    Tune {
+        /// The base scenario file (TOML); the tuned file is it with the varied keys set.
+        scenario: PathBuf,
+        /// A key to vary and its range, KEY=LO:HI with KEY a dotted path (walker.c, walker.pg.LH.b,
+        /// walker.gait.k_f); repeat for more keys.
+        #[arg(long, value_name = "KEY=LO:HI", required = true)]
+        vary: Vec<String>,
+        /// A goal: clean, reach_end, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY,
+        /// max:KEY (KEY a metric of metrics.json); repeat for more (their penalties add up).
+        #[arg(long, value_name = "GOAL", required = true)]
+        goal: Vec<String>,
+        /// Most scenario runs to spend.
+        #[arg(long, default_value_t = 200, value_name = "N")]
+        budget: usize,
+        /// Seed of the search (the result depends only on it, not on --threads).
+        #[arg(long, default_value_t = 1, value_name = "S")]
+        seed: u64,
+        /// Where to write the tuned scenario.
+        #[arg(long, short, value_name = "FILE")]
+        out: PathBuf,
+        /// Also write report.json, history.csv and convergence.svg into DIR.
+        #[arg(long, value_name = "DIR")]
+        report: Option<PathBuf>,
+        /// Threads that run candidates (default: all cores).
+        #[arg(long, value_name = "N")]
+        threads: Option<usize>,
+        /// Print nothing but errors.
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// Measure walker steps per second: one thread, and a batch across all cores.
     Bench {
@@ -136,6 +168,7 @@ fn main() -> ExitCode {
             run::run(&scenario, &out, &run::Options { quiet, strobe: cpgwalk_export::strobe::StrobeOptions { interval: strobe_interval, arms, ..Default::default() }, png, anim })
         }
         Command::Check { scenario } => check::check(&scenario),
+        Command::Tune { scenario, vary, goal, budget, seed, out, report, threads, quiet } => tune::tune(&scenario, &tune::Options { vary, goals: goal, budget, seed, out, report, threads, quiet }),
         Command::Bench { scenario, walkers, steps } => bench::bench(scenario.as_deref(), walkers, steps),
     };
     match result {

@@ -9,6 +9,8 @@ pub mod atomic;
 pub mod targets;
 pub mod bvh;
 pub mod clip;
+#[cfg(feature = "figures")]
+pub mod convergence;
 pub mod csv;
 #[cfg(feature = "figures")]
 pub mod gif;
