@@ -1,233 +1,203 @@
-// The app: the loaded simulation and everything about the session — loading a preset, live
-// changes (recorded for Save TOML), the fixed-step loop — and the view state the other modules
-// draw and edit (bar.ts, controls.ts, keys.ts, scene.ts, hud.ts, hash-sync.ts, crowd-mode.ts,
-// save.ts). Every simulated number comes from the core; this only routes them.
+// The app: implements the actions (actions.ts) over the session (sim-session.ts, no DOM) and
+// the view store (store.ts), and runs the fixed-step loop. Modules never import this file: they
+// get the narrow interface they need from main.ts, which builds and wires everything.
 
-import { Core, Sim } from './wasm';
-import type { CrowdClient } from './crowd-client';
-import { Renderer, type Look } from './render';
-import { PlotPanel } from './plots';
-import { DEFAULT_PRESET, preset } from './presets';
-import { SessionRecorder } from './session';
-import { DEFAULT_TERRAIN, START, terrainToml, type Here, type TerrainChoice } from './terrain';
-import { decodeHash, encodeHash, emptyState, type ViewState } from './urlstate';
+import type { Core } from './wasm';
+import type { ControlActions, KeyActions, Messages } from './actions';
+import type { Controls } from './controls';
+import { CrowdMode } from './crowd-mode';
 import { mean } from './dom';
-import type { Slider } from './sliders';
-import { buildBar } from './bar';
-import { buildControls, syncControls } from './controls';
-import { key } from './keys';
+import type { ErrorBar } from './errors';
+import { HashSync, hashStateOf, restoreLive } from './hash-sync';
+import type { Hud } from './hud';
+import type { PlotPanel } from './plots';
+import { DEFAULT_PRESET, preset } from './presets';
+import type { Look, Renderer } from './render';
 import { draw } from './scene';
-import { restore, updateHash } from './hash-sync';
-import { startCrowd, stopCrowd } from './crowd-mode';
-import { sessionCsv, sessionToml } from './save';
+import type { Session } from './sim-session';
+import { STROBE_DT_MAX, STROBE_DT_MIN, type ViewStore } from './store';
+import { replaceTerrain, START, terrainToml, type TerrainChoice } from './terrain';
+import { Trail, type TrailColumns } from './trail';
+import { sessionToml, type SaveSource } from './save';
+import { decodeHash, ignoredKeys, type ViewState } from './urlstate';
 
-/** Ghost poses kept in strobe mode (one every strobeDt, 0.1 s by default: the last 1.6 s). */
-const STROBE_POSES = 16;
-
-export interface Ghost {
-  pose: Float64Array;
-  t: number;
+export interface AppParts {
+  core: Core;
+  session: Session;
+  store: ViewStore;
+  errors: ErrorBar;
+  r: Renderer;
+  plots: PlotPanel;
+  /** The plots' box (hidden in crowd mode). */
+  plotsEl: HTMLElement;
+  hud: Hud;
 }
 
-export class App {
-  core: Core;
-  r: Renderer;
-  sim!: Sim;
-  presetId = DEFAULT_PRESET;
-  recorder!: SessionRecorder;
-  crowd: CrowdClient | null = null;
-  crowdN = 100;
-  crowdC: [number, number] = [0.8, 1.6];
-  crowdK: [number, number] = [4, 7];
-  /** Workers for the crowd (0: chosen from the crowd size and the cores; `#workers=N` in the URL sets it). */
-  crowdWorkers = 0;
-  paused = false;
-  speed = 1;
+export class App implements KeyActions, ControlActions, Messages, SaveSource {
+  readonly core: Core;
+  readonly session: Session;
+  readonly store: ViewStore;
+  readonly errors: ErrorBar;
+  readonly r: Renderer;
+  readonly plots: PlotPanel;
+  readonly plotsEl: HTMLElement;
+  readonly hud: Hud;
+  readonly trail = new Trail();
+  readonly crowdMode = new CrowdMode();
+  readonly hash: HashSync;
+  controls!: Controls;
   acc = 0;
   last = 0;
-  look: Look = 'wire';
-  strobe = false;
-  strobeDt = 0.1;
-  ghosts: Ghost[] = [];
-  marks: { x: number; y: number; foot: number }[] = [];
-  lastStance = -1;
-  terrainChoice: TerrainChoice = { ...DEFAULT_TERRAIN };
-  terrainPts: [Float64Array, Float64Array] = [new Float64Array(), new Float64Array()];
-  plots = new PlotPanel(document.getElementById('plots')!);
-  errors: string[] = [];
+  frames = 0;
   frameMs: number[] = [];
   simMs: number[] = [];
   drawMs: number[] = [];
-  frames = 0;
-  hashTimer = 0;
   note = '';
   noteUntil = 0;
-  hashWritten = -Infinity;
-  state: ViewState = emptyState();
-  inputs = new Map<string, { input: HTMLInputElement; out: HTMLOutputElement; s: Slider }>();
-  headR = 0.11;
-  /** Column index by name, of the current simulation's rows. */
-  colIdx: Record<string, number> = {};
 
-  constructor(core: Core) {
-    this.core = core;
-    this.r = new Renderer(document.getElementById('view') as HTMLCanvasElement);
-    buildBar(this);
-    buildControls(this);
-    window.addEventListener('keydown', (e) => key(this, e));
-    window.addEventListener('resize', () => this.plots.layout());
-    window.addEventListener('hashchange', () => {
-      if (location.hash !== encodeHash(this.state)) this.restore(decodeHash(location.hash));
-    });
+  constructor(p: AppParts) {
+    this.core = p.core;
+    this.session = p.session;
+    this.store = p.store;
+    this.errors = p.errors;
+    this.r = p.r;
+    this.plots = p.plots;
+    this.plotsEl = p.plotsEl;
+    this.hud = p.hud;
+    this.hash = new HashSync(() => hashStateOf(this.session.presetId, this.session.live, this.store.view));
+  }
+
+  /** The single walker's simulation (for the test hook and the benchmark). */
+  get sim() {
+    return this.session.sim;
+  }
+
+  /** The running crowd, or null. */
+  get crowd() {
+    return this.crowdMode.client;
+  }
+
+  get paused(): boolean {
+    return this.store.view.paused;
   }
 
   // -------------------------------------------------------------- errors
 
   showError(msg: string): void {
-    const e = document.getElementById('error')!;
-    e.textContent = msg;
-    e.hidden = msg === '';
-    if (msg) this.errors.push(msg);
+    this.errors.showError(msg);
   }
 
   /** Runs a core call; its error message goes to the error bar. Returns whether it worked. */
-  attempt(f: () => void): boolean {
+  attempt(f: () => void, what = ''): boolean {
     try {
       f();
       this.showError('');
       return true;
     } catch (err) {
-      this.showError(err instanceof Error ? err.message : String(err));
+      this.showError(`${what}${err instanceof Error ? err.message : String(err)}`);
       return false;
     }
   }
 
   // -------------------------------------------------------------- loading
 
-  load(id: string, toml?: string): void {
-    const p = preset(id);
-    const text = toml ?? p?.toml;
-    if (!text) {
-      this.showError(`no preset ${id}`);
-      return;
+  loadPreset(id: string): void {
+    this.stopCrowd();
+    this.load(id);
+  }
+
+  load(id: string, toml?: string): boolean {
+    const ok = this.attempt(() => this.session.load(id, toml));
+    if (ok) {
+      this.afterRestart();
+      this.store.update({ terrain: { ...this.store.view.terrain, kind: 'preset' } });
+      this.plots.build(this.session.sim.columns, this.session.sim.walker, 1 / (this.session.sim.dt * this.session.sim.sampleEvery));
     }
-    const sim = new Sim(this.core, text);
-    this.sim?.free();
-    this.sim = sim;
-    this.presetId = id;
-    this.recorder = new SessionRecorder(sim.dt, sim.columns);
-    this.colIdx = Object.fromEntries(sim.columns.map((c, i) => [c, i]));
-    this.headR = sim.headRadius || 0.11;
-    this.terrainChoice = { ...this.terrainChoice, kind: 'preset' };
-    this.afterRestart();
-    (document.getElementById('preset') as HTMLSelectElement).value = id;
-    this.syncControls();
-    this.plots.build(sim.columns, sim.walker, 1 / (sim.dt * sim.sampleEvery));
-    this.updateHash();
+    this.changed();
+    return ok;
   }
 
   /** Clears what belongs to the walk so far (after load or reset). */
-  afterRestart(): void {
-    this.recorder.clear();
-    this.ghosts = [];
-    this.marks = [];
-    this.lastStance = -1;
+  private afterRestart(): void {
+    const sim = this.session.sim, c = this.session.colIdx;
+    this.trail.clear(sim.t);
     this.acc = 0;
-    this.readTerrain();
     this.plots.clear();
-    const row = this.sim.row();
-    this.recorder.recordRow(row);
-    this.r.cam.x = this.sim.walker ? row[1] : 0;
-    this.r.cam.y = this.sim.walker ? row[2] - 0.2 : 0;
-  }
-
-  readTerrain(): void {
-    if (this.sim.walker) this.terrainPts = [this.sim.terrain(0), this.sim.terrain(1)];
+    const row = sim.row();
+    this.r.cam.x = sim.walker ? row[c.hip_x] : 0;
+    this.r.cam.y = sim.walker ? row[c.hip_y] - 0.2 : 0;
   }
 
   reset(): void {
-    if (this.crowd) return this.startCrowd();
-    this.sim.reset();
+    if (this.crowd) {
+      this.restartCrowd();
+      return;
+    }
+    this.session.reset();
     this.afterRestart();
-    this.syncControls();
+    this.changed();
   }
 
-  /** Where the walker is now, for placing new terrain ahead of it. */
-  here(): Here {
-    if (this.sim.steps === 0) return START;
-    const r = this.sim.row(), c = this.colIdx;
-    return { x: Math.max(r[c.toe_l_x], r[c.toe_r_x]), groundL: r[c.ground_l], groundR: r[c.ground_r], stance: r[c.stance] };
+  /** The controls and the hash show the session and view as they are now. */
+  changed(): void {
+    this.controls?.sync(this.session, this.store.view);
+    this.hash.update();
   }
 
   // -------------------------------------------------------------- live changes (recorded)
 
   set(target: string, param: string, value: number): boolean {
-    const step = this.sim.steps;
-    const ok = this.attempt(() => this.sim.set(target, param, value));
-    if (ok) {
-      this.recorder.recordSet(step, target, param, value);
-      const k = `${target}.${param}`;
-      for (const key of Object.keys(this.state.params)) {
-        // A change to all PGs supersedes per-PG values of that parameter.
-        if (target === '*' && key.endsWith(`.${param}`)) delete this.state.params[key];
-      }
-      this.state.params[k] = value;
-      this.updateHash();
-    }
-    this.syncControls();
+    const ok = this.attempt(() => this.session.set(target, param, value));
+    if (!ok) this.changed();
     return ok;
   }
 
+  nudge(param: 'c' | 'k', delta: number): void {
+    if (this.crowd) return this.tell('c and k belong to the crowd\'s spread in crowd mode');
+    const v = this.session.sim.get(this.session.firstPg(), param) + delta;
+    this.set('*', param, Math.round(v * 1000) / 1000);
+  }
+
+  pushFromPanel(sign: 1 | -1): boolean {
+    if (this.crowd) {
+      this.showError('push: pushes act on the single walker; press "Single walker" to push (the crowd is not pushed)');
+      return false;
+    }
+    const p = this.controls.pushFields(sign);
+    return this.push(this.session.sim.walker ? p.target : '*', p.value, p.duration);
+  }
+
   push(target: string, value: number, duration: number): boolean {
-    const step = this.sim.steps;
-    const ok = this.attempt(() => this.sim.push(target, value, duration));
-    if (ok) this.recorder.recordPush(step, target, value, duration);
+    if (this.crowd) return false;
+    const t = this.session.sim.t;
+    const ok = this.attempt(() => this.session.push(target, value, duration));
+    if (ok) this.trail.push = { start: t, end: t + duration, sign: Math.sign(value) || 1 };
     return ok;
   }
 
   setGait(key: string, value: number): boolean {
-    const step = this.sim.steps;
-    const ok = this.attempt(() => this.sim.setGait(key, value));
-    if (ok) {
-      this.recorder.recordWhole(step, `walker.gait.${key}`);
-      this.state.gait[key] = value;
-      this.updateHash();
-    }
-    this.syncControls();
+    const ok = this.attempt(() => this.session.setGait(key, value));
+    if (!ok) this.changed();
     return ok;
   }
 
   setControl(c: 'manual' | 'auto'): boolean {
-    const step = this.sim.steps;
-    const ok = this.attempt(() => this.sim.setControl(c));
-    if (ok) {
-      this.recorder.recordWhole(step, 'walker.control');
-      this.state.control = c;
-      this.updateHash();
-    }
-    this.syncControls();
+    const ok = this.attempt(() => this.session.setControl(c));
+    if (!ok) this.changed();
     return ok;
   }
 
+  /** Lays a terrain; only one the core accepts becomes the view's terrain (and reaches the hash). */
   setTerrain(ch: TerrainChoice): boolean {
-    this.terrainChoice = { ...ch };
+    let ok: boolean;
     if (this.crowd) {
-      this.startCrowd();
-      this.updateHash();
-      return true;
-    }
-    if (ch.kind === 'preset') {
+      ok = this.attempt(() => this.startCrowdOn(this.crowdText(ch)), 'terrain: ');
+    } else if (ch.kind === 'preset') {
       // Back to the preset's own ground: restart the preset.
-      this.load(this.presetId);
-      return true;
-    }
-    const step = this.sim.steps;
-    const ok = this.attempt(() => this.sim.setTerrain(terrainToml(ch, this.here(), this.bundled())));
-    if (ok) {
-      this.recorder.recordWhole(step, 'terrain');
-      this.readTerrain();
-      this.updateHash();
-    }
+      ok = this.load(this.session.presetId);
+    } else ok = this.attempt(() => this.session.layTerrain(ch, this.bundled()), 'terrain: ');
+    if (ok) this.store.update({ terrain: { ...ch } });
+    this.changed();
     return ok;
   }
 
@@ -235,51 +205,145 @@ export class App {
     return { rough: preset('terrain/rough')?.toml ?? '', mixed: preset('terrain/mixed_course')?.toml ?? '' };
   }
 
-  // -------------------------------------------------------------- session files
+  // -------------------------------------------------------------- crowd
 
-  sessionSteps(): number {
-    return this.sim.steps;
+  private crowdText(ch: TerrainChoice): string {
+    const base = preset(this.session.presetId)?.toml ?? '';
+    return ch.kind === 'preset' ? base : replaceTerrain(base, terrainToml(ch, START, this.bundled()));
+  }
+
+  startCrowd(s: { n: number; c: [number, number]; k: [number, number] }): void {
+    const before = this.store.view.crowd;
+    this.store.update({ crowd: { ...before, ...s } });
+    if (!this.restartCrowd()) this.store.update({ crowd: { ...before, on: !!this.crowd } });
+  }
+
+  /** (Re)starts the crowd with the store's settings and terrain; an error leaves the single walker. */
+  restartCrowd(): boolean {
+    return this.attempt(() => this.startCrowdOn(this.crowdText(this.store.view.terrain)), 'crowd: ');
+  }
+
+  private startCrowdOn(text: string): void {
+    const settings = { ...this.store.view.crowd, on: true };
+    this.crowdMode.start(this.core, text, settings, (m) => {
+      this.showError(m);
+      if (this.crowd && !this.crowd.ready) this.stopCrowd();
+    }, () => this.changed());
+    this.acc = 0;
+    this.plotsEl.hidden = true;
+    this.store.update({ crowd: settings });
+    this.changed();
+  }
+
+  stopCrowd(): void {
+    if (!this.crowd && !this.store.view.crowd.on) return;
+    this.crowdMode.stop();
+    this.r.cam.scale = 150;
+    this.plotsEl.hidden = false;
+    this.store.update({ crowd: { ...this.store.view.crowd, on: false } });
+    this.changed();
+  }
+
+  // -------------------------------------------------------------- view
+
+  togglePause(): void {
+    this.store.update({ paused: !this.store.view.paused });
+  }
+
+  pause(p: boolean): void {
+    this.store.update({ paused: p });
+  }
+
+  setSpeed(v: number): void {
+    this.store.update({ speed: v });
+  }
+
+  scaleSpeed(f: number): void {
+    this.store.update({ speed: this.store.view.speed * f });
+  }
+
+  setLook(l: Look): void {
+    this.store.update({ look: l });
+  }
+
+  toggleLook(): void {
+    this.setLook(this.store.view.look === 'wire' ? 'filled' : 'wire');
+  }
+
+  setStrobe(on: boolean): void {
+    this.trail.ghosts = [];
+    this.store.update({ strobe: on });
+  }
+
+  toggleStrobe(): void {
+    this.setStrobe(!this.store.view.strobe);
+  }
+
+  setStrobeDt(v: number): void {
+    if (Number.isFinite(v) && v >= STROBE_DT_MIN && v <= STROBE_DT_MAX) {
+      this.trail.ghosts = [];
+      this.store.update({ strobeDt: v });
+    } else this.showError(`strobe Δt = ${v}: must be a number from ${STROBE_DT_MIN} to ${STROBE_DT_MAX} s`);
+    this.changed();
+  }
+
+  share(): void {
+    this.hash.flush();
+    const url = location.href;
+    navigator.clipboard?.writeText(url).catch(() => undefined);
+    this.showError('');
+    this.tell(`link: ${url}`);
+  }
+
+  /** A note in the HUD for 4 s. */
+  tell(note: string): void {
+    this.note = note;
+    this.noteUntil = performance.now() + 4000;
+  }
+
+  /** Restores a shared state: preset, terrain, control, parameters, gait, view. Every refused value is listed. */
+  restore(s: ViewState, ignored: string[] = []): void {
+    this.stopCrowd();
+    this.hash.holding = true;
+    this.errors.batch(() => {
+      if (ignored.length) this.showError(`link: ignored ${ignored.join(', ')} (not a preset name, number or choice this viewer knows)${s.preset ? '' : `; showing ${DEFAULT_PRESET}`}`);
+      restoreLive(this, s, (id) => preset(id) !== undefined, DEFAULT_PRESET);
+      this.store.update({ speed: s.speed ?? 1, look: s.look ?? 'wire', strobe: !!s.strobe, strobeDt: s.strobeDt ?? 0.1 });
+      if (s.terrain) this.controls.showTerrain(s.terrain);
+      if (s.crowd !== undefined) this.startCrowd({ ...this.store.view.crowd, n: s.crowd });
+    });
+    this.hash.holding = false;
+    this.changed();
+    this.hash.flush();
+  }
+
+  restoreHash(hash: string): void {
+    if (hash !== this.hash.hash()) this.restore(decodeHash(hash), ignoredKeys(hash));
   }
 
   // -------------------------------------------------------------- stepping
 
   /** Steps the single walker n steps, visiting every sample time (rows for the session, plots, strobe). */
   advance(n: number): void {
-    const se = this.sim.sampleEvery;
-    let steps = this.sim.steps;
-    while (n > 0) {
-      const k = Math.min(n, se - (steps % se));
-      const faulted = this.sim.step(k);
-      steps += k;
-      n -= k;
-      if (faulted) {
-        this.paused = true;
-        this.showError(this.sim.fault());
-        this.syncControls();
-        return;
-      }
-      if (steps % se === 0) this.sample(this.sim.row());
+    const sim = this.session.sim, c = this.session.colIdx;
+    const walker = sim.walker;
+    const strobeDt = this.store.view.strobeDt;
+    const pose = (row: Float64Array) => () => row.slice(c.hip_x, c.hand_r_y + 1);
+    const fault = this.session.advance(n, (row) => {
+      this.plots.add(row[0], row, sim.phase());
+      if (walker) this.trail.sample(row, c as unknown as TrailColumns, pose(row), strobeDt);
+    });
+    if (fault) {
+      this.store.update({ paused: true });
+      this.showError(fault);
     }
   }
 
-  sample(row: Float64Array): void {
-    this.recorder.recordRow(row);
-    const t = row[0];
-    this.plots.add(t, row, this.sim.phase());
-    if (!this.sim.walker) return;
-    const c = this.colIdx;
-    const stance = row[c.stance];
-    if (stance !== this.lastStance && this.lastStance >= 0) {
-      const foot = stance;
-      this.marks.push({ x: row[foot === 0 ? c.toe_l_x : c.toe_r_x], y: row[foot === 0 ? c.toe_l_y : c.toe_r_y], foot });
-      if (this.marks.length > 40) this.marks.shift();
-    }
-    this.lastStance = stance;
-    const lastGhost = this.ghosts[this.ghosts.length - 1];
-    if (!lastGhost || t - lastGhost.t >= this.strobeDt - 1e-9) {
-      this.ghosts.push({ pose: row.slice(1, 23), t });
-      if (this.ghosts.length > STROBE_POSES) this.ghosts.shift();
-    }
+  singleStep(): void {
+    this.store.update({ paused: true });
+    if (this.crowd) this.crowd.step(this.session.sim.sampleEvery);
+    else this.advance(this.session.sim.sampleEvery);
+    this.controls.sync(this.session, this.store.view);
   }
 
   frame(now: number): void {
@@ -291,10 +355,11 @@ export class App {
     this.last = now;
     this.frames++;
     const t0 = performance.now();
-    if (!this.paused) {
+    const v = this.store.view;
+    if (!v.paused) {
       // Fixed-step accumulator: wall time × speed in, whole time steps out (never the frame time as dt).
-      const dt = this.sim.dt;
-      this.acc += frameDt * this.speed;
+      const dt = this.session.sim.dt;
+      this.acc += frameDt * v.speed;
       const n = Math.floor(this.acc / dt + 1e-9);
       this.acc -= n * dt;
       if (n > 0) {
@@ -303,7 +368,7 @@ export class App {
       }
     }
     const t1 = performance.now();
-    draw(this, frameDt);
+    this.drawFrame(frameDt);
     const t2 = performance.now();
     this.simMs.push(t1 - t0);
     this.drawMs.push(t2 - t1);
@@ -311,7 +376,15 @@ export class App {
       this.simMs.shift();
       this.drawMs.shift();
     }
-    requestAnimationFrame((t) => this.frame(t));
+    // Scheduled changes and auto control move c, k, b by themselves: keep the sliders current.
+    if (this.frames % 10 === 0) this.controls.sync(this.session, this.store.view);
+  }
+
+  drawFrame(frameDt: number): void {
+    const notes: string[] = [];
+    if (this.session.recorder.truncated) notes.push('session CSV full (10 min): later rows are not kept');
+    if (this.note && performance.now() < this.noteUntil) notes.push(this.note);
+    draw({ r: this.r, session: this.session, view: this.store.view, trail: this.trail, crowd: this.crowdMode, hud: this.hud, plots: this.plots, frames: this.frames, fps: this.fps(), drawMs: this.drawMs, notes }, frameDt);
   }
 
   /** Frames per second drawn, over the last 240 frames. */
@@ -320,56 +393,18 @@ export class App {
     return m > 0 ? 1000 / m : NaN;
   }
 
-  // -------------------------------------------------------------- speed, pause, single step
+  // -------------------------------------------------------------- session files (save.ts, exporters.ts)
 
-  setSpeed(v: number): void {
-    this.speed = Math.min(4, Math.max(0.1, Math.round(v * 100) / 100));
-    const s = document.getElementById('speed') as HTMLInputElement;
-    s.value = String(this.speed);
-    (document.getElementById('speed-out') as HTMLOutputElement).value = `${this.speed}×`;
-    this.updateHash();
+  get recorder() {
+    return this.session.recorder;
   }
 
-  togglePause(): void {
-    this.paused = !this.paused;
-    this.syncControls();
-  }
-
-  singleStep(): void {
-    this.paused = true;
-    if (this.crowd) this.crowd.step(this.sim.sampleEvery);
-    else this.advance(this.sim.sampleEvery);
-    this.syncControls();
-  }
-
-
-  // -------------------------------------------------------------- in other modules
-
-  syncControls(): void {
-    syncControls(this);
-  }
-
-  updateHash(): void {
-    updateHash(this);
-  }
-
-  restore(s: ViewState): void {
-    restore(this, s);
-  }
-
-  startCrowd(): void {
-    startCrowd(this);
-  }
-
-  stopCrowd(hash = true): void {
-    stopCrowd(this, hash);
-  }
-
+  /** The session as a scenario (what Save TOML downloads). */
   sessionToml(): string {
     return sessionToml(this);
   }
 
-  sessionCsv(): string {
-    return sessionCsv(this);
+  sessionSteps(): number {
+    return this.session.sim.steps;
   }
 }

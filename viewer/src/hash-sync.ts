@@ -1,56 +1,84 @@
-// The URL's #hash kept in step with the view (preset, parameters, gait, control, terrain, view,
-// crowd), and a shared hash restored.
+// The URL's #hash kept in step with the view: it subscribes to the view store and the session,
+// and writes what they hold now — the preset, the live values the core accepted, the terrain
+// the core accepted, the view and the crowd. A refused value never reaches it, so Share copies
+// only a link that works. `restoreHash` applies a shared hash through the actions.
 
-import type { App } from './app';
-import { DEFAULT_PRESET, preset } from './presets';
+import type { LiveValues } from './sim-session';
+import type { View } from './store';
 import { emptyState, encodeHash, type ViewState } from './urlstate';
 
-export function updateHash(app: App): void {
-  app.state.preset = app.presetId;
-  app.state.terrain = app.terrainChoice.kind === 'preset' ? undefined : { ...app.terrainChoice };
-  app.state.speed = app.speed === 1 ? undefined : app.speed;
-  app.state.look = app.look === 'wire' ? undefined : app.look;
-  app.state.strobe = app.strobe || undefined;
-  app.state.strobeDt = app.strobeDt === 0.1 ? undefined : app.strobeDt;
-  app.state.crowd = app.crowd ? app.crowdN : undefined;
-  writeHash(app);
+/** The hash state for a preset, the accepted live values and the view. Pure. */
+export function hashStateOf(presetId: string, live: LiveValues, v: Readonly<View>): ViewState {
+  return {
+    ...emptyState(),
+    preset: presetId,
+    params: { ...live.params },
+    gait: { ...live.gait },
+    control: live.control,
+    terrain: v.terrain.kind === 'preset' ? undefined : { ...v.terrain },
+    speed: v.speed === 1 ? undefined : v.speed,
+    look: v.look === 'wire' ? undefined : v.look,
+    strobe: v.strobe || undefined,
+    strobeDt: v.strobeDt === 0.1 ? undefined : v.strobeDt,
+    crowd: v.crowd.on ? v.crowd.n : undefined,
+  };
 }
 
 /** Writes the hash at most every 200 ms (browsers throttle frequent history updates, and a slider sends many). */
-export function writeHash(app: App): void {
-  const now = performance.now();
-  if (now - app.hashWritten < 200) {
-    if (!app.hashTimer) app.hashTimer = window.setTimeout(() => {
-      app.hashTimer = 0;
-      writeHash(app);
-    }, 200);
-    return;
+export class HashSync {
+  private written = -Infinity;
+  private timer = 0;
+  /** While restoring a shared hash: no writes until it is done. */
+  holding = false;
+
+  constructor(private readonly current: () => ViewState) {}
+
+  /** The hash the view stands for now. */
+  hash(): string {
+    return encodeHash(this.current());
   }
-  app.hashWritten = now;
-  const h = encodeHash(app.state);
-  if (location.hash !== h) history.replaceState(null, '', h);
+
+  update(): void {
+    if (this.holding) return;
+    const now = performance.now();
+    if (now - this.written < 200) {
+      if (!this.timer)
+        this.timer = window.setTimeout(() => {
+          this.timer = 0;
+          this.update();
+        }, 200);
+      return;
+    }
+    this.written = now;
+    this.flush();
+  }
+
+  /** Writes the hash now. */
+  flush(): void {
+    const h = this.hash();
+    if (location.hash !== h) history.replaceState(null, '', h);
+  }
 }
 
-/** Restores a shared state: preset, terrain, control, parameters, gait, view. */
-export function restore(app: App, s: ViewState): void {
-  app.stopCrowd(false);
-  app.load(s.preset && preset(s.preset) ? s.preset : DEFAULT_PRESET);
-  app.state = { ...emptyState(), preset: app.presetId };
-  if (s.terrain) app.setTerrain(s.terrain);
-  if (s.control) app.setControl(s.control);
+/** What restoring a hash needs (app.ts implements it). */
+export interface RestoreTarget {
+  loadPreset(id: string): void;
+  setTerrain(ch: NonNullable<ViewState['terrain']>): boolean;
+  setControl(c: 'manual' | 'auto'): boolean;
+  set(target: string, param: string, value: number): boolean;
+  setGait(key: string, value: number): boolean;
+  showError(msg: string): void;
+}
+
+/** Applies a shared state: preset, terrain, control, parameters, gait (the view part is the caller's). */
+export function restoreLive(t: RestoreTarget, s: ViewState, known: (id: string) => boolean, fallback: string): void {
+  if (s.preset && !known(s.preset)) t.showError(`#preset=${s.preset}: no such preset; showing ${fallback} (the presets are the files of scenarios/paper and scenarios/terrain)`);
+  t.loadPreset(s.preset && known(s.preset) ? s.preset : fallback);
+  if (s.terrain) t.setTerrain(s.terrain);
+  if (s.control) t.setControl(s.control);
   for (const [k, v] of Object.entries(s.params)) {
     const dot = k.lastIndexOf('.');
-    app.set(k.slice(0, dot), k.slice(dot + 1), v);
+    t.set(k.slice(0, dot), k.slice(dot + 1), v);
   }
-  for (const [k, v] of Object.entries(s.gait)) app.setGait(k, v);
-  if (s.speed !== undefined) app.setSpeed(s.speed);
-  if (s.look) app.look = s.look;
-  app.strobe = !!s.strobe;
-  if (s.strobeDt !== undefined) app.strobeDt = s.strobeDt;
-  if (s.crowd !== undefined) {
-    app.crowdN = s.crowd;
-    app.startCrowd();
-  }
-  app.syncControls();
-  app.updateHash();
+  for (const [k, v] of Object.entries(s.gait)) t.setGait(k, v);
 }

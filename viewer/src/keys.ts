@@ -1,44 +1,48 @@
-// Keyboard shortcuts (listed in the side panel's Keys section and the README).
+// Keyboard shortcuts (listed in the side panel's Keys section and docs/viewer.md), acting
+// through KeyActions only. A focused control keeps the keys it uses itself: a slider its
+// arrows, a checkbox, radio button or button its space, a list or a text field all keys.
 
-import type { App } from './app';
-import { pushButton } from './controls';
+import type { KeyActions } from './actions';
 
-export function key(app: App, e: KeyboardEvent): void {
-  const t = e.target as HTMLElement;
-  if (t && (t.tagName === 'INPUT' && (t as HTMLInputElement).type !== 'range' && (t as HTMLInputElement).type !== 'checkbox')) return;
-  if (t && (t.tagName === 'SELECT' || t.tagName === 'TEXTAREA')) return;
-  const k = e.key;
-  const act: Record<string, () => void> = {
-    ' ': () => app.togglePause(),
-    ArrowRight: () => nudge(app, 'c', 0.05),
-    ArrowLeft: () => nudge(app, 'c', -0.05),
-    ArrowUp: () => nudge(app, 'k', 0.5),
-    ArrowDown: () => nudge(app, 'k', -0.5),
-    '.': () => app.singleStep(),
-    r: () => app.reset(),
-    p: () => pushButton(app, 1),
-    s: () => {
-      app.strobe = !app.strobe;
-      app.syncControls();
-      app.updateHash();
-    },
-    w: () => {
-      app.look = app.look === 'wire' ? 'filled' : 'wire';
-      app.syncControls();
-      app.updateHash();
-    },
-    ']': () => app.setSpeed(app.speed * 2),
-    '[': () => app.setSpeed(app.speed / 2),
+/** Whether a key pressed on `target` belongs to that control rather than to the shortcuts. Pure (reads tag and type). */
+export function keyBelongsToControl(target: { tagName?: string; type?: string; isContentEditable?: boolean } | null, key: string): boolean {
+  if (!target || !target.tagName) return false;
+  const tag = target.tagName.toUpperCase();
+  if (tag === 'SELECT' || tag === 'TEXTAREA' || target.isContentEditable) return true;
+  const arrows = key.startsWith('Arrow') || key === 'Home' || key === 'End' || key === 'PageUp' || key === 'PageDown';
+  if (tag === 'INPUT') {
+    const type = (target.type ?? 'text').toLowerCase();
+    if (type === 'range') return arrows;
+    if (type === 'checkbox' || type === 'radio') return key === ' ' || (type === 'radio' && arrows);
+    return true; // text, number: typing
+  }
+  if (tag === 'BUTTON') return key === ' ' || key === 'Enter';
+  return false;
+}
+
+export function shortcuts(a: KeyActions): Record<string, () => void> {
+  return {
+    ' ': () => a.togglePause(),
+    ArrowRight: () => a.nudge('c', 0.05),
+    ArrowLeft: () => a.nudge('c', -0.05),
+    ArrowUp: () => a.nudge('k', 0.5),
+    ArrowDown: () => a.nudge('k', -0.5),
+    '.': () => a.singleStep(),
+    r: () => a.reset(),
+    p: () => void a.pushFromPanel(1),
+    s: () => a.toggleStrobe(),
+    w: () => a.toggleLook(),
+    ']': () => a.scaleSpeed(2),
+    '[': () => a.scaleSpeed(0.5),
   };
-  const f = act[k];
+}
+
+export function key(a: KeyActions, e: KeyboardEvent): void {
+  if (e.ctrlKey || e.metaKey || e.altKey) return;
+  if (keyBelongsToControl(e.target as HTMLElement | null, e.key)) return;
+  const f = shortcuts(a)[e.key];
   if (f) {
     e.preventDefault();
     f();
   }
-}
-
-export function nudge(app: App, key: 'c' | 'k', delta: number): void {
-  if (app.crowd) return;
-  const v = app.sim.get('LH', key) + delta;
-  app.set('*', key, Math.round(v * 1000) / 1000);
 }

@@ -101,6 +101,8 @@ export class PlotPanel {
   }
 
   static width(): number {
+    // One plot per row on a narrow screen, three across otherwise.
+    if (window.innerWidth < 760) return Math.max(200, window.innerWidth - 26);
     return Math.max(260, Math.floor((window.innerWidth - 40) / 3));
   }
 

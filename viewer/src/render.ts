@@ -63,8 +63,8 @@ export class Renderer {
     this.ctx.fillRect(0, 0, this.w, this.h);
   }
 
-  /** Grid lines every metre (labelled) and every 0.25 m (faint). */
-  grid(): void {
+  /** Grid lines every metre (labelled) and every 0.25 m (faint); `heights` false leaves out the height labels (crowd lanes). */
+  grid(heights = true): void {
     const c = this.ctx, s = this.cam.scale;
     const x0 = this.cam.x - this.w / 2 / s, x1 = this.cam.x + this.w / 2 / s;
     const y0 = this.cam.y - (this.h * 0.45) / s, y1 = this.cam.y + (this.h * 0.55) / s;
@@ -100,7 +100,7 @@ export class Renderer {
     c.fillStyle = '#999';
     c.font = '11px system-ui, sans-serif';
     for (let x = Math.floor(x0 / step) * step; x <= x1; x += step) c.fillText(`${x} m`, this.sx(x) + 3, this.h - 6);
-    for (let y = Math.floor(y0 / step) * step; y <= y1; y += step) c.fillText(`${y} m`, 4, this.sy(y) - 3);
+    if (heights) for (let y = Math.floor(y0 / step) * step; y <= y1; y += step) c.fillText(`${y} m`, 4, this.sy(y) - 3);
   }
 
   /** A ground outline (x0, y0, x1, y1, …), level before its first and after its last point. */
@@ -207,10 +207,11 @@ export class Renderer {
   }
 
   /**
-   * A crowd: `n` poses of `len` values (hip x first), lane `i` lifted by `i·laneDy` m, coloured
-   * by bucket. Small figures are drawn as a few batched strokes (legs and torso) per colour.
+   * A crowd: `n` poses of `len` values (hip x first), walker `i` lifted by `laneY(i)` m (its
+   * lane), coloured by bucket. Small figures are drawn as a few batched strokes (legs and torso)
+   * per colour.
    */
-  crowd(poses: Float32Array, n: number, len: number, laneDy: number, bucketOf: (i: number) => number, colors: string[]): void {
+  crowd(poses: Float32Array, n: number, len: number, laneY: (i: number) => number, bucketOf: (i: number) => number, colors: string[]): void {
     const c = this.ctx, s = this.cam.scale;
     const simple = n > 150 || s < 60;
     const left = this.cam.x - this.w / 2 / s - 1.5, right = this.cam.x + this.w / 2 / s + 1.5;
@@ -223,7 +224,7 @@ export class Renderer {
         const o = i * len;
         const hx = poses[o];
         if (hx < left || hx > right) continue;
-        const dy = i * laneDy * s;
+        const dy = laneY(i) * s;
         this.seg(poses, o, HIP, KNEE_L, dy);
         this.seg(poses, o, KNEE_L, TOE_L, dy);
         this.seg(poses, o, HIP, KNEE_R, dy);

@@ -106,3 +106,19 @@ export function decodeHash(hash: string): ViewState {
   if (crowd !== undefined) s.crowd = Math.min(2000, Math.max(1, Math.round(crowd)));
   return s;
 }
+
+/**
+ * The `key=value` pairs of a hash that `decodeHash` did not take (unknown keys, values that are
+ * not numbers or not one of the choices, malformed preset names), for telling the user. Pure.
+ */
+export function ignoredKeys(hash: string): string[] {
+  const out: string[] = [];
+  const q = new URLSearchParams(hash.replace(/^#/, ''));
+  for (const [key, raw] of q) {
+    const pair = new URLSearchParams([[key, raw]]).toString();
+    const alone = decodeHash(`#${pair}`);
+    const taken = ['slope', 'rise', 'run', 'count', 'left', 'right', 'workers'].includes(key) ? num(raw) !== undefined : JSON.stringify(alone) !== JSON.stringify(emptyState());
+    if (!taken) out.push(`${key}=${raw}`);
+  }
+  return out;
+}

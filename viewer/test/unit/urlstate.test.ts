@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { decodeHash, encodeHash, emptyState, type ViewState } from '../../src/urlstate';
+import { decodeHash, encodeHash, emptyState, ignoredKeys, type ViewState } from '../../src/urlstate';
 import { DEFAULT_TERRAIN } from '../../src/terrain';
 
 describe('URL hash', () => {
@@ -35,5 +35,12 @@ describe('URL hash', () => {
     expect(s).toEqual({ params: { '*.M': 0.3, '*.b': 2 }, gait: {}, speed: 4, crowd: 2000, strobeDt: 2 });
     expect(decodeHash('')).toEqual(emptyState());
     expect(decodeHash('#crowd=0').crowd).toBe(1);
+  });
+
+  test('lists what it ignored (so the viewer can say so instead of falling back silently)', () => {
+    const h = '#preset=../../etc&c=abc&k=&q=1&XX.c=2&gait.kf=1&control=fast&terrain=lava&speed=99&crowd=5000&look=neon&M=0.3&all.b=2&dt=9&rise=x&run=0.3&workers=2';
+    expect(ignoredKeys(h)).toEqual(['preset=../../etc', 'c=abc', 'k=', 'q=1', 'XX.c=2', 'gait.kf=1', 'control=fast', 'terrain=lava', 'look=neon', 'rise=x']);
+    expect(ignoredKeys('#preset=paper%2Ffig09_c_change&c=1.2&terrain=slope&slope=4&strobe=1')).toEqual([]);
+    expect(ignoredKeys('#preset=nope')).toEqual(['preset=nope']);
   });
 });
