@@ -13,7 +13,7 @@ import type { Hud } from './hud';
 import type { PlotPanel } from './plots';
 import { DEFAULT_PRESET, preset } from './presets';
 import type { Look, Renderer } from './render';
-import { draw } from './scene';
+import { draw, type CrowdLayout } from './scene';
 import type { Session } from './sim-session';
 import { STROBE_DT_MAX, STROBE_DT_MIN, type ViewStore } from './store';
 import { replaceTerrain, START, terrainToml, type TerrainChoice } from './terrain';
@@ -54,6 +54,8 @@ export class App implements KeyActions, ControlActions, Messages, SaveSource {
   drawMs: number[] = [];
   note = '';
   noteUntil = 0;
+  /** Where the crowd was drawn last (null: no crowd drawn). */
+  crowdLayout: CrowdLayout | null = null;
 
   constructor(p: AppParts) {
     this.core = p.core;
@@ -384,7 +386,7 @@ export class App implements KeyActions, ControlActions, Messages, SaveSource {
     const notes: string[] = [];
     if (this.session.recorder.truncated) notes.push('session CSV full (10 min): later rows are not kept');
     if (this.note && performance.now() < this.noteUntil) notes.push(this.note);
-    draw({ r: this.r, session: this.session, view: this.store.view, trail: this.trail, crowd: this.crowdMode, hud: this.hud, plots: this.plots, frames: this.frames, fps: this.fps(), drawMs: this.drawMs, notes }, frameDt);
+    this.crowdLayout = draw({ r: this.r, session: this.session, view: this.store.view, trail: this.trail, crowd: this.crowdMode, hud: this.hud, plots: this.plots, frames: this.frames, fps: this.fps(), drawMs: this.drawMs, notes }, frameDt);
   }
 
   /** Frames per second drawn, over the last 240 frames. */

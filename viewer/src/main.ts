@@ -80,6 +80,7 @@ function hook(app: App): unknown {
       for (let i = 0; i < n; i++) app.drawFrame(frameDt);
     },
     camera: () => ({ ...app.r.cam, w: app.r.w, h: app.r.h }),
+    crowdLayout: () => app.crowdLayout,
     pause: (p: boolean) => app.pause(p),
     set: (t: string, p: string, v: number) => app.set(t, p, v),
     push: (t: string, v: number, d: number) => app.push(t, v, d),

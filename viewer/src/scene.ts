@@ -26,7 +26,17 @@ export interface SceneInput {
   notes: string[];
 }
 
-export function draw(s: SceneInput, frameDt: number): void {
+/** Where the crowd was drawn: its span, its lowest hip, the camera, the HUD's bottom edge (px). */
+export interface CrowdLayout {
+  lo: number;
+  hi: number;
+  lowHip: number;
+  laneDy: number;
+  hudBottom: number;
+}
+
+/** Draws a frame; returns the crowd's layout when a crowd was drawn. */
+export function draw(s: SceneInput, frameDt: number): CrowdLayout | null {
   const r = s.r;
   r.resize();
   r.clear();
@@ -39,7 +49,7 @@ export function draw(s: SceneInput, frameDt: number): void {
     r.network(names, names.map((n) => row[c[`${n}.theta`]]), names.map((n) => row[c[`${n}.out`]]));
     s.hud.walker(s.session, row, null, s.fps, s.notes);
     if (s.frames % 3 === 0) s.plots.redraw();
-    return;
+    return null;
   }
   r.follow(row[c.hip_x], row[c.hip_y] - 0.2, frameDt);
   r.grid();
@@ -57,7 +67,11 @@ export function draw(s: SceneInput, frameDt: number): void {
   r.contacts(row, c.hip_x, c.contact_l);
   s.hud.walker(s.session, row, gaitView(sim.stats(), row[0], s.trail.lastTouchdown), s.fps, s.notes);
   if (s.frames % 3 === 0) s.plots.redraw();
+  return null;
 }
+
+/** The push cue's colour (used by nothing else in the view). */
+export const PUSH_CUE = '#c2255c';
 
 /** While a push lasts (and 0.3 s after), an arrow at the hip in its direction. */
 function pushCue(s: SceneInput, row: Float64Array): void {
@@ -67,7 +81,7 @@ function pushCue(s: SceneInput, row: Float64Array): void {
   const X = r.sx(row[c.hip_x]), Y = r.sy(row[c.hip_y]);
   const len = 44 * p.sign;
   ctx.globalAlpha = t <= p.end ? 1 : 0.4;
-  ctx.strokeStyle = ctx.fillStyle = '#d9480f';
+  ctx.strokeStyle = ctx.fillStyle = PUSH_CUE;
   ctx.lineWidth = 4;
   ctx.beginPath();
   ctx.moveTo(X - len - 20 * p.sign, Y);
@@ -93,18 +107,20 @@ export function crowdSpan(hips: Float64Array, poses: Float32Array, n: number): {
   return { lo, hi, lowHip };
 }
 
-export function drawCrowd(s: SceneInput, frameDt: number): void {
+export function drawCrowd(s: SceneInput, frameDt: number): CrowdLayout | null {
   const r = s.r, crowd = s.crowd.client!;
   const hips = crowd.hips();
   if (!crowd.ready || hips.length === 0) {
     r.grid();
     s.hud.crowd(`starting a crowd of ${s.view.crowd.n} walkers…`);
-    return;
+    return null;
   }
   const poses = crowd.poses();
   const { lo, hi, lowHip } = crowdSpan(hips, poses, crowd.n);
-  const hud = s.hud.el;
-  const cam = crowdCamera({ lo, hi, ground: lowHip - 0.95, w: r.w, h: r.h, top: hud.offsetTop + hud.offsetHeight, lanes: LANES });
+  // The part of the canvas the HUD covers (none when it sits below the canvas, on a phone).
+  const hb = s.hud.el.getBoundingClientRect(), cb = r.canvas.getBoundingClientRect();
+  const hudBottom = hb.top < cb.bottom && hb.bottom > cb.top ? Math.min(cb.height, hb.bottom - cb.top) : 0;
+  const cam = crowdCamera({ lo, hi, ground: lowHip - 0.95, w: r.w, h: r.h, top: hudBottom, lanes: LANES });
   r.cam.scale = cam.scale;
   r.follow(cam.x, cam.y, frameDt);
   r.grid(false);
@@ -119,4 +135,5 @@ export function drawCrowd(s: SceneInput, frameDt: number): void {
   r.crowd(poses, crowd.n, POSE_LEN, (i) => laneOf(i, crowd.n) * cam.laneDy, (i) => laneOf(i, crowd.n), colors);
   const v = s.view.crowd;
   s.hud.crowd(crowdHudText({ n: crowd.n, t: crowd.steps * s.session.sim.dt, behind: crowd.dropped * s.session.sim.dt, c: v.c, k: v.k, lo, hi, fps: s.fps, workers: crowd.workers.length, stepMs: mean(crowd.workerMs), drawMs: mean(s.drawMs) }));
+  return { lo, hi, lowHip, laneDy: cam.laneDy, hudBottom };
 }
