@@ -1,62 +1,23 @@
 // End to end: the built viewer in Debian's chromium (headless), driven by playwright-core.
 // State is read through the page's test hook `window.cpgwalk` (numbers straight from the core).
 
-import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { beforeAll, describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import type { Server } from 'node:http';
-import { launch, serve, ROOT } from './harness';
+import { ROOT } from './harness';
+import { advance, drawFrames, pages, pause, slide, state } from './pages';
 
-let server: Server;
-let url: string;
-let close: () => Promise<void>;
-let newPage: () => Promise<Page>;
-const problems: string[] = [];
+const P = pages();
+const problems = P.problems;
+const open = (hash = '') => P.open(hash);
 const SHOTS = join(ROOT, 'target', 'e2e');
 
-beforeAll(async () => {
-  ({ server, url } = await serve());
-  const b = await launch();
-  close = b.close;
-  newPage = async () => {
-    const page = await b.context.newPage();
-    page.on('console', (m) => {
-      if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
-    });
-    page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-    return page;
-  };
+beforeAll(() => {
   mkdirSync(SHOTS, { recursive: true });
 });
-
-afterAll(async () => {
-  await close?.();
-  server?.close();
-});
-
-async function open(hash = ''): Promise<Page> {
-  const page = await newPage();
-  await page.goto(url + hash);
-  await page.waitForFunction(() => (window as any).cpgwalk?.ready === true, null, { timeout: 30_000 });
-  return page;
-}
-
-type State = { t: number; steps: number; row: Record<string, number>; stats: { steps: number; stepLength: number; cadence: number; speed: number }; phase: number; fault: string; paused: boolean; crowd: number; preset: string; auto: boolean; exact: boolean };
-const state = (p: Page): Promise<State> => p.evaluate(() => (window as any).cpgwalk.state());
-const advance = (p: Page, n: number) => p.evaluate((k) => (window as any).cpgwalk.advance(k), n);
-const pause = (p: Page) => p.evaluate(() => (window as any).cpgwalk.pause(true));
-
-/** Sets a range input as a person dragging it would (an input event per change). */
-async function slide(p: Page, id: string, value: number): Promise<void> {
-  await p.evaluate(([i, v]) => {
-    const el = document.getElementById(i as string) as HTMLInputElement;
-    el.value = String(v);
-    el.dispatchEvent(new Event('input', { bubbles: true }));
-  }, [id, value] as const);
-}
 
 /** Distinct colours in a PNG, counted by drawing it into a canvas in the page. */
 async function colours(p: Page, png: Buffer): Promise<number> {
@@ -80,7 +41,11 @@ describe('viewer in headless chromium', () => {
   test('loads without console errors, the walker advances, the screenshot is not blank', async () => {
     const page = await open();
     const a = await state(page);
-    await page.waitForTimeout(1500);
+    // The frame loop steps the walk: wait for it (a handshake, not a wall-clock budget).
+    await page.waitForFunction(([t, x]) => {
+      const s = (window as any).cpgwalk.state();
+      return s.t > t + 0.5 && s.row.hip_x > x + 0.3;
+    }, [a.t, a.row.hip_x] as const, { timeout: 60_000 });
     const b = await state(page);
     expect(b.t).toBeGreaterThan(a.t + 0.5);
     expect(b.row.hip_x).toBeGreaterThan(a.row.hip_x + 0.3);
@@ -100,7 +65,7 @@ describe('viewer in headless chromium', () => {
     await advance(page, 4000);
     const s = await state(page);
     expect(s.row.hip_y).toBeGreaterThan(1.2); // well up the stairs
-    await page.waitForTimeout(1500); // the camera eases toward the walker on display frames
+    await drawFrames(page, 200, 0.05); // the camera eases toward the walker on display frames
     const png = await page.screenshot({ path: join(SHOTS, 'viewer-stairs.png') });
     expect(await colours(page, png)).toBeGreaterThan(8);
     expect(problems).toEqual([]);
@@ -327,11 +292,15 @@ describe('viewer in headless chromium', () => {
     const page = await open();
     await page.fill('#crowd-n', '200');
     await page.click('#crowd-start');
-    await page.waitForTimeout(1500);
+    const f0 = (await page.evaluate(() => (window as any).cpgwalk.perf())).frames as number;
+    // Handshakes: the workers have started and stepped, and the page has drawn frames since.
+    await page.waitForFunction((f) => {
+      const h = (window as any).cpgwalk;
+      return h.state().crowd === 200 && h.state().crowdSteps > 100 && h.perf().frames > f + 20;
+    }, f0, { timeout: 60_000 });
     const s = await state(page);
     expect(s.crowd).toBe(200);
-    const perf = await page.evaluate(() => (window as any).cpgwalk.perf());
-    expect(perf.frames).toBeGreaterThan(20);
+    expect(s.crowdSteps).toBeGreaterThan(100);
     await expect.poll(() => page.evaluate(() => location.hash)).toContain('crowd=200');
     await page.screenshot({ path: join(SHOTS, 'crowd.png') });
     await page.click('#crowd-stop');
