@@ -23,8 +23,11 @@ export function hudLines(p: {
   const g = p.gait;
   if (g) {
     const steps = Math.max(0, g.touchdowns - 1);
-    lines.push(`speed ${fmt(g.speed, 2)} m/s   cadence ${fmt(g.cadence, 0)} steps/min`);
-    lines.push(`last step ${fmt(g.stepLength, 3)} m   (speed, cadence: mean of the last ${steps} step${steps === 1 ? '' : 's'})`);
+    if (steps === 0) lines.push('speed –   cadence –   last step –   (measured from the second touchdown)');
+    else {
+      lines.push(`speed ${fmt(g.speed, 2)} m/s   cadence ${fmt(g.cadence, 0)} steps/min`);
+      lines.push(`last step ${fmt(g.stepLength, 3)} m   (speed, cadence: mean of the last ${steps} step${steps === 1 ? '' : 's'})`);
+    }
     if (g.stalledFor > 0) {
       lines.push(`STALLED: no step for ${fmt(g.stalledFor, 1)} s (speed and cadence fade).`);
       lines.push(p.mode === 'auto' ? '  Try a larger c or a smaller k; lower the ground.' : '  Try auto control, or a larger c (→ key).');

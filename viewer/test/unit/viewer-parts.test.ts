@@ -160,6 +160,11 @@ describe('HUD wording', () => {
     expect(lines.join('\n')).toContain('mean of the last 5 steps');
     expect(lines.join('\n')).not.toMatch(/steps \d/);
   });
+  test('before two touchdowns there is no step to measure: dashes, not zeros', () => {
+    const text = hudLines({ ...base, gait: { speed: 0, cadence: 0, stepLength: 0, touchdowns: 1, stalledFor: 0 }, phase: null }).join('\n');
+    expect(text).toContain('speed –');
+    expect(text).not.toMatch(/0\.00 m\/s|last 0 steps/);
+  });
   test('a single PG shows no phase; two PGs name them', () => {
     expect(hudLines({ ...base, mode: 'network', gait: null, phase: null }).join('\n')).not.toContain('phase');
     expect(hudLines({ ...base, mode: 'network', gait: null, phase: { label: 'b behind a', deg: 90 } }).join('\n')).toContain('phase b behind a 90.0°');
