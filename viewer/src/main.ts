@@ -70,11 +70,8 @@ function hook(app: App): unknown {
       return { t: sim.t, steps: sim.steps, walker: sim.walker, row: c, stats: sim.stats(), phase: sim.phase(), fault: sim.fault(), paused: v.paused, speed: v.speed, look: v.look, strobe: v.strobe, crowd: app.crowd?.n ?? 0, crowdSteps: app.crowd?.steps ?? 0, preset: app.session.presetId, fps: app.fps(), exact: app.recorder.exact, auto: sim.walker && sim.auto, pushes: app.recorder.pushes.length, terrain: v.terrain.kind, hud: app.hud.el.textContent, error: app.errors.text };
     },
     perf: () => ({ fps: app.fps(), frameMs: mean(app.frameMs), simMs: mean(app.simMs), drawMs: mean(app.drawMs), frames: app.frames }),
-    /** Steps synchronously (as the frame loop does, sample by sample), then shows the new values in the panel. */
-    advance: (n: number) => {
-      app.advance(n);
-      app.controls.sync(app.session, app.store.view);
-    },
+    /** Steps synchronously (as the frame loop does, sample by sample); the panel catches up on the next frames. */
+    advance: (n: number) => app.advance(n),
     /** Draws n frames of frameDt s each without stepping (the camera eases as on display frames). */
     drawFrames: (n: number, frameDt = 1 / 60) => {
       for (let i = 0; i < n; i++) app.drawFrame(frameDt);

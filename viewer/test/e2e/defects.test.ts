@@ -14,13 +14,14 @@ describe('viewer defects (issue 15)', () => {
     await pause(page);
     await advance(page, 6100);
     expect((await state(page)).row['LH.k']).toBe(9);
-    expect(await page.inputValue('#in-k')).toBe('9');
+    // Nothing but the frame loop (paused, it still draws and syncs every few frames) updates the panel here.
+    await expect.poll(() => page.inputValue('#in-k')).toBe('9');
     expect(await page.textContent('#out-k')).toBe('9.00');
     await page.selectOption('#preset', 'paper/fig09_c_change');
     await pause(page);
     await advance(page, 3500);
     await drawFrames(page);
-    expect(await page.inputValue('#in-c')).toBe('0.9');
+    await expect.poll(() => page.inputValue('#in-c')).toBe('0.9');
     expect(await page.textContent('#out-c')).toBe('0.90');
     expect((await state(page)).hud).toContain('LH  c 0.90');
     await page.close();
