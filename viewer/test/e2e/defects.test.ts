@@ -7,6 +7,8 @@ import { describe, expect, test } from 'vitest';
 import { advance, blur, drawFrames, hash, pages, pause, pgValue, slide, state } from './pages';
 
 const P = pages();
+/** Polls wait on the page (frames, the hash's 200 ms throttle); the bound is only for failing, not a time budget. */
+const POLL = { timeout: 30_000 };
 
 describe('viewer defects (issue 15)', () => {
   test('the sliders follow scheduled changes (Fig. 10: k = 9 from t = 6 s; Fig. 9: c = 0.9 from t = 3 s)', async () => {
@@ -15,13 +17,13 @@ describe('viewer defects (issue 15)', () => {
     await advance(page, 6100);
     expect((await state(page)).row['LH.k']).toBe(9);
     // Nothing but the frame loop (paused, it still draws and syncs every few frames) updates the panel here.
-    await expect.poll(() => page.inputValue('#in-k')).toBe('9');
+    await expect.poll(() => page.inputValue('#in-k'), POLL).toBe('9');
     expect(await page.textContent('#out-k')).toBe('9.00');
     await page.selectOption('#preset', 'paper/fig09_c_change');
     await pause(page);
     await advance(page, 3500);
     await drawFrames(page);
-    await expect.poll(() => page.inputValue('#in-c')).toBe('0.9');
+    await expect.poll(() => page.inputValue('#in-c'), POLL).toBe('0.9');
     expect(await page.textContent('#out-c')).toBe('0.90');
     expect((await state(page)).hud).toContain('LH  c 0.90');
     await page.close();
@@ -90,7 +92,7 @@ describe('viewer defects (issue 15)', () => {
     expect(s.error).toContain('q=1');
     expect(s.error).toContain('unstable');
     expect(s.error).toMatch(/terrain: .*rise/);
-    await expect.poll(() => hash(page)).toBe('#preset=paper%2Ffig08_flat_arms&c=1.2');
+    await expect.poll(() => hash(page), POLL).toBe('#preset=paper%2Ffig08_flat_arms&c=1.2');
     // Long messages wrap inside the bar.
     const fits = await page.$eval('#error', (e) => e.scrollWidth <= e.clientWidth + 1);
     expect(fits).toBe(true);
@@ -104,7 +106,7 @@ describe('viewer defects (issue 15)', () => {
     const s = await state(page);
     expect(s.preset).toBe('paper/fig08_flat_arms');
     expect(s.error).toContain('preset=nope');
-    await expect.poll(() => hash(page)).toBe('#preset=paper%2Ffig08_flat_arms');
+    await expect.poll(() => hash(page), POLL).toBe('#preset=paper%2Ffig08_flat_arms');
     const unknown = await P.open('#preset=paper%2Fnope');
     expect((await state(unknown)).error).toContain('#preset=paper/nope: no such preset');
     await page.close();

@@ -11,6 +11,8 @@ import { ROOT } from './harness';
 import { advance, drawFrames, pages, pause, slide, state } from './pages';
 
 const P = pages();
+/** Polls wait on the page (frames, the hash's 200 ms throttle); the bound is only for failing, not a time budget. */
+const POLL = { timeout: 30_000 };
 const problems = P.problems;
 const open = (hash = '') => P.open(hash);
 const SHOTS = join(ROOT, 'target', 'e2e');
@@ -119,7 +121,7 @@ describe('viewer in headless chromium', () => {
     const s = await state(page);
     expect(s.preset).toBe('terrain/stairs_up');
     expect(s.row['LH.c']).toBe(2);
-    await expect.poll(() => page.evaluate(() => location.hash)).toContain('preset=terrain%2Fstairs_up');
+    await expect.poll(() => page.evaluate(() => location.hash), POLL).toContain('preset=terrain%2Fstairs_up');
     await advance(page, 8000);
     expect((await state(page)).row.hip_y).toBeGreaterThan(1.5);
     await page.close();
@@ -158,8 +160,8 @@ describe('viewer in headless chromium', () => {
     await page.selectOption('#look', 'filled');
     await page.fill('#strobe-dt', '0.25');
     await page.dispatchEvent('#strobe-dt', 'change');
-    await expect.poll(() => page.evaluate(() => location.hash)).toContain('dt=0.25');
-    await expect.poll(() => page.evaluate(() => location.hash)).toContain('look=filled');
+    await expect.poll(() => page.evaluate(() => location.hash), POLL).toContain('dt=0.25');
+    await expect.poll(() => page.evaluate(() => location.hash), POLL).toContain('look=filled');
     const hash = await page.evaluate(() => location.hash);
     expect(hash).toContain('c=1.25');
     expect(hash).toContain('RH.b=0.6');
@@ -174,7 +176,7 @@ describe('viewer in headless chromium', () => {
     expect(await again.inputValue('#terrain-kind')).toBe('slope');
     expect(await again.inputValue('#look')).toBe('filled');
     expect(await again.inputValue('#strobe-dt')).toBe('0.25');
-    await expect.poll(() => again.evaluate(() => location.hash)).toBe(hash);
+    await expect.poll(() => again.evaluate(() => location.hash), POLL).toBe(hash);
     await advance(again, 6000);
     expect((await state(again)).row.hip_y).toBeGreaterThan(0.95);
     await again.close();
@@ -222,10 +224,10 @@ describe('viewer in headless chromium', () => {
     await pause(page);
     await page.click('#reset');
     await page.click('#download-glb');
-    await expect.poll(() => page.textContent('#error')).toMatch(/^Download glTF: the session is empty/);
+    await expect.poll(() => page.textContent('#error'), POLL).toMatch(/^Download glTF: the session is empty/);
     await advance(page, 100);
     await page.click('#download-bvh');
-    await expect.poll(() => page.textContent('#error')).toMatch(/^Download BVH: .*need a walker scenario/);
+    await expect.poll(() => page.textContent('#error'), POLL).toMatch(/^Download BVH: .*need a walker scenario/);
     await page.close();
   });
 
@@ -274,7 +276,7 @@ describe('viewer in headless chromium', () => {
     await pause(page);
     await slide(page, 'in-b', 5);
     await page.evaluate(() => (window as any).cpgwalk.set('LH', 'b', 900));
-    await expect.poll(() => page.locator('#error').textContent()).toContain('unstable');
+    await expect.poll(() => page.locator('#error').textContent(), POLL).toContain('unstable');
     await page.click('#control-auto');
     expect((await state(page)).auto).toBe(true);
     expect(await page.locator('#in-c').isDisabled()).toBe(true);
@@ -301,7 +303,7 @@ describe('viewer in headless chromium', () => {
     const s = await state(page);
     expect(s.crowd).toBe(200);
     expect(s.crowdSteps).toBeGreaterThan(100);
-    await expect.poll(() => page.evaluate(() => location.hash)).toContain('crowd=200');
+    await expect.poll(() => page.evaluate(() => location.hash), POLL).toContain('crowd=200');
     await page.screenshot({ path: join(SHOTS, 'crowd.png') });
     await page.click('#crowd-stop');
     expect((await state(page)).crowd).toBe(0);
