@@ -16,6 +16,7 @@ mod convert;
 mod result;
 mod scenario;
 mod sim;
+mod tune;
 
 pyo3::create_exception!(
     cpgwalk,
@@ -69,5 +70,6 @@ fn _cpgwalk(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<sim::Network>()?;
     m.add_function(wrap_pyfunction!(batch::run, m)?)?;
     m.add_function(wrap_pyfunction!(batch::batch, m)?)?;
+    m.add_function(wrap_pyfunction!(tune::tune, m)?)?;
     Ok(())
 }

@@ -6,6 +6,7 @@ Kaneko), with the Rust engine at native speed and numpy arrays.
 - ``run(scenario)``: a whole run, the numbers of the CLI's ``trajectory.csv`` and ``metrics.json``;
 - ``batch(scenarios, threads=None)``: many runs in parallel in Rust, the GIL released;
 - ``sweep(base, c=[...], k=[...])``: a parameter grid, the metrics as a table;
+- ``tune(base, vary={...}, goals=[...])``: CMA-ES over scenario keys towards goals;
 - ``Walker(scenario)`` / ``Network(scenario)``: step by step, for control loops.
 
 All model logic is in the Rust core; this package converts and plumbs.
@@ -30,6 +31,7 @@ from ._cpgwalk import (
     __version__,
     batch,
     run,
+    tune,
 )
 
 __all__ = [
@@ -45,6 +47,7 @@ __all__ = [
     "flatten_metrics",
     "run",
     "sweep",
+    "tune",
 ]
 
 Scalar = Union[float, int, bool, None]

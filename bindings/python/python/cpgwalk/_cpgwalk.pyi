@@ -2,13 +2,13 @@
 tests/test_stub.py with mypy's stubtest)."""
 
 import os
-from typing import Any, Callable, ClassVar, Dict, Iterable, List, Literal, Mapping, Optional, Tuple, Union, overload
+from typing import Any, Callable, ClassVar, Dict, Iterable, List, Literal, Mapping, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
 from typing_extensions import Self, disjoint_base, final
 
-__all__ = ["Network", "Result", "RunError", "Scenario", "ScenarioError", "Simulation", "Walker", "__version__", "batch", "run"]
+__all__ = ["Network", "Result", "RunError", "Scenario", "ScenarioError", "Simulation", "Walker", "__version__", "batch", "run", "tune"]
 
 __version__: str
 
@@ -127,3 +127,17 @@ def run(scenario: Scenario, *, progress: _Progress = None) -> Result: ...
 def batch(scenarios: Iterable[Scenario], threads: Optional[int] = None, *, progress: _Progress = None, errors: Literal["raise"] = "raise") -> List[Result]: ...
 @overload
 def batch(scenarios: Iterable[Scenario], threads: Optional[int] = None, *, progress: _Progress = None, errors: Literal["return"]) -> List[Union[Result, RunError]]: ...
+
+def tune(
+    base: Union[Scenario, str, "os.PathLike[str]"],
+    vary: Mapping[str, Tuple[float, float]],
+    goals: Sequence[str],
+    *,
+    budget: int = 200,
+    seed: int = 1,
+    threads: Optional[int] = None,
+    progress: Optional[Callable[[Dict[str, Any]], None]] = None,
+) -> Tuple[Scenario, List[Dict[str, Any]]]:
+    """CMA-ES over dotted scenario keys towards goals (the CLI's `cpgwalk tune`, docs/tune.md):
+    the tuned Scenario and one dict per generation. Depends only on the arguments and `seed`."""
+    ...
