@@ -86,6 +86,16 @@ bench-python:
 	@[ -x $(PY_VENV)/bin/python ] || $(MAKE) --no-print-directory test-python
 	$(PY_VENV)/bin/python bindings/python/benchmarks/batch_speedup.py
 
+## test-c: libcpgwalk (bindings/c) as target/release/libcpgwalk.so and .a; its C example (cc, shared
+## and static) and the C# example (Debian's mono-mcs, installed if missing; run under mono) equal
+## `cpgwalk run`'s trajectory.csv bit for bit, in 1 and 2 threads at once; one `test result:` line
+## is appended to target/test.log
+.PHONY: test-c
+test-c:
+	@mkdir -p target
+	$(CARGO) build --release -p cpgwalk-c -p cpgwalk-cli
+	@bash bindings/c/examples/test.sh --append-to target/test.log
+
 ## test: every test of the workspace (doc tests, unit, integration, CLI), then a total
 test:
 	@mkdir -p target
@@ -93,6 +103,7 @@ test:
 	@$(MAKE) --no-print-directory test-viewer || grep -q '(viewer ' target/test.log || echo "test result: FAILED. 0 passed; 1 failed; (viewer: make test-viewer failed before its tests ran)" | tee -a target/test.log
 	@$(MAKE) --no-print-directory test-export || true
 	@$(MAKE) --no-print-directory test-python || grep -q '(python: pytest)' target/test.log || echo "test result: FAILED. 0 passed; 1 failed; (python: make test-python failed before its tests ran)" | tee -a target/test.log
+	@$(MAKE) --no-print-directory test-c || grep -q '(c: libcpgwalk' target/test.log || echo "test result: FAILED. 0 passed; 1 failed; (c: make test-c failed before its tests ran)" | tee -a target/test.log
 	@awk '/^test result:/ { p += $$4; f += $$6 } END { printf "tests: %d passed, %d failed\n", p, f; exit (f > 0) }' target/test.log
 
 ## bench: criterion benchmarks (ns per PG-step)
