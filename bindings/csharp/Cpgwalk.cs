@@ -41,7 +41,11 @@ namespace Cpgwalk
     /// <summary>The raw functions of cpgwalk.h.</summary>
     public static class Native
     {
+#if (UNITY_IOS || UNITY_WEBGL) && !UNITY_EDITOR
+        const string Lib = "__Internal"; // linked statically into the player (libcpgwalk.a)
+#else
         const string Lib = "cpgwalk";
+#endif
         const CallingConvention C = CallingConvention.Cdecl;
 
         [DllImport(Lib, CallingConvention = C)] public static extern IntPtr cpgwalk_version();
