@@ -35,6 +35,7 @@ check "cc walk.c -lcpgwalk (shared)" 0 cc "${CFLAGS[@]}" bindings/c/examples/wal
 check "cc walk.c libcpgwalk.a (static)" 0 cc "${CFLAGS[@]}" bindings/c/examples/walk.c -o "$out/walk-static" $rel/libcpgwalk.a -lpthread -ldl -lm
 check "mcs Cpgwalk.cs" 0 mcs -nologo -warnaserror -target:library -out:"$out/Cpgwalk.dll" bindings/csharp/Cpgwalk.cs
 check "mcs Walk.cs" 0 mcs -nologo -warnaserror -r:"$out/Cpgwalk.dll" -r:System.Numerics -out:"$out/Walk.exe" bindings/csharp/examples/Walk.cs
+check "mcs unity/CpgwalkWalker.cs (compiles against a UnityEngine stub; not run)" 0 mcs -nologo -warnaserror -target:library -r:"$out/Cpgwalk.dll" -out:"$out/CpgwalkWalker.dll" bindings/csharp/unity/CpgwalkWalker.cs bindings/csharp/unity/check/UnityEngineStub.cs
 cs() { LD_LIBRARY_PATH="$PWD/$rel" mono "$out/Walk.exe" "$@"; }
 
 for s in scenarios/terrain/mixed_course.toml scenarios/terrain/stairs_down.toml scenarios/paper/fig08_flat_arms.toml scenarios/networks/quadruped_walk.toml; do

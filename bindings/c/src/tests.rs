@@ -143,7 +143,7 @@ fn live_changes_fail_with_a_code_and_a_message_and_change_nothing() {
         assert!(err_text(&e).contains("LH.c"), "{}", err_text(&e));
         assert_eq!(cpgwalk_sim_set(sim, null(), c("c").as_ptr(), 1.0, e.as_mut_ptr(), e.len()), CPGWALK_ERR_NULL);
         assert!(err_text(&e).starts_with("target: NULL"));
-        assert_eq!(cpgwalk_sim_set(sim, c("hips").as_ptr(), b"\xc3\0".as_ptr().cast(), 1.0, e.as_mut_ptr(), e.len()), CPGWALK_ERR_UTF8);
+        assert_eq!(cpgwalk_sim_set(sim, c("hips").as_ptr(), c"\xc3".as_ptr(), 1.0, e.as_mut_ptr(), e.len()), CPGWALK_ERR_UTF8);
         assert!(err_text(&e).starts_with("param: invalid UTF-8 at byte 0"));
         assert_eq!(cpgwalk_sim_push(sim, c("nobody").as_ptr(), 1.0, 0.1, e.as_mut_ptr(), e.len()), CPGWALK_ERR_INVALID);
         assert_eq!(cpgwalk_sim_push(sim, c("LH").as_ptr(), 1.0, -1.0, e.as_mut_ptr(), e.len()), CPGWALK_ERR_INVALID);
@@ -305,4 +305,36 @@ proptest::proptest! {
             proptest::prop_assert!(got.len() == msg.len() || msg.len() >= len - 1 && got.len() + 4 > len - 1);
         }
     }
+}
+
+/// The `const` readers of one handle may run at once: rows read by two threads together equal
+/// the row read alone.
+#[test]
+fn const_readers_of_one_handle_run_at_once() {
+    let sim = new(&scenario("paper/fig08_flat_arms.toml"));
+    unsafe { assert_eq!(cpgwalk_sim_step(sim, 2500), CPGWALK_OK) };
+    let w = unsafe { cpgwalk_sim_columns(sim) };
+    let mut alone = vec![0.0; w];
+    unsafe { assert_eq!(cpgwalk_sim_row(sim, alone.as_mut_ptr(), w), CPGWALK_OK) };
+    let shared = sim as usize;
+    let rows: Vec<Vec<u64>> = std::thread::scope(|sc| {
+        let h: Vec<_> = (0..2)
+            .map(|_| {
+                sc.spawn(move || {
+                    let mut r = vec![0.0; w];
+                    let mut pos = vec![0.0; 48];
+                    for _ in 0..2000 {
+                        assert_eq!(unsafe { cpgwalk_sim_row(shared as *const CpgwalkSim, r.as_mut_ptr(), w) }, CPGWALK_OK);
+                        assert_eq!(unsafe { cpgwalk_sim_joint_positions(shared as *const CpgwalkSim, pos.as_mut_ptr(), 48) }, CPGWALK_OK);
+                    }
+                    bits(&r)
+                })
+            })
+            .collect();
+        h.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for r in rows {
+        assert!(r == bits(&alone));
+    }
+    unsafe { cpgwalk_sim_free(sim) };
 }
