@@ -33,6 +33,7 @@ fi
 CFLAGS=(-std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Werror -O2 -Ibindings/c/include)
 check "cc walk.c -lcpgwalk (shared)" 0 cc "${CFLAGS[@]}" bindings/c/examples/walk.c -o "$out/walk" -L$rel -lcpgwalk -Wl,-rpath,"$PWD/$rel" -lpthread
 check "cc walk.c libcpgwalk.a (static)" 0 cc "${CFLAGS[@]}" bindings/c/examples/walk.c -o "$out/walk-static" $rel/libcpgwalk.a -lpthread -ldl -lm
+check "cpgwalk.h compiles as C++ (cpp_compat)" 0 c++ -std=c++11 -Wall -Wextra -Werror -fsyntax-only -x c++ bindings/c/include/cpgwalk.h
 check "mcs Cpgwalk.cs" 0 mcs -nologo -warnaserror -target:library -out:"$out/Cpgwalk.dll" bindings/csharp/Cpgwalk.cs
 check "mcs Walk.cs" 0 mcs -nologo -warnaserror -r:"$out/Cpgwalk.dll" -r:System.Numerics -out:"$out/Walk.exe" bindings/csharp/examples/Walk.cs
 check "mcs unity/CpgwalkWalker.cs (compiles against a UnityEngine stub; not run)" 0 mcs -nologo -warnaserror -target:library -r:"$out/Cpgwalk.dll" -out:"$out/CpgwalkWalker.dll" bindings/csharp/unity/CpgwalkWalker.cs bindings/csharp/unity/check/UnityEngineStub.cs
