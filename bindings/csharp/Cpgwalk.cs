@@ -61,6 +61,7 @@ namespace Cpgwalk
         [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_is_walker(SimHandle sim);
         [DllImport(Lib, CallingConvention = C)] public static extern UIntPtr cpgwalk_sim_columns(SimHandle sim);
         [DllImport(Lib, CallingConvention = C)] public static extern IntPtr cpgwalk_sim_column_name(SimHandle sim, UIntPtr i);
+        [DllImport(Lib, CallingConvention = C)] public static extern IntPtr cpgwalk_sim_column_index(SimHandle sim, [In] byte[] name);
         [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_row(SimHandle sim, [Out] double[] output, UIntPtr len);
         [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_set(SimHandle sim, [In] byte[] target, [In] byte[] param, double value, [Out] byte[] err, UIntPtr errLen);
         [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_get(SimHandle sim, [In] byte[] pg, [In] byte[] param, out double value, [Out] byte[] err, UIntPtr errLen);

@@ -129,10 +129,14 @@ static int tour(const char *toml) {
         size_t nj = cpgwalk_sim_joints(sim);
         double root[3], *q = malloc(4 * nj * sizeof *q);
         bad |= cpgwalk_sim_pose(sim, root, q, 4 * nj) != CPGWALK_OK;
-        printf("  t = %.3f s: %.1f steps/min, %.2f m/s; %zu joints, %s at (%.3f, %.3f, %.3f) m, %s q = (%.4f, %.4f, %.4f, %.4f)\n",
-               cpgwalk_sim_time(sim), g.cadence, g.speed, nj, cpgwalk_sim_joint_name(sim, 0), root[0], root[1], root[2],
+        double *row = malloc(cpgwalk_sim_columns(sim) * sizeof *row);
+        ptrdiff_t hip_x = cpgwalk_sim_column_index(sim, "hip_x"); /* by name, never a fixed index */
+        bad |= hip_x < 0 || cpgwalk_sim_row(sim, row, cpgwalk_sim_columns(sim)) != CPGWALK_OK;
+        printf("  t = %.3f s: hip_x = %.3f m, %.1f steps/min, %.2f m/s; %zu joints, %s at (%.3f, %.3f, %.3f) m, %s q = (%.4f, %.4f, %.4f, %.4f)\n",
+               cpgwalk_sim_time(sim), hip_x < 0 ? 0.0 : row[hip_x], g.cadence, g.speed, nj, cpgwalk_sim_joint_name(sim, 0), root[0], root[1], root[2],
                cpgwalk_sim_joint_name(sim, 1), q[4], q[5], q[6], q[7]);
         free(q);
+        free(row);
     }
     int rc = cpgwalk_sim_set(sim, "*", "T1", -1.0, err, sizeof err);
     printf("  set T1 = -1 -> %d: %s\n", rc, err);

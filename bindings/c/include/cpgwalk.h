@@ -136,6 +136,13 @@ size_t cpgwalk_sim_columns(const struct CpgwalkSim *sim);
 // `sim` NULL or a live handle.
 const char *cpgwalk_sim_column_name(const struct CpgwalkSim *sim, size_t i);
 
+// Index of the column named `name` (as in `trajectory.csv`), or -1 if there is none (or for
+// NULL or invalid UTF-8): look columns up by name, their order may grow.
+//
+// # Safety
+// `sim` NULL or a live handle; `name` NULL or a NUL-terminated string.
+ptrdiff_t cpgwalk_sim_column_index(const struct CpgwalkSim *sim, const char *name);
+
 // Writes the current row (the values `trajectory.csv` has at this step, `stance` as 0 = left,
 // 1 = right) into `out`, which holds `len >= cpgwalk_sim_columns(sim)` doubles. 0, or
 // `CPGWALK_ERR_NULL` / `CPGWALK_ERR_BUFFER` (nothing written).

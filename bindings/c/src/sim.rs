@@ -179,6 +179,22 @@ pub unsafe extern "C" fn cpgwalk_sim_column_name(sim: *const CpgwalkSim, i: usiz
     unsafe { read(sim, ptr::null(), |h| h.columns.get(i).map_or(ptr::null(), |c| c.as_ptr())) }
 }
 
+/// Index of the column named `name` (as in `trajectory.csv`), or -1 if there is none (or for
+/// NULL or invalid UTF-8): look columns up by name, their order may grow.
+///
+/// # Safety
+/// `sim` NULL or a live handle; `name` NULL or a NUL-terminated string.
+#[no_mangle]
+pub unsafe extern "C" fn cpgwalk_sim_column_index(sim: *const CpgwalkSim, name: *const c_char) -> isize {
+    // SAFETY: forwarded.
+    unsafe {
+        read(sim, -1, |h| {
+            let Ok(name) = text(name, "name") else { return -1 };
+            h.columns.iter().position(|c| c.to_bytes() == name.as_bytes()).map_or(-1, |i| i as isize)
+        })
+    }
+}
+
 /// Writes the current row (the values `trajectory.csv` has at this step, `stance` as 0 = left,
 /// 1 = right) into `out`, which holds `len >= cpgwalk_sim_columns(sim)` doubles. 0, or
 /// `CPGWALK_ERR_NULL` / `CPGWALK_ERR_BUFFER` (nothing written).

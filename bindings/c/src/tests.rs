@@ -72,6 +72,12 @@ fn rows_equal_the_run_bit_for_bit_for_a_walker_on_terrain_and_a_network() {
         let names: Vec<String> = (0..unsafe { cpgwalk_sim_columns(sim) }).map(|i| s(unsafe { cpgwalk_sim_column_name(sim, i) })).collect();
         assert_eq!(names, cols, "{rel}");
         assert!(unsafe { cpgwalk_sim_column_name(sim, cols.len()) }.is_null());
+        for (i, c) in cols.iter().enumerate() {
+            assert_eq!(unsafe { cpgwalk_sim_column_index(sim, CString::new(c.as_str()).unwrap().as_ptr()) }, i as isize);
+        }
+        assert_eq!(unsafe { cpgwalk_sim_column_index(sim, c"no such column".as_ptr()) }, -1);
+        assert_eq!(unsafe { cpgwalk_sim_column_index(sim, null()) }, -1);
+        assert_eq!(unsafe { cpgwalk_sim_column_index(null(), c"t".as_ptr()) }, -1);
         unsafe { cpgwalk_sim_free(sim) };
         let got = rows_through_abi(&toml);
         assert_eq!(got.len(), want.len(), "{rel}");
