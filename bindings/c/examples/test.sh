@@ -17,7 +17,7 @@ log=""
 rel=target/release
 out=target/c-test
 mkdir -p "$out"
-passed=0; failed=0
+passed=0; failed=0; skipped=0
 check() { # check NAME EXPECTED_EXIT CMD...: one test
   local name=$1 want=$2; shift 2
   "$@" > "$out/last.txt" 2>&1; local rc=$?
@@ -33,7 +33,11 @@ fi
 CFLAGS=(-std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Werror -O2 -Ibindings/c/include)
 check "cc walk.c -lcpgwalk (shared)" 0 cc "${CFLAGS[@]}" bindings/c/examples/walk.c -o "$out/walk" -L$rel -lcpgwalk -Wl,-rpath,"$PWD/$rel" -lpthread
 check "cc walk.c libcpgwalk.a (static)" 0 cc "${CFLAGS[@]}" bindings/c/examples/walk.c -o "$out/walk-static" $rel/libcpgwalk.a -lpthread -ldl -lm
-check "cpgwalk.h compiles as C++ (cpp_compat)" 0 c++ -std=c++11 -Wall -Wextra -Werror -fsyntax-only -x c++ bindings/c/include/cpgwalk.h
+if command -v c++ > /dev/null; then
+  check "cpgwalk.h compiles as C++ (cpp_compat)" 0 c++ -std=c++11 -Wall -Wextra -Werror -fsyntax-only -x c++ bindings/c/include/cpgwalk.h
+else
+  skipped=$((skipped + 1)); echo "skip   cpgwalk.h as C++ (no c++ compiler)"
+fi
 check "mcs Cpgwalk.cs" 0 mcs -nologo -warnaserror -target:library -out:"$out/Cpgwalk.dll" bindings/csharp/Cpgwalk.cs
 check "mcs Walk.cs" 0 mcs -nologo -warnaserror -r:"$out/Cpgwalk.dll" -r:System.Numerics -out:"$out/Walk.exe" bindings/csharp/examples/Walk.cs
 check "mcs unity/CpgwalkWalker.cs (compiles against a UnityEngine stub; not run)" 0 mcs -nologo -warnaserror -target:library -r:"$out/Cpgwalk.dll" -out:"$out/CpgwalkWalker.dll" bindings/csharp/unity/CpgwalkWalker.cs bindings/csharp/unity/check/UnityEngineStub.cs
@@ -57,7 +61,7 @@ check "C  detects one changed value" 1 "$out/walk" "$s" "$out/tampered.csv" 1
 check "C# detects one changed value" 1 cs "$s" "$out/tampered.csv" 1
 
 status=ok; [ $failed -eq 0 ] || status=FAILED
-line="test result: $status. $passed passed; $failed failed; 0 skipped (c: libcpgwalk C and C# examples vs cpgwalk run)"
+line="test result: $status. $passed passed; $failed failed; $skipped skipped (c: libcpgwalk C and C# examples vs cpgwalk run)"
 echo "$line"
 [ -n "$log" ] && echo "$line" >> "$log"
 [ $failed -eq 0 ]
