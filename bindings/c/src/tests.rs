@@ -272,7 +272,9 @@ fn pose_forward_kinematics_lands_on_the_rows_joint_points() {
             assert_eq!(cpgwalk_sim_row(sim, row.as_mut_ptr(), row.len()), CPGWALK_OK);
             assert_eq!(cpgwalk_sim_joint_positions(sim, pos.as_mut_ptr(), pos.len()), CPGWALK_OK);
             assert_eq!(cpgwalk_sim_pose(sim, root.as_mut_ptr(), rot.as_mut_ptr(), rot.len()), CPGWALK_OK);
-            assert_eq!(root, [0.0, row[col("hip_y")], row[col("hip_x")]]);
+            assert_eq!(root, [pos[0], pos[1], pos[2]], "the root joint is at the pose's root position");
+            let hips = 3 * joint("Hips");
+            assert!((pos[hips + 1] - row[col("hip_y")]).abs() < 1e-12 && (pos[hips + 2] - row[col("hip_x")]).abs() < 1e-12 && pos[hips] == 0.0);
             for q in rot.chunks(4) {
                 assert!((q.iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-12);
             }

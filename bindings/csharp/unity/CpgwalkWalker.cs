@@ -41,21 +41,24 @@ public class CpgwalkWalker : MonoBehaviour
     Transform[] bones;        // per cpgwalk joint, null where the rig has no such bone
     Quaternion[] restWorld;   // each bone's T-pose rotation relative to this GameObject
     Quaternion[] world;       // scratch: the pose's rotations relative to the character
-    double[] root = new double[3], local;
+    double[] root = new double[3], local, positions;
     double clock;             // simulated time wanted
     float scale = 1f, lastZ;
     Vector3 hipsRest;
+    int hipsIndex;
 
     void Start()
     {
         Sim = new CpgwalkSim(scenario.text); // throws CpgwalkException with the key and line on a bad scenario
         if (!Sim.IsWalker) throw new UnityException("CpgwalkWalker needs a walker scenario");
+        if (System.Array.IndexOf(Sim.JointNames, "Hips") < 0) throw new UnityException("the skeleton has no Hips joint");
         var animator = GetComponent<Animator>();
         int n = Sim.JointNames.Length;
         bones = new Transform[n];
         restWorld = new Quaternion[n];
         world = new Quaternion[n];
         local = new double[4 * n];
+        positions = new double[3 * n];
         // Call this with the rig in its T-pose (the avatar's "Enforce T-Pose"): the model's rest pose.
         var inv = Quaternion.Inverse(transform.rotation);
         for (int i = 0; i < n; i++)
@@ -63,6 +66,7 @@ public class CpgwalkWalker : MonoBehaviour
             if (Bones.TryGetValue(Sim.JointNames[i], out var hb)) bones[i] = animator.GetBoneTransform(hb);
             if (bones[i] != null) restWorld[i] = inv * bones[i].rotation;
         }
+        hipsIndex = System.Array.IndexOf(Sim.JointNames, "Hips");
         var hips = animator.GetBoneTransform(HumanBodyBones.Hips);
         hipsRest = transform.InverseTransformPoint(hips.position);
         // Metres of the model to the rig's units: the ratio of the leg lengths.
@@ -96,13 +100,16 @@ public class CpgwalkWalker : MonoBehaviour
             world[i] = p < 0 ? q : world[p] * q;
             if (bones[i] != null) bones[i].rotation = transform.rotation * world[i] * restWorld[i];
         }
-        // The root: the model's hip height above its ground is the rig's; forward travel is root motion.
-        float z = (float)root[2] * scale;
+        // The hips, found by name: the model's hip height above its ground is the rig's; the
+        // forward travel is root motion.
+        Sim.JointPositions(positions);
+        int h = 3 * hipsIndex;
+        float z = (float)positions[h + 2] * scale;
         if (rootMotion) transform.position += transform.forward * (z - lastZ);
         lastZ = z;
-        var hips = bones[0];
+        var hips = hipsIndex < 0 ? null : bones[hipsIndex];
         if (hips != null)
-            hips.position = transform.TransformPoint(new Vector3(-(float)root[0] * scale, (float)root[1] * scale, 0f) + new Vector3(hipsRest.x, 0f, hipsRest.z));
+            hips.position = transform.TransformPoint(new Vector3(-(float)positions[h] * scale, (float)positions[h + 1] * scale, 0f) + new Vector3(hipsRest.x, 0f, hipsRest.z));
     }
 
     void OnDestroy()
