@@ -6,6 +6,10 @@
 //! the small values too). `dt` is the coarsest of a ladder of steps that `compile` accepts,
 //! so the stability check is exercised near its limit. Runs are kept short.
 //!
+//! Each property counts the cases `compile` rejected at every dt and fails unless a minimum
+//! share of them actually ran (an excitatory pair drawn from [1, 10] used to be rejected
+//! every time, so that property tested nothing).
+//!
 //! The RNG seed is fixed (reproducible) and there are 64 cases per test; set
 //! `PROPTEST_RNG_SEED` / `PROPTEST_CASES` to explore more.
 //! Failures are not persisted to a regressions file.
@@ -16,12 +20,20 @@ use common::*;
 use cpgwalk::compile::{DISTURBANCE_RANGE, INIT_RANGE, W_RANGE};
 use cpgwalk::Param;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngSeed};
+use proptest::test_runner::{Config, RngSeed, TestRunner};
+use std::cell::Cell;
 
 /// Steps tried, coarsest first; each divides 1/200 s (the default sample rate).
 const DT_LADDER: [f64; 10] = [1e-3, 5e-4, 2.5e-4, 1e-4, 5e-5, 2.5e-5, 1e-5, 5e-6, 2e-6, 1e-6];
 /// Most steps of one run (keeps the file fast in debug builds).
 const MAX_STEPS: f64 = 100_000.0;
+/// Fewest cases of a property, as a fraction of those drawn, that must run (not be rejected by
+/// `compile` at every dt of the ladder). Measured with the fixed seed: 64 of 64 in every
+/// property but `small_network_runs_finite`.
+const MIN_RAN: f64 = 0.9;
+/// The same for `small_network_runs_finite`, whose weights over the whole `W_RANGE` often add
+/// up to more than the allowed excitation into one PG: 43 of 64 ran (measured).
+const MIN_RAN_ANY_W: f64 = 0.5;
 
 fn config() -> Config {
     let mut c = Config { failure_persistence: None, max_shrink_iters: 2000, ..Config::default() };
@@ -162,9 +174,17 @@ fn scenario(case: &Case, dt: f64) -> Scenario {
     sc
 }
 
+/// What one case did: ran to the end, or was rejected by `compile` at every dt of the ladder.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Outcome {
+    Ran,
+    Rejected,
+}
+
 /// Runs the property for one case: finds the coarsest accepted dt; if none is accepted the
-/// case is vacuous. Otherwise `run` must succeed with finite data.
-fn check(case: &Case) -> Result<(), TestCaseError> {
+/// case is rejected (and counted, see [`property`]). Otherwise `run` must succeed with
+/// finite data.
+fn check(case: &Case) -> Result<Outcome, TestCaseError> {
     for dt in DT_LADDER {
         let text = scenario(case, dt).toml();
         let Ok((_spec, model)) = cpgwalk::compile_toml(&text) else { continue };
@@ -177,10 +197,34 @@ fn check(case: &Case) -> Result<(), TestCaseError> {
         if let Some(j) = run.trace.iter().position(|v| !v.is_finite()) {
             return Err(TestCaseError::fail(format!("non-finite theta_out trace value at index {j}\n--- scenario ---\n{text}")));
         }
-        return Ok(());
+        return Ok(Outcome::Ran);
     }
-    // No dt on the ladder was accepted: nothing to check (the property is about accepted inputs).
-    Ok(())
+    Ok(Outcome::Rejected)
+}
+
+/// Runs `check` on every case of `strategy` and then requires that at least `min_ran` of
+/// them (a fraction of the cases drawn) actually ran: a property whose inputs `compile`
+/// rejects passes vacuously otherwise.
+fn property(name: &str, strategy: impl Strategy<Value = Case>, min_ran: f64, prepare: fn(Case) -> Case) {
+    let config = config();
+    let cases = config.cases as usize;
+    let mut runner = TestRunner::new(config);
+    let (ran, rejected) = (Cell::new(0usize), Cell::new(0usize));
+    let result = runner.run(&strategy, |case| {
+        match check(&prepare(case))? {
+            Outcome::Ran => ran.set(ran.get() + 1),
+            Outcome::Rejected => rejected.set(rejected.get() + 1),
+        }
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{name}: {e}");
+    }
+    let (ran, rejected) = (ran.get(), rejected.get());
+    eprintln!("{name}: {ran} of {cases} cases ran, {rejected} rejected by compile at every dt");
+    assert_eq!(ran + rejected, cases, "{name}: every case is counted once");
+    let need = (min_ran * cases as f64).ceil() as usize;
+    assert!(ran >= need, "{name}: only {ran} of {cases} cases ran ({rejected} rejected by compile), at least {need} must");
 }
 
 /// Any weight of `W_RANGE`.
@@ -193,33 +237,47 @@ fn inhibitory_w() -> BoxedStrategy<f64> {
     value_in(0.0, -W_RANGE.0).prop_map(|w| -w).boxed()
 }
 
-proptest! {
-    #![proptest_config(config())]
+/// Excitatory weights in (0, 1]: `compile` allows the positive weights into one PG to add up
+/// to at most 1, so a symmetric pair with `w` in (0, 1] is accepted.
+fn excitatory_w() -> BoxedStrategy<f64> {
+    prop_oneof![
+        1 => Just(1.0),
+        3 => 1e-6..=1.0f64,
+        3 => ((1e-4f64).ln()..=0.0f64).prop_map(|u: f64| u.exp()),
+    ]
+    .boxed()
+}
 
-    /// Lone PGs over the whole parameter ranges, with disturbances and schedules.
-    #[test]
-    fn single_pg_runs_finite(case in case_strategy(1..=1, 0..=0, any_w())) {
-        check(&case)?;
-    }
+fn unchanged(case: Case) -> Case {
+    case
+}
 
-    /// Small networks (2–4 PGs) with inhibitory couplings only.
-    #[test]
-    fn inhibitory_network_runs_finite(case in case_strategy(2..=4, 1..=6, inhibitory_w())) {
-        check(&case)?;
-    }
+/// Lone PGs over the whole parameter ranges, with disturbances and schedules.
+#[test]
+fn single_pg_runs_finite() {
+    property("single_pg_runs_finite", case_strategy(1..=1, 0..=0, any_w()), MIN_RAN, unchanged);
+}
 
-    /// Small networks (2–4 PGs) with couplings over the whole `W_RANGE`.
-    #[test]
-    fn small_network_runs_finite(case in case_strategy(2..=4, 0..=6, any_w())) {
-        check(&case)?;
-    }
+/// Small networks (2–4 PGs) with inhibitory couplings only.
+#[test]
+fn inhibitory_network_runs_finite() {
+    property("inhibitory_network_runs_finite", case_strategy(2..=4, 1..=6, inhibitory_w()), MIN_RAN, unchanged);
+}
 
-    /// Two PGs with a symmetric excitatory coupling `w` in [1, 10] (part of `W_RANGE`), the
-    /// rest over the whole ranges: the corner of the input space where a network can run away.
-    #[test]
-    fn excitatory_pair_runs_finite(case in case_strategy(2..=2, 1..=1, (1.0..=W_RANGE.1).boxed())) {
-        let mut case = case;
+/// Small networks (2–4 PGs) with couplings over the whole `W_RANGE`.
+#[test]
+fn small_network_runs_finite() {
+    property("small_network_runs_finite", case_strategy(2..=4, 0..=6, any_w()), MIN_RAN_ANY_W, unchanged);
+}
+
+/// Two PGs with a symmetric excitatory coupling `w` in (0, 1] (the excitatory part of the
+/// allowed input), the rest over the whole ranges: the corner of the input space where a
+/// network can run away.
+#[test]
+fn excitatory_pair_runs_finite() {
+    fn symmetric_pair(mut case: Case) -> Case {
         case.couplings[0] = (0, 1, case.couplings[0].2, true);
-        check(&case)?;
+        case
     }
+    property("excitatory_pair_runs_finite", case_strategy(2..=2, 1..=1, excitatory_w()), MIN_RAN, symmetric_pair);
 }
