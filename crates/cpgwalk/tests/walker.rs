@@ -6,6 +6,10 @@
 use cpgwalk::walker_run::{run_walker, WalkerMetrics};
 use cpgwalk::Compiled;
 
+/// Penetration, stance slip and backward travel of a clean walk: round-off only (measured
+/// 0 – 1.1e-15 m in every test here; the last-resort stop alone would allow 1 mm).
+const ROUND_OFF: f64 = 1e-9;
+
 fn walk(text: &str) -> WalkerMetrics {
     let (_s, c) = cpgwalk::compile_scenario_toml(text).unwrap_or_else(|e| panic!("{e}\n{text}"));
     let Compiled::Walker(m) = c else { panic!("not a walker scenario") };
@@ -35,12 +39,15 @@ fn assert_flat_gait(m: &WalkerMetrics, label: &str) {
     assert!(after.windows(2).all(|w| w[0].foot != w[1].foot), "{label}: steps do not alternate");
     let cv = m.step_length_cv.unwrap();
     let cad = m.cadence_spm.unwrap();
-    assert!(cv < 0.05, "{label}: step cv {cv}");
+    eprintln!("{label}: step cv {cv:.3e}, penetration {:.3e} m, slip {:.3e} m, backward {:.3e} m, {} steps", m.max_penetration_m, m.max_stance_slip_m, m.max_backward_travel_m_per_step, after.len());
+    // Measured: cv 2.0e-4 – 2.2e-4 over the reference and five cold starts; penetration
+    // 5.6e-17 m and slip 1.8e-15 m (round-off), backward travel 0.
+    assert!(cv < 0.002, "{label}: step cv {cv}");
     assert!(m.speed_mps > 0.5, "{label}: speed {}", m.speed_mps);
     assert!((90.0..=150.0).contains(&cad), "{label}: cadence {cad}");
-    assert!(m.max_penetration_m < 0.01, "{label}: penetration {}", m.max_penetration_m);
-    assert!(m.max_stance_slip_m < 0.001, "{label}: slip {}", m.max_stance_slip_m);
-    assert!(m.max_backward_travel_m_per_step < 0.01, "{label}: backward {}", m.max_backward_travel_m_per_step);
+    assert!(m.max_penetration_m < ROUND_OFF, "{label}: penetration {}", m.max_penetration_m);
+    assert!(m.max_stance_slip_m < ROUND_OFF, "{label}: slip {}", m.max_stance_slip_m);
+    assert!(m.max_backward_travel_m_per_step < ROUND_OFF, "{label}: backward {}", m.max_backward_travel_m_per_step);
     assert!(!m.stalled, "{label}: stalled");
 }
 
@@ -70,8 +77,9 @@ fn step_length_grows_with_c_at_equal_cadence() {
     let len: Vec<f64> = ms.iter().map(|m| m.step_length_m.unwrap()).collect();
     let cad: Vec<f64> = ms.iter().map(|m| m.cadence_spm.unwrap()).collect();
     assert!(len[0] < len[1] && len[1] < len[2], "{len:?}");
+    // Measured: the three cadences agree to 2e-16 (c scales the amplitude, not the rhythm).
     for c in &cad {
-        assert!((c / cad[1] - 1.0).abs() < 0.02, "{cad:?}");
+        assert!((c / cad[1] - 1.0).abs() < 1e-9, "{cad:?}");
     }
     eprintln!("c 0.9/1.0/1.5: step {len:?} cadence {cad:?}");
 }
@@ -94,12 +102,12 @@ fn uphill_shortens_steps_without_sliding_back() {
     let up15 = slope(5.0, 1.5);
     let up10_len = up10.step_length_m.unwrap();
     assert!(up10_len < flat_len, "uphill {up10_len} vs flat {flat_len}");
-    assert!(up10.max_backward_travel_m_per_step < 0.01, "{}", up10.max_backward_travel_m_per_step);
+    assert!(up10.max_backward_travel_m_per_step < ROUND_OFF, "{}", up10.max_backward_travel_m_per_step);
     assert!(up10.height_gain_m > 0.2 && !up10.stalled);
     assert!(up15.step_length_m.unwrap() >= flat_len, "c = 1.5 uphill {} vs flat {flat_len}", up15.step_length_m.unwrap());
-    assert!(up15.max_backward_travel_m_per_step < 0.01);
+    assert!(up15.max_backward_travel_m_per_step < ROUND_OFF);
     for m in [&up10, &up15] {
-        assert!(m.max_penetration_m < 0.01 && m.max_stance_slip_m < 0.001);
+        assert!(m.max_penetration_m < ROUND_OFF && m.max_stance_slip_m < ROUND_OFF);
     }
     eprintln!("5° up: c=1.0 step {up10_len:.3}, c=1.5 step {:.3}, flat {flat_len:.3}", up15.step_length_m.unwrap());
 }
@@ -109,7 +117,7 @@ fn downhill_walks() {
     let m = slope(-5.0, 1.0);
     assert!(m.steady_steps >= 10 && !m.stalled, "{} steps", m.steady_steps);
     assert!(m.height_gain_m < -0.3, "{}", m.height_gain_m);
-    assert!(m.max_penetration_m < 0.01 && m.max_backward_travel_m_per_step < 0.01);
+    assert!(m.max_penetration_m < ROUND_OFF && m.max_backward_travel_m_per_step < ROUND_OFF);
 }
 
 #[test]
@@ -145,8 +153,8 @@ fn uneven_footing_needs_the_lower_damping_on_the_high_side() {
     let text = std::fs::read_to_string(path).unwrap();
     let paper = walk(&text);
     assert!(!paper.stalled && paper.steps.len() >= 12, "{} steps", paper.steps.len());
-    assert!(paper.max_penetration_m < 0.01 && paper.riser_hits == 0, "pen {} hits {}", paper.max_penetration_m, paper.riser_hits);
-    assert!(paper.max_backward_travel_m_per_step < 0.01);
+    assert!(paper.max_penetration_m < ROUND_OFF && paper.riser_hits == 0, "pen {} hits {}", paper.max_penetration_m, paper.riser_hits);
+    assert!(paper.max_backward_travel_m_per_step < ROUND_OFF);
     // Both feet really walk on their own ground: left touchdowns 0.3 m up, right ones at 0.
     assert!(paper.steps.iter().filter(|s| s.foot == "l" && s.t > 2.0).all(|s| (s.y - 0.3).abs() < 1e-9));
     assert!(paper.steps.iter().filter(|s| s.foot == "r").all(|s| s.y.abs() < 1e-9));
@@ -190,7 +198,7 @@ fn paper_schedules_change_the_gait_smoothly() {
     let fig09 = walk(&read("fig09_c_change.toml"));
     let fig10 = walk(&read("fig10_k_change.toml"));
     for (m, label) in [(&fig09, "fig09"), (&fig10, "fig10")] {
-        assert!(!m.stalled && m.max_penetration_m < 0.01 && m.max_backward_travel_m_per_step < 0.01, "{label}");
+        assert!(!m.stalled && m.max_penetration_m < ROUND_OFF && m.max_backward_travel_m_per_step < ROUND_OFF, "{label}");
         assert!(m.steps.windows(2).all(|w| w[0].foot != w[1].foot), "{label}: a stumble (two steps by one foot)");
     }
     settles(&fig09, 3.0, 6.0, steady("c = 0.9"), 0.10, "fig09 c = 0.9");
@@ -207,7 +215,7 @@ fn stairs(c: f64, k: f64) -> WalkerMetrics {
 fn assert_clean(m: &WalkerMetrics, label: &str) {
     assert_eq!(m.riser_hits, 0, "{label}: riser hits");
     assert!(
-        m.max_backward_travel_m_per_step < 0.01 && m.max_penetration_m < 0.01 && !m.stalled,
+        m.max_backward_travel_m_per_step < ROUND_OFF && m.max_penetration_m < ROUND_OFF && !m.stalled,
         "{label}: back {} pen {} stalled {}",
         m.max_backward_travel_m_per_step,
         m.max_penetration_m,
@@ -225,13 +233,13 @@ fn assert_on_treads(m: &WalkerMetrics, start: f64, count: usize, rise: f64, run:
     m.steps.iter().map(|s| (s.y / rise).round()).fold(0.0, f64::max)
 }
 
-/// The 20 stairs of [`stairs`] at `c`, `k`: at least 10 treads, clean, every touchdown on a tread.
+/// The 20 stairs of [`stairs`] at `c`, `k`: all 20 treads, clean, every touchdown on a tread.
 fn assert_climbs(c: f64, k: f64) {
     let label = format!("c = {c}, k = {k}");
     let m = stairs(c, k);
     assert_clean(&m, &label);
     let treads = assert_on_treads(&m, 1.5, 20, 0.15, 0.3, &label);
-    assert!(treads >= 10.0, "{label}: climbed {treads} treads");
+    assert_eq!(treads, 20.0, "{label}: climbed {treads} of the 20 treads");
     eprintln!("stairs {label}: {treads} treads, {} steps", m.steps.len());
 }
 
@@ -252,11 +260,11 @@ fn flat_values_on_stairs_report_their_failure_without_drawing_through() {
     // get the foot up), or, without the stair lean, stubs a riser. Either way it is reported.
     let m = stairs(1.0, 5.0);
     assert!(m.riser_hits > 0 || m.stalled, "the failure must be reported");
-    assert!(m.max_penetration_m < 0.01, "riser contacts are not drawn through: {}", m.max_penetration_m);
+    assert!(m.max_penetration_m < ROUND_OFF, "riser contacts are not drawn through: {}", m.max_penetration_m);
     let text = "duration = 12.0\n[walker]\nc = 1.0\nk = 5.0\n[walker.gait]\nstair_lean = 2.0\n[terrain]\ncourse = [{ flat = 1.5 }, { stairs = 20, rise = 0.15, run = 0.30 }]\n";
     let free = walk(text);
     assert!(free.riser_hits > 0, "without the stair lean: a riser hit");
-    assert!(free.max_penetration_m < 0.01, "not drawn through: {}", free.max_penetration_m);
+    assert!(free.max_penetration_m < ROUND_OFF, "not drawn through: {}", free.max_penetration_m);
     eprintln!("stairs with flat values: stalled {} ({} riser hits); without the lean {} riser hits", m.stalled, m.riser_hits, free.riser_hits);
 }
 
@@ -317,7 +325,9 @@ fn steeper_stairs_fail_visibly_but_nothing_goes_through_them() {
     // a stall) with no leg drawn into the steps.
     for (rise, run) in [(0.25, 0.25), (0.30, 0.25)] {
         let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
+        eprintln!("steep {rise} × {run}: penetration {:e} m, riser hits {}, stalled {}", m.max_penetration_m, m.riser_hits, m.stalled);
         assert!(m.riser_hits > 0 || m.stalled, "stairs {rise} × {run}: no failure reported");
-        assert!(m.max_penetration_m < 0.002, "stairs {rise} × {run}: {} m into the steps", m.max_penetration_m);
+        // The last-resort stop allows 1 mm (measured 0.99997 mm and 0.99993 mm).
+        assert!(m.max_penetration_m <= 1e-3, "stairs {rise} × {run}: {} m into the steps", m.max_penetration_m);
     }
 }
