@@ -15,8 +15,23 @@ use cpgwalk::metrics::wrap180;
 
 const DURATION: f64 = 10.0;
 const STEADY_FROM: f64 = 5.0;
-/// Required accuracy of a locked phase, degrees.
-const PHASE_TOL: f64 = 2.0;
+/// Required accuracy of a locked phase, degrees: how far the final lag (and the lag that
+/// `metrics::compute` reports) may be from the expected one, and how far the phase samples
+/// may wander over the steady part. About 10× the worst of the 10 random initial states
+/// (measured, worst final / worst wander): pairs 0.0001° / 0.0006°, biped 0.019° / 0.067°,
+/// trot 0.028° / 0.113°; ring 0.165° / 0.345° and walk 0.148° / 0.819°, whose phase samples
+/// are quantised by the time step (the walk's 2.47 Hz rhythm moves 0.9° per step), get 6× and
+/// 2.4× on the wander.
+#[derive(Clone, Copy)]
+struct Tol {
+    final_deg: f64,
+    spread_deg: f64,
+}
+const PAIR_TOL: Tol = Tol { final_deg: 0.01, spread_deg: 0.01 };
+const BIPED_TOL: Tol = Tol { final_deg: 0.2, spread_deg: 0.7 };
+const TROT_TOL: Tol = Tol { final_deg: 0.3, spread_deg: 1.2 };
+const RING_TOL: Tol = Tol { final_deg: 1.0, spread_deg: 2.0 };
+const WALK_TOL: Tol = Tol { final_deg: 1.5, spread_deg: 2.0 };
 /// "Locked" means within this many degrees of the final phase.
 const LOCK_TOL: f64 = 5.0;
 /// Required lock time, s.
@@ -46,12 +61,13 @@ fn metrics_phase(sim: &Sim, a: usize, b: usize) -> Option<f64> {
 }
 
 /// Runs `N_INITS` random initial states of a network and checks, for each `(a, b, accept)`,
-/// that the lag of `b` behind `a` ends within `PHASE_TOL` of one of the accepted values and
+/// that the lag of `b` behind `a` ends within `tol` of one of the accepted values and
 /// locks within `LOCK_WITHIN` s. Returns the measured final lags per init.
-fn check_network(label: &str, names: &[&str], couplings: &[Coupling], pairs: &[(&str, &str, &[f64])], seed: u64) -> Vec<Vec<f64>> {
+fn check_network(label: &str, names: &[&str], couplings: &[Coupling], pairs: &[(&str, &str, &[f64])], seed: u64, tol: Tol) -> Vec<Vec<f64>> {
     let mut rng = Rng::new(seed);
     let mut all = Vec::new();
     let mut failures = Vec::new();
+    let (mut worst_final, mut worst_spread) = (0.0f64, 0.0f64);
     for init in 0..N_INITS {
         let sim = network(names, couplings, &mut rng);
         let f = sim.metrics.oscillators[0].frequency_hz;
@@ -71,16 +87,19 @@ fn check_network(label: &str, names: &[&str], couplings: &[Coupling], pairs: &[(
                 l.lock_sample_time.map(|t| (t * 1000.0).round() / 1000.0),
                 f
             );
-            let near = |p: f64| accept.iter().any(|&v| angle_dist(p, v) <= PHASE_TOL);
+            let off = |p: f64| accept.iter().map(|&v| angle_dist(p, v)).fold(f64::INFINITY, f64::min);
+            let near = |p: f64| off(p) <= tol.final_deg;
+            worst_final = worst_final.max(off(l.final_deg));
+            worst_spread = worst_spread.max(l.steady_spread_deg);
             if !near(l.final_deg) {
-                failures.push(format!("init {init}: {na}->{nb} lag {} deg, expected one of {accept:?} ± {PHASE_TOL}", l.final_deg));
+                failures.push(format!("init {init}: {na}->{nb} lag {} deg, expected one of {accept:?} ± {}", l.final_deg, tol.final_deg));
             }
-            if l.steady_spread_deg > PHASE_TOL {
+            if l.steady_spread_deg > tol.spread_deg {
                 failures.push(format!("init {init}: {na}->{nb} phase wanders by {} deg over the steady part", l.steady_spread_deg));
             }
             match m {
                 Some(p) if near(p) => {}
-                other => failures.push(format!("init {init}: {na}->{nb} metrics::compute phase {other:?}, expected one of {accept:?} ± {PHASE_TOL}")),
+                other => failures.push(format!("init {init}: {na}->{nb} metrics::compute phase {other:?}, expected one of {accept:?} ± {}", tol.final_deg)),
             }
             match l.lock_time {
                 Some(t) if t < LOCK_WITHIN => {}
@@ -90,18 +109,19 @@ fn check_network(label: &str, names: &[&str], couplings: &[Coupling], pairs: &[(
         }
         all.push(finals);
     }
+    eprintln!("{label}: worst final lag off by {worst_final:.4} deg, worst steady spread {worst_spread:.4} deg (tolerances {} / {} deg)", tol.final_deg, tol.spread_deg);
     assert!(failures.is_empty(), "{label}:\n{}", failures.join("\n"));
     all
 }
 
 #[test]
 fn two_pgs_inhibitory_lock_in_antiphase() {
-    check_network("pair w=-1", &["a", "b"], &[coupling("a", "b", -1.0, true)], &[("a", "b", &[180.0])], 101);
+    check_network("pair w=-1", &["a", "b"], &[coupling("a", "b", -1.0, true)], &[("a", "b", &[180.0])], 101, PAIR_TOL);
 }
 
 #[test]
 fn two_pgs_excitatory_lock_in_phase() {
-    check_network("pair w=+1", &["a", "b"], &[coupling("a", "b", 1.0, true)], &[("a", "b", &[0.0])], 102);
+    check_network("pair w=+1", &["a", "b"], &[coupling("a", "b", 1.0, true)], &[("a", "b", &[0.0])], 102, PAIR_TOL);
 }
 
 /// The biped network of model-notes §5.
@@ -117,6 +137,7 @@ fn biped_network_left_right_antiphase_diagonals_in_phase() {
         &biped_couplings(),
         &[("LH", "RH", &[180.0]), ("LH", "LS", &[180.0]), ("LH", "RS", &[0.0]), ("RH", "LS", &[0.0])],
         103,
+        BIPED_TOL,
     );
 }
 
@@ -127,10 +148,10 @@ fn biped_network_left_right_antiphase_diagonals_in_phase() {
 #[test]
 fn ring_of_three_evenly_spaced() {
     let cs = [coupling("a", "b", -1.0, true), coupling("b", "c", -1.0, true), coupling("c", "a", -1.0, true)];
-    let finals = check_network("ring3 symmetric", &["a", "b", "c"], &cs, &[("a", "b", &[120.0, 240.0]), ("a", "c", &[120.0, 240.0]), ("b", "c", &[120.0, 240.0])], 104);
+    let finals = check_network("ring3 symmetric", &["a", "b", "c"], &cs, &[("a", "b", &[120.0, 240.0]), ("a", "c", &[120.0, 240.0]), ("b", "c", &[120.0, 240.0])], 104, RING_TOL);
     for f in finals {
         // b and c take different slots: one at 120°, the other at 240°.
-        assert!(angle_dist(f[0] + f[1], 360.0) <= 2.0 * PHASE_TOL, "b and c not evenly spaced: {f:?}");
+        assert!(angle_dist(f[0] + f[1], 360.0) <= 2.0 * RING_TOL.final_deg, "b and c not evenly spaced: {f:?}");
     }
 }
 
@@ -148,6 +169,7 @@ fn quadruped_trot() {
         &trot_couplings(),
         &[("LF", "RF", &[180.0]), ("LF", "RH", &[0.0]), ("LF", "LH", &[180.0]), ("RF", "LH", &[0.0])],
         105,
+        TROT_TOL,
     );
 }
 
@@ -176,5 +198,6 @@ fn quadruped_walk_quarter_cycle_sequence() {
         &walk_couplings(),
         &[("LH", "LF", &[90.0]), ("LH", "RH", &[180.0]), ("LH", "RF", &[270.0]), ("LF", "RF", &[180.0])],
         106,
+        WALK_TOL,
     );
 }

@@ -50,9 +50,11 @@ fn frequency_independent_of_c_and_amplitude_proportional() {
     for c in [0.5, 0.75, 1.25, 1.5, 2.0] {
         let m = lone(Pg::new("pg").set("c", c));
         let f = freq(&m);
-        eprintln!("c = {c}: frequency {f:.5} Hz (rel. to c = 1: {:+.4} %), amplitude {:.5} rad, amplitude/c {:.5} (rel.: {:+.4} %)", 100.0 * (f / f0 - 1.0), m.amplitude, m.amplitude / c, 100.0 * (m.amplitude / c / a0 - 1.0));
-        assert!(rel(f, f0) <= 0.005, "c = {c}: frequency {f} Hz differs from {f0} Hz at c = 1 by more than 0.5 %");
-        assert!(rel(m.amplitude / c, a0) <= 0.02, "c = {c}: amplitude {} is not c·{a0} within 2 %", m.amplitude);
+        eprintln!("c = {c}: frequency {f:.5} Hz (rel. to c = 1: {:+.2e}), amplitude {:.5} rad, amplitude/c {:.5} (rel.: {:+.2e})", f / f0 - 1.0, m.amplitude, m.amplitude / c, m.amplitude / c / a0 - 1.0);
+        // Measured over these c: frequency within 1.5e-6 of c = 1, amplitude/c within 1.0e-6
+        // (the model is exactly homogeneous in c; what is left is where the time steps fall).
+        assert!(rel(f, f0) <= 2e-5, "c = {c}: frequency {f} Hz differs from {f0} Hz at c = 1 by more than 2e-5");
+        assert!(rel(m.amplitude / c, a0) <= 1e-5, "c = {c}: amplitude {} is not c·{a0} within 1e-5", m.amplitude);
     }
 }
 
