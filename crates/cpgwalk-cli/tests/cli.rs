@@ -438,3 +438,123 @@ fn a_closed_stdout_pipe_is_not_a_panic() {
     assert!(!err.contains("panicked"), "{err}");
     assert_eq!(out.status.code(), Some(0), "{err}");
 }
+
+/// Exit code 1 is an internal failure, not bad input: here stdout cannot be written
+/// (`/dev/full`: "No space left on device"). The message says what failed.
+#[test]
+fn a_failed_write_to_stdout_is_exit_code_1() {
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full").expect("/dev/full (Linux)");
+    let o = bin().arg("check").arg(root().join("scenarios/paper/fig08_flat_arms.toml")).stdout(full).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("cannot write to stdout"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    // The same file with a writable stdout succeeds: it is the write that failed, not the input.
+    assert_eq!(bin().arg("check").arg(root().join("scenarios/paper/fig08_flat_arms.toml")).output().unwrap().status.code(), Some(0));
+}
+
+/// docs/scenario.md: a name is unique, non-empty, without spaces, commas, quotes or `*`; it is
+/// the column prefix and the target name. Each rule is refused with the key and the value;
+/// names the rules allow (dots, dashes, digits, non-ASCII) work as targets and columns.
+#[test]
+fn oscillator_name_rules() {
+    for (label, name) in [("empty", ""), ("space", "left hip"), ("tab", "a\\tb"), ("comma", "a,b"), ("quote", "a\\\"b"), ("star", "*"), ("star-inside", "a*")] {
+        rejects(&format!("name-{label}"), &format!("duration = 2.0\n[[oscillator]]\nname = \"{name}\"\n"), &["oscillator[0].name", "must be non-empty, without spaces, commas, quotes or '*'", "line 3"]);
+    }
+    rejects("name-dup-second", "duration = 2.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\n[[oscillator]]\nname = \"a\"\n", &["oscillator[2].name", "oscillator[0] has the same name"]);
+    let dir = scratch("names-ok");
+    let p = dir.join("s.toml");
+    std::fs::write(&p, "duration = 2.0\n[[oscillator]]\nname = \"hip.L-2\"\n[[oscillator]]\nname = \"épaule\"\n[[coupling]]\nfrom = \"hip.L-2\"\nto = \"épaule\"\nw = -1.0\nsymmetric = true\n[[disturbance]]\ntarget = [\"épaule\"]\nstart = 0.5\nend = 0.6\nvalue = 0.5\n").unwrap();
+    let out = dir.join("out");
+    let o = run_scenario(&p, &out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(header.starts_with("t,hip.L-2.x1,") && header.contains(",épaule.f"), "{header}");
+}
+
+/// At most 1000 oscillators: 1000 compile (and `check` passes), 1001 are refused naming the
+/// limit.
+#[test]
+fn at_most_1000_oscillators() {
+    let network = |n: usize| {
+        let mut s = String::from("duration = 0.01\n");
+        for i in 0..n {
+            s += &format!("[[oscillator]]\nname = \"p{i}\"\n");
+        }
+        s
+    };
+    let dir = scratch("limit");
+    let p = dir.join("s.toml");
+    std::fs::write(&p, network(1000)).unwrap();
+    let c = bin().arg("check").arg(&p).output().unwrap();
+    assert!(c.status.success(), "{}", String::from_utf8_lossy(&c.stderr));
+    let o = run_scenario(&p, &dir.join("out"));
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let header = std::fs::read_to_string(dir.join("out/trajectory.csv")).unwrap().lines().next().unwrap().to_string();
+    assert_eq!(header.split(',').count(), 1 + 8 * 1000);
+    rejects("1001-oscillators", &network(1001), &["oscillator", "1001", "at most 1000 oscillators"]);
+}
+
+/// The strobe picture of fig08 (9 s): one pose (a head circle and its coloured segments)
+/// at every multiple of `--strobe-interval`, five segments per pose (thighs, shanks, torso),
+/// nine with `--arms`, which adds neck–elbow–hand on both sides, connected at the neck.
+#[test]
+fn strobe_interval_and_arms_in_the_svg() {
+    let svg = |name: &str, extra: &[&str]| {
+        let out = scratch(&format!("strobe-{name}"));
+        let o = bin().arg("run").arg(root().join("scenarios/paper/fig08_flat_arms.toml")).arg("--out").arg(&out).arg("--quiet").args(extra).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        std::fs::read_to_string(out.join("strobe.svg")).unwrap()
+    };
+    // The poses: thin (stroke-width 1) coloured polylines (black ones are the axes' ticks)
+    // grouped by their colour, one colour per pose;
+    // each as its list of segments ((x0, y0), (x1, y1)) in drawing order.
+    type Seg = ((i64, i64), (i64, i64));
+    let poses = |svg: &str| -> Vec<Vec<Seg>> {
+        let mut order: Vec<String> = Vec::new();
+        let mut by: std::collections::HashMap<String, Vec<Seg>> = std::collections::HashMap::new();
+        for l in svg.lines().filter(|l| l.starts_with("<polyline") && l.contains("stroke-width=\"1\"")) {
+            let attr = |a: &str| l.split(&format!("{a}=\"")).nth(1).unwrap().split('"').next().unwrap().to_string();
+            let pts: Vec<(i64, i64)> = attr("points").split_whitespace().map(|p| {
+                let (x, y) = p.split_once(',').unwrap();
+                (x.parse().unwrap(), y.parse().unwrap())
+            }).collect();
+            assert_eq!(pts.len(), 2, "{l}");
+            let c = attr("stroke");
+            if c == "#000000" {
+                continue;
+            }
+            if !by.contains_key(&c) {
+                order.push(c.clone());
+            }
+            by.entry(c).or_default().push((pts[0], pts[1]));
+        }
+        order.into_iter().map(|c| by.remove(&c).unwrap()).collect()
+    };
+    let heads = |svg: &str| svg.lines().filter(|l| l.starts_with("<circle") && l.contains("fill=\"none\"")).count();
+    let default = svg("default", &[]);
+    let coarse = svg("coarse", &["--strobe-interval", "0.2"]);
+    let arms = svg("arms", &["--strobe-interval", "0.2", "--arms"]);
+    // Poses at 0, Δt, 2Δt, … up to 9 s.
+    assert_eq!(heads(&default), 91);
+    assert_eq!(heads(&coarse), 46);
+    assert_eq!(heads(&arms), 46);
+    assert!(default.contains("poses every 0.1 s") && coarse.contains("poses every 0.2 s"));
+    let (p_default, p_coarse, p_arms) = (poses(&default), poses(&coarse), poses(&arms));
+    assert_eq!(p_default.len(), 91);
+    assert_eq!(p_coarse.len(), 46);
+    assert_eq!(p_arms.len(), 46);
+    for (p, a) in p_coarse.iter().zip(&p_arms) {
+        assert_eq!(p.len(), 5, "a pose without arms: {p:?}");
+        assert_eq!(a.len(), 9, "a pose with arms: {a:?}");
+        // The legs and torso are the same with or without arms.
+        assert_eq!(&a[..5], &p[..], "--arms changed the legs");
+        // hip→knee→toe twice, hip→neck; then neck→elbow→hand on each side.
+        let (hip, neck) = (a[0].0, a[4].1);
+        assert!(a[0].1 == a[1].0 && a[2].0 == hip && a[2].1 == a[3].0 && a[4].0 == hip, "legs not connected: {a:?}");
+        assert!(a[5].0 == neck && a[5].1 == a[6].0 && a[7].0 == neck && a[7].1 == a[8].0, "arms not hung from the neck: {a:?}");
+        // The hands hang below the neck (y grows downward in the picture).
+        assert!(a[6].1 .1 > neck.1 && a[8].1 .1 > neck.1, "hands above the neck: {a:?}");
+    }
+}
