@@ -302,6 +302,12 @@ fn glb_fk_error(glb: &Path, csv: &Path, fps: f64, scale: f64, in_place: bool) ->
     (worst, times.len())
 }
 
+/// How far the glb's joints (forward kinematics of its skeleton, read by the `gltf` crate)
+/// may be from the simulation: about 10× the worst measured, 2.0e-5 m (fig13_uneven; 1.2e-6 –
+/// 1.7e-5 m in the other paper walkers), mostly the reference's linear interpolation between
+/// full-rate rows and f32 storage.
+const GLB_FK_TOL_M: f64 = 2e-4;
+
 #[test]
 fn glb_matches_the_simulation_for_every_paper_walker() {
     let walkers = paper_walkers();
@@ -317,7 +323,7 @@ fn glb_matches_the_simulation_for_every_paper_walker() {
         let reference = full_rate_reference(sc, &out.join("trajectory.csv"), &out);
         let (err, frames) = glb_fk_error(&glb, &reference, 30.0, 1.0, false);
         report.push(format!("{name}: {frames} frames, max error {err:.2e} m"));
-        assert!(err < 0.01, "{name}: glTF joints {err} m from the simulation");
+        assert!(err < GLB_FK_TOL_M, "{name}: glTF joints {err} m from the simulation");
         // The body follows its skeleton: every box stays on its bone (the longest bone, the
         // thigh, is 0.45 m; boxes are at most 0.12 m thick) and does not deform.
         let (far, stretch) = skinned_body_spread(&std::fs::read(&glb).unwrap());
@@ -335,7 +341,8 @@ fn glb_in_place_scaled_at_120_fps() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let reference = full_rate_reference(&sc, &dir.join("trajectory.csv"), &dir);
     let (err, frames) = glb_fk_error(&glb, &reference, 120.0, 100.0, true);
-    assert!(frames > 800 && err < 0.01, "{frames} frames, {err} m");
+    eprintln!("fig11_slope_c15 at 120 fps in place, in cm: {frames} frames, max error {err:.2e} m");
+    assert!(frames > 800 && err < GLB_FK_TOL_M, "{frames} frames, {err} m");
     // In place really removes the travel: the root stays at Z = 0 while the walk goes uphill.
     let (_, world) = glb_world_positions(&std::fs::read(&glb).unwrap());
     assert!(world["Hips"].iter().all(|p| p[2].abs() < 1e-9 && p[0].abs() < 1e-9));
