@@ -5,7 +5,7 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
-.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python
+.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python test-counts
 
 ## demo: build the CLI, the core as wasm and the viewer, then serve the viewer at http://127.0.0.1:8080/
 demo: build viewer-build
@@ -58,8 +58,8 @@ test-viewer: build viewer-build
 bench-viewer: viewer-build
 	cd $(VIEWER) && npx vitest run --config vitest.bench.config.ts
 
-## test-export: Blender imports every paper walker's BVH and glTF export (FK within 1 cm), the
-## Khronos glTF validator reports no errors; one `test result:` line is appended to target/test.log
+## test-export: Blender imports every paper walker's BVH and glTF export (FK within 0.25 mm), the
+## Khronos glTF validator reports no errors or warnings; one `test result:` line is appended to target/test.log
 test-export:
 	@mkdir -p target
 	@bash tests/export/run.sh --append-to target/test.log
@@ -86,14 +86,23 @@ bench-python:
 	@[ -x $(PY_VENV)/bin/python ] || $(MAKE) --no-print-directory test-python
 	$(PY_VENV)/bin/python bindings/python/benchmarks/batch_speedup.py
 
-## test: every test of the workspace (doc tests, unit, integration, CLI), then a total
+ALLOW_SKIPS ?= 0
+## test: every suite (cargo's doc, unit, integration and CLI tests, the viewer's, the export
+## checks, the Python package's), each run even when another fails, then a total. Fails if any
+## suite returned nonzero, failed a test, skipped one (ALLOW_SKIPS=1 allows skips), or ran fewer
+## tests than tests/suites.txt expects (tests/check_suites.sh; `make test-counts` prints the counts)
 test:
-	@mkdir -p target
-	@set -o pipefail; ( $(CARGO) test --workspace --doc && $(CARGO) test --workspace --all-targets ) 2>&1 | tee target/test.log
-	@$(MAKE) --no-print-directory test-viewer || grep -q '(viewer ' target/test.log || echo "test result: FAILED. 0 passed; 1 failed; (viewer: make test-viewer failed before its tests ran)" | tee -a target/test.log
-	@$(MAKE) --no-print-directory test-export || true
-	@$(MAKE) --no-print-directory test-python || grep -q '(python: pytest)' target/test.log || echo "test result: FAILED. 0 passed; 1 failed; (python: make test-python failed before its tests ran)" | tee -a target/test.log
-	@awk '/^test result:/ { p += $$4; f += $$6 } END { printf "tests: %d passed, %d failed\n", p, f; exit (f > 0) }' target/test.log
+	@mkdir -p target; rm -f target/test.log target/test-rc.log
+	@set -o pipefail; ( $(CARGO) test --workspace --doc && $(CARGO) test --workspace --all-targets ) 2>&1 | tee target/test.log; echo "cargo $$?" >> target/test-rc.log
+	@$(MAKE) --no-print-directory test-viewer; echo "viewer $$?" >> target/test-rc.log
+	@$(MAKE) --no-print-directory test-export; echo "export $$?" >> target/test-rc.log
+	@$(MAKE) --no-print-directory test-python; echo "python $$?" >> target/test-rc.log
+	@bash tests/check_suites_test.sh && ALLOW_SKIPS=$(ALLOW_SKIPS) bash tests/check_suites.sh target/test.log target/test-rc.log tests/suites.txt
+
+## test-counts: the tests each suite ran in the last `make test` (target/test.log), in the format
+## of tests/suites.txt
+test-counts:
+	@bash tests/check_suites.sh --list target/test.log
 
 ## bench: criterion benchmarks (ns per PG-step)
 bench:

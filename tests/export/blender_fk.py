@@ -12,11 +12,13 @@ Expected, in the file's axes divided by the scale: Z = sim x (minus the hip's x 
 Y = sim y, X = the constant lateral offset of the joint (left side +X).
 
 For BVH it also checks the leaf bones, which end at the file's end sites: the feet stay level
-and point forward, the hands point along the forearm (within 0.01 rad).
+and point forward, the hands point along the forearm (within 1e-6 rad).
 
 Writes RESULT.json ({"cases": [{name, frames, max_error_m, max_error_on_rows_m, worst, ...}]})
-and exits 1 if any error is 1 cm or more (0.1 mm at frames that fall on a trajectory row, where
-the reference needs no interpolation), or if a case cannot be imported.
+and exits 1 if any error is 0.25 mm or more (35 µm at frames that fall on a trajectory row, where
+the reference needs no interpolation), or if a case cannot be imported. The tolerances are about
+10x the worst measured (Blender 3.4, the paper walkers and three variants: 22 µm, 3.3 µm at
+rows, leaf bones 0 rad).
 """
 
 import builtins
@@ -49,12 +51,14 @@ try:
 except ImportError:  # then only the BVH cases can pass
     pass
 
-TOLERANCE_M = 0.01
+# About 10x the worst measured, 2.2e-5 m (fig13_uneven; the reference is interpolated linearly
+# between full-rate rows, the files store f32).
+TOLERANCE_M = 2.5e-4
 # At frames whose time is a trajectory row's, no interpolation of the reference is involved:
 # only the export and Blender's single-precision arithmetic.
-ROW_TOLERANCE_M = 1e-4
-# Direction of the BVH leaf bones (feet, hands), rad.
-LEAF_TOLERANCE_RAD = 0.01
+ROW_TOLERANCE_M = 3.5e-5
+# Direction of the BVH leaf bones (feet, hands), rad (measured 0).
+LEAF_TOLERANCE_RAD = 1e-6
 # Lateral offsets of the skeleton (crates/cpgwalk-export/src/skeleton.rs), metres.
 HIP_HALF_WIDTH = 0.09
 SHOULDER_HALF_WIDTH = 0.18

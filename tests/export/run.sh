@@ -2,10 +2,10 @@
 # `make test-export`: the exports of every walker scenario in scenarios/paper/ checked by the
 # tools that will read them.
 #   - Blender (Debian's 3.4, headless) imports each BVH and each .glb with its stock importers;
-#     world positions of hips, knees, toes and hands match the simulation within 1 cm at every
-#     frame (blender_fk.py).
-#   - The Khronos glTF validator (npm gltf-validator) reports zero errors for each .glb
-#     (validate.mjs).
+#     world positions of hips, knees, toes and hands match the simulation within 0.25 mm at
+#     every frame (blender_fk.py).
+#   - The Khronos glTF validator (npm gltf-validator) reports zero errors and zero warnings for
+#     each .glb (validate.mjs).
 # Besides the default export (30 fps, world-space root motion, metres) three variants are
 # checked: 120 fps in place in centimetres, 24 fps, and 60 fps in place.
 #
