@@ -5,7 +5,6 @@ from __future__ import annotations
 import signal
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -108,26 +107,56 @@ def test_sweep_frame() -> None:
     assert isinstance(df, pd.DataFrame) and len(df) == 2 and list(df["c"]) == [1.0, 1.2]
 
 
-def assert_ctrl_c_stops(work: str, within_s: float) -> None:
-    """Runs `work` (Python using cpgwalk) in a subprocess, sends SIGINT (Ctrl-C) 0.5 s in, and
-    checks it stops with KeyboardInterrupt within `within_s` seconds, not at its end."""
-    code = f"import cpgwalk\nprint('start', flush=True)\n{work}\nprint('finished', flush=True)\n"
-    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    assert p.stdout is not None and p.stdout.readline().strip() == "start"
-    time.sleep(0.5)
-    t0 = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    out, err = p.communicate(timeout=60)
-    assert "KeyboardInterrupt" in err and "finished" not in out, err
-    assert time.monotonic() - t0 < within_s
+# The child's preamble. A shell starts background jobs (`make test &`, nohup, cron) with SIGINT
+# ignored, and Python then keeps it ignored, so Ctrl-C would never raise KeyboardInterrupt:
+# restore Python's handler first. The progress callback is the handshake: it prints one line per
+# call (every 100 ms while the work runs), so the test knows the work is under way, and the last
+# line says how far it got.
+CHILD = """import signal, sys
+signal.signal(signal.SIGINT, signal.default_int_handler)
+import cpgwalk
+def progress(done, total):
+    print("progress", done, total, flush=True)
+"""
 
 
-def test_ctrl_c_stops_a_batch() -> None:
-    # A batch of 100 runs of 60 000 steps on one thread: stopped within a run or two.
+def assert_ctrl_c_stops(work: str, sigint_ignored: bool) -> None:
+    """Runs `work` (Python using cpgwalk and `progress`) in a subprocess, sends SIGINT (Ctrl-C)
+    once its progress callback has reported work under way, and checks that it stops with
+    KeyboardInterrupt before the work is done. No timing: a stop that did not happen shows as
+    "finished" (the work takes seconds); a hang as the 120 s guard."""
+    code = f"{CHILD}{work}\nprint('finished', flush=True)\n"
+    ignore = (lambda: signal.signal(signal.SIGINT, signal.SIG_IGN)) if sigint_ignored else None
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=ignore)
+    assert p.stdout is not None
+    try:
+        while True:
+            line = p.stdout.readline()
+            assert line.startswith("progress"), f"no work under way to interrupt: {line!r} {p.communicate(timeout=120)}"
+            _, done, total = line.split()
+            if 0 < int(done) < int(total):
+                break
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=120)
+    finally:
+        if p.poll() is None:
+            p.kill()
+    assert "KeyboardInterrupt" in err, err
+    assert "finished" not in out, out
+    last = [ln.split() for ln in out.splitlines() if ln.startswith("progress")]
+    if last:
+        assert int(last[-1][1]) < int(last[-1][2]), f"the work ran to its end: {last[-1]}"
+    assert p.returncode != 0
+
+
+@pytest.mark.parametrize("sigint_ignored", [False, True], ids=["foreground", "sigint-ignored"])
+def test_ctrl_c_stops_a_batch(sigint_ignored: bool) -> None:
+    # A batch of 100 runs of 60 000 steps on one thread.
     base = "cpgwalk.Scenario.walker(duration=60.0)"
-    assert_ctrl_c_stops(f"cpgwalk.batch([{base}.replace(c=1.0 + i / 1000) for i in range(100)], 1)", 5.0)
+    assert_ctrl_c_stops(f"cpgwalk.batch([{base}.replace(c=1.0 + i / 1000) for i in range(100)], 1, progress=progress)", sigint_ignored)
 
 
-def test_ctrl_c_stops_a_single_long_run() -> None:
+@pytest.mark.parametrize("sigint_ignored", [False, True], ids=["foreground", "sigint-ignored"])
+def test_ctrl_c_stops_a_single_long_run(sigint_ignored: bool) -> None:
     # One run of an hour of walking (3.6 M steps, seconds of work): stopped within the run.
-    assert_ctrl_c_stops("cpgwalk.run(cpgwalk.Scenario.walker(duration=3600.0, sample_rate=1.0))", 2.0)
+    assert_ctrl_c_stops("cpgwalk.run(cpgwalk.Scenario.walker(duration=3600.0, sample_rate=1.0), progress=progress)", sigint_ignored)
