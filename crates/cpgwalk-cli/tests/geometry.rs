@@ -147,7 +147,7 @@ fn check(scenario: &Path, csv: &Csv) -> Found {
         _ => (Vec::new(), Vec::new()),
     };
     let grounds = [Ground::new(&left), Ground::new(&right)];
-    let body = spec.walker.as_ref().and_then(|w| w.body.clone()).unwrap_or_default();
+    let body = spec.walker.as_ref().and_then(|w| w.body).unwrap_or_default();
     let thigh = body.thigh.unwrap_or(0.45);
     let shank = body.shank.unwrap_or(0.45);
     let lengths = [

@@ -4,6 +4,10 @@
 //! scenario is known to get there (compile's checks exist to prevent it), so these tests
 //! corrupt a compiled model through its public fields, after validation.
 
+// `RunError` has one variant today; the `let … else` keeps these tests compiling (and failing
+// clearly) if it gains others.
+#![allow(irrefutable_let_patterns)]
+
 use cpgwalk::walker_run::run_walker;
 use cpgwalk::{Compiled, RunError};
 
