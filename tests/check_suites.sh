@@ -51,8 +51,9 @@ RC=$2
 EXPECTED=$3
 problems=()
 
-# Return codes: every suite make test starts must be there, and 0.
-for suite in cargo viewer export python c; do
+# Return codes: every suite make test starts (SUITES, default the five of the Makefile) must be
+# there, and 0.
+for suite in ${SUITES:-cargo viewer export python c}; do
   code=$(awk -v s="$suite" '$1 == s { c = $2 } END { print c }' "$RC" 2>/dev/null || true)
   if [ -z "$code" ]; then
     problems+=("$suite: did not run (no return code)")

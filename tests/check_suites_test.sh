@@ -23,7 +23,7 @@ fails=0
 expect() { # WANT(0|1) NAME LOG RC [ENV...]
   local want=$1 name=$2 log=$3 rc=$4; shift 4
   local got=0
-  env "$@" bash ./check_suites.sh "$log" "$rc" "$tmp/expected" > "$tmp/out" 2>&1 || got=1
+  env SUITES="cargo viewer export python" "$@" bash ./check_suites.sh "$log" "$rc" "$tmp/expected" > "$tmp/out" 2>&1 || got=1
   if [ "$got" != "$want" ]; then
     echo "check_suites_test: $name: exit $got, expected $want"; cat "$tmp/out"; fails=$((fails + 1))
   fi
