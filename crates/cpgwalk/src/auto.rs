@@ -17,9 +17,13 @@
 //! - `b` of each hip is lowered toward `b_high` for the foot whose footing is higher than the
 //!   other's by more than `side_min`;
 //! - every value moves toward its target with time constant `tau`, so changes are smooth.
+//!
+//! Pure: [`targets`] reads the ground, [`toward`] returns the next [`Setting`]; the walker
+//! writes it into its PGs.
 
 use crate::params::Param;
-use crate::walker::{WalkerModel, WalkerState, LH, RH};
+use crate::terrain::Terrain;
+use crate::vec2::Vec2;
 
 /// Parameters of the terrain-adaptive controller.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -84,15 +88,15 @@ pub struct AutoState {
     pub target: [f64; 4],
 }
 
-/// Targets for the ground ahead of the walker.
-fn targets(m: &WalkerModel, s: &WalkerState, p: &AutoParams) -> AutoState {
-    let x0 = s.stance_toe.x;
+/// Targets for the ground ahead of a stance toe at `stance_toe`.
+pub(crate) fn targets(terrain: &Terrain, stance_toe: Vec2, p: &AutoParams) -> AutoState {
+    let x0 = stance_toe.x;
     let x1 = x0 + p.lookahead;
     let mut grade_sum = 0.0;
     let mut stairs = false;
     let mut side = [0.0; 2];
     for foot in 0..2 {
-        let c = m.terrain.course(foot);
+        let c = terrain.course(foot);
         grade_sum += (c.height(x1) - c.height(x0)) / p.lookahead;
         stairs |= c.faces_in(x0 - 0.2, x1).any(|(_, lo, hi, _)| hi - lo >= p.face_min);
         side[foot] = c.height(0.5 * (x0 + x1));
@@ -117,28 +121,26 @@ fn targets(m: &WalkerModel, s: &WalkerState, p: &AutoParams) -> AutoState {
     AutoState { grade, stairs, target: [c.clamp(lo, hi), k, b[0], b[1]] }
 }
 
-/// Sets the parameters to their targets at once (cold start).
-pub(crate) fn init(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams) {
-    s.auto = targets(m, s, p);
-    apply(s, 1.0);
+/// The parameters the controller sets: `c` of each PG (network order), `k` and `b` of each
+/// hip (left, right).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Setting {
+    /// `c` of each PG.
+    pub c: [f64; 4],
+    /// `k` of each hip, N·m/rad.
+    pub hip_k: [f64; 2],
+    /// `b` of each hip, N·m·s/rad.
+    pub hip_b: [f64; 2],
 }
 
-/// Moves the parameters toward the current targets.
-pub(crate) fn update(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams) {
-    s.auto = targets(m, s, p);
-    let a = (m.net.dt / p.tau).min(1.0);
-    apply(s, a);
+/// Fraction of the way to the targets covered in one step of `dt` (1 = at once).
+pub(crate) fn rate(p: &AutoParams, dt: f64) -> f64 {
+    (dt / p.tau).min(1.0)
 }
 
-fn apply(s: &mut WalkerState, a: f64) {
-    let [c, k, b_l, b_r] = s.auto.target;
-    for pg in 0..4 {
-        let cur = s.net.params[pg];
-        let mv = |from: f64, to: f64| from + a * (to - from);
-        s.net.write_param(pg, Param::C, mv(cur.pg.c, c));
-        if pg == LH || pg == RH {
-            s.net.write_param(pg, Param::K, mv(cur.joint.k, k));
-            s.net.write_param(pg, Param::Damping, mv(cur.joint.b, if pg == LH { b_l } else { b_r }));
-        }
-    }
+/// The setting a fraction `a` of the way from `now` toward the targets of `s`.
+pub(crate) fn toward(s: &AutoState, now: &Setting, a: f64) -> Setting {
+    let [c, k, b_l, b_r] = s.target;
+    let mv = |from: f64, to: f64| from + a * (to - from);
+    Setting { c: now.c.map(|v| mv(v, c)), hip_k: now.hip_k.map(|v| mv(v, k)), hip_b: [mv(now.hip_b[0], b_l), mv(now.hip_b[1], b_r)] }
 }

@@ -6,6 +6,10 @@
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
+// The `init` table lives below both this file's tables and the walker's (`walker_spec.rs`),
+// which use it, so neither imports the other back.
+pub use crate::init_spec::InitSpec;
+
 /// A whole scenario file.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -78,31 +82,6 @@ pub struct JointSpec {
     pub k: Option<f64>,
     /// Damping, N·m·s/rad. Default 1.0.
     pub b: Option<f64>,
-}
-
-/// The `init = { ... }` table.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct InitSpec {
-    /// Firing rate of neuron 1.
-    pub x1: Option<f64>,
-    /// Firing rate of neuron 2.
-    pub x2: Option<f64>,
-    /// Adaptation of neuron 1.
-    pub v1: Option<f64>,
-    /// Adaptation of neuron 2.
-    pub v2: Option<f64>,
-    /// Joint angle, rad.
-    pub theta: Option<f64>,
-    /// Joint angular velocity, rad/s.
-    pub omega: Option<f64>,
-}
-
-impl InitSpec {
-    /// The values in state order (see `oscillator::VAR_NAMES`).
-    pub fn values(&self) -> [Option<f64>; 6] {
-        [self.x1, self.x2, self.v1, self.v2, self.theta, self.omega]
-    }
 }
 
 /// One `[[coupling]]` table: neuron i of `to` receives `+ w · y_i` of `from`.

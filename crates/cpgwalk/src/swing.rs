@@ -1,10 +1,11 @@
 //! The swing leg against the ground: clearance checks (toe, risers, shank, a riser looming
 //! ahead), two-link inverse kinematics, and the knee reflex that lifts or blocks the foot.
+//!
+//! Pure: the reflex returns a [`Lift`]; the walker applies it.
 
 use crate::body::BodyParams;
 use crate::terrain::Course;
 use crate::vec2::Vec2;
-use crate::walker::{WalkerModel, WalkerState};
 
 /// Checks the swing leg at (`phi`, `kappa`) from `hip`, its toe having been at `prev_toe` a
 /// step before: whether it is clear (the toe at least `margin` above the ground, not run into
@@ -75,18 +76,69 @@ pub(crate) fn leg_ik(body: &BodyParams, d: Vec2) -> Option<(f64, f64)> {
     Some((beta + libm::atan2(d.x, -d.y), kappa))
 }
 
-/// The knee reflex: the least extra knee flexion that clears the ground (a coarse scan, then
-/// bisection). If even full flexion does not, a knee extension that does (a coarse scan; over
-/// a drop, straightening swings the shank off the nosing). Failing both, the leg is blocked:
-/// its toe stays where it was (two-link IK from the new hip position), and the blocked hip angle is fed back to its
-/// PG. What cannot be avoided even so is reported as penetration, never hidden. Returns
-/// whether the reflex cleared the ground.
-pub(crate) fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, phi: f64, prev_phi: f64, prev_toe: Vec2, horizon: f64) -> bool {
-    let (body, gait) = (&m.body, &m.gait);
-    let course = m.terrain.course(sw);
-    let k0 = s.angles.knee[sw];
-    let hip = s.hip;
-    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, gait.clearance, horizon).clear;
+/// The swing leg this step, as its PG and the knee rule (and the stairs) put it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SwingLeg {
+    /// Hip position, m.
+    pub hip: Vec2,
+    /// Hip angle, rad.
+    pub phi: f64,
+    /// Knee flexion, rad.
+    pub kappa: f64,
+    /// Hip angle a step before, rad.
+    pub prev_phi: f64,
+    /// Where the toe was a step before, m.
+    pub prev_toe: Vec2,
+    /// Risers beyond this x do not loom (see [`check_swing`]), m.
+    pub horizon: f64,
+}
+
+/// What the knee reflex does to the swing leg.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Lift {
+    /// Flexing the knee to this angle (rad) clears the ground; the knee may not be moving
+    /// back down (its velocity becomes ≥ 0).
+    Flexed(f64),
+    /// Extending the knee to this angle (rad) clears the ground (over a drop); its velocity
+    /// becomes ≤ 0.
+    Extended(f64),
+    /// Nothing clears: the toe stays where it was, with this hip angle and knee flexion
+    /// (rad; the knee stops, and the hip angle is fed back to its PG); `penetration` is what
+    /// even so is in the ground, m.
+    Blocked { hip: f64, knee: f64, penetration: f64 },
+}
+
+impl Lift {
+    /// Whether the reflex cleared the ground.
+    pub(crate) fn cleared(&self) -> bool {
+        !matches!(self, Lift::Blocked { .. })
+    }
+}
+
+/// The knee reflex: the least extra knee flexion that clears the ground by `clearance` (a
+/// coarse scan, then bisection). If even full flexion does not, a knee extension that does (a
+/// coarse scan; over a drop, straightening swings the shank off the nosing). Failing both,
+/// the leg is blocked: its toe stays where it was (two-link IK from the new hip position).
+/// What cannot be avoided even so is reported as penetration, never hidden.
+pub(crate) fn lift(body: &BodyParams, course: &Course, clearance: f64, leg: &SwingLeg) -> Lift {
+    let SwingLeg { hip, phi, kappa: k0, prev_phi, prev_toe, horizon } = *leg;
+    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, clearance, horizon).clear;
+    if let Some(k) = least_flexion(body, k0, ok) {
+        return Lift::Flexed(k);
+    }
+    // Over a drop, straightening the knee swings the shank forward, off the nosing.
+    for i in 1..=12 {
+        let k = k0 * (1.0 - i as f64 / 12.0);
+        if ok(k) {
+            return Lift::Extended(k);
+        }
+    }
+    blocked(body, course, hip, prev_phi, k0, prev_toe)
+}
+
+/// The least knee flexion from `k0` up to the knee's range that is `ok`: a coarse scan, then
+/// bisection toward the flexion before the first one found.
+fn least_flexion(body: &BodyParams, k0: f64, ok: impl Fn(f64) -> bool) -> Option<f64> {
     let steps = 24;
     let mut lo = k0;
     for i in 1..=steps {
@@ -101,22 +153,16 @@ pub(crate) fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, ph
                     lo = mid;
                 }
             }
-            s.angles.knee[sw] = hi;
-            s.knee_vel[sw] = s.knee_vel[sw].max(0.0);
-            return true;
+            return Some(hi);
         }
         lo = k;
     }
-    // Over a drop, straightening the knee swings the shank forward, off the nosing.
-    for i in 1..=12 {
-        let k = k0 * (1.0 - i as f64 / 12.0);
-        if ok(k) {
-            s.angles.knee[sw] = k;
-            s.knee_vel[sw] = s.knee_vel[sw].min(0.0);
-            return true;
-        }
-    }
-    // Blocked: the toe stays where it was.
+    None
+}
+
+/// A blocked swing leg: the toe stays at `prev_toe` (two-link IK from `hip`), the hip angle
+/// within its range.
+fn blocked(body: &BodyParams, course: &Course, hip: Vec2, prev_phi: f64, k0: f64, prev_toe: Vec2) -> Lift {
     let reach = (prev_toe - hip).length();
     let (phi_b, k_b) = match leg_ik(body, prev_toe - hip) {
         Some((p, k)) if k <= body.knee_max => (p, k),
@@ -125,11 +171,6 @@ pub(crate) fn lift_swing_leg(m: &WalkerModel, s: &mut WalkerState, sw: usize, ph
         _ => (prev_phi, k0),
     };
     let phi_b = phi_b.clamp(body.hip_range.0, body.hip_range.1);
-    s.angles.hip[sw] = phi_b;
-    s.angles.knee[sw] = k_b;
-    s.knee_vel[sw] = 0.0;
-    crate::walker::impose_hip(s, sw, phi_b);
     let toe = hip + body.leg(phi_b, k_b);
-    s.events.penetration = (course.height(toe.x) - toe.y).max(0.0);
-    false
+    Lift::Blocked { hip: phi_b, knee: k_b, penetration: (course.height(toe.x) - toe.y).max(0.0) }
 }

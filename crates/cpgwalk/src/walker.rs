@@ -5,22 +5,24 @@
 //! pinned; the swing leg follows its PG, with a knee reflex that keeps it out of the ground;
 //! a valid touchdown swaps the legs.
 //!
-//! **No backward sliding.** The hip never moves backward. While the stance leg's PG would
-//! flex it forward (after an early touchdown on a slope, stairs or uneven ground), the stance
-//! hip angle is instead solved by inverse kinematics so that the hip holds its place, and that
-//! ground-constrained angle is written back into the hip PG's joint state: the joint angle
-//! fed back to the PG as `f` is the one the ground allows, so the terrain acts on the
-//! oscillator (paper §2-3) and its rhythm yields instead of the body sliding back.
+//! `step` is a sequence of named phases over pure modules: `stance.rs` (the stance leg: no
+//! backward sliding, the wait on stairs up), `swing.rs` (clearance checks and the knee reflex,
+//! returning a `Lift`), `stairs.rs` (the swing toe onto the next tread), `auto.rs` (the
+//! terrain-adaptive controller, returning a `Setting`). They return what to do; this module
+//! applies it — including feeding every ground-constrained hip angle back to its PG as the
+//! joint angle (paper §2-3), so the terrain acts on the oscillators.
 
-use crate::auto::{self, AutoParams, AutoState};
+use crate::auto::{self, AutoParams, AutoState, Setting};
 use crate::body::{Angles, BodyParams, Pose};
 use crate::gait::{GaitParams, WindowMax};
 use crate::model::Model;
 use crate::oscillator::{OMEGA, THETA};
+use crate::params::Param;
+use crate::stairs::{step_up_ahead, stop_over_lower_tread, swing_onto, StepUp};
+use crate::stance::{self, StanceLeg};
 use crate::state::State;
+use crate::swing::{self, check_swing, Lift, Swing, SwingLeg, LANDING_TOLERANCE, STEP_DOWN_MIN};
 use crate::terrain::Terrain;
-use crate::stairs::{step_up_ahead, stop_over_lower_tread, swing_onto};
-use crate::swing::{check_swing, lift_swing_leg, Swing, LANDING_TOLERANCE, STEP_DOWN_MIN};
 use crate::vec2::Vec2;
 
 /// PG indices in the walker network.
@@ -155,22 +157,9 @@ impl WalkerState {
         self.stance = m.first_stance;
         self.stance_toe = Vec2::new(0.0, m.terrain.course(self.stance).height(0.0));
         if let Control::Auto(p) = m.control {
-            auto::init(m, self, &p);
+            follow_auto(m, self, &p, 1.0);
         }
-        let dt = m.net.dt;
-        let pre = (m.gait.preroll / dt).round() as u64;
-        let extra = (1.0 / dt).round() as u64;
-        let st = self.stance;
-        let mut prev_phi = f64::INFINITY;
-        for i in 0..pre + extra {
-            crate::integrator::free_step(&m.net, &mut self.net);
-            update_offsets(m, self);
-            let phi = hip_angle(self, st);
-            if i >= pre && prev_phi > 0.0 && phi <= 0.0 {
-                break;
-            }
-            prev_phi = phi;
-        }
+        preroll(m, self);
         self.angles = Angles::default();
         enforce_hip_limits(m, self);
         for leg in 0..2 {
@@ -178,25 +167,11 @@ impl WalkerState {
             self.angles.knee[leg] = knee_rule(m, self, leg, 0.0);
         }
         set_arms(m, self);
+        let st = self.stance;
         self.hip = self.stance_toe - m.body.leg(self.angles.hip[st], self.angles.knee[st]);
-        // A swing leg that starts in the ground (extreme parameters put it far back) is moved
-        // toward the stance leg — whose toe is on the ground — until it is clear, and its PG
-        // feels the moved angle.
-        let sw = 1 - st;
-        let (phi0, k0) = (self.angles.hip[sw], self.angles.knee[sw]);
-        let (phi1, k1) = (self.angles.hip[st], self.angles.knee[st]);
         self.depth = legs_depth(m, self.hip, &self.angles);
         if self.depth > 0.0 {
-            for i in 1..=START_TRIES {
-                let u = i as f64 / START_TRIES as f64;
-                self.angles.hip[sw] = phi0 + u * (phi1 - phi0);
-                self.angles.knee[sw] = k0 + u * (k1 - k0);
-                self.depth = legs_depth(m, self.hip, &self.angles);
-                if self.depth <= 0.0 {
-                    break;
-                }
-            }
-            impose_hip(self, sw, self.angles.hip[sw]);
+            lift_start_swing_leg(m, self);
         }
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
@@ -264,7 +239,7 @@ fn knee_rule(m: &WalkerModel, s: &WalkerState, leg: usize, extra: f64) -> f64 {
 
 /// A hip angle the ground, a joint limit or a rule imposes becomes the hip joint's angle in
 /// its PG, which feels it through its feedback like any other constraint (paper §2-3).
-pub(crate) fn impose_hip(s: &mut WalkerState, leg: usize, phi: f64) {
+fn impose_hip(s: &mut WalkerState, leg: usize, phi: f64) {
     s.net.y[leg][THETA] = phi - s.offset[leg];
 }
 
@@ -294,177 +269,269 @@ fn legs_depth(m: &WalkerModel, hip: Vec2, a: &Angles) -> f64 {
     depth
 }
 
+/// The network run freely for `gait.preroll` seconds, then on to the next mid-stance of the
+/// first stance leg (its hip angle crossing zero going back), at most one more second.
+fn preroll(m: &WalkerModel, s: &mut WalkerState) {
+    let dt = m.net.dt;
+    let pre = (m.gait.preroll / dt).round() as u64;
+    let extra = (1.0 / dt).round() as u64;
+    let st = s.stance;
+    let mut prev_phi = f64::INFINITY;
+    for i in 0..pre + extra {
+        crate::integrator::free_step(&m.net, &mut s.net);
+        update_offsets(m, s);
+        let phi = hip_angle(s, st);
+        if i >= pre && prev_phi > 0.0 && phi <= 0.0 {
+            break;
+        }
+        prev_phi = phi;
+    }
+}
+
+/// A swing leg that starts in the ground (extreme parameters put it far back) is moved
+/// toward the stance leg — whose toe is on the ground — until it is clear, and its PG feels
+/// the moved angle.
+fn lift_start_swing_leg(m: &WalkerModel, s: &mut WalkerState) {
+    let (st, sw) = (s.stance, s.swing());
+    let (phi0, k0) = (s.angles.hip[sw], s.angles.knee[sw]);
+    let (phi1, k1) = (s.angles.hip[st], s.angles.knee[st]);
+    for i in 1..=START_TRIES {
+        let u = i as f64 / START_TRIES as f64;
+        s.angles.hip[sw] = phi0 + u * (phi1 - phi0);
+        s.angles.knee[sw] = k0 + u * (k1 - k0);
+        s.depth = legs_depth(m, s.hip, &s.angles);
+        if s.depth <= 0.0 {
+            break;
+        }
+    }
+    impose_hip(s, sw, s.angles.hip[sw]);
+}
+
+/// The terrain-adaptive controller: its targets for the ground ahead, and the PG parameters
+/// moved a fraction `a` of the way toward them.
+fn follow_auto(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams, a: f64) {
+    s.auto = auto::targets(&m.terrain, s.stance_toe, p);
+    let cur = |pg: usize| s.net.params[pg];
+    let now = Setting { c: [0, 1, 2, 3].map(|pg| cur(pg).pg.c), hip_k: [LH, RH].map(|pg| cur(pg).joint.k), hip_b: [LH, RH].map(|pg| cur(pg).joint.b) };
+    let next = auto::toward(&s.auto, &now, a);
+    for pg in 0..4 {
+        s.net.write_param(pg, Param::C, next.c[pg]);
+        if pg == LH || pg == RH {
+            s.net.write_param(pg, Param::K, next.hip_k[pg - LH]);
+            s.net.write_param(pg, Param::Damping, next.hip_b[pg - LH]);
+        }
+    }
+}
+
+/// The body at the end of the last step, before this one moves it.
+struct Before {
+    /// Where the swing toe was (for the face-crossing test), m.
+    toe: Vec2,
+    hip: Vec2,
+    angles: Angles,
+    depth: f64,
+}
+
 /// Advances the walker by one time step. Never allocates, never fails: a non-finite state
 /// sets `body_fault` (or the network's fault) and further calls do nothing.
+///
+/// The phases, in order: the automatic controller; the PG network; the hip offsets and the
+/// hip range; the knees (with the stance knee's yield when stepping down); the stance leg
+/// (toe pinned, no backward travel, the wait on stairs up); the swing leg (stairs, knee
+/// reflex, touchdown); the last-resort ground stop; the arms; the finiteness check.
 pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     if s.faulted() {
         return;
     }
-    let dt = m.net.dt;
-    let (body, gait) = (&m.body, &m.gait);
     s.events = StepEvents::default();
     if let Control::Auto(p) = m.control {
-        auto::update(m, s, &p);
+        follow_auto(m, s, &p, auto::rate(&p, m.net.dt));
     }
-    // Where the swing toe was at the end of the last step (for the face-crossing test).
-    let prev_toe = s.hip + body.leg(s.angles.hip[s.swing()], s.angles.knee[s.swing()]);
-    let (prev_hip, prev_angles, prev_depth) = (s.hip, s.angles, s.depth);
+    let sw = s.swing();
+    let before = Before { toe: s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]), hip: s.hip, angles: s.angles, depth: s.depth };
     crate::integrator::step(&m.net, &mut s.net);
     if s.net.fault.is_some() {
         return;
     }
-    s.swing_time += dt;
-    let (st, sw) = (s.stance, s.swing());
-
+    s.swing_time += m.net.dt;
     update_offsets(m, s);
     enforce_hip_limits(m, s);
-
-    // Stepping down: when the swing foot is in front over ground lower than the stance foot
-    // and still above it, the stance knee yields in proportion to the gap, lowering the body
-    // until the foot can reach (the knee rule alone keeps the stance leg straight, and the
-    // foot would hover over a lower step for ever).
-    let lower = {
-        let toe = prev_toe;
-        let below = m.terrain.course(sw).height(toe.x);
-        let front = toe.x > s.stance_toe.x && s.angles.hip[sw] > s.angles.hip[st] && s.swing_time >= gait.min_swing;
-        if front && below < s.stance_toe.y - STEP_DOWN_MIN {
-            gait.step_down_gain * (toe.y - below).max(0.0)
-        } else {
-            0.0
-        }
-    };
-    // Knees: the knee rule through a stiff PD, clamped to the flexion range.
-    for leg in 0..2 {
-        let extra = if leg == st { lower } else { 0.0 };
-        let target = knee_rule(m, s, leg, extra);
-        let k = &mut s.angles.knee[leg];
-        let v = &mut s.knee_vel[leg];
-        *v += dt * (gait.knee_kp * (target - *k) - gait.knee_kd * *v);
-        *k += dt * *v;
-        if *k < 0.0 || *k > body.knee_max {
-            *k = k.clamp(0.0, body.knee_max);
-            *v = 0.0;
-        }
-    }
-
-    // Stance leg: toe pinned; the hip may not move backward.
-    let prev_phi = s.angles.hip[st];
-    let phi_pg = hip_angle(s, st);
-    let mut phi = phi_pg;
-    let mut hip = s.stance_toe - body.leg(phi, s.angles.knee[st]);
-    if hip.x < s.hip.x {
-        s.events.held = true;
-        let d = s.stance_toe.x - s.hip.x;
-        let mut kappa = s.angles.knee[st];
-        if body.chord(kappa) < d.abs() {
-            // The flexed knee cannot reach back to the held hip: straighten it just enough.
-            kappa = body.knee_for_chord(d.abs());
-            s.angles.knee[st] = kappa;
-            s.knee_vel[st] = 0.0;
-        }
-        // (The held angle may stray a fraction of a degree past the hip range: holding the body
-        // wins over the range, or clamping would let the hip slide back.)
-        phi = body.hip_angle_for(d, kappa, phi_pg).unwrap_or(prev_phi);
-        hip = s.stance_toe - body.leg(phi, kappa);
-        // The ground-constrained angle is the hip joint's angle: feed it back to the PG. Only
-        // the angle is constrained; the joint keeps its own velocity (writing the constrained
-        // rate, or zero, instead injects velocity jumps that tear the hips out of anti-phase:
-        // measured, it turns a regular uphill gait into an irregular one).
-        impose_hip(s, st, phi);
-    }
-    // Stairs up: the body waits over the stance foot (at most `stair_lean` ahead of it) until
-    // the swing foot is up, so the hip stays high enough to put that foot on the next tread;
-    // the held angle is fed back to the stance hip's PG.
-    let course = m.terrain.course(sw);
-    let up = step_up_ahead(course, s.stance_toe);
-    let lean = gait.stair_lean;
-    if hip.x > s.stance_toe.x + lean && up.is_some() {
-        let kappa = s.angles.knee[st];
-        if let Some(p) = body.hip_angle_for(s.stance_toe.x - (s.stance_toe.x + lean).max(s.hip.x), kappa, phi) {
-            phi = p;
-            hip = s.stance_toe - body.leg(phi, kappa);
-            impose_hip(s, st, phi);
-        }
-    }
-    s.angles.hip[st] = phi;
-    s.hip = hip;
-
-    // Swing leg: follows its PG; the knee reflex keeps it clear of the ground. On stairs
-    // (`stairs.rs`) the toe lands on the next tread: going down the swing hip stops where the
-    // toe reaches that tread's far end; going up the toe follows a path over the riser.
-    let prev_sw_phi = s.angles.hip[sw];
-    let mut phi_sw = hip_angle(s, sw);
-    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip, phi_sw, s.angles.knee[sw]) {
-        phi_sw = phi;
-        impose_hip(s, sw, phi);
-    }
+    let lower = step_down_yield(m, s, before.toe);
+    drive_knees(m, s, lower);
+    let up = step_up_ahead(m.terrain.course(sw), s.stance_toe);
+    place_stance_leg(m, s, up.as_ref());
+    let phi_sw = drive_swing_leg(m, s, up.as_ref());
     let horizon = up.map_or(f64::INFINITY, |u| u.x + 1e-9);
-    if let Some(up) = up {
-        if let Some((phi, kappa)) = swing_onto(body, course, &up, s.hip, phi_sw, s.angles.knee[sw]) {
-            phi_sw = phi;
-            s.angles.knee[sw] = kappa;
-            s.knee_vel[sw] = 0.0;
-            impose_hip(s, sw, phi);
-        }
+    if let Some(toe) = settle_swing_leg(m, s, phi_sw, before.toe, horizon) {
+        touch_down(m, s, toe);
     }
-    let Swing { clear, hit, touching, mut toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon);
-    s.angles.hip[sw] = phi_sw;
-    // A foot lands only in front: ahead of the stance toe, and with its leg swung past the
-    // stance leg (otherwise a toe grazing rising ground early in the swing would shuffle).
-    let in_front = |s: &WalkerState, toe: Vec2| toe.x >= s.stance_toe.x + gait.touchdown_ahead && s.angles.hip[sw] > s.angles.hip[st];
-    let ahead = in_front(s, toe);
-    let mut land = touching && !hit && ahead && s.swing_time >= gait.min_swing;
-    if !clear && !land {
-        s.events.reflex = true;
-        // A riser contact: the PG-driven leg would run into a riser (what the reflex or a block
-        // then does keeps it out; it is never drawn through).
-        s.events.riser_contact = hit;
-        let descending = toe.y < prev_toe.y;
-        let lifted = lift_swing_leg(m, s, sw, phi_sw, prev_sw_phi, prev_toe, horizon);
-        // A descending foot pressed into the ground ahead that no knee flexion can lift lands
-        // (after half the minimum swing time): the ground decides. Only a foot that is really
-        // on the ground lands (a blocked foot may be held in the air, against a riser).
-        let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
-        let on_ground = (held_toe.y - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
-        toe = held_toe;
-        let held_ahead = in_front(s, held_toe);
-        land = !lifted && !hit && held_ahead && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
-    }
-    if land {
-        // Touchdown: pin the toe on the ground where it landed; the legs swap.
-        let at = Vec2::new(toe.x, course.height(toe.x));
-        // The toe is within one step's travel of the ground: move the body by that sliver
-        // so the new stance toe sits exactly on it (a landing toe below the ground is still
-        // reported as this step's penetration).
-        s.events.penetration = s.events.penetration.max(at.y - toe.y);
-        s.hip = s.hip + (at - toe);
-        s.events.touchdown = Some(Touchdown { t: s.t(m), foot: sw, at });
-        s.stance = sw;
-        s.stance_toe = at;
-        s.swing_time = 0.0;
-    }
-
-    // Last resort: a body that was clear of the ground and would now go into it (beyond a
-    // millimetre) stops where it was this step — the legs keep their angles, fed back to the
-    // hip PGs, and the rhythm goes on against them. A stall is reported; a leg drawn through
-    // a step is not allowed.
-    s.depth = legs_depth(m, s.hip, &s.angles);
-    if s.events.touchdown.is_none() && s.depth > DEPTH_TOLERANCE && prev_depth <= DEPTH_TOLERANCE {
-        s.hip = prev_hip;
-        s.angles = prev_angles;
-        s.knee_vel = [0.0; 2];
-        for leg in 0..2 {
-            impose_hip(s, leg, s.angles.hip[leg]);
-        }
-        s.events.held = true;
-        s.depth = prev_depth;
-    }
-
+    stop_at_ground(m, s, &before);
     set_arms(m, s);
-
     let finite = s.hip.x.is_finite() && s.hip.y.is_finite() && s.angles.knee.iter().chain(&s.angles.hip).all(|a| a.is_finite());
     if !finite {
         s.body_fault = true;
     }
 }
 
+/// Stepping down: when the swing foot (its toe at `toe` a step before) is in front over
+/// ground lower than the stance foot and still above it, the stance knee yields in proportion
+/// to the gap, lowering the body until the foot can reach (the knee rule alone keeps the
+/// stance leg straight, and the foot would hover over a lower step for ever). The extra
+/// stance knee flexion, rad.
+fn step_down_yield(m: &WalkerModel, s: &WalkerState, toe: Vec2) -> f64 {
+    let (st, sw) = (s.stance, s.swing());
+    let below = m.terrain.course(sw).height(toe.x);
+    let front = toe.x > s.stance_toe.x && s.angles.hip[sw] > s.angles.hip[st] && s.swing_time >= m.gait.min_swing;
+    if front && below < s.stance_toe.y - STEP_DOWN_MIN {
+        m.gait.step_down_gain * (toe.y - below).max(0.0)
+    } else {
+        0.0
+    }
+}
+
+/// Knees: the knee rule (plus `lower` on the stance knee) through a stiff PD, clamped to the
+/// flexion range.
+fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
+    let (dt, gait) = (m.net.dt, &m.gait);
+    for leg in 0..2 {
+        let extra = if leg == s.stance { lower } else { 0.0 };
+        let target = knee_rule(m, s, leg, extra);
+        let k = &mut s.angles.knee[leg];
+        let v = &mut s.knee_vel[leg];
+        *v += dt * (gait.knee_kp * (target - *k) - gait.knee_kd * *v);
+        *k += dt * *v;
+        if *k < 0.0 || *k > m.body.knee_max {
+            *k = k.clamp(0.0, m.body.knee_max);
+            *v = 0.0;
+        }
+    }
+}
+
+/// Stance leg: toe pinned, the hip where [`stance::place`] puts it; a constrained hip angle
+/// is fed back to the stance hip's PG.
+fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
+    let st = s.stance;
+    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st] };
+    let out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+    if out.straightened {
+        s.angles.knee[st] = out.kappa;
+        s.knee_vel[st] = 0.0;
+    }
+    if out.imposed {
+        impose_hip(s, st, out.phi);
+    }
+    s.events.held |= out.held;
+    s.angles.hip[st] = out.phi;
+    s.hip = out.hip;
+}
+
+/// Swing leg: follows its PG. On stairs (`stairs.rs`) the toe lands on the next tread: going
+/// down the swing hip stops where the toe reaches that tread's far end; going up the toe
+/// follows a path over the riser. Constrained angles are fed back to the swing hip's PG.
+/// Returns the swing hip angle.
+fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) -> f64 {
+    let (body, sw) = (&m.body, s.swing());
+    let course = m.terrain.course(sw);
+    let mut phi_sw = hip_angle(s, sw);
+    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip, phi_sw, s.angles.knee[sw]) {
+        phi_sw = phi;
+        impose_hip(s, sw, phi);
+    }
+    if let Some((phi, kappa)) = up.and_then(|up| swing_onto(body, course, up, s.hip, phi_sw, s.angles.knee[sw])) {
+        phi_sw = phi;
+        s.angles.knee[sw] = kappa;
+        s.knee_vel[sw] = 0.0;
+        impose_hip(s, sw, phi);
+    }
+    phi_sw
+}
+
+/// The swing leg at hip angle `phi_sw` against the ground (its toe at `prev_toe` a step
+/// before): the knee reflex keeps it clear, and where it lands, if it does this step.
+fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64, prev_toe: Vec2, horizon: f64) -> Option<Vec2> {
+    let (body, gait, sw) = (&m.body, &m.gait, s.swing());
+    let course = m.terrain.course(sw);
+    let prev_phi = s.angles.hip[sw];
+    let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon);
+    s.angles.hip[sw] = phi_sw;
+    let land = touching && !hit && in_front(m, s, toe) && s.swing_time >= gait.min_swing;
+    if clear || land {
+        return land.then_some(toe);
+    }
+    s.events.reflex = true;
+    // A riser contact: the PG-driven leg would run into a riser (what the reflex or a block
+    // then does keeps it out; it is never drawn through).
+    s.events.riser_contact = hit;
+    let descending = toe.y < prev_toe.y;
+    let leg = SwingLeg { hip: s.hip, phi: phi_sw, kappa: s.angles.knee[sw], prev_phi, prev_toe, horizon };
+    let lift = swing::lift(body, course, gait.clearance, &leg);
+    apply_lift(s, lift);
+    // A descending foot pressed into the ground ahead that no knee flexion can lift lands
+    // (after half the minimum swing time): the ground decides. Only a foot that is really
+    // on the ground lands (a blocked foot may be held in the air, against a riser).
+    let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
+    let on_ground = (held_toe.y - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
+    let land = !lift.cleared() && !hit && in_front(m, s, held_toe) && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
+    land.then_some(held_toe)
+}
+
+/// A foot lands only in front: ahead of the stance toe, and with its leg swung past the
+/// stance leg (otherwise a toe grazing rising ground early in the swing would shuffle).
+fn in_front(m: &WalkerModel, s: &WalkerState, toe: Vec2) -> bool {
+    toe.x >= s.stance_toe.x + m.gait.touchdown_ahead && s.angles.hip[s.swing()] > s.angles.hip[s.stance]
+}
+
+/// Applies the knee reflex's [`Lift`] to the swing leg.
+fn apply_lift(s: &mut WalkerState, lift: Lift) {
+    let sw = s.swing();
+    match lift {
+        Lift::Flexed(k) => {
+            s.angles.knee[sw] = k;
+            s.knee_vel[sw] = s.knee_vel[sw].max(0.0);
+        }
+        Lift::Extended(k) => {
+            s.angles.knee[sw] = k;
+            s.knee_vel[sw] = s.knee_vel[sw].min(0.0);
+        }
+        Lift::Blocked { hip, knee, penetration } => {
+            s.angles.hip[sw] = hip;
+            s.angles.knee[sw] = knee;
+            s.knee_vel[sw] = 0.0;
+            impose_hip(s, sw, hip);
+            s.events.penetration = penetration;
+        }
+    }
+}
+
+/// Touchdown: the swing toe (within one step's travel of the ground at `toe`) is pinned on
+/// the ground there and the legs swap; the body moves by that sliver so the new stance toe
+/// sits exactly on it (a landing toe below the ground is still reported as this step's
+/// penetration).
+fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
+    let sw = s.swing();
+    let at = Vec2::new(toe.x, m.terrain.course(sw).height(toe.x));
+    s.events.penetration = s.events.penetration.max(at.y - toe.y);
+    s.hip = s.hip + (at - toe);
+    s.events.touchdown = Some(Touchdown { t: s.t(m), foot: sw, at });
+    s.stance = sw;
+    s.stance_toe = at;
+    s.swing_time = 0.0;
+}
+
+/// Last resort: a body that was clear of the ground and would now go into it (beyond a
+/// millimetre) stops where it was this step — the legs keep their angles, fed back to the
+/// hip PGs, and the rhythm goes on against them. A stall is reported; a leg drawn through a
+/// step is not allowed.
+fn stop_at_ground(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
+    s.depth = legs_depth(m, s.hip, &s.angles);
+    if s.events.touchdown.is_none() && s.depth > DEPTH_TOLERANCE && before.depth <= DEPTH_TOLERANCE {
+        s.hip = before.hip;
+        s.angles = before.angles;
+        s.knee_vel = [0.0; 2];
+        for leg in 0..2 {
+            impose_hip(s, leg, s.angles.hip[leg]);
+        }
+        s.events.held = true;
+        s.depth = before.depth;
+    }
+}

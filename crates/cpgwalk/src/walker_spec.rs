@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
-use crate::spec::InitSpec;
+use crate::init_spec::InitSpec;
 
 /// The `[walker]` table.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]

@@ -1,0 +1,126 @@
+//! The stance leg: its toe is pinned, and the hip goes where the leg puts it, with two
+//! constraints.
+//!
+//! **No backward sliding.** The hip never moves backward. While the stance leg's PG would
+//! flex it forward (after an early touchdown on a slope, stairs or uneven ground), the stance
+//! hip angle is instead solved by inverse kinematics so that the hip holds its place, and that
+//! ground-constrained angle is written back into the hip PG's joint state (by the walker): the
+//! joint angle fed back to the PG as `f` is the one the ground allows, so the terrain acts on
+//! the oscillator (paper §2-3) and its rhythm yields instead of the body sliding back.
+//!
+//! **Stairs up.** The body waits over the stance foot (at most `stair_lean` ahead of it) until
+//! the swing foot is up, so the hip stays high enough to put that foot on the next tread.
+//!
+//! Pure: [`place`] returns a [`Stance`]; the walker applies it.
+
+use crate::body::BodyParams;
+use crate::stairs::StepUp;
+use crate::vec2::Vec2;
+
+/// The stance leg this step, as its PG and the knee rule put it.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct StanceLeg {
+    /// Where the stance toe is pinned, m.
+    pub toe: Vec2,
+    /// Where the hip was a step before, m.
+    pub prev_hip: Vec2,
+    /// Hip angle the PG drives, rad.
+    pub phi: f64,
+    /// Knee flexion, rad.
+    pub kappa: f64,
+    /// Hip angle a step before, rad.
+    pub prev_phi: f64,
+}
+
+/// Where the stance leg puts the hip.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Stance {
+    /// Hip angle, rad.
+    pub phi: f64,
+    /// Hip position, m.
+    pub hip: Vec2,
+    /// Knee flexion, rad (the leg's own unless straightened).
+    pub kappa: f64,
+    /// The knee was straightened so the leg reaches back to the held hip (its velocity stops).
+    pub straightened: bool,
+    /// The hip was held by the no-backward-travel constraint.
+    pub held: bool,
+    /// The hip angle is constrained (held, or waiting on stairs): feed it back to the PG.
+    pub imposed: bool,
+}
+
+/// The stance leg's hip angle and hip position this step, `up` being the next step up ahead
+/// (if any) and `lean` how far the hip may go ahead of the toe before the swing foot is on
+/// it, m.
+pub(crate) fn place(body: &BodyParams, lean: f64, leg: &StanceLeg, up: Option<&StepUp>) -> Stance {
+    let hip = leg.toe - body.leg(leg.phi, leg.kappa);
+    let mut out = Stance { phi: leg.phi, hip, kappa: leg.kappa, straightened: false, held: false, imposed: false };
+    if hip.x < leg.prev_hip.x {
+        hold(body, leg, &mut out);
+    }
+    if out.hip.x > leg.toe.x + lean && up.is_some() {
+        wait_on_stairs(body, lean, leg, &mut out);
+    }
+    out
+}
+
+/// The hip holds its place: the hip angle (and, if the flexed knee cannot reach back, a
+/// straighter knee) that keeps it at the previous hip's x.
+fn hold(body: &BodyParams, leg: &StanceLeg, out: &mut Stance) {
+    out.held = true;
+    let d = leg.toe.x - leg.prev_hip.x;
+    if body.chord(out.kappa) < d.abs() {
+        // The flexed knee cannot reach back to the held hip: straighten it just enough.
+        out.kappa = body.knee_for_chord(d.abs());
+        out.straightened = true;
+    }
+    // (The held angle may stray a fraction of a degree past the hip range: holding the body
+    // wins over the range, or clamping would let the hip slide back.)
+    out.phi = body.hip_angle_for(d, out.kappa, leg.phi).unwrap_or(leg.prev_phi);
+    out.hip = leg.toe - body.leg(out.phi, out.kappa);
+    // Only the angle is constrained; the joint keeps its own velocity (writing the constrained
+    // rate, or zero, instead injects velocity jumps that tear the hips out of anti-phase:
+    // measured, it turns a regular uphill gait into an irregular one).
+    out.imposed = true;
+}
+
+/// Stairs up: the hip no further than `lean` ahead of the toe (or where it was, if further).
+fn wait_on_stairs(body: &BodyParams, lean: f64, leg: &StanceLeg, out: &mut Stance) {
+    if let Some(p) = body.hip_angle_for(leg.toe.x - (leg.toe.x + lean).max(leg.prev_hip.x), out.kappa, out.phi) {
+        out.phi = p;
+        out.hip = leg.toe - body.leg(p, out.kappa);
+        out.imposed = true;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn leg(phi: f64, prev_hip_x: f64) -> StanceLeg {
+        StanceLeg { toe: Vec2::new(0.0, 0.0), prev_hip: Vec2::new(prev_hip_x, 0.9), phi, kappa: 0.1, prev_phi: 0.0 }
+    }
+
+    #[test]
+    fn a_hip_that_would_move_back_is_held() {
+        let b = BodyParams::default();
+        // Hip flexed forward (toe ahead of the hip): the hip would be behind where it was.
+        let s = place(&b, 0.2, &leg(0.3, 0.0), None);
+        assert!(s.held && s.imposed);
+        assert!((s.hip.x - 0.0).abs() < 1e-9, "held at the previous x: {:?}", s.hip);
+        assert!((s.hip - (Vec2::default() - b.leg(s.phi, s.kappa))).length() < 1e-12);
+    }
+
+    #[test]
+    fn a_hip_moving_forward_is_free_and_waits_on_stairs() {
+        let b = BodyParams::default();
+        // Hip extended: the hip is ahead of the toe, and ahead of where it was.
+        let free = place(&b, 0.2, &leg(-0.4, 0.0), None);
+        assert!(!free.held && !free.imposed && free.phi == -0.4);
+        assert!(free.hip.x > 0.2);
+        let up = StepUp { x: 0.3, top: 0.15, end: 0.6 };
+        let wait = place(&b, 0.2, &leg(-0.4, 0.0), Some(&up));
+        assert!(wait.imposed && !wait.held);
+        assert!((wait.hip.x - 0.2).abs() < 1e-9, "at most `lean` ahead of the toe: {:?}", wait.hip);
+    }
+}
