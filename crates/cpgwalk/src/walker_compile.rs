@@ -6,6 +6,7 @@ use crate::body::BodyParams;
 use crate::compile::{compile, in_range, unit_of};
 use crate::error::ScenarioError;
 use crate::gait::GaitParams;
+use crate::model::Model;
 use crate::params::Param;
 use crate::spec::{CouplingSpec, OscillatorSpec, Spec, Target};
 use crate::terrain::{Course, Segment, Terrain};
@@ -192,8 +193,28 @@ fn terrain(spec: &Spec) -> R<Terrain> {
     }
 }
 
-/// Validates a walker scenario and builds the model.
+/// Validates a walker scenario and builds the model: the `[walker]` table's own checks, the
+/// 4-PG network it stands for (compiled like any network, errors under the walker's keys),
+/// then the body, gait, terrain and the automatic controller's constraints.
 pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
+    let w = walker_table(spec)?;
+    let control = control(w)?;
+    let first_stance = match w.first_stance.as_deref().unwrap_or("r") {
+        "l" => 0,
+        "r" => 1,
+        other => return Err(ScenarioError::invalid("walker.first_stance", format!("\"{other}\""), "must be \"l\" or \"r\"")),
+    };
+    let net = network(spec, w)?;
+    let gait = gait(w, net.dt)?;
+    if let Control::Auto(a) = control {
+        check_auto(spec, &a, &net)?;
+    }
+    Ok(WalkerModel { net, body: body(w)?, gait, terrain: terrain(spec)?, control, first_stance })
+}
+
+/// The `[walker]` table, in a scenario without `[[oscillator]]` or `[[coupling]]` and with
+/// known PG names only.
+fn walker_table(spec: &Spec) -> R<&WalkerSpec> {
     let w = spec.walker.as_ref().ok_or_else(|| ScenarioError::invalid("walker", "missing", "a walker scenario needs a [walker] table"))?;
     if !spec.oscillators.is_empty() {
         return Err(ScenarioError::invalid("oscillator", "[…]", "a walker scenario defines its own four PGs (LH, RH, LS, RS): use [walker] and [walker.pg.NAME] instead of [[oscillator]]"));
@@ -206,18 +227,20 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
             return Err(ScenarioError::invalid(format!("walker.pg.{name}"), format!("\"{name}\""), "unknown PG: use LH, RH, LS or RS"));
         }
     }
-    let control = match w.control.as_deref().unwrap_or("manual") {
-        "manual" => Control::Manual,
-        "auto" => Control::Auto(auto_params(w)?),
-        other => return Err(ScenarioError::invalid("walker.control", format!("\"{other}\""), "must be \"manual\" or \"auto\"")),
-    };
-    let first_stance = match w.first_stance.as_deref().unwrap_or("r") {
-        "l" => 0,
-        "r" => 1,
-        other => return Err(ScenarioError::invalid("walker.first_stance", format!("\"{other}\""), "must be \"l\" or \"r\"")),
-    };
-    let coupling = in_range("walker.w", w.w.unwrap_or(-1.0), (-10.0, 0.0), "(inhibitory links only)")?;
-    // Walker-level values, each checked under its own key, then per-PG overrides.
+    Ok(w)
+}
+
+fn control(w: &WalkerSpec) -> R<Control> {
+    match w.control.as_deref().unwrap_or("manual") {
+        "manual" => Ok(Control::Manual),
+        "auto" => Ok(Control::Auto(auto_params(w)?)),
+        other => Err(ScenarioError::invalid("walker.control", format!("\"{other}\""), "must be \"manual\" or \"auto\"")),
+    }
+}
+
+/// The four PGs' `[[oscillator]]` entries: walker-level values, each checked under its own
+/// key, then per-PG overrides, and the documented cold start.
+fn pg_oscillators(w: &WalkerSpec) -> R<Vec<OscillatorSpec>> {
     let level = |p: Param, v: Option<f64>| -> R<Option<f64>> { v.map(|v| in_range(&format!("walker.{}", p.key()), v, p.range(), unit_of(p))).transpose() };
     let top = [level(Param::T1, w.T1)?, level(Param::T2, w.T2)?, level(Param::B, w.B)?, level(Param::W, w.W)?, level(Param::C, w.c)?, level(Param::M, w.M)?, level(Param::K, w.k)?, level(Param::Damping, w.b)?];
     let mut oscillators = Vec::new();
@@ -245,9 +268,16 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
             init: Some(init),
         });
     }
+    Ok(oscillators)
+}
+
+/// The network a walker stands for, compiled like any network; errors about the generated
+/// oscillators are reported under the walker's own keys.
+fn network(spec: &Spec, w: &WalkerSpec) -> R<Model> {
+    let coupling = in_range("walker.w", w.w.unwrap_or(-1.0), (-10.0, 0.0), "(inhibitory links only)")?;
     let link = |a: &str, b: &str| CouplingSpec { from: a.into(), to: b.into(), w: coupling, symmetric: Some(true) };
     let mut net_spec = Spec {
-        oscillators,
+        oscillators: pg_oscillators(w)?,
         couplings: vec![link("LH", "RH"), link("LS", "RS"), link("LH", "LS"), link("RH", "RS")],
         walker: None,
         terrain: None,
@@ -259,8 +289,18 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
     for s in &mut net_spec.schedule {
         s.target = expand_groups(&s.target);
     }
-    // Errors about the generated oscillators are reported under the walker's own keys.
-    let net = compile(&net_spec).map_err(|e| match e {
+    let mut net = compile(&net_spec).map_err(walker_key)?;
+    if spec.metrics.and_then(|m| m.steady_from).is_none() {
+        // A walker's steady part starts after the start-up steps.
+        net.steady_from = STARTUP_S.min(0.5 * net.duration);
+    }
+    crate::compile::check_run_size(net.n_steps, net.dt, net.sample_every, crate::walker_run::columns().len(), 4)?;
+    Ok(net)
+}
+
+/// An error under `oscillator[i].…` renamed to `walker.pg.NAME.…`.
+fn walker_key(e: ScenarioError) -> ScenarioError {
+    match e {
         ScenarioError::Invalid { key, value, allowed, line } => {
             let key = match key.strip_prefix("oscillator[").and_then(|r| r.split_once("].")) {
                 Some((i, rest)) => format!("walker.pg.{}.{rest}", i.parse::<usize>().ok().and_then(|i| PG_NAMES.get(i)).unwrap_or(&"?")),
@@ -269,40 +309,32 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
             ScenarioError::Invalid { key, value, allowed, line }
         }
         e => e,
-    })?;
-    let mut net = net;
-    if spec.metrics.and_then(|m| m.steady_from).is_none() {
-        // A walker's steady part starts after the start-up steps.
-        net.steady_from = STARTUP_S.min(0.5 * net.duration);
     }
-    crate::compile::check_run_size(net.n_steps, net.dt, net.sample_every, crate::walker_run::columns().len(), 4)?;
-    let gait = gait(w, net.dt)?;
-    // The automatic controller owns c, k and b: a schedule may not fight it.
-    if let Control::Auto(_) = control {
-        for (j, sch) in spec.schedule.iter().enumerate() {
-            if let Some(key) = ["c", "k", "b"].iter().find(|k| sch.set.contains_key(**k)) {
-                return Err(ScenarioError::invalid(
-                    format!("schedule[{j}].set.{key}"),
-                    sch.set[*key],
-                    "walker.control = \"auto\" sets c, k and b itself: schedule other parameters, or use manual control",
-                ));
-            }
+}
+
+/// Under the automatic controller: no schedule of the `c`, `k`, `b` it owns, and its stiffest
+/// values stable at the time step.
+fn check_auto(spec: &Spec, a: &AutoParams, net: &Model) -> R<()> {
+    for (j, sch) in spec.schedule.iter().enumerate() {
+        if let Some(key) = ["c", "k", "b"].iter().find(|k| sch.set.contains_key(**k)) {
+            return Err(ScenarioError::invalid(
+                format!("schedule[{j}].set.{key}"),
+                sch.set[*key],
+                "walker.control = \"auto\" sets c, k and b itself: schedule other parameters, or use manual control",
+            ));
         }
     }
-    // The automatic controller's stiffest values must be stable too.
-    if let Control::Auto(a) = control {
-        for (i, pg) in net.pgs.iter().enumerate().take(2) {
-            let mut p = pg.params;
-            p.joint.k = p.joint.k.max(a.k_stairs).max(a.k_flat).max(a.k_stairs_down);
-            p.joint.b = p.joint.b.max(a.b_high).max(a.b_low);
-            let m = analysis::step_margin(net.integrator, &p, true, net.input_weight(i), net.dt);
-            if m < 1.0 {
-                let (key, v) = [("walker.auto.k_stairs", a.k_stairs), ("walker.auto.k_stairs_down", a.k_stairs_down), ("walker.auto.k_flat", a.k_flat)]
-                    .into_iter()
-                    .fold(("walker.auto.k_stairs", a.k_stairs), |best, c| if c.1 > best.1 { c } else { best });
-                return Err(ScenarioError::invalid(key, v, format!("too stiff for dt = {} s (stability margin {m:.2} < 1)", net.dt)));
-            }
+    for (i, pg) in net.pgs.iter().enumerate().take(2) {
+        let mut p = pg.params;
+        p.joint.k = p.joint.k.max(a.k_stairs).max(a.k_flat).max(a.k_stairs_down);
+        p.joint.b = p.joint.b.max(a.b_high).max(a.b_low);
+        let m = analysis::step_margin(net.integrator, &p, true, net.input_weight(i), net.dt);
+        if m < 1.0 {
+            let (key, v) = [("walker.auto.k_stairs", a.k_stairs), ("walker.auto.k_stairs_down", a.k_stairs_down), ("walker.auto.k_flat", a.k_flat)]
+                .into_iter()
+                .fold(("walker.auto.k_stairs", a.k_stairs), |best, c| if c.1 > best.1 { c } else { best });
+            return Err(ScenarioError::invalid(key, v, format!("too stiff for dt = {} s (stability margin {m:.2} < 1)", net.dt)));
         }
     }
-    Ok(WalkerModel { net, body: body(w)?, gait, terrain: terrain(spec)?, control, first_stance })
+    Ok(())
 }
