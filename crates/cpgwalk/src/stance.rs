@@ -52,6 +52,7 @@ pub(crate) struct Stance {
 /// The stance leg's hip angle and hip position this step, `up` being the next step up ahead
 /// (if any) and `lean` how far the hip may go ahead of the toe before the swing foot is on
 /// it, m.
+#[inline]
 pub(crate) fn place(body: &BodyParams, lean: f64, leg: &StanceLeg, up: Option<&StepUp>) -> Stance {
     let hip = leg.toe - body.leg(leg.phi, leg.kappa);
     let mut out = Stance { phi: leg.phi, hip, kappa: leg.kappa, straightened: false, held: false, imposed: false };
