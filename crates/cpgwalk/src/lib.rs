@@ -51,6 +51,7 @@ mod stairs;
 mod stance;
 mod swing;
 pub mod terrain;
+pub mod terrain_random;
 pub mod vec2;
 pub mod walker;
 pub mod walker_compile;

@@ -10,8 +10,9 @@ use crate::model::Model;
 use crate::params::Param;
 use crate::spec::{CouplingSpec, OscillatorSpec, Spec, Target};
 use crate::terrain::{Course, Segment, Terrain};
+use crate::terrain_random::{self, RandomTerrain};
 use crate::walker::{Control, WalkerModel, PG_NAMES};
-use crate::walker_spec::{SegmentSpec, WalkerPgSpec, WalkerSpec};
+use crate::walker_spec::{RandomTerrainSpec, SegmentSpec, WalkerPgSpec, WalkerSpec};
 use crate::spec::JointSpec;
 
 type R<T> = Result<T, ScenarioError>;
@@ -179,8 +180,57 @@ fn course(key: &str, segs: &[SegmentSpec]) -> R<Course> {
     Ok(Course::from_segments(&s?))
 }
 
+/// A `[lo, hi]` range of a random course: both in `range`, `lo <= hi`.
+fn span_of(key: &str, v: Option<[f64; 2]>, default: [f64; 2], range: (f64, f64), unit: &str) -> R<[f64; 2]> {
+    let [lo, hi] = v.unwrap_or(default);
+    let (lo, hi) = (in_range(&format!("{key}[0]"), lo, range, unit)?, in_range(&format!("{key}[1]"), hi, range, unit)?);
+    if lo > hi {
+        return Err(ScenarioError::invalid(key, format!("[{lo}, {hi}]"), "a [lo, hi] range with lo <= hi"));
+    }
+    Ok([lo, hi])
+}
+
+fn random_terrain(r: &RandomTerrainSpec) -> R<Terrain> {
+    let d = RandomTerrain::default();
+    let k = |name: &str| format!("terrain.random.{name}");
+    let steps = r.steps.unwrap_or(d.steps);
+    if steps[0] < 1 || steps[1] > 50 || steps[0] > steps[1] {
+        return Err(ScenarioError::invalid(k("steps"), format!("{steps:?}"), "a [lo, hi] step count with 1 <= lo <= hi <= 50"));
+    }
+    let weight = |name: &str, v: Option<f64>, d: f64| opt(&k(name), v, d, (0.0, 1000.0), "(relative frequency)");
+    let t = RandomTerrain {
+        seed: r.seed.unwrap_or(d.seed),
+        length: opt(&k("length"), r.length, d.length, (0.0, 10_000.0), "m")?,
+        flat_start: opt(&k("flat_start"), r.flat_start, d.flat_start, (0.5, 100.0), "m")?,
+        flat_between: span_of(&k("flat_between"), r.flat_between, d.flat_between, (0.1, 100.0), "m")?,
+        slopes: weight("slopes", r.slopes, d.slopes)?,
+        stairs: weight("stairs", r.stairs, d.stairs)?,
+        uneven: weight("uneven", r.uneven, d.uneven)?,
+        rough: weight("rough", r.rough, d.rough)?,
+        slope_deg: span_of(&k("slope_deg"), r.slope_deg, d.slope_deg, (0.0, 30.0), "degrees")?,
+        slope_length: span_of(&k("slope_length"), r.slope_length, d.slope_length, (0.1, 1000.0), "m")?,
+        rise: span_of(&k("rise"), r.rise, d.rise, (0.0, 0.5), "m")?,
+        run: span_of(&k("run"), r.run, d.run, (0.05, 5.0), "m")?,
+        steps,
+        uneven_height: span_of(&k("uneven_height"), r.uneven_height, d.uneven_height, (0.0, 1.0), "m")?,
+        uneven_length: span_of(&k("uneven_length"), r.uneven_length, d.uneven_length, (0.1, 100.0), "m")?,
+        roughness: opt(&k("roughness"), r.roughness, d.roughness, (0.0, 0.2), "m")?,
+        rough_length: span_of(&k("rough_length"), r.rough_length, d.rough_length, (0.7, 100.0), "m")?,
+    };
+    if t.slopes + t.stairs + t.uneven + t.rough <= 0.0 {
+        return Err(ScenarioError::invalid(k("slopes"), 0, "at least one of slopes, stairs, uneven, rough must have a weight above 0"));
+    }
+    Ok(terrain_random::generate(&t))
+}
+
 fn terrain(spec: &Spec) -> R<Terrain> {
     let Some(t) = &spec.terrain else { return Ok(Terrain::default()) };
+    if let Some(r) = &t.random {
+        if t.course.is_some() || t.left.is_some() || t.right.is_some() {
+            return Err(ScenarioError::invalid("terrain.random", "{…}", "give either `random` or a course (`course`, or [terrain.left] and [terrain.right]), not both"));
+        }
+        return random_terrain(r);
+    }
     match (&t.course, &t.left, &t.right) {
         (Some(c), None, None) => {
             let c = course("terrain.course", c)?;

@@ -173,6 +173,33 @@ pub struct TerrainSpec {
     pub left: Option<CourseSpec>,
     /// Course under the right foot.
     pub right: Option<CourseSpec>,
+    /// A seeded random course (instead of `course` or `left`/`right`).
+    pub random: Option<RandomTerrainSpec>,
+}
+
+/// `[terrain] random = { seed = 7, ... }`: the knobs of [`crate::terrain_random::RandomTerrain`]
+/// (each field's meaning, unit and default are documented there and in docs/scenario.md).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs)]
+pub struct RandomTerrainSpec {
+    pub seed: Option<u64>,
+    pub length: Option<f64>,
+    pub flat_start: Option<f64>,
+    pub flat_between: Option<[f64; 2]>,
+    pub slopes: Option<f64>,
+    pub stairs: Option<f64>,
+    pub uneven: Option<f64>,
+    pub rough: Option<f64>,
+    pub slope_deg: Option<[f64; 2]>,
+    pub slope_length: Option<[f64; 2]>,
+    pub rise: Option<[f64; 2]>,
+    pub run: Option<[f64; 2]>,
+    pub steps: Option<[u32; 2]>,
+    pub uneven_height: Option<[f64; 2]>,
+    pub uneven_length: Option<[f64; 2]>,
+    pub roughness: Option<f64>,
+    pub rough_length: Option<[f64; 2]>,
 }
 
 /// `[terrain.left]` / `[terrain.right]`.
