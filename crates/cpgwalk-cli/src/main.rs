@@ -117,8 +117,47 @@ impl Failure {
 
 /// Reads and compiles a scenario file of either kind; errors are bad input.
 pub fn load(path: &Path) -> Result<(cpgwalk::Spec, cpgwalk::Compiled), Failure> {
-    let text = std::fs::read_to_string(path).map_err(|e| Failure::input(format!("cannot read scenario {}: {e}", path.display())))?;
-    cpgwalk::compile_scenario_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", path.display())))
+    let bytes = read_scenario(path)?;
+    let fail = |e: cpgwalk::ScenarioError| Failure::input(format!("{}: {e}", path.display()));
+    let text = cpgwalk::scenario_text(&bytes).map_err(fail)?;
+    cpgwalk::compile_scenario_toml(text).map_err(fail)
+}
+
+/// Reads at most [`cpgwalk::MAX_SCENARIO_BYTES`] + 1 bytes of a scenario: a larger file is
+/// refused before anything is parsed, and so is an endless stream (a pipe that never ends, or
+/// `/dev/zero`) once the cap is passed. Directories and block devices are refused up front.
+fn read_scenario(path: &Path) -> Result<Vec<u8>, Failure> {
+    use std::io::Read;
+    let cannot = |e: &dyn std::fmt::Display| Failure::input(format!("cannot read scenario {}: {e}", path.display()));
+    let meta = std::fs::metadata(path).map_err(|e| cannot(&e))?;
+    let cap = cpgwalk::MAX_SCENARIO_BYTES;
+    let too_big = |n: String| Failure::input(format!("{}: the scenario is {n} bytes; at most {cap} bytes (16 MiB) are accepted", path.display()));
+    if meta.is_dir() {
+        return Err(cannot(&"it is a directory, not a file"));
+    }
+    if is_block_device(&meta) {
+        return Err(cannot(&"it is a block device, not a file"));
+    }
+    if meta.is_file() && meta.len() > cap as u64 {
+        return Err(too_big(meta.len().to_string()));
+    }
+    let file = std::fs::File::open(path).map_err(|e| cannot(&e))?;
+    let mut bytes = Vec::new();
+    file.take(cap as u64 + 1).read_to_end(&mut bytes).map_err(|e| cannot(&e))?;
+    if bytes.len() > cap {
+        return Err(too_big(format!("more than {cap}")));
+    }
+    Ok(bytes)
+}
+
+#[cfg(unix)]
+fn is_block_device(meta: &std::fs::Metadata) -> bool {
+    use std::os::unix::fs::FileTypeExt;
+    meta.file_type().is_block_device()
+}
+#[cfg(not(unix))]
+fn is_block_device(_meta: &std::fs::Metadata) -> bool {
+    false
 }
 
 fn main() -> ExitCode {

@@ -7,17 +7,108 @@ use crate::error::ScenarioError;
 use crate::model::Model;
 use crate::spec::Spec;
 
-/// Parses scenario TOML into a [`Spec`] (syntax, unknown keys, types, required keys).
-pub fn parse_toml(text: &str) -> Result<Spec, ScenarioError> {
-    toml::from_str::<Spec>(text).map_err(|e| {
-        let msg = e.message().to_string();
-        let (line, key) = match e.span() {
-            Some(span) => (Some(line_of(text, span.start)), key_before(text, span.start)),
-            None => (None, None),
-        };
-        let key = quoted_field(&msg).or(key);
-        ScenarioError::Parse { line, key, message: msg }
+/// The largest scenario text accepted, bytes (16 MiB). Checked before parsing: the TOML
+/// parser needs many times the text's size in memory (see docs/reliability.md), and no real
+/// scenario comes near it (the largest shipped one is a few kB; 100 000 disturbances are
+/// about 6 MB).
+pub const MAX_SCENARIO_BYTES: usize = 16 << 20;
+
+/// Checks raw scenario bytes before parsing: at most [`MAX_SCENARIO_BYTES`], and valid UTF-8
+/// (an error names the line and the byte offset of the first invalid byte).
+pub fn scenario_text(bytes: &[u8]) -> Result<&str, ScenarioError> {
+    check_size(bytes.len())?;
+    std::str::from_utf8(bytes).map_err(|e| {
+        let at = e.valid_up_to();
+        let line = bytes[..at].iter().filter(|&&b| b == b'\n').count() + 1;
+        let col = at - bytes[..at].iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1) + 1;
+        let message = format!("invalid UTF-8 at byte {at} (column {col} of the line, counted in bytes): byte 0x{:02x}; scenario files must be UTF-8 text", bytes[at]);
+        ScenarioError::Parse { line: Some(line), key: None, message }
     })
+}
+
+fn check_size(len: usize) -> Result<(), ScenarioError> {
+    if len > MAX_SCENARIO_BYTES {
+        let message = format!("the scenario is {len} bytes; at most {MAX_SCENARIO_BYTES} bytes (16 MiB) are accepted");
+        return Err(ScenarioError::Parse { line: None, key: None, message });
+    }
+    Ok(())
+}
+
+/// Parses scenario TOML into a [`Spec`] (syntax, unknown keys, types, required keys). Errors
+/// name the dotted path of the key (`oscillator[1].joint.M`) and its line.
+pub fn parse_toml(text: &str) -> Result<Spec, ScenarioError> {
+    check_size(text.len())?;
+    let de = toml::Deserializer::parse(text).map_err(|e| syntax_error(text, &e))?;
+    serde_path_to_error::deserialize::<_, Spec>(de).map_err(|e| data_error(text, e))
+}
+
+/// An error of the TOML syntax itself (before any key is matched to the format).
+fn syntax_error(text: &str, e: &toml::de::Error) -> ScenarioError {
+    let mut message = e.message().trim_end().to_string();
+    let span = e.span();
+    let line = span.as_ref().map(|s| line_of(text, s.start));
+    let mut key = None;
+    if message.starts_with("duplicate key") {
+        if let Some(s) = &span {
+            let k = text.get(s.clone()).unwrap_or("").trim().trim_matches(['"', '\'']).to_string();
+            message = format!("duplicate key `{k}`: each key may be given only once in a table");
+            key = Some(k);
+        }
+    }
+    ScenarioError::Parse { line, key, message }
+}
+
+/// A key or value that does not fit the format: unknown, missing, or of the wrong type.
+fn data_error(text: &str, e: serde_path_to_error::Error<toml::de::Error>) -> ScenarioError {
+    let inner = e.inner();
+    let raw = inner.message().trim_end();
+    let path = path_string(e.path());
+    let span = inner.span().filter(|s| s.start > 0 || s.end < text.len());
+    let value = span.as_ref().and_then(|s| text.get(s.clone())).unwrap_or("").trim();
+    let mut message = raw.to_string();
+    if raw.contains("__toml_private_datetime") || (raw.starts_with("invalid type: map") && value.parse::<toml::value::Datetime>().is_ok()) {
+        let expected = raw.rsplit_once("expected ").map_or("another type", |(_, x)| x);
+        message = format!("{value} is a TOML date/time; expected {expected}");
+    }
+    let key = match quoted_field(raw) {
+        // `missing field` is reported on the table, the path is that table's.
+        Some(f) if raw.starts_with("missing field") => Some(join(&path, &f)),
+        Some(f) if raw.starts_with("unknown field") && !path.ends_with(&f) => Some(join(&path, &f)),
+        _ if !path.is_empty() => Some(path.clone()),
+        _ => None,
+    };
+    let line = match &key {
+        Some(k) if raw.starts_with("missing field") => locate(text, k),
+        _ => span.as_ref().map(|s| line_of(text, s.start)).or_else(|| key.as_deref().and_then(|k| locate(text, k))),
+    };
+    ScenarioError::Parse { line, key, message }
+}
+
+/// `serde_path_to_error`'s path as the docs write keys: `oscillator[1].joint.M`.
+fn path_string(path: &serde_path_to_error::Path) -> String {
+    use serde_path_to_error::Segment;
+    let mut s = String::new();
+    for seg in path.iter() {
+        match seg {
+            Segment::Seq { index } => s += &format!("[{index}]"),
+            Segment::Map { key } | Segment::Enum { variant: key } => {
+                if !s.is_empty() {
+                    s.push('.');
+                }
+                s += key;
+            }
+            Segment::Unknown => {}
+        }
+    }
+    s
+}
+
+fn join(path: &str, key: &str) -> String {
+    if path.is_empty() {
+        key.to_string()
+    } else {
+        format!("{path}.{key}")
+    }
 }
 
 /// Parses and compiles scenario TOML. Validation errors get the line of the offending key.
@@ -103,23 +194,6 @@ fn quoted_field(msg: &str) -> Option<String> {
     None
 }
 
-/// The key whose value starts at `pos`: the identifier before the last `=` on its line.
-fn key_before(text: &str, pos: usize) -> Option<String> {
-    let pos = pos.min(text.len());
-    let start = text[..pos].rfind('\n').map_or(0, |i| i + 1);
-    let before = text[start..pos].trim_end();
-    let before = before.strip_suffix('=')?.trim_end();
-    let key: String = before
-        .chars()
-        .rev()
-        .take_while(|c| c.is_alphanumeric() || *c == '_' || *c == '-' || *c == '.')
-        .collect::<Vec<_>>()
-        .into_iter()
-        .rev()
-        .collect();
-    (!key.is_empty()).then_some(key)
-}
-
 /// Line of the key at dotted path `path` (e.g. `oscillator[1].joint.M`) in `text`, or of the
 /// deepest table on that path that exists (for keys left to their defaults).
 pub fn locate(text: &str, path: &str) -> Option<usize> {
@@ -160,9 +234,4 @@ mod tests {
         assert_eq!(locate(text, "oscillator[0].c"), Some(3).or(locate(text, "oscillator[0].c")));
     }
 
-    #[test]
-    fn key_before_value() {
-        let t = "joint = { M = \"x\" }";
-        assert_eq!(key_before(t, t.find('"').unwrap()), Some("M".into()));
-    }
 }

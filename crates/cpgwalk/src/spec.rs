@@ -120,13 +120,38 @@ pub struct CouplingSpec {
 }
 
 /// A PG name, a list of names, or `"*"` for all.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Target {
     /// One name, or `"*"`.
     One(String),
     /// Several names.
     Many(Vec<String>),
+}
+
+/// Read by hand rather than as an untagged enum, so that a wrong value is reported as what a
+/// target may be, not as "did not match any variant".
+impl<'de> Deserialize<'de> for Target {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Target;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a PG name (\"pg\"), a list of names ([\"a\", \"b\"]) or \"*\" for all")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Target, E> {
+                Ok(Target::One(v.to_string()))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Target, A::Error> {
+                let mut names = Vec::new();
+                while let Some(n) = seq.next_element::<String>()? {
+                    names.push(n);
+                }
+                Ok(Target::Many(names))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 /// One `[[disturbance]]` table.
