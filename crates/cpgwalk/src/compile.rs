@@ -175,8 +175,10 @@ pub fn compile(spec: &Spec) -> R<Model> {
         in_start: Vec::new(),
         in_from: Vec::new(),
         in_w: Vec::new(),
+        dist_index: Default::default(),
     };
     model.index_links();
+    model.index_disturbances();
     check_stability(&model)?;
     Ok(model)
 }

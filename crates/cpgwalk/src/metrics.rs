@@ -9,19 +9,24 @@ use serde::Serialize;
 /// Upward zero crossings of a uniformly sampled signal (`x[j]` at `t0 + j·h`), linearly
 /// interpolated. Hysteresis: a crossing counts only after the signal has been below `-band`.
 pub fn crossings(x: &[f64], t0: f64, h: f64, band: f64) -> Vec<f64> {
-    let mut out = Vec::new();
+    crossing_iter(x, t0, h, band).map(|(_, t)| t).collect()
+}
+
+/// The crossings of [`crossings`], lazily, each with the index `j` of the sample at or after
+/// it (the crossing lies between `x[j - 1]` and `x[j]`).
+fn crossing_iter(x: &[f64], t0: f64, h: f64, band: f64) -> impl Iterator<Item = (usize, f64)> + '_ {
     let mut armed = false;
-    for j in 1..x.len() {
+    (1..x.len()).filter_map(move |j| {
         if x[j - 1] < -band {
             armed = true;
         }
         if armed && x[j - 1] < 0.0 && x[j] >= 0.0 {
             let u = -x[j - 1] / (x[j] - x[j - 1]);
-            out.push(t0 + (j as f64 - 1.0 + u) * h);
             armed = false;
+            return Some((j, t0 + (j as f64 - 1.0 + u) * h));
         }
-    }
-    out
+        None
+    })
 }
 
 /// Half the peak-to-peak range.
@@ -209,23 +214,7 @@ pub fn compute(model: &Model, run: &Run) -> Metrics {
         .iter()
         .map(|l| PairMetrics { from: model.pgs[l.from].name.clone(), to: model.pgs[l.to].name.clone(), w: l.w, phase_deg: phase(l.from, l.to) })
         .collect();
-    let disturbances = model
-        .disturbances
-        .iter()
-        .map(|d| {
-            let next_start = model
-                .disturbances
-                .iter()
-                .filter(|e| e.pg == d.pg && e.start >= d.end)
-                .map(|e| e.start)
-                .fold(model.duration, f64::min);
-            let (rec, res) = match st[d.pg].freq {
-                Some(f) => recovery(&traces[d.pg], dt, d.start, d.end, next_start, 1.0 / f, st[d.pg].amp),
-                None => (None, None),
-            };
-            DisturbanceMetrics { index: d.source, target: model.pgs[d.pg].name.clone(), start: d.start, end: d.end, recovery_periods: rec, residual_phase_deg: res }
-        })
-        .collect();
+    let disturbances = disturbance_metrics(model, &traces, &st);
     Metrics { scenario: model.name.clone(), steady_from_s: model.steady_from, oscillators, couplings, disturbances }
 }
 
@@ -237,41 +226,129 @@ fn sample(x: &[f64], h: f64, t: f64) -> f64 {
     x[j] + a * (x[j + 1] - x[j])
 }
 
-/// Recovery after a disturbance acting during `[start, end)`, judged against the steady
-/// cycle of period `period` found in the last period before `until`.
+/// One entry per (disturbance, target), in the order of `model.disturbances`.
 ///
-/// The template is that last cycle, extended backward with the period: it is the steady
-/// cycle with whatever phase shift the disturbance left. The recovery time is the last time
-/// after `end` at which θ_out differs from it by more than 5 % of `amp`.
-fn recovery(x: &[f64], h: f64, start: f64, end: f64, until: f64, period: f64, amp: f64) -> (Option<f64>, Option<f64>) {
-    let t_last = until - period;
-    if t_last - end < period {
-        return (None, None);
+/// Linear in the run's length and the number of disturbances (100 000 disturbances used to
+/// take over a minute): each disturbance's window reaches to the next start on its PG, found
+/// by binary search, and disturbances that share that next start share one [`Window`].
+fn disturbance_metrics(model: &Model, traces: &[Vec<f64>], st: &[Steady]) -> Vec<DisturbanceMetrics> {
+    let n_pg = model.pgs.len();
+    let mut starts: Vec<Vec<f64>> = vec![Vec::new(); n_pg];
+    for d in &model.disturbances {
+        starts[d.pg].push(d.start);
     }
-    let tol = 0.05 * amp;
-    let mut t_rec = end;
-    let j0 = (end / h).ceil() as usize;
-    let j1 = (t_last / h).floor() as usize;
-    for j in j0..=j1 {
-        let t = j as f64 * h;
-        let n = ((t_last - t) / period).ceil();
-        let r = sample(x, h, t + n * period);
-        if (x[j] - r).abs() > tol {
-            t_rec = t;
+    starts.iter_mut().for_each(|s| s.sort_unstable_by(f64::total_cmp));
+    let mut pgs: Vec<Option<PgRecovery>> = (0..n_pg).map(|i| st[i].freq.map(|f| PgRecovery::new(&traces[i], model.dt, 1.0 / f, st[i].amp))).collect();
+    let mut out = Vec::with_capacity(model.disturbances.len());
+    for d in &model.disturbances {
+        let s = &starts[d.pg];
+        let next_start = s.get(s.partition_point(|&x| x < d.end)).map_or(model.duration, |&x| x.min(model.duration));
+        let (rec, res) = match &mut pgs[d.pg] {
+            Some(r) => r.recovery(d.start, d.end, next_start),
+            None => (None, None),
+        };
+        out.push(DisturbanceMetrics { index: d.source, target: model.pgs[d.pg].name.clone(), start: d.start, end: d.end, recovery_periods: rec, residual_phase_deg: res });
+    }
+    out
+}
+
+/// The recovery analysis of one oscillating PG's trace `x` (sampled every `h`), steady
+/// period `period` and amplitude `amp`.
+struct PgRecovery<'a> {
+    x: &'a [f64],
+    h: f64,
+    period: f64,
+    amp: f64,
+    /// Every crossing of the whole trace (hysteresis band 10 % of `amp`), with its index.
+    cross: Vec<(usize, f64)>,
+    /// The windows seen so far, by the bits of their end time `until`.
+    windows: std::collections::BTreeMap<u64, Window>,
+}
+
+/// What the disturbances whose window ends at one `until` share: the template cycle is the
+/// last period before `until`, so the deviation from it is scanned once, backward from its end.
+struct Window {
+    /// Lowest index compared so far, going down from the last one, `(until - period) / h`
+    /// (one above it: none yet).
+    lo: usize,
+    /// The latest index off the template, once found.
+    bad: Option<usize>,
+    /// First crossing from the template cycle on, once looked for.
+    post: Option<Option<f64>>,
+}
+
+impl<'a> PgRecovery<'a> {
+    fn new(x: &'a [f64], h: f64, period: f64, amp: f64) -> Self {
+        let cross = crossing_iter(x, 0.0, h, 0.1 * amp).collect();
+        PgRecovery { x, h, period, amp, cross, windows: Default::default() }
+    }
+
+    /// Recovery after a disturbance acting during `[start, end)`, judged against the steady
+    /// cycle found in the last period before `until`.
+    ///
+    /// The template is that last cycle, extended backward with the period: it is the steady
+    /// cycle with whatever phase shift the disturbance left. The recovery time is the last
+    /// time after `end` at which θ_out differs from it by more than 5 % of `amp`.
+    fn recovery(&mut self, start: f64, end: f64, until: f64) -> (Option<f64>, Option<f64>) {
+        let (h, period) = (self.h, self.period);
+        let t_last = until - period;
+        if t_last - end < period {
+            return (None, None);
         }
+        let j0 = (end / h).ceil() as usize;
+        let t_rec = match self.last_off_template(until, j0) {
+            Some(j) => j as f64 * h,
+            None => end,
+        };
+        // Still off the cycle in its last period before `until`: not recovered.
+        let recovered = t_rec < t_last - period;
+        if !recovered {
+            return (None, None);
+        }
+        let rec = Some((t_rec - end) / period);
+        // Residual phase: the last crossing before the disturbance, carried forward with the
+        // period, against the first crossing in the template cycle.
+        let before = ((start / h) as usize).min(self.x.len());
+        let pre = self.cross[..self.cross.partition_point(|&(j, _)| j < before)].last().map(|c| c.1);
+        let res = match (pre, self.first_crossing_after(until)) {
+            (Some(a), Some(b)) => Some(wrap180(360.0 * (b - a) / period)),
+            _ => None,
+        };
+        (rec, res)
     }
-    // Still off the cycle in its last period before `until`: not recovered.
-    let recovered = t_rec < t_last - period;
-    let rec = recovered.then(|| (t_rec - end) / period);
-    // Residual phase: the last crossing before the disturbance, carried forward with the
-    // period, against the first crossing in the template cycle.
-    let band = 0.1 * amp;
-    let pre = crossings(&x[..((start / h) as usize).min(x.len())], 0.0, h, band);
-    let j_last = (t_last / h) as usize;
-    let post = crossings(&x[j_last.min(x.len())..], j_last as f64 * h, h, band);
-    let res = match (pre.last(), post.first(), recovered) {
-        (Some(&a), Some(&b), true) => Some(wrap180(360.0 * (b - a) / period)),
-        _ => None,
-    };
-    (rec, res)
+
+    /// The window ending at `until`.
+    fn window(&mut self, until: f64) -> &mut Window {
+        let j1 = ((until - self.period) / self.h).floor() as usize;
+        self.windows.entry(until.to_bits()).or_insert(Window { lo: j1 + 1, bad: None, post: None })
+    }
+
+    /// The latest index in `j0..=j1` of the window ending at `until` where θ_out is off the
+    /// template by more than 5 % of the amplitude.
+    fn last_off_template(&mut self, until: f64, j0: usize) -> Option<usize> {
+        let (x, h, period, tol) = (self.x, self.h, self.period, 0.05 * self.amp);
+        let t_last = until - period;
+        let w = self.window(until);
+        if let Some(b) = w.bad {
+            return (b >= j0).then_some(b);
+        }
+        while w.lo > j0 {
+            w.lo -= 1;
+            let t = w.lo as f64 * h;
+            let n = ((t_last - t) / period).ceil();
+            if (x[w.lo] - sample(x, h, t + n * period)).abs() > tol {
+                w.bad = Some(w.lo);
+                return w.bad;
+            }
+        }
+        None
+    }
+
+    /// The first crossing in the template cycle of the window ending at `until`.
+    fn first_crossing_after(&mut self, until: f64) -> Option<f64> {
+        let (x, h, band) = (self.x, self.h, 0.1 * self.amp);
+        let j_last = ((until - self.period) / h) as usize;
+        let w = self.window(until);
+        *w.post.get_or_insert_with(|| crossing_iter(&x[j_last.min(x.len())..], j_last as f64 * h, h, band).next().map(|c| c.1))
+    }
 }

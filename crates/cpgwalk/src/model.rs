@@ -113,6 +113,8 @@ pub struct Model {
     pub(crate) in_start: Vec<usize>,
     pub(crate) in_from: Vec<usize>,
     pub(crate) in_w: Vec<f64>,
+    /// `disturbances` as per-PG sums over time, for [`Model::disturbance_at`].
+    pub(crate) dist_index: crate::disturbance_index::DisturbanceIndex,
 }
 
 impl Model {
@@ -129,6 +131,11 @@ impl Model {
             }
             self.in_start[to + 1] = self.in_from.len();
         }
+    }
+
+    /// Builds the disturbance index; called by `compile()`.
+    pub(crate) fn index_disturbances(&mut self) {
+        self.dist_index = crate::disturbance_index::DisturbanceIndex::new(&self.disturbances, self.pgs.len());
     }
 
     /// Index of the PG with this name.
@@ -150,10 +157,6 @@ impl Model {
 impl Model {
     /// Sum of the disturbances acting on PG `pg` during step `n`.
     pub fn disturbance_at(&self, pg: usize, n: u64) -> f64 {
-        self.disturbances
-            .iter()
-            .filter(|d| d.pg == pg && d.start_step <= n && n < d.end_step)
-            .map(|d| d.value)
-            .sum()
+        self.dist_index.at(pg, n)
     }
 }
