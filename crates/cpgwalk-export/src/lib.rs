@@ -22,5 +22,6 @@ pub mod skeleton;
 pub mod strobe;
 #[cfg(feature = "figures")]
 pub mod svg;
+pub mod title;
 
 pub use atomic::{write_files, ExportError};

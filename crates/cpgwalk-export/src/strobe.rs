@@ -77,7 +77,7 @@ pub fn strobe(m: &WalkerModel, run: &WalkerRun, opt: &StrobeOptions) -> Result<S
     {
         let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
         root.fill(&WHITE).map_err(render_err)?;
-        let title = if m.net.name.is_empty() { "cpgwalk walk".to_string() } else { m.net.name.clone() };
+        let title = crate::title::figure_title(&m.net.name, "cpgwalk walk");
         let mut chart = ChartBuilder::on(&root)
             .caption(format!("{title}  (poses every {} s)", opt.interval), ("sans-serif", 16))
             .margin(10)

@@ -53,7 +53,7 @@ pub fn waveforms(model: &Model, run: &Run) -> Result<String, ExportError> {
         let height = PANEL_H * n as u32 + 40;
         let root = SVGBackend::with_string(&mut buf, (WIDTH, height)).into_drawing_area();
         root.fill(&WHITE).map_err(render_err)?;
-        let title = if model.name.is_empty() { "cpgwalk run".to_string() } else { model.name.clone() };
+        let title = crate::title::figure_title(&model.name, "cpgwalk run");
         let (top, body) = root.split_vertically(40);
         top.titled(&title, ("sans-serif", 20)).map_err(render_err)?;
         let panels = body.split_evenly((n, 1));
