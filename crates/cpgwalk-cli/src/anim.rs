@@ -3,6 +3,7 @@
 //! They are resampled from the simulation itself, not from the sampled trajectory: the rows
 //! of the two steps around each frame time, linearly interpolated.
 
+use crate::progress::Progress;
 use crate::Failure;
 use cpgwalk::walker::WalkerModel;
 use cpgwalk::walker_run::rows_around_frames;
@@ -58,20 +59,24 @@ impl AnimOptions {
 }
 
 /// The requested animation files of walker `m` (already run once without a fault).
-pub fn files(m: &WalkerModel, opt: &AnimOptions) -> Result<Vec<(PathBuf, Vec<u8>)>, Failure> {
+pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress) -> Result<Vec<(PathBuf, Vec<u8>)>, Failure> {
     let internal = |e: &dyn std::fmt::Display| Failure::internal(e.to_string());
     let mut files = Vec::new();
     let options = SkeletonOptions { scale: opt.scale, in_place: opt.in_place };
-    for (path, format) in [(&opt.bvh, Format::Bvh), (&opt.glb, Format::Glb)] {
+    for (path, format, name) in [(&opt.bvh, Format::Bvh, "BVH"), (&opt.glb, Format::Glb, "glTF")] {
         if let Some(p) = path {
+            progress.phase(name, None, "");
             files.push((p.clone(), animation(m, format, opt.fps, options).map_err(|e| internal(&e))?));
         }
     }
     if let Some(p) = &opt.gif {
+        progress.phase("GIF frames", None, "");
         let delay = cpgwalk_export::gif::delay_cs(opt.fps);
         let (columns, data) = rows_around_frames(m, delay as f64 / 100.0).map_err(|e| internal(&e))?;
         let clip = Clip::every(&columns, &data, delay as f64 / 100.0).map_err(|e| internal(&e))?;
-        let bytes = cpgwalk_export::gif::gif(m, &clip, delay, &Default::default()).map_err(|e| internal(&e))?;
+        drop(data);
+        progress.phase("GIF encoding", Some(clip.frames.len() as u64), "frames");
+        let bytes = cpgwalk_export::gif::gif_with_progress(m, &clip, delay, &Default::default(), |done, _| progress.update(done)).map_err(|e| internal(&e))?;
         files.push((p.clone(), bytes));
     }
     Ok(files)

@@ -29,6 +29,7 @@ pub(crate) fn emit(text: &str) {
 mod anim;
 mod bench;
 mod check;
+mod progress;
 mod run;
 
 /// Real-time gait generation with neural-oscillator pattern generators.

@@ -1,44 +1,8 @@
 //! `cpgwalk run`.
 
 use crate::{load, Failure};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use std::io::IsTerminal;
-use std::path::Path;
-use std::time::{Duration, Instant};
-
-/// A progress bar on stderr that appears only once a run has taken more than a second (or
-/// `CPGWALK_PROGRESS_AFTER` seconds), and only when stderr is a terminal.
-struct Progress {
-    bar: ProgressBar,
-    start: Instant,
-    after: Duration,
-    shown: bool,
-}
-
-impl Progress {
-    fn new(total: u64) -> Self {
-        let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
-        if let Ok(style) = ProgressStyle::with_template("{bar:40} {percent:>3}% {pos}/{len} steps, eta {eta}") {
-            bar.set_style(style);
-        }
-        let after = std::env::var("CPGWALK_PROGRESS_AFTER").ok().and_then(|v| v.parse::<f64>().ok()).filter(|v| v.is_finite() && *v >= 0.0).unwrap_or(1.0);
-        Progress { bar, start: Instant::now(), after: Duration::from_secs_f64(after), shown: false }
-    }
-
-    fn update(&mut self, done: u64) {
-        if !self.shown && self.start.elapsed() >= self.after && std::io::stderr().is_terminal() {
-            self.bar.set_draw_target(ProgressDrawTarget::stderr());
-            self.shown = true;
-        }
-        self.bar.set_position(done);
-    }
-}
-
-impl Drop for Progress {
-    fn drop(&mut self) {
-        self.bar.finish_and_clear();
-    }
-}
+use crate::progress::Progress;
+use std::path::{Path, PathBuf};
 
 /// Options of `cpgwalk run`.
 pub struct Options {
@@ -58,38 +22,14 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
     if opt.anim.any() && matches!(compiled, cpgwalk::Compiled::Network(_)) {
         return Err(Failure::input(format!("{}: {} need a walker scenario (a [walker] table); this is a network of oscillators", scenario.display(), opt.anim.names())));
     }
-    let render = |e: cpgwalk_export::ExportError| Failure::internal(e.to_string());
-    let mut progress = Progress::new(compiled.net().n_steps);
+    let progress = Progress::new();
     let (files, summary) = match &compiled {
-        cpgwalk::Compiled::Network(model) => {
-            let run = cpgwalk::run(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
-            let metrics = cpgwalk::metrics::compute(model, &run);
-            let svg = cpgwalk_export::svg::waveforms(model, &run).map_err(render)?;
-            let files = vec![
-                (out.join("trajectory.csv"), cpgwalk_export::csv::table(&run.columns, &run.data).into_bytes()),
-                (out.join("metrics.json"), cpgwalk_export::json::pretty(&metrics).into_bytes()),
-                (out.join("waveforms.svg"), svg.into_bytes()),
-            ];
-            (files, pg_summary(&metrics))
-        }
-        cpgwalk::Compiled::Walker(model) => {
-            let run = cpgwalk::walker_run::run_walker(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
-            let svg = cpgwalk_export::strobe::strobe(model, &run, &opt.strobe).map_err(render)?;
-            let csv = cpgwalk_export::csv::table_labeled(&run.columns, &run.data, &[(cpgwalk::walker_run::STANCE_COLUMN, &cpgwalk::walker::FOOT_NAMES)]);
-            let mut files = vec![
-                (out.join("trajectory.csv"), csv.into_bytes()),
-                (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes()),
-            ];
-            if opt.png {
-                files.push((out.join("strobe.png"), cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?));
-            }
-            files.push((out.join("strobe.svg"), svg.into_bytes()));
-            files.extend(crate::anim::files(model, &opt.anim)?);
-            (files, walker_summary(&run.metrics))
-        }
+        cpgwalk::Compiled::Network(model) => network_files(model, out, &progress)?,
+        cpgwalk::Compiled::Walker(model) => walker_files(model, out, opt, &progress)?,
     };
-    drop(progress);
+    progress.phase("writing files", None, "");
     cpgwalk_export::write_files(&files).map_err(|e| Failure::input(e.to_string()))?;
+    drop(progress);
     if !opt.quiet {
         let m = compiled.net();
         outln!("{}: {} steps", scenario.display(), m.n_steps);
@@ -99,6 +39,49 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
         }
     }
     Ok(())
+}
+
+/// The files of a run and the summary printed after it.
+type Files = (Vec<(PathBuf, Vec<u8>)>, String);
+
+fn render(e: cpgwalk_export::ExportError) -> Failure {
+    Failure::internal(e.to_string())
+}
+
+fn network_files(model: &cpgwalk::Model, out: &Path, progress: &Progress) -> Result<Files, Failure> {
+    progress.phase("simulation", Some(model.n_steps), "steps");
+    let run = cpgwalk::run(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+    progress.phase("metrics", None, "");
+    let metrics = cpgwalk::metrics::compute(model, &run);
+    progress.phase("waveforms.svg", None, "");
+    let svg = cpgwalk_export::svg::waveforms(model, &run).map_err(render)?;
+    progress.phase("trajectory.csv", None, "");
+    let files = vec![
+        (out.join("trajectory.csv"), cpgwalk_export::csv::table(&run.columns, &run.data).into_bytes()),
+        (out.join("metrics.json"), cpgwalk_export::json::pretty(&metrics).into_bytes()),
+        (out.join("waveforms.svg"), svg.into_bytes()),
+    ];
+    Ok((files, pg_summary(&metrics)))
+}
+
+fn walker_files(model: &cpgwalk::walker::WalkerModel, out: &Path, opt: &Options, progress: &Progress) -> Result<Files, Failure> {
+    progress.phase("simulation", Some(model.net.n_steps), "steps");
+    let run = cpgwalk::walker_run::run_walker(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+    progress.phase("strobe.svg", None, "");
+    let svg = cpgwalk_export::strobe::strobe(model, &run, &opt.strobe).map_err(render)?;
+    progress.phase("trajectory.csv", None, "");
+    let csv = cpgwalk_export::csv::table_labeled(&run.columns, &run.data, &[(cpgwalk::walker_run::STANCE_COLUMN, &cpgwalk::walker::FOOT_NAMES)]);
+    let mut files = vec![(out.join("trajectory.csv"), csv.into_bytes()), (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes())];
+    let summary = walker_summary(&run.metrics);
+    // The animations resimulate: the run's rows are not needed any more.
+    drop(run);
+    if opt.png {
+        progress.phase("strobe.png", None, "");
+        files.push((out.join("strobe.png"), cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?));
+    }
+    files.push((out.join("strobe.svg"), svg.into_bytes()));
+    files.extend(crate::anim::files(model, &opt.anim, progress)?);
+    Ok((files, summary))
 }
 
 fn pg_summary(metrics: &cpgwalk::metrics::Metrics) -> String {

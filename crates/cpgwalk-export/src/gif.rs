@@ -141,6 +141,12 @@ fn draw(pm: &mut Pixmap, m: &WalkerModel, pose: &Pose, cx: f64, cy: f64, opt: &G
 
 /// GIF bytes of `clip` (its frame time should be `delay` centiseconds) for walker `m`.
 pub fn gif(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions) -> Result<Vec<u8>, ExportError> {
+    gif_with_progress(m, clip, delay, opt, |_, _| {})
+}
+
+/// [`gif`], calling `progress(frames done, frames)` before each frame is encoded (encoding a long
+/// walk takes a minute: the CLI shows a bar).
+pub fn gif_with_progress(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions, mut progress: impl FnMut(u64, u64)) -> Result<Vec<u8>, ExportError> {
     let err = |e: String| ExportError::Render { what: "GIF", message: e };
     let (w, h) = (opt.width, opt.height);
     if w < 16 || h < 16 || clip.frames.is_empty() {
@@ -152,7 +158,9 @@ pub fn gif(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions) -> Result
         let mut enc = ::gif::Encoder::new(&mut out, w, h, &palette()).map_err(|e| err(e.to_string()))?;
         enc.set_repeat(::gif::Repeat::Infinite).map_err(|e| err(e.to_string()))?;
         let mut prev: Option<Vec<u8>> = None;
-        for f in &clip.frames {
+        let frames = clip.frames.len() as u64;
+        for (done, f) in clip.frames.iter().enumerate() {
+            progress(done as u64, frames);
             let pose = Pose::from_angles(&m.body, Vec2::new(f.hip[0], f.hip[1]), &f.angles);
             draw(&mut pm, m, &pose, f.hip[0], f.hip[1], opt);
             let idx: Vec<u8> = pm.data().chunks_exact(4).map(|p| cube_index(p[0], p[1], p[2])).collect();
