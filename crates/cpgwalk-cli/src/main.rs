@@ -132,7 +132,7 @@ fn read_scenario(path: &Path) -> Result<Vec<u8>, Failure> {
     let cannot = |e: &dyn std::fmt::Display| Failure::input(format!("cannot read scenario {}: {e}", path.display()));
     let meta = std::fs::metadata(path).map_err(|e| cannot(&e))?;
     let cap = cpgwalk::MAX_SCENARIO_BYTES;
-    let too_big = |n: String| Failure::input(format!("{}: the scenario is {n} bytes; at most {cap} bytes (16 MiB) are accepted", path.display()));
+    let too_big = |n: String| Failure::input(format!("{}: the scenario is {n} bytes; at most {cap} bytes ({} MiB) are accepted", path.display(), cap >> 20));
     if meta.is_dir() {
         return Err(cannot(&"it is a directory, not a file"));
     }

@@ -103,7 +103,7 @@ const CATALOGUE: &[Case] = &[
     args("bvh-for-network", &["run", "@net", "--out", "@out", "--bvh", "@out/n.bvh"], 2, &["--bvh", "walker"]),
     args("missing-scenario", &["check", "/nonexistent/s.toml"], 2, &["cannot read scenario", "/nonexistent/s.toml"]),
     args("scenario-is-a-directory", &["check", "@dir"], 2, &["directory"]),
-    args("scenario-is-dev-zero", &["check", "/dev/zero"], 2, &["/dev/zero", "16 MiB"]),
+    args("scenario-is-dev-zero", &["check", "/dev/zero"], 2, &["/dev/zero", "8 MiB"]),
     args("bench-walkers-nan", &["bench", "--walkers", "x"], 2, &["--walkers"]),
 ];
 
@@ -225,7 +225,7 @@ fn input_too_big_is_refused_before_parsing() {
     text.resize(cpgwalk::MAX_SCENARIO_BYTES + 1, b' ');
     let o = check_bytes("too-big", &text);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains(&format!("the scenario is {} bytes; at most {} bytes (16 MiB)", text.len(), cpgwalk::MAX_SCENARIO_BYTES)), "{}", stderr(&o));
+    assert!(stderr(&o).contains(&format!("the scenario is {} bytes; at most {} bytes (8 MiB)", text.len(), cpgwalk::MAX_SCENARIO_BYTES)), "{}", stderr(&o));
     // At the cap it is read (and here parsed: trailing spaces are valid TOML).
     text.truncate(cpgwalk::MAX_SCENARIO_BYTES);
     assert!(check_bytes("at-cap", &text).status.success());
@@ -235,7 +235,7 @@ fn input_too_big_is_refused_before_parsing() {
 fn dev_zero_and_endless_pipes_are_refused() {
     let o = bin().args(["check", "/dev/zero"]).output().unwrap();
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("more than 16777216 bytes"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("more than 8388608 bytes"), "{}", stderr(&o));
     // An endless pipe on stdin: `check` stops reading at the cap and exits (does not hang).
     let mut child = bin().args(["check", "/dev/stdin"]).stdin(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
     let mut stdin = child.stdin.take().unwrap();
@@ -247,7 +247,7 @@ fn dev_zero_and_endless_pipes_are_refused() {
     let o = child.wait_with_output().unwrap();
     writer.join().unwrap();
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("more than 16777216 bytes"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("more than 8388608 bytes"), "{}", stderr(&o));
 }
 
 #[test]

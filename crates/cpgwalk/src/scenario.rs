@@ -7,11 +7,11 @@ use crate::error::ScenarioError;
 use crate::model::Model;
 use crate::spec::Spec;
 
-/// The largest scenario text accepted, bytes (16 MiB). Checked before parsing: the TOML
-/// parser needs many times the text's size in memory (see docs/reliability.md), and no real
-/// scenario comes near it (the largest shipped one is a few kB; 100 000 disturbances are
-/// about 6 MB).
-pub const MAX_SCENARIO_BYTES: usize = 16 << 20;
+/// The largest scenario text accepted, bytes (8 MiB). Checked before parsing: the TOML
+/// parser needs up to about 70 times the text's size in memory (see docs/reliability.md), so
+/// the cap bounds that to about 600 MB. No real scenario comes near it: the largest shipped
+/// one is a few kB, and 100 000 disturbances take about 6 MB.
+pub const MAX_SCENARIO_BYTES: usize = 8 << 20;
 
 /// Checks raw scenario bytes before parsing: at most [`MAX_SCENARIO_BYTES`], and valid UTF-8
 /// (an error names the line and the byte offset of the first invalid byte).
@@ -28,7 +28,7 @@ pub fn scenario_text(bytes: &[u8]) -> Result<&str, ScenarioError> {
 
 fn check_size(len: usize) -> Result<(), ScenarioError> {
     if len > MAX_SCENARIO_BYTES {
-        let message = format!("the scenario is {len} bytes; at most {MAX_SCENARIO_BYTES} bytes (16 MiB) are accepted");
+        let message = format!("the scenario is {len} bytes; at most {MAX_SCENARIO_BYTES} bytes ({} MiB) are accepted", MAX_SCENARIO_BYTES >> 20);
         return Err(ScenarioError::Parse { line: None, key: None, message });
     }
     Ok(())
