@@ -6,8 +6,7 @@
 use crate::progress::Progress;
 use crate::Failure;
 use cpgwalk::walker::WalkerModel;
-use cpgwalk::walker_run::rows_around_frames;
-use cpgwalk_export::anim::{animation, Format};
+use cpgwalk_export::anim::{animations, clip_rows, Format};
 use cpgwalk_export::clip::{Clip, FPS_CHOICES};
 use cpgwalk_export::skeleton::SkeletonOptions;
 use std::path::PathBuf;
@@ -63,16 +62,17 @@ pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress) -> Result<
     let internal = |e: &dyn std::fmt::Display| Failure::internal(e.to_string());
     let mut files = Vec::new();
     let options = SkeletonOptions { scale: opt.scale, in_place: opt.in_place };
-    for (path, format, name) in [(&opt.bvh, Format::Bvh, "BVH"), (&opt.glb, Format::Glb, "glTF")] {
-        if let Some(p) = path {
-            progress.phase(name, None, "");
-            files.push((p.clone(), animation(m, format, opt.fps, options).map_err(|e| internal(&e))?));
-        }
+    let wanted: Vec<(&PathBuf, Format)> = [(&opt.bvh, Format::Bvh), (&opt.glb, Format::Glb)].into_iter().filter_map(|(p, f)| p.as_ref().map(|p| (p, f))).collect();
+    if !wanted.is_empty() {
+        progress.phase(if wanted.len() == 2 { "BVH and glTF" } else if wanted[0].1 == Format::Bvh { "BVH" } else { "glTF" }, None, "");
+        let formats: Vec<Format> = wanted.iter().map(|w| w.1).collect();
+        let bytes = animations(m, &formats, opt.fps, options).map_err(|e| internal(&e))?;
+        files.extend(wanted.iter().map(|w| w.0.clone()).zip(bytes));
     }
     if let Some(p) = &opt.gif {
         progress.phase("GIF frames", None, "");
         let delay = cpgwalk_export::gif::delay_cs(opt.fps);
-        let (columns, data) = rows_around_frames(m, delay as f64 / 100.0).map_err(|e| internal(&e))?;
+        let (columns, data) = clip_rows(m, delay as f64 / 100.0).map_err(|e| internal(&e))?;
         let clip = Clip::every(&columns, &data, delay as f64 / 100.0).map_err(|e| internal(&e))?;
         drop(data);
         progress.phase("GIF encoding", Some(clip.frames.len() as u64), "frames");

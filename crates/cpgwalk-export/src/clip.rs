@@ -45,7 +45,8 @@ pub struct Clip {
     pub frames: Vec<Frame>,
 }
 
-const COLUMNS: [&str; 11] = ["t", "hip_x", "hip_y", "hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"];
+/// The trajectory columns a clip reads.
+pub const COLUMNS: [&str; 11] = ["t", "hip_x", "hip_y", "hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"];
 
 impl Clip {
     /// A walker trajectory (`columns` and row-major `data`, as in `WalkerRun`) resampled at

@@ -137,6 +137,15 @@ fn fault_of(m: &WalkerModel, s: &WalkerState) -> Option<RunError> {
 /// proportional to the frames instead of to every step. `cpgwalk run --bvh/--glb/--gif` and the
 /// viewer's downloads both take their rows from here, so their files are the same bytes.
 pub fn rows_around_frames(m: &WalkerModel, frame_time: f64) -> Result<(Vec<String>, Vec<f64>), RunError> {
+    let columns = columns();
+    let mut data = Vec::new();
+    each_row_around_frames(m, frame_time, |row| data.extend_from_slice(row))?;
+    Ok((columns, data))
+}
+
+/// The rows of [`rows_around_frames`], handed to `f` one at a time instead of kept, so that
+/// a caller keeps only what it needs (the animation exports keep 11 of the columns).
+pub fn each_row_around_frames(m: &WalkerModel, frame_time: f64, mut f: impl FnMut(&[f64])) -> Result<(), RunError> {
     let (dt, n) = (m.net.dt, m.net.n_steps);
     let mut wanted: Vec<u64> = Vec::new();
     let mut i = 0u64;
@@ -150,8 +159,7 @@ pub fn rows_around_frames(m: &WalkerModel, frame_time: f64) -> Result<(Vec<Strin
     }
     wanted.sort_unstable();
     wanted.dedup();
-    let columns = columns();
-    let mut data = Vec::with_capacity(wanted.len() * columns.len());
+    let mut row = Vec::with_capacity(columns().len());
     let mut s = WalkerState::new(m);
     let mut next = wanted.iter().peekable();
     for k in 0..=n {
@@ -162,11 +170,13 @@ pub fn rows_around_frames(m: &WalkerModel, frame_time: f64) -> Result<(Vec<Strin
             }
         }
         if next.peek() == Some(&&k) {
-            push_row(m, &s, &mut data);
+            row.clear();
+            push_row(m, &s, &mut row);
+            f(&row);
             next.next();
         }
     }
-    Ok((columns, data))
+    Ok(())
 }
 
 /// Runs a walker from its cold start to the end of its duration.
