@@ -261,3 +261,31 @@ fn a_scenario_from_a_finite_pipe_is_read() {
     assert!(o.status.success());
     assert!(String::from_utf8_lossy(&o.stdout).contains("OK"));
 }
+
+/// Issue 16 item 5: every phase of a run shows on a terminal, by name, not only the
+/// simulation (`CPGWALK_PROGRESS_AFTER=0` shows the bar at once; `script` gives a terminal).
+#[test]
+fn progress_names_every_phase_of_a_run() {
+    let dir = scratch("phases");
+    let p = dir.join("walk.toml");
+    std::fs::write(&p, "duration = 20.0\n[walker]\n").unwrap();
+    let out = dir.join("out");
+    let cmd = format!(
+        "{} run {} --out {} --quiet --png --gif {} --bvh {} --glb {}",
+        env!("CARGO_BIN_EXE_cpgwalk"),
+        p.display(),
+        out.display(),
+        out.join("w.gif").display(),
+        out.join("w.bvh").display(),
+        out.join("w.glb").display()
+    );
+    let o = Command::new("script").args(["-qec", &cmd, "/dev/null"]).env("CPGWALK_PROGRESS_AFTER", "0").output().expect("script (util-linux) runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let tty = String::from_utf8_lossy(&o.stdout);
+    // "writing files" is not required: here it lasts a few milliseconds, and the terminal is
+    // redrawn at most 20 times a second, so it is shown only when it lasts.
+    for phase in ["simulation", "strobe.svg", "trajectory.csv", "strobe.png", "BVH and glTF", "GIF frames", "GIF encoding"] {
+        assert!(tty.contains(phase), "no {phase:?} on the terminal: {tty:?}");
+    }
+    assert!(tty.contains("frames"), "the GIF encoding bar counts frames: {tty:?}");
+}
