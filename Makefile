@@ -5,7 +5,7 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
-.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python
+.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python fuzz
 
 ## demo: build the CLI, the core as wasm and the viewer, then serve the viewer at http://127.0.0.1:8080/
 demo: build viewer-build
@@ -118,3 +118,24 @@ docs-images: build
 clean:
 	$(CARGO) clean
 	rm -rf $(OUT)
+
+## fuzz: the three fuzz targets of fuzz/ (parser+compile, a short run, the live API) with libFuzzer
+## on nightly Rust, FUZZ_SECONDS each (default 300), seeded from scenarios/; crashes go to
+## fuzz/artifacts/. Not part of `make test` or CI. Results: docs/reliability.md
+FUZZ_SECONDS ?= 300
+FUZZ_TARGETS ?= parse_compile short_run live
+FUZZ_TRIPLE := $(shell rustc -vV 2>/dev/null | sed -n 's/^host: //p')
+# What cargo-fuzz sets (coverage counters and comparison tracing), without a sanitizer: the
+# code under test has no unsafe. The --target keeps the flags off build scripts and macros.
+FUZZ_RUSTFLAGS := -Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4 -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table -Cllvm-args=-sanitizer-coverage-trace-compares --cfg fuzzing -Cdebug-assertions -Coverflow-checks
+fuzz:
+	@rustup toolchain list | grep -q '^nightly' || { echo "make fuzz needs nightly Rust (rustup toolchain install nightly)"; exit 2; }
+	cd fuzz && RUSTFLAGS="$(FUZZ_RUSTFLAGS)" $(CARGO) +nightly build --release --target $(FUZZ_TRIPLE) --bins
+	@set -o pipefail; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p fuzz/corpus/$$t fuzz/artifacts/$$t; cp scenarios/*/*.toml fuzz/corpus/$$t/; \
+	  echo "fuzz $$t for $(FUZZ_SECONDS) s"; \
+	  fuzz/target/$(FUZZ_TRIPLE)/release/$$t fuzz/corpus/$$t -dict=fuzz/toml.dict -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+	    -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -artifact_prefix=fuzz/artifacts/$$t/ > fuzz/artifacts/$$t.log 2>&1 \
+	    || { tail -40 fuzz/artifacts/$$t.log; echo "fuzz $$t: CRASH (input in fuzz/artifacts/$$t/)"; exit 1; }; \
+	  grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|DONE" fuzz/artifacts/$$t.log; \
+	done
