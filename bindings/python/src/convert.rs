@@ -7,7 +7,7 @@
 use crate::parse_error;
 use cpgwalk::{ScenarioError, Spec};
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyMapping, PyString, PyTuple};
+use pyo3::types::{PyBool, PyComplex, PyDict, PyFloat, PyInt, PyList, PyMapping, PyString, PyTuple};
 use toml::Value;
 
 type R<T> = Result<T, ScenarioError>;
@@ -87,6 +87,11 @@ fn to_value_at(obj: &Bound<'_, PyAny>, path: &str, depth: usize) -> R<Option<Val
             return Ok(Some(Value::Array(out)));
         }
     }
+    // A complex number is not a real one: `numpy.complex128(1+2j)` has `__float__`, which
+    // would silently drop the imaginary part.
+    if is_complex(obj) {
+        return Err(parse_error(path, format!("{} is a complex number; a real number is needed", short_repr(obj))));
+    }
     // numpy scalars and other number types: integers by `__index__`, reals by `__float__`.
     if obj.hasattr("__index__").unwrap_or(false) {
         if let Ok(i) = obj.call_method0("__index__") {
@@ -99,6 +104,17 @@ fn to_value_at(obj: &Bound<'_, PyAny>, path: &str, depth: usize) -> R<Option<Val
         }
     }
     Err(parse_error(path, format!("{} of type {} cannot be a scenario value (use numbers, strings, booleans, lists and dicts)", short_repr(obj), type_name(obj))))
+}
+
+/// A Python `complex`, or a number registered as `numbers.Complex` but not `numbers.Real`
+/// (numpy's complex64 and complex128).
+fn is_complex(obj: &Bound<'_, PyAny>) -> bool {
+    if obj.is_instance_of::<PyComplex>() {
+        return true;
+    }
+    let Ok(numbers) = obj.py().import("numbers") else { return false };
+    let is = |name: &str| numbers.getattr(name).and_then(|c| obj.is_instance(&c)).unwrap_or(false);
+    is("Complex") && !is("Real")
 }
 
 fn int_value(obj: &Bound<'_, PyAny>, path: &str) -> R<Value> {

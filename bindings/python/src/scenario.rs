@@ -118,12 +118,18 @@ impl Scenario {
     /// Reads a scenario file. Errors are the CLI's: `PATH: line N: ...`.
     #[staticmethod]
     fn from_file(py: Python<'_>, path: PathBuf) -> PyResult<Scenario> {
-        let text = std::fs::read_to_string(&path).map_err(|e| {
+        let cannot = |e: &dyn std::fmt::Display| {
             let err = crate::ScenarioError::new_err(format!("cannot read scenario {}: {e}", path.display()));
             let _ = err.value(py).setattr("key", py.None());
             err
-        })?;
-        let (spec, compiled) = cpgwalk::compile_scenario_toml(&text).map_err(|e| scenario_error(py, &e, Some(&path.display().to_string())))?;
+        };
+        // Bounded like the CLI's read: at most the core's cap (+1 to see that it is passed).
+        let file = std::fs::File::open(&path).map_err(|e| cannot(&e))?;
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut std::io::Read::take(file, cpgwalk::MAX_SCENARIO_BYTES as u64 + 1), &mut bytes).map_err(|e| cannot(&e))?;
+        let prefix = path.display().to_string();
+        let text = cpgwalk::scenario_text(&bytes).map_err(|e| scenario_error(py, &e, Some(&prefix)))?;
+        let (spec, compiled) = cpgwalk::compile_scenario_toml(text).map_err(|e| scenario_error(py, &e, Some(&prefix)))?;
         Ok(Scenario { spec: Arc::new(spec), compiled: Arc::new(compiled) })
     }
 
