@@ -25,6 +25,7 @@ pub mod skeleton;
 pub mod strobe;
 #[cfg(feature = "figures")]
 pub mod svg;
+pub mod title;
 
 pub use atomic::{write_files, ExportError};
 pub use targets::check_targets;
