@@ -15,22 +15,13 @@ use std::sync::mpsc;
 use std::sync::Arc;
 use std::time::Duration;
 
-/// Runs one compiled scenario to its end exactly as `cpgwalk run` does and returns what the CLI
-/// writes to `trajectory.csv` and `metrics.json`.
+/// Runs one compiled scenario to its end exactly as `cpgwalk run` does (the core's one
+/// [`cpgwalk::output::run`]) and returns what the CLI writes to `trajectory.csv` and
+/// `metrics.json`.
 fn run_compiled(c: &Compiled, progress: impl FnMut(u64, u64)) -> Result<Output, String> {
-    match c {
-        Compiled::Network(m) => {
-            let run = cpgwalk::run(m, progress).map_err(|e| e.to_string())?;
-            let metrics = cpgwalk::metrics::compute(m, &run);
-            let metrics_json = serde_json::to_string(&metrics).map_err(|e| e.to_string())?;
-            Ok(Output { columns: run.columns, data: run.data, metrics_json })
-        }
-        Compiled::Walker(m) => {
-            let run = cpgwalk::walker_run::run_walker(m, progress).map_err(|e| e.to_string())?;
-            let metrics_json = serde_json::to_string(&run.metrics).map_err(|e| e.to_string())?;
-            Ok(Output { columns: run.columns, data: run.data, metrics_json })
-        }
-    }
+    let run = c.run(progress).map_err(|e| e.to_string())?;
+    let metrics_json = serde_json::to_string(&run.metrics).map_err(|e| e.to_string())?;
+    Ok(Output { columns: run.columns(), data: run.data, metrics_json })
 }
 
 /// Bytes a run of `c` keeps while it runs (its sampled rows and the full-rate θ_out trace the

@@ -42,10 +42,7 @@ impl Scenario {
 
     /// Trajectory column names of a run of this scenario.
     pub fn columns(&self) -> Vec<String> {
-        match &*self.compiled {
-            Compiled::Network(m) => cpgwalk::run::columns(m),
-            Compiled::Walker(_) => cpgwalk::walker_run::columns(),
-        }
+        self.compiled.layout().names()
     }
 }
 

@@ -15,8 +15,8 @@ use pyo3::types::{PyDict, PyString, PyTuple};
 /// Steps per chunk between checks for Ctrl-C in `step(n)`.
 const CHUNK: u64 = 200_000;
 
-/// Named body points of [`Walker::pose`], in row order (each as `x, y`).
-const POINTS: [&str; 11] = ["hip", "knee_l", "knee_r", "toe_l", "toe_r", "neck", "head", "elbow_l", "elbow_r", "hand_l", "hand_r"];
+/// Named body points of [`Walker::pose`], in row order (each as `x, y`): the core's layout.
+use cpgwalk::layout::POINTS;
 
 /// The common base of `Walker` and `Network`: a running simulation.
 #[pyclass(module = "cpgwalk", name = "Simulation", subclass)]
@@ -206,10 +206,10 @@ impl Walker {
 
     /// Named body points (`points`), one row each: `x, y` in m.
     fn pose<'py>(slf: PyRef<'_, Self>, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let Sim::Walker { model, state, .. } = &slf.as_super().sim else { unreachable!("a Walker holds a walker") };
-        let p = state.pose(model);
-        let pts = [p.hip, p.knee[0], p.knee[1], p.toe[0], p.toe[1], p.neck, p.head, p.elbow[0], p.elbow[1], p.hand[0], p.hand[1]];
-        let flat: Vec<f64> = pts.iter().flat_map(|v| [v.x, v.y]).collect();
+        let sim = &slf.as_super().sim;
+        let mut row = Vec::new();
+        sim.row(&mut row);
+        let flat = row[sim.layout().group(cpgwalk::layout::Group::Points)].to_vec();
         let a = Array2::from_shape_vec((POINTS.len(), 2), flat).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
         Ok(PyArray2::from_owned_array(py, a))
     }

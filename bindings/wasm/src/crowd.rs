@@ -3,6 +3,7 @@
 
 use crate::registry::{insert, with};
 use crate::strings::text;
+use cpgwalk::layout::pose_of_row;
 use cpgwalk::Sim;
 
 /// A batch of walkers stepped together (crowd mode) and their poses.
@@ -11,10 +12,11 @@ pub(crate) struct Crowd {
     pub(crate) row: Vec<f64>,
     pub(crate) poses: Vec<f32>,
     pub(crate) hips: Vec<f64>,
+    /// Row indices of the pose values ([`cpgwalk::Layout::pose_indices`]).
+    pub(crate) pose_idx: Vec<usize>,
+    /// Row index of `hip_x`.
+    pub(crate) hip_x: usize,
 }
-
-/// Values per walker in [`cw_crowd_poses`]: 11 body points (x, y) then `contact_l, contact_r`.
-pub const POSE_LEN: usize = 24;
 
 /// Creates a crowd of `n` walkers (1–2000) from walker scenario TOML: walker `i` gets
 /// `c = c_lo + (c_hi − c_lo)·u` and `k = k_lo + (k_hi − k_lo)·v` for all four PGs, with `u`
@@ -118,12 +120,15 @@ fn crowd(
             .map_err(|e| format!("crowd walker {i}: {e}"))?;
         sims.push(s);
     }
-    let cols = base.columns().len();
+    let layout = base.layout();
+    let hip_x = layout.index("hip_x").ok_or("the walker's row has no hip_x")?;
     Ok(Crowd {
         sims,
-        row: Vec::with_capacity(cols),
-        poses: vec![0.0; count * POSE_LEN],
+        row: Vec::with_capacity(layout.len()),
+        poses: vec![0.0; count * layout.pose_len()],
         hips: vec![0.0; count],
+        pose_idx: layout.pose_indices(),
+        hip_x,
     })
 }
 
@@ -147,25 +152,21 @@ pub extern "C" fn cw_crowd_step(h: u32, n: u32) -> u32 {
     with(|r| {
         let Some(c) = r.crowd(h) else { return 0 };
         let mut faulted = 0;
+        let len = c.pose_idx.len();
         for (i, s) in c.sims.iter_mut().enumerate() {
             s.step(n as u64);
             faulted += s.faulted() as u32;
             s.row(&mut c.row);
-            let p = &mut c.poses[i * POSE_LEN..(i + 1) * POSE_LEN];
-            for (j, v) in c.row[1..23].iter().enumerate() {
-                p[j] = *v as f32;
-            }
-            p[22] = c.row[32] as f32;
-            p[23] = c.row[33] as f32;
-            c.hips[i] = c.row[1];
+            pose_of_row(&c.row, &c.pose_idx, &mut c.poses[i * len..(i + 1) * len]);
+            c.hips[i] = c.row[c.hip_x];
         }
         faulted
     })
 }
 
-/// Pointer to the crowd's poses: [`POSE_LEN`] `f32` per walker — `hip, knee_l, knee_r, toe_l,
-/// toe_r, neck, head, elbow_l, elbow_r, hand_l, hand_r` as (x, y) in m, then `contact_l,
-/// contact_r`. Preallocated at creation: it never moves.
+/// Pointer to the crowd's poses: [`crate::cw_pose_len`] `f32` per walker, the values named by the
+/// layout's pose ([`crate::cw_pose_names`]: the body points as (x, y) in m, then `contact_l,
+/// contact_r`). Preallocated at creation: it never moves.
 #[no_mangle]
 pub extern "C" fn cw_crowd_poses(h: u32) -> *const f32 {
     with(|r| r.crowd(h).map_or(std::ptr::null(), |c| c.poses.as_ptr()))
@@ -210,3 +211,4 @@ pub unsafe extern "C" fn cw_crowd_set_terrain(h: u32, tp: *const u8, tl: usize) 
         )
     })
 }
+

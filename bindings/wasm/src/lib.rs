@@ -21,19 +21,19 @@
 //! The exports are ordinary Rust functions too: natively they are tested by `tests/abi.rs`.
 //!
 //! Modules: `registry` (handles), [`strings`] (strings in and out), [`sim`] (one simulation and
-//! its buffers), [`live`] (live control and the session scenario), `phase` (the plot's phase
-//! tracker), [`crowd`] (crowd mode), [`export`] (BVH and glTF through `cpgwalk-export`).
+//! its buffers), [`layout`] (the row layout as JSON), [`live`] (live control and the session scenario), [`crowd`] (crowd mode), [`export`] (BVH and glTF through `cpgwalk-export`).
 
 pub mod crowd;
 pub mod export;
+pub mod layout;
 pub mod live;
-mod phase;
 mod registry;
 pub mod sim;
 pub mod strings;
 
 pub use crowd::*;
 pub use export::{cw_export_bvh, cw_export_glb};
+pub use layout::*;
 pub use live::*;
 pub use sim::*;
 pub use strings::*;

@@ -1,5 +1,6 @@
 //! Live control of one simulation: PG parameters, pushes, gait rules, control mode and terrain
-//! (each validated by the core, an error says why), and the session's scenario as TOML.
+//! (each validated by the core, an error says why), and the session's scenario as TOML (the
+//! core's [`Sim::session_toml`]).
 
 use crate::registry::{fallible, with};
 use crate::strings::text;
@@ -22,6 +23,7 @@ pub unsafe extern "C" fn cw_sim_set(
     let args = unsafe { text(tp, tl).and_then(|t| Ok((t, text(pp, pl)?))) };
     fallible(h, |e| {
         let (t, p) = args?;
+        e.flush();
         e.sim.set(t, p, value).map_err(|e| e.to_string())
     })
 }
@@ -65,7 +67,9 @@ pub unsafe extern "C" fn cw_sim_push(
     // SAFETY: forwarded from the caller.
     let t = unsafe { text(tp, tl) };
     fallible(h, |e| {
-        e.sim.push(t?, value, duration).map_err(|e| e.to_string())
+        e.sim.push(t?, value, duration).map_err(|e| e.to_string())?;
+        e.after_push();
+        Ok(())
     })
 }
 
@@ -77,26 +81,27 @@ pub unsafe extern "C" fn cw_sim_push(
 pub unsafe extern "C" fn cw_sim_set_gait(h: u32, kp: *const u8, kl: usize, value: f64) -> u32 {
     // SAFETY: forwarded from the caller.
     let k = unsafe { text(kp, kl) };
-    fallible(h, |e| e.sim.set_gait(k?, value).map_err(|e| e.to_string()))
+    fallible(h, |e| {
+        e.flush();
+        e.sim.set_gait(k?, value).map_err(|e| e.to_string())
+    })
 }
 
-/// The current value of gait rule `KEY` as the scenario states it, or NaN if it is left at its
-/// default (the viewer then shows the documented default).
+/// The value gait rule `KEY` has in the running model ([`Sim::gait`]: its default if the
+/// scenario leaves it out), or NaN with the error if there is no such rule or no walker.
 ///
 /// # Safety
 /// The string must be written by the caller (see the module docs).
 #[no_mangle]
 pub unsafe extern "C" fn cw_sim_gait(h: u32, kp: *const u8, kl: usize) -> f64 {
     // SAFETY: forwarded from the caller.
-    let k = unsafe { text(kp, kl) }.unwrap_or("");
-    with(|r| {
-        let Some(e) = r.sim(h) else { return f64::NAN };
-        let gait = e.sim.spec().walker.as_ref().and_then(|w| w.gait);
-        let table = gait.and_then(|g| toml::Table::try_from(g).ok());
-        table
-            .and_then(|t| t.get(k).and_then(|v| v.as_float()))
-            .unwrap_or(f64::NAN)
-    })
+    let k = unsafe { text(kp, kl) };
+    let mut v = f64::NAN;
+    fallible(h, |e| {
+        v = e.sim.gait(k?).map_err(|e| e.to_string())?;
+        Ok(())
+    });
+    v
 }
 
 /// Switches the walker to `"manual"` or `"auto"` control ([`Sim::set_control`]).
@@ -107,7 +112,10 @@ pub unsafe extern "C" fn cw_sim_gait(h: u32, kp: *const u8, kl: usize) -> f64 {
 pub unsafe extern "C" fn cw_sim_set_control(h: u32, cp: *const u8, cl: usize) -> u32 {
     // SAFETY: forwarded from the caller.
     let c = unsafe { text(cp, cl) };
-    fallible(h, |e| e.sim.set_control(c?).map_err(|e| e.to_string()))
+    fallible(h, |e| {
+        e.flush();
+        e.sim.set_control(c?).map_err(|e| e.to_string())
+    })
 }
 
 /// 1 if the walker is under auto control.
@@ -129,30 +137,26 @@ pub extern "C" fn cw_sim_is_auto(h: u32) -> u32 {
 pub unsafe extern "C" fn cw_sim_set_terrain(h: u32, tp: *const u8, tl: usize) -> u32 {
     // SAFETY: forwarded from the caller.
     let t = unsafe { text(tp, tl) };
-    fallible(h, |e| e.sim.set_terrain_toml(t?).map_err(|e| e.to_string()))
+    fallible(h, |e| {
+        e.flush();
+        e.sim.set_terrain_toml(t?).map_err(|e| e.to_string())
+    })
 }
 
-/// The scenario as it stands ([`Sim::spec`], with live gait, control and terrain changes folded
-/// in) as TOML, in the output buffer, with `duration` set to `duration` and the schedule changes
-/// and disturbances that start at or after it left out (within the session they never acted).
-/// The viewer appends the session's live changes as `[[schedule]]`/`[[disturbance]]` entries.
+/// The session's scenario as TOML ([`Sim::session_toml`]: the scenario as it stands, cut at
+/// the session's length, with every live change as a `[[schedule]]` or `[[disturbance]]` entry),
+/// in the output buffer; returns its length (0 for an unknown handle). What Save TOML downloads.
 #[no_mangle]
-pub extern "C" fn cw_sim_spec_toml(h: u32, duration: f64) -> usize {
+pub extern "C" fn cw_sim_session_toml(h: u32) -> usize {
     with(|r| {
-        let text = match r.sim(h) {
-            Some(e) => {
-                let mut spec = e.sim.spec().clone();
-                spec.duration = duration;
-                spec.schedule.retain(|s| s.at < duration);
-                spec.disturbances.retain(|d| d.start < duration);
-                for d in &mut spec.disturbances {
-                    d.end = d.end.min(duration);
-                }
-                toml::to_string(&spec)
-                    .unwrap_or_else(|e| format!("# could not write the scenario: {e}\n"))
-            }
-            None => String::new(),
-        };
+        let text = r.sim(h).map(|e| e.sim.session_toml()).unwrap_or_default();
         r.say(&text)
     })
+}
+
+/// 1 if the session scenario replays the whole session (no gait, control or terrain change
+/// after the start: [`cpgwalk::session::SessionLog::exact`]).
+#[no_mangle]
+pub extern "C" fn cw_sim_session_exact(h: u32) -> u32 {
+    with(|r| r.sim(h).is_some_and(|e| e.sim.session().exact()) as u32)
 }

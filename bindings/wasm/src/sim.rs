@@ -1,10 +1,14 @@
 //! One simulation: create, step, reset, and read it — time, the trajectory row, gait stats,
-//! phase, the ground outline, why it stopped — through buffers owned by its handle.
+//! phase, the ground outline, why it stopped — through buffers owned by its handle; and the
+//! session's trajectory (the rows at every sample time) for Save CSV.
 
-use crate::phase::Phase;
 use crate::registry::{insert, with};
 use crate::strings::text;
 use cpgwalk::Sim;
+
+/// Most rows a session keeps for Save CSV (10 min at 200 Hz); later rows are dropped and
+/// [`cw_sim_csv_truncated`] says so.
+pub const MAX_ROWS: usize = 120_000;
 
 /// One live simulation and its buffers.
 pub(crate) struct Entry {
@@ -12,7 +16,62 @@ pub(crate) struct Entry {
     pub(crate) row: Vec<f64>,
     pub(crate) pts: Vec<f64>,
     pub(crate) stats: [f64; 4],
-    pub(crate) phase: Phase,
+    /// The session's rows at every sample time since the start or the last reset, row-major.
+    pub(crate) rows: Vec<f64>,
+    pub(crate) truncated: bool,
+    /// Values per row.
+    pub(crate) cols: usize,
+    /// Whether the current row (of a sample time) is still to be kept: it is kept just before
+    /// the next step, a parameter, gait, control or terrain change, or Save CSV — after a push,
+    /// so that, as in `cpgwalk run`, a row shows the parameters from before the changes made at
+    /// its time and the disturbances acting from its time.
+    pub(crate) pending: bool,
+}
+
+impl Entry {
+    fn new(sim: Sim) -> Entry {
+        let cols = sim.layout().len();
+        Entry { sim, row: Vec::with_capacity(cols), pts: Vec::new(), stats: [0.0; 4], rows: Vec::new(), truncated: false, cols, pending: true }
+    }
+
+    /// Keeps the current row for Save CSV if it is pending (up to [`MAX_ROWS`] rows).
+    pub(crate) fn flush(&mut self) {
+        if !std::mem::take(&mut self.pending) {
+            return;
+        }
+        if self.rows.len() / self.cols.max(1) >= MAX_ROWS {
+            self.truncated = true;
+            return;
+        }
+        self.sim.row(&mut self.row);
+        self.rows.extend_from_slice(&self.row);
+    }
+
+    /// After a push: if the current row (of a sample time) is already kept — a parameter change
+    /// at the same time kept it — its PG columns take the push in, as `cpgwalk run`'s row of the
+    /// disturbance's start time shows it.
+    pub(crate) fn after_push(&mut self) {
+        let se = self.sim.net_model().sample_every.max(1);
+        if self.pending || self.sim.steps_taken() % se != 0 || self.rows.len() < self.cols {
+            return;
+        }
+        self.sim.row(&mut self.row);
+        let g = self.sim.layout().group(cpgwalk::layout::Group::PgStates);
+        let last = self.rows.len() - self.cols;
+        self.rows[last + g.start..last + g.end].copy_from_slice(&self.row[g]);
+    }
+
+    /// Steps `n` times, keeping the row of every sample time (as `cpgwalk run` samples them).
+    fn advance(&mut self, mut n: u64) {
+        let se = self.sim.net_model().sample_every.max(1);
+        while n > 0 && !self.sim.faulted() {
+            self.flush();
+            let k = n.min(se - self.sim.steps_taken() % se);
+            self.sim.step(k);
+            n -= k;
+            self.pending = self.sim.steps_taken() % se == 0 && !self.sim.faulted();
+        }
+    }
 }
 
 /// Creates a simulation from scenario TOML (a walker or a network). Returns its handle, or 0
@@ -26,17 +85,7 @@ pub unsafe extern "C" fn cw_sim_new(ptr: *const u8, len: usize) -> u32 {
     let res = unsafe { text(ptr, len) }.and_then(|t| Sim::from_toml(t).map_err(|e| e.to_string()));
     with(|r| match res {
         Ok(sim) => {
-            let cols = sim.columns().len();
-            insert(
-                &mut r.sims,
-                Entry {
-                    sim,
-                    row: Vec::with_capacity(cols),
-                    pts: Vec::new(),
-                    stats: [0.0; 4],
-                    phase: Phase::default(),
-                },
-            )
+            insert(&mut r.sims, Entry::new(sim))
         }
         Err(m) => {
             r.say(&m);
@@ -66,29 +115,23 @@ pub extern "C" fn cw_sim_is_walker(h: u32) -> u32 {
 pub extern "C" fn cw_sim_step(h: u32, n: u32) -> u32 {
     with(|r| match r.sim(h) {
         Some(e) => {
-            let dt = e.sim.net_model().dt;
-            let two = e.sim.net_model().pgs.len() >= 2;
-            for _ in 0..n {
-                e.sim.step(1);
-                if two {
-                    let s = e.sim.net_state();
-                    e.phase
-                        .update(e.sim.t(), dt, [s.theta_out(0), s.theta_out(1)]);
-                }
-            }
+            e.advance(n as u64);
             e.sim.faulted() as u32
         }
         None => 1,
     })
 }
 
-/// Back to the start of the scenario (see [`Sim::reset`]).
+/// Back to the start of the scenario (see [`Sim::reset`]); the session (its live changes and
+/// its rows) starts again.
 #[no_mangle]
 pub extern "C" fn cw_sim_reset(h: u32) {
     with(|r| {
         if let Some(e) = r.sim(h) {
             e.sim.reset();
-            e.phase = Phase::default();
+            e.rows.clear();
+            e.truncated = false;
+            e.pending = true;
         }
     })
 }
@@ -167,10 +210,10 @@ pub extern "C" fn cw_sim_stats(h: u32) -> *const f64 {
 }
 
 /// Phase lag of the second PG behind the first (RH behind LH), degrees in [0, 360), from the
-/// last zero crossings (NaN until two periods are seen, or for a lone PG).
+/// last zero crossings ([`Sim::phase_deg`]; NaN until measured, or for a lone PG).
 #[no_mangle]
 pub extern "C" fn cw_sim_phase(h: u32) -> f64 {
-    with(|r| r.sim(h).map_or(f64::NAN, |e| e.phase.deg))
+    with(|r| r.sim(h).map_or(f64::NAN, |e| e.sim.phase_deg()))
 }
 
 /// The walker's head radius, m (0 for a network).
@@ -214,4 +257,27 @@ pub extern "C" fn cw_sim_fault(h: u32) -> usize {
         let f = r.sim(h).and_then(|e| e.sim.fault()).unwrap_or_default();
         r.say(&f)
     })
+}
+
+/// The session's trajectory as `trajectory.csv` (the rows at every sample time since the start
+/// or the last reset, written by `cpgwalk-export`'s CSV writer, as `cpgwalk run` writes them), in
+/// the output buffer; returns its length.
+#[no_mangle]
+pub extern "C" fn cw_sim_csv(h: u32) -> usize {
+    with(|r| {
+        let text = r
+            .sim(h)
+            .map(|e| {
+                e.flush();
+                cpgwalk_export::csv::trajectory(&e.sim.layout(), &e.rows)
+            })
+            .unwrap_or_default();
+        r.say(&text)
+    })
+}
+
+/// 1 if the session outgrew [`MAX_ROWS`] and [`cw_sim_csv`] lacks its later rows.
+#[no_mangle]
+pub extern "C" fn cw_sim_csv_truncated(h: u32) -> u32 {
+    with(|r| r.sim(h).is_some_and(|e| e.truncated) as u32)
 }

@@ -109,38 +109,66 @@ fn terrain_outline_and_gait_values() {
     assert_eq!(&pts[..4], &[0.0, 0.0, 2.0, 0.0]);
     assert!((pts[5] - 0.15).abs() < 1e-12);
     let k = S::new("k_f");
-    assert!(
-        unsafe { cw_sim_gait(h, k.0, k.1) }.is_nan(),
-        "default is not stated"
+    assert_eq!(
+        unsafe { cw_sim_gait(h, k.0, k.1) },
+        0.35,
+        "a rule the scenario leaves out reads as the model's default"
     );
     assert_eq!(unsafe { cw_sim_set_gait(h, k.0, k.1, 0.5) }, 0);
     assert_eq!(unsafe { cw_sim_gait(h, k.0, k.1) }, 0.5);
+    let bad = S::new("k_q");
+    assert!(unsafe { cw_sim_gait(h, bad.0, bad.1) }.is_nan());
+    assert!(out(cw_out_len()).contains("walker.gait.k_q"));
     cw_sim_free(h);
 }
 
 #[test]
-fn saved_spec_replays_the_session() {
-    // Live: 2 s, set c, 1 s more. Saved: the spec with duration 3 and a schedule entry.
+fn saved_session_replays_the_session() {
+    // Live: 2 s, set c, push the hips, 1 s more. Saved by the core: the spec with duration 3, a
+    // schedule entry and a disturbance; its run ends where the live walk is.
     let h = new(FLAT);
     cw_sim_step(h, 2000);
     let (t, c) = (S::new("*"), S::new("c"));
     assert_eq!(unsafe { cw_sim_set(h, t.0, t.1, c.0, c.1, 1.4) }, 0);
+    let hips = S::new("hips");
+    assert_eq!(unsafe { cw_sim_push(h, hips.0, hips.1, 0.3, 0.2) }, 0);
     cw_sim_step(h, 1000);
-    let toml = out(cw_sim_spec_toml(h, 3.0))
-        + "\n[[schedule]]\nat = 2.0\ntarget = \"*\"\nset = { c = 1.4 }\n";
+    let toml = out(cw_sim_session_toml(h));
+    assert!(toml.contains("duration = 3.0") && toml.contains("\n[[schedule]]\n") && toml.contains("\n[[disturbance]]\n"), "{toml}");
+    assert_eq!(cw_sim_session_exact(h), 1);
     let h2 = new(&toml);
     assert!(h2 > 0, "{}", out(cw_out_len()));
     cw_sim_step(h2, 3000);
     assert_eq!(row(h), row(h2));
-    // A schedule change after the session's end is dropped (it never acted).
-    let h3 = new(
-        "duration = 12.0\n[walker]\n[[schedule]]\nat = 6.0\ntarget = \"*\"\nset = { c = 1.2 }\n",
-    );
-    let text = out(cw_sim_spec_toml(h3, 4.0));
-    assert!(
-        !text.contains("schedule") && text.contains("duration = 4.0"),
-        "{text}"
-    );
+    // Save CSV: the session's rows, written as `cpgwalk run` writes the saved scenario's.
+    let csv = out(cw_sim_csv(h));
+    let (_, compiled) = cpgwalk::compile_scenario_toml(&toml).unwrap();
+    let run = compiled.run(|_, _| {}).unwrap();
+    let want = cpgwalk_export::csv::trajectory(&run.layout, &run.data);
+    let diff = csv.lines().zip(want.lines()).position(|(a, b)| a != b);
+    let cols = |i: usize| -> Vec<String> {
+        let (a, b) = (csv.lines().nth(i).unwrap(), want.lines().nth(i).unwrap());
+        a.split(',').zip(b.split(',')).enumerate().filter(|(_, (x, y))| x != y).map(|(j, (x, y))| format!("{}: {x} vs {y}", run.layout.columns[j].name)).collect()
+    };
+    assert_eq!(diff, None, "first differing line {diff:?}: {:?}", diff.map(cols));
+    assert_eq!(csv.len(), want.len());
+    assert_eq!(csv.lines().count(), 1 + 601, "header and 3 s at 200 Hz");
+    assert_eq!(cw_sim_csv_truncated(h), 0);
+    // A reset starts the session again.
+    cw_sim_reset(h);
+    assert_eq!(out(cw_sim_csv(h)).lines().count(), 2);
+    let reset = out(cw_sim_session_toml(h));
+    assert!(!reset.contains("\n[[schedule]]\n") && reset.contains("duration = 0.0"), "{reset}");
+    // A schedule change after the session's end is dropped (it never acted); a mid-walk gait
+    // change makes the save inexact and says so.
+    let h3 = new("duration = 12.0\n[walker]\n[[schedule]]\nat = 6.0\ntarget = \"*\"\nset = { c = 1.2 }\n");
+    cw_sim_step(h3, 4000);
+    let k = S::new("k_f");
+    assert_eq!(unsafe { cw_sim_set_gait(h3, k.0, k.1, 0.4) }, 0);
+    let text = out(cw_sim_session_toml(h3));
+    assert!(!text.contains("\n[[schedule]]\n") && text.contains("duration = 4.0"), "{text}");
+    assert!(text.contains("# Not exact: walker.gait.k_f at t = 4.0 s"), "{text}");
+    assert_eq!(cw_sim_session_exact(h3), 0);
 }
 
 #[test]
@@ -150,7 +178,12 @@ fn crowd_steps_every_walker_like_a_lone_sim() {
     assert!(h > 0, "{}", out(cw_out_len()));
     assert_eq!(cw_crowd_len(h), 9);
     assert_eq!(cw_crowd_step(h, 2000), 0);
-    let poses = unsafe { std::slice::from_raw_parts(cw_crowd_poses(h), 9 * POSE_LEN) };
+    let layout = cpgwalk::Layout::walker();
+    let pose_len = cw_pose_len() as usize;
+    assert_eq!(pose_len, layout.pose.len());
+    let at = |name: &str| layout.pose.iter().position(|n| n == name).unwrap();
+    let col = |name: &str| layout.index(name).unwrap();
+    let poses = unsafe { std::slice::from_raw_parts(cw_crowd_poses(h), 9 * pose_len) };
     let hips = unsafe { std::slice::from_raw_parts(cw_crowd_hips(h), 9) };
     for i in [0usize, 4, 8] {
         let mut sim = cpgwalk::Sim::from_toml(FLAT).unwrap();
@@ -160,9 +193,10 @@ fn crowd_steps_every_walker_like_a_lone_sim() {
         sim.step(2000);
         let mut r = Vec::new();
         sim.row(&mut r);
-        assert_eq!(hips[i], r[1]);
-        assert_eq!(poses[i * POSE_LEN + 13], r[14] as f32, "head y");
-        assert_eq!(poses[i * POSE_LEN + 22], r[32] as f32, "contact_l");
+        assert_eq!(hips[i], r[col("hip_x")]);
+        for name in &layout.pose {
+            assert_eq!(poses[i * pose_len + at(name)], r[col(name)] as f32, "{name}");
+        }
     }
     assert_eq!(crowd_values(0, 9, (0.8, 1.6), (4.0, 7.0)), (0.8, 4.0));
     assert_eq!(crowd_values(8, 9, (0.8, 1.6), (4.0, 7.0)).0, 1.6);

@@ -60,35 +60,28 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
     }
     let render = |e: cpgwalk_export::ExportError| Failure::internal(e.to_string());
     let mut progress = Progress::new(compiled.net().n_steps);
-    let (files, summary) = match &compiled {
-        cpgwalk::Compiled::Network(model) => {
-            let run = cpgwalk::run(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
-            let metrics = cpgwalk::metrics::compute(model, &run);
-            let svg = cpgwalk_export::svg::waveforms(model, &run).map_err(render)?;
-            let files = vec![
-                (out.join("trajectory.csv"), cpgwalk_export::csv::table(&run.columns, &run.data).into_bytes()),
-                (out.join("metrics.json"), cpgwalk_export::json::pretty(&metrics).into_bytes()),
-                (out.join("waveforms.svg"), svg.into_bytes()),
-            ];
-            (files, pg_summary(&metrics))
-        }
+    let run = compiled.run(|done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+    drop(progress);
+    let mut files = vec![
+        (out.join("trajectory.csv"), cpgwalk_export::csv::trajectory(&run.layout, &run.data).into_bytes()),
+        (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes()),
+    ];
+    let summary = match &compiled {
         cpgwalk::Compiled::Walker(model) => {
-            let run = cpgwalk::walker_run::run_walker(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+            let metrics = run.walker_metrics().ok_or_else(|| Failure::internal("a walker run without gait metrics"))?;
             let svg = cpgwalk_export::strobe::strobe(model, &run, &opt.strobe).map_err(render)?;
-            let csv = cpgwalk_export::csv::table_labeled(&run.columns, &run.data, &[(cpgwalk::walker_run::STANCE_COLUMN, &cpgwalk::walker::FOOT_NAMES)]);
-            let mut files = vec![
-                (out.join("trajectory.csv"), csv.into_bytes()),
-                (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes()),
-            ];
             if opt.png {
                 files.push((out.join("strobe.png"), cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?));
             }
             files.push((out.join("strobe.svg"), svg.into_bytes()));
             files.extend(crate::anim::files(model, &opt.anim)?);
-            (files, walker_summary(&run.metrics))
+            walker_summary(metrics)
+        }
+        cpgwalk::Compiled::Network(model) => {
+            files.push((out.join("waveforms.svg"), cpgwalk_export::svg::waveforms(model, &run).map_err(render)?.into_bytes()));
+            pg_summary(run.pg_metrics())
         }
     };
-    drop(progress);
     cpgwalk_export::write_files(&files).map_err(|e| Failure::input(e.to_string()))?;
     if !opt.quiet {
         let m = compiled.net();

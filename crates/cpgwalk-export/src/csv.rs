@@ -2,7 +2,15 @@
 //! shortest form that reads back to the identical `f64` (never rounded, never NaN: a run
 //! that went non-finite is an error before anything is written).
 
+use cpgwalk::Layout;
 use std::fmt::Write;
+
+/// `trajectory.csv` of rows in `layout`: its column names as the header, its labelled columns
+/// (the walker's `stance`) as their labels. What `cpgwalk run` writes and the viewer's Save CSV
+/// downloads (through the wasm crate).
+pub fn trajectory(layout: &Layout, data: &[f64]) -> String {
+    table_labeled(&layout.names(), data, &layout.labels())
+}
 
 /// CSV text of `columns` and row-major `data`.
 pub fn table(columns: &[String], data: &[f64]) -> String {

@@ -4,7 +4,7 @@
 use crate::ExportError;
 use cpgwalk::terrain::Course;
 use cpgwalk::walker::WalkerModel;
-use cpgwalk::walker_run::WalkerRun;
+use cpgwalk::Output;
 use plotters::prelude::*;
 
 /// Options of the strobe picture.
@@ -36,7 +36,7 @@ fn ground_line(c: &Course, x0: f64, x1: f64) -> Vec<(f64, f64)> {
 }
 
 /// SVG text of the strobe picture of a walker run.
-pub fn strobe(m: &WalkerModel, run: &WalkerRun, opt: &StrobeOptions) -> Result<String, ExportError> {
+pub fn strobe(m: &WalkerModel, run: &Output, opt: &StrobeOptions) -> Result<String, ExportError> {
     let col = |n: &str| run.column(n).unwrap_or_default();
     let t = col("t");
     let names = ["hip", "knee_l", "knee_r", "toe_l", "toe_r", "neck", "head", "elbow_l", "elbow_r", "hand_l", "hand_r"];
@@ -104,7 +104,8 @@ pub fn strobe(m: &WalkerModel, run: &WalkerRun, opt: &StrobeOptions) -> Result<S
             let r = (m.body.head_radius * opt.scale).max(2.0) as i32;
             chart.draw_series(std::iter::once(Circle::new(p(6, i), r, color))).map_err(render_err)?;
         }
-        let contacts = run.steps.iter().map(|s| Circle::new((s.at.x, s.at.y), 3, BLACK.filled()));
+        let steps = run.walker_metrics().map_or(&[][..], |w| &w.steps[..]);
+        let contacts = steps.iter().map(|s| Circle::new((s.x, s.y), 3, BLACK.filled()));
         chart.draw_series(contacts).map_err(render_err)?;
         root.present().map_err(render_err)?;
     }

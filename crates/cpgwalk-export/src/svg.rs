@@ -2,8 +2,7 @@
 //! windows shaded, schedule changes marked, axes in seconds and radians.
 
 use crate::ExportError;
-use cpgwalk::run::Run;
-use cpgwalk::Model;
+use cpgwalk::{Model, Output};
 use plotters::prelude::*;
 
 const PANEL_H: u32 = 220;
@@ -45,7 +44,7 @@ fn render_err(e: impl std::fmt::Display) -> ExportError {
 }
 
 /// SVG text of the waveform figure of a run.
-pub fn waveforms(model: &Model, run: &Run) -> Result<String, ExportError> {
+pub fn waveforms(model: &Model, run: &Output) -> Result<String, ExportError> {
     let n = model.pgs.len();
     let t = run.column("t").unwrap_or_default();
     let mut buf = String::new();

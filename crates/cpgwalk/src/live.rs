@@ -14,11 +14,15 @@
 
 use crate::compile::{resolve_target, to_step};
 use crate::error::ScenarioError;
+use crate::gait::GaitParams;
 use crate::integrator;
+use crate::layout::Layout;
 use crate::model::Model;
 use crate::params::Param;
 use crate::run;
+use crate::phase::PhaseTracker;
 use crate::scenario::{compile_scenario, parse_toml, Compiled};
+use crate::session::{LivePush, LiveSet, SessionLog, WholeWalkChange};
 use crate::spec::{Spec, Target};
 use crate::state::State;
 use crate::walker::{self, Control, WalkerModel, WalkerState};
@@ -43,6 +47,10 @@ pub enum Sim {
         state: Box<State>,
         /// Live pushes.
         pushes: Vec<Push>,
+        /// The session's live changes.
+        log: SessionLog,
+        /// The live phase of PG 1 behind PG 0.
+        phase: PhaseTracker,
     },
     /// The walking character.
     Walker {
@@ -56,6 +64,10 @@ pub enum Sim {
         pushes: Vec<Push>,
         /// Recent touchdowns `(t, x)`, oldest first.
         touchdowns: Vec<(f64, f64)>,
+        /// The session's live changes.
+        log: SessionLog,
+        /// The live phase of RH behind LH.
+        phase: PhaseTracker,
     },
 }
 
@@ -102,11 +114,12 @@ impl Sim {
         match c {
             Compiled::Network(m) => {
                 let state = Box::new(State::new(&m));
-                Sim::Network { spec: Box::new(spec), model: Box::new(m), state, pushes: Vec::with_capacity(16) }
+                Sim::Network { spec: Box::new(spec), model: Box::new(m), state, pushes: Vec::with_capacity(16), log: SessionLog::default(), phase: PhaseTracker::default() }
             }
             Compiled::Walker(m) => {
                 let state = Box::new(WalkerState::new(&m));
-                Sim::Walker { spec: Box::new(spec), model: m, state, pushes: Vec::with_capacity(16), touchdowns: Vec::with_capacity(STATS_STEPS + 1) }
+                let touchdowns = Vec::with_capacity(STATS_STEPS + 1);
+                Sim::Walker { spec: Box::new(spec), model: m, state, pushes: Vec::with_capacity(16), touchdowns, log: SessionLog::default(), phase: PhaseTracker::default() }
             }
         }
     }
@@ -171,12 +184,17 @@ impl Sim {
         self.faulted().then(|| "the walker's body became non-finite".to_string())
     }
 
+    /// The layout of [`Sim::row`] (names, units, groups), as in `trajectory.csv`.
+    pub fn layout(&self) -> Layout {
+        match self {
+            Sim::Network { model, .. } => Layout::network(model),
+            Sim::Walker { .. } => Layout::walker(),
+        }
+    }
+
     /// Column names of [`Sim::row`], as in `trajectory.csv`.
     pub fn columns(&self) -> Vec<String> {
-        match self {
-            Sim::Network { model, .. } => run::columns(model),
-            Sim::Walker { .. } => walker_run::columns(),
-        }
+        self.layout().names()
     }
 
     /// The current row of `trajectory.csv` (cleared, then filled; no allocation once `out`
@@ -192,16 +210,18 @@ impl Sim {
     /// Advances `n` steps (fewer if the state becomes non-finite: see [`Sim::fault`]).
     /// Never allocates.
     pub fn step(&mut self, n: u64) {
+        let (dt, two) = (self.net_model().dt, self.net_model().pgs.len() >= 2);
         for _ in 0..n {
             if self.faulted() {
                 return;
             }
-            match self {
-                Sim::Network { model, state, pushes, .. } => {
+            let (net, phase) = match self {
+                Sim::Network { model, state, pushes, phase, .. } => {
                     integrator::step(model, state);
                     apply_pushes(pushes, state);
+                    (&**state, phase)
                 }
-                Sim::Walker { model, state, pushes, touchdowns, .. } => {
+                Sim::Walker { model, state, pushes, touchdowns, phase, .. } => {
                     walker::step(model, state);
                     apply_pushes(pushes, &mut state.net);
                     if let Some(td) = state.events.touchdown {
@@ -210,23 +230,64 @@ impl Sim {
                         }
                         touchdowns.push((td.t, td.at.x));
                     }
+                    (&state.net, phase)
                 }
+            };
+            if two {
+                phase.update(net.step, dt, [net.theta_out(0), net.theta_out(1)]);
             }
         }
+    }
+
+    /// Phase lag of PG 1 behind PG 0 (RH behind LH for the walker), degrees in `[0, 360)`,
+    /// from their latest upward zero crossings ([`PhaseTracker`]); NaN until measured, and for
+    /// a lone PG.
+    pub fn phase_deg(&self) -> f64 {
+        match self {
+            Sim::Network { phase, .. } | Sim::Walker { phase, .. } => phase.deg(),
+        }
+    }
+
+    /// The live changes made so far in this session.
+    pub fn session(&self) -> &SessionLog {
+        match self {
+            Sim::Network { log, .. } | Sim::Walker { log, .. } => log,
+        }
+    }
+
+    fn log_mut(&mut self) -> &mut SessionLog {
+        match self {
+            Sim::Network { log, .. } | Sim::Walker { log, .. } => log,
+        }
+    }
+
+    /// The scenario that replays this session so far ([`SessionLog::scenario`]).
+    pub fn session_scenario(&self) -> Spec {
+        self.session().scenario(self.spec(), self.net_model().dt, self.steps_taken())
+    }
+
+    /// [`Sim::session_scenario`] as TOML, with comments that say what it is
+    /// ([`SessionLog::toml`]): what the viewer's Save TOML downloads.
+    pub fn session_toml(&self) -> String {
+        self.session().toml(self.spec(), self.net_model().dt, self.steps_taken())
     }
 
     /// Back to the documented start of the scenario (live parameter changes and pushes are
     /// dropped; live gait, control and terrain changes are kept).
     pub fn reset(&mut self) {
         match self {
-            Sim::Network { model, state, pushes, .. } => {
+            Sim::Network { model, state, pushes, log, phase, .. } => {
                 state.reset(model);
                 pushes.clear();
+                log.clear();
+                *phase = PhaseTracker::default();
             }
-            Sim::Walker { model, state, pushes, touchdowns, .. } => {
+            Sim::Walker { model, state, pushes, touchdowns, log, phase, .. } => {
                 state.reset(model);
                 pushes.clear();
                 touchdowns.clear();
+                log.clear();
+                *phase = PhaseTracker::default();
             }
         }
     }
@@ -268,6 +329,8 @@ impl Sim {
         for &i in &pgs {
             state.write_param(i, p, value);
         }
+        let step = self.steps_taken();
+        self.log_mut().sets.push(LiveSet { step, target: target.to_string(), param: p, value });
         Ok(())
     }
 
@@ -300,6 +363,7 @@ impl Sim {
             Sim::Walker { pushes, state, .. } => (&*pushes, &mut state.net),
         };
         apply_pushes(pushes, state);
+        self.log_mut().pushes.push(LivePush { step: now, target: target.to_string(), value, duration });
         Ok(())
     }
 
@@ -319,6 +383,7 @@ impl Sim {
         })?);
         let m = compile_walker(&spec)?;
         self.replace_walker(spec, |model| model.gait = m.gait);
+        self.record_whole(format!("walker.gait.{key}"));
         Ok(())
     }
 
@@ -329,6 +394,7 @@ impl Sim {
         spec.walker.as_mut().expect("a walker").control = Some(control.to_string());
         let m = compile_walker(&spec)?;
         self.replace_walker(spec, |model| model.control = m.control);
+        self.record_whole("walker.control".to_string());
         Ok(())
     }
 
@@ -342,6 +408,7 @@ impl Sim {
         spec.terrain = t.terrain;
         let m = compile_walker(&spec)?;
         self.replace_walker(spec, |model| model.terrain = m.terrain);
+        self.record_whole("terrain".to_string());
         Ok(())
     }
 
@@ -359,9 +426,23 @@ impl Sim {
         GaitStats {
             steps: n,
             step_length: x1 - td[n - 2].1,
-            cadence: if span > 0.0 { 60.0 * (n - 1) as f64 / span } else { 0.0 },
+            cadence: walker_run::cadence_spm(n, span).unwrap_or(0.0),
             speed: if span > 0.0 { (x1 - x0) / span } else { 0.0 },
         }
+    }
+
+    fn record_whole(&mut self, what: String) {
+        let step = self.steps_taken();
+        self.log_mut().whole.push(WholeWalkChange { step, what });
+    }
+
+    /// The value gait rule `walker.gait.KEY` has in the running model (its default if the
+    /// scenario leaves it out).
+    pub fn gait(&self, key: &str) -> R<f64> {
+        let Sim::Walker { model, .. } = self else {
+            return Err(ScenarioError::invalid("walker", "missing", "this is a network scenario: gait rules belong to a walker"));
+        };
+        gait_value(&model.gait, key).ok_or_else(|| ScenarioError::invalid(format!("walker.gait.{key}"), "?", "unknown gait rule: see docs/scenario.md, [walker.gait]"))
     }
 
     fn walker_spec(&self) -> R<&Spec> {
@@ -390,4 +471,25 @@ fn apply_pushes(pushes: &[Push], state: &mut State) {
             state.external[p.pg] += p.value;
         }
     }
+}
+
+/// A gait rule of the compiled model by its scenario key.
+fn gait_value(g: &GaitParams, key: &str) -> Option<f64> {
+    Some(match key {
+        "k_f" => g.k_f,
+        "a_f" => g.a_f,
+        "hip_offset" => g.hip_offset,
+        "offset_window" => g.offset_window,
+        "min_swing" => g.min_swing,
+        "touchdown_ahead" => g.touchdown_ahead,
+        "knee_kp" => g.knee_kp,
+        "knee_kd" => g.knee_kd,
+        "elbow_gain" => g.elbow_gain,
+        "elbow_base" => g.elbow_base,
+        "clearance" => g.clearance,
+        "preroll" => g.preroll,
+        "step_down_gain" => g.step_down_gain,
+        "stair_lean" => g.stair_lean,
+        _ => return None,
+    })
 }

@@ -15,13 +15,25 @@ pub fn crossings(x: &[f64], t0: f64, h: f64, band: f64) -> Vec<f64> {
         if x[j - 1] < -band {
             armed = true;
         }
-        if armed && x[j - 1] < 0.0 && x[j] >= 0.0 {
-            let u = -x[j - 1] / (x[j] - x[j - 1]);
-            out.push(t0 + (j as f64 - 1.0 + u) * h);
+        if !armed {
+            continue;
+        }
+        if let Some(t) = crossing_time(x[j - 1], x[j], j as u64, t0, h) {
+            out.push(t);
             armed = false;
         }
     }
     out
+}
+
+/// The upward zero crossing between sample `j − 1` (value `a`) and sample `j` (value `b`) of a
+/// signal sampled at `t0 + j·h`, linearly interpolated; `None` if it does not cross upward
+/// there. Shared by [`crossings`] and the live [`crate::phase::PhaseTracker`].
+pub fn crossing_time(a: f64, b: f64, j: u64, t0: f64, h: f64) -> Option<f64> {
+    (a < 0.0 && b >= 0.0).then(|| {
+        let u = -a / (b - a);
+        t0 + (j as f64 - 1.0 + u) * h
+    })
 }
 
 /// Half the peak-to-peak range.

@@ -1,13 +1,13 @@
 //! Running a compiled model to the end and recording what the outputs need.
 
 use crate::integrator::step;
+use crate::layout::Layout;
 use crate::model::Model;
 use crate::oscillator::{VAR_NAMES, X1};
 use crate::state::State;
 use thiserror::Error;
 
-/// Per-PG columns of a trajectory, after the PG's name and a dot.
-pub const PG_COLUMNS: [&str; 8] = ["x1", "x2", "v1", "v2", "out", "theta", "omega", "f"];
+pub use crate::layout::PG_COLUMNS;
 
 /// A finished run.
 #[derive(Clone, Debug)]
@@ -60,13 +60,9 @@ pub fn column(columns: &[String], data: &[f64], name: &str) -> Option<Vec<f64>> 
     Some(data.chunks_exact(columns.len()).map(|r| r[j]).collect())
 }
 
-/// The trajectory column names of a model.
+/// The trajectory column names of a model ([`Layout::network`]).
 pub fn columns(model: &Model) -> Vec<String> {
-    let mut c = vec!["t".to_string()];
-    for pg in &model.pgs {
-        c.extend(PG_COLUMNS.iter().map(|v| format!("{}.{v}", pg.name)));
-    }
-    c
+    Layout::network(model).names()
 }
 
 /// Appends the sampled row of `state` to `out` (`t` then the PG columns).

@@ -43,11 +43,7 @@ impl Compiled {
     /// [`crate::compile::run_values`].
     pub fn run_values(&self) -> (u64, u64) {
         let m = self.net();
-        let columns = match self {
-            Compiled::Network(m) => crate::run::columns(m).len(),
-            Compiled::Walker(_) => crate::walker_run::columns().len(),
-        };
-        crate::compile::run_values(m.n_steps, m.sample_every, columns, m.pgs.len())
+        crate::compile::run_values(m.n_steps, m.sample_every, self.layout().len(), m.pgs.len())
     }
 
     /// The network model (a walker's 4-PG network).

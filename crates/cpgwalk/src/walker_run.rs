@@ -2,30 +2,18 @@
 
 use crate::metrics::{self, Metrics};
 use crate::model::Model;
-use crate::run::{column, push_pg_columns, Run, RunError, PG_COLUMNS};
-use crate::walker::{step, Touchdown, WalkerModel, WalkerState, FOOT_NAMES, PG_NAMES};
+use crate::layout::Layout;
+use crate::run::{column, push_pg_columns, Run, RunError};
+use crate::walker::{step, Touchdown, WalkerModel, WalkerState, FOOT_NAMES};
 use crate::oscillator::VAR_NAMES;
 use serde::Serialize;
 
-/// Column names of a walker trajectory.
+/// Column names of a walker trajectory ([`Layout::walker`]).
 pub fn columns() -> Vec<String> {
-    let mut c: Vec<String> = ["t", "hip_x", "hip_y", "knee_l_x", "knee_l_y", "knee_r_x", "knee_r_y", "toe_l_x", "toe_l_y", "toe_r_x", "toe_r_y", "neck_x", "neck_y", "head_x", "head_y", "elbow_l_x", "elbow_l_y", "elbow_r_x", "elbow_r_y", "hand_l_x", "hand_l_y", "hand_r_x", "hand_r_y", "hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "stance", "contact_l", "contact_r", "ground_l", "ground_r"]
-        .iter()
-        .map(|s| s.to_string())
-        .collect();
-    for pg in PG_NAMES {
-        c.extend(PG_COLUMNS.iter().map(|v| format!("{pg}.{v}")));
-    }
-    for pg in PG_NAMES {
-        c.extend(["c", "k", "b"].iter().map(|v| format!("{pg}.{v}")));
-    }
-    c
+    Layout::walker().names()
 }
 
-/// Index of the `stance` column (stored as 0 = left, 1 = right; written as `l`/`r`).
-pub const STANCE_COLUMN: usize = 31;
-
-/// Appends the sampled row of a walker state.
+/// Appends the sampled row of a walker state, in the order of [`Layout::walker`].
 pub fn push_row(m: &WalkerModel, s: &WalkerState, out: &mut Vec<f64>) {
     let p = s.pose(m);
     out.push(s.t(m));
@@ -117,6 +105,13 @@ impl WalkerRun {
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
         column(&self.columns, &self.data, name)
     }
+}
+
+/// Steps per minute of `touchdowns` touchdowns spread over `span` seconds (first to last);
+/// `None` for fewer than two or no time between them. The run's `cadence_spm` and the live
+/// [`crate::live::GaitStats::cadence`] both come from here.
+pub fn cadence_spm(touchdowns: usize, span: f64) -> Option<f64> {
+    (touchdowns >= 2 && span > 0.0).then(|| 60.0 * (touchdowns - 1) as f64 / span)
 }
 
 /// Time without a touchdown that counts as a stall, s.
@@ -228,7 +223,7 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
         let var = lengths.iter().map(|l| (l - mu) * (l - mu)).sum::<f64>() / (lengths.len() - 1) as f64;
         var.sqrt() / mu.abs().max(1e-12)
     });
-    let cadence_spm = (steady.len() >= 2).then(|| 60.0 * (steady.len() - 1) as f64 / (steady[steady.len() - 1].t - steady[0].t));
+    let cadence_spm = steady.last().and_then(|last| cadence_spm(steady.len(), last.t - steady[0].t));
     let (t0, x0) = steady_hip.unwrap_or((t_end, s.hip.x));
     let speed_mps = if t_end > t0 { (s.hip.x - x0) / (t_end - t0) } else { 0.0 };
     let mut last = 0.0;

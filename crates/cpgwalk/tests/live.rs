@@ -216,3 +216,36 @@ fn reset_restarts_the_same_walk() {
     let b = rows(&mut sim, 1500, |_, _| {});
     assert_eq!(a, b);
 }
+
+#[test]
+fn the_session_scenario_replays_live_changes_of_a_network() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/networks/biped4.toml")).unwrap();
+    let mut sim = Sim::from_toml(&text).unwrap();
+    sim.step(1500);
+    sim.set("LH,RH", "c", 1.3).unwrap();
+    sim.push("*", 0.5, 0.1).unwrap();
+    sim.step(700);
+    assert!(sim.set("*", "c", 99.0).is_err(), "a refused change is not recorded");
+    sim.step(300);
+    assert_eq!(sim.session().sets.len(), 1);
+    assert_eq!(sim.session().pushes.len(), 1);
+    assert!(sim.session().exact());
+    let saved = sim.session_scenario();
+    assert_eq!(saved.duration, 2500.0 * sim.net_model().dt);
+    let mut replay = Sim::from_spec(saved).unwrap();
+    replay.step(2500);
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    sim.row(&mut a);
+    replay.row(&mut b);
+    assert_eq!(a, b, "the replay ends where the live session is");
+    // The TOML text is the same scenario.
+    let again = Sim::from_toml(&sim.session_toml()).unwrap();
+    assert_eq!(again.spec(), &sim.session_scenario());
+    // Without the live changes the walk differs (the test can fail).
+    let mut plain = Sim::from_toml(&text).unwrap();
+    plain.step(2500);
+    plain.row(&mut b);
+    assert_ne!(a, b);
+    sim.reset();
+    assert!(sim.session().sets.is_empty() && sim.session().pushes.is_empty());
+}

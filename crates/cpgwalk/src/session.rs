@@ -1,0 +1,126 @@
+//! The record of a live session: every live change a [`crate::Sim`] accepted, with the step it
+//! was made after, and the scenario that replays the session.
+//!
+//! A live change after `n` steps equals a scenario entry at `t = n·dt` (tested bit for bit in
+//! `tests/live.rs`): a parameter change is a `[[schedule]]` step change `at = t`, a push a
+//! `[[disturbance]]` from `start = t` to `end = t + duration`. Live gait, control and terrain
+//! changes cannot be scheduled: the scenario holds them as whole-walk settings (the `Sim` folds
+//! them into its spec), so the replay matches the live walk only up to the first one made after
+//! the start ([`SessionLog::exact`] says whether there was one).
+
+use crate::params::Param;
+use crate::spec::{DisturbanceSpec, ScheduleSpec, Spec, Target};
+use std::collections::BTreeMap;
+
+/// A live parameter change, after `step` steps.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LiveSet {
+    /// Steps taken when it was made.
+    pub step: u64,
+    /// The target as given (a PG name, `*`, a group, or several separated by commas).
+    pub target: String,
+    /// The parameter.
+    pub param: Param,
+    /// The new value.
+    pub value: f64,
+}
+
+/// A live push, after `step` steps: `value` rad added to `f` for `duration` s.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LivePush {
+    /// Steps taken when it was made.
+    pub step: u64,
+    /// The target as given.
+    pub target: String,
+    /// Added to `f`, rad.
+    pub value: f64,
+    /// How long, s.
+    pub duration: f64,
+}
+
+/// A live change saved as a whole-walk setting (a gait rule, the control mode, the terrain).
+#[derive(Clone, Debug, PartialEq)]
+pub struct WholeWalkChange {
+    /// Steps taken when it was made.
+    pub step: u64,
+    /// What changed, as a scenario key (`walker.gait.k_f`, `walker.control`, `terrain`).
+    pub what: String,
+}
+
+/// Every live change of a session, in the order made.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SessionLog {
+    /// Parameter changes.
+    pub sets: Vec<LiveSet>,
+    /// Pushes.
+    pub pushes: Vec<LivePush>,
+    /// Gait, control and terrain changes.
+    pub whole: Vec<WholeWalkChange>,
+}
+
+/// A target string as a scenario target: several names separated by commas become a list.
+fn target_of(s: &str) -> Target {
+    let parts: Vec<String> = s.split(',').map(|p| p.trim().to_string()).collect();
+    if parts.len() == 1 {
+        Target::One(parts[0].clone())
+    } else {
+        Target::Many(parts)
+    }
+}
+
+impl SessionLog {
+    /// Forgets everything (after a reset: the session starts again).
+    pub fn clear(&mut self) {
+        self.sets.clear();
+        self.pushes.clear();
+        self.whole.clear();
+    }
+
+    /// Whether the session scenario replays the whole session: no gait, control or terrain
+    /// change after the start.
+    pub fn exact(&self) -> bool {
+        self.whole.iter().all(|w| w.step == 0)
+    }
+
+    /// The scenario of a session of `steps` steps of `dt`, from `spec` (the scenario as it
+    /// stands, live gait, control and terrain changes folded in): `duration = steps·dt`, the
+    /// schedule changes and disturbances that start at or after it left out (within the session
+    /// they never acted), the disturbances cut at it, and the live changes appended as
+    /// `[[schedule]]` step changes and `[[disturbance]]` entries.
+    pub fn scenario(&self, spec: &Spec, dt: f64, steps: u64) -> Spec {
+        let duration = steps as f64 * dt;
+        let mut s = spec.clone();
+        s.duration = duration;
+        s.schedule.retain(|e| e.at < duration);
+        s.disturbances.retain(|d| d.start < duration);
+        for d in &mut s.disturbances {
+            d.end = d.end.min(duration);
+        }
+        for e in self.sets.iter().filter(|e| e.step < steps) {
+            let set = BTreeMap::from([(e.param.key().to_string(), e.value)]);
+            s.schedule.push(ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None });
+        }
+        for p in self.pushes.iter().filter(|p| p.step < steps) {
+            let start = p.step as f64 * dt;
+            s.disturbances.push(DisturbanceSpec { target: target_of(&p.target), start, end: (start + p.duration).min(duration), value: p.value });
+        }
+        s
+    }
+
+    /// [`SessionLog::scenario`] as TOML text, headed by comments that say what it is (and, if
+    /// it is not [`exact`](SessionLog::exact), which changes it holds as whole-walk settings).
+    pub fn toml(&self, spec: &Spec, dt: f64, steps: u64) -> String {
+        let scenario = self.scenario(spec, dt, steps);
+        let mut notes = vec![
+            format!("# Saved by the cpgwalk viewer: {:?} s of live session.", scenario.duration),
+            "# Live parameter changes are [[schedule]] step changes, pushes are [[disturbance]] entries;".to_string(),
+            "# `cpgwalk run` on this file reproduces the walk.".to_string(),
+        ];
+        if !self.exact() {
+            let w: Vec<String> = self.whole.iter().filter(|w| w.step > 0).map(|w| format!("{} at t = {:?} s", w.what, w.step as f64 * dt)).collect();
+            notes.push(format!("# Not exact: {} changed mid-walk; such changes are saved as whole-walk settings.", w.join(", ")));
+        }
+        let body = toml::to_string(&scenario).unwrap_or_else(|e| format!("# could not write the scenario: {e}\n"));
+        format!("{}\n{body}", notes.join("\n"))
+    }
+}
