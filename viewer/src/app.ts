@@ -1,11 +1,11 @@
 // The app: the loaded simulation and everything about the session — loading a preset, live
-// changes (recorded for Save TOML), the fixed-step loop — and the view state the other modules
+// changes (the core records them for Save TOML), the fixed-step loop — and the view state the other modules
 // draw and edit (bar.ts, controls.ts, keys.ts, scene.ts, hud.ts, hash-sync.ts, crowd-mode.ts,
 // save.ts). Every simulated number comes from the core; this only routes them.
 
 import { Core, Sim } from './wasm';
 import type { CrowdClient } from './crowd-client';
-import { Renderer, type Look } from './render';
+import { Renderer, poseOffsets, type Look } from './render';
 import { PlotPanel } from './plots';
 import { DEFAULT_PRESET, preset } from './presets';
 import { SessionRecorder } from './session';
@@ -71,7 +71,7 @@ export class App {
 
   constructor(core: Core) {
     this.core = core;
-    this.r = new Renderer(document.getElementById('view') as HTMLCanvasElement);
+    this.r = new Renderer(document.getElementById('view') as HTMLCanvasElement, poseOffsets(core.walkerLayout.pose));
     buildBar(this);
     buildControls(this);
     window.addEventListener('keydown', (e) => key(this, e));
@@ -115,7 +115,7 @@ export class App {
     this.sim?.free();
     this.sim = sim;
     this.presetId = id;
-    this.recorder = new SessionRecorder(sim.dt, sim.columns);
+    this.recorder = new SessionRecorder(sim);
     this.colIdx = Object.fromEntries(sim.columns.map((c, i) => [c, i]));
     this.headR = sim.headRadius || 0.11;
     this.terrainChoice = { ...this.terrainChoice, kind: 'preset' };
@@ -128,17 +128,15 @@ export class App {
 
   /** Clears what belongs to the walk so far (after load or reset). */
   afterRestart(): void {
-    this.recorder.clear();
     this.ghosts = [];
     this.marks = [];
     this.lastStance = -1;
     this.acc = 0;
     this.readTerrain();
     this.plots.clear();
-    const row = this.sim.row();
-    this.recorder.recordRow(row);
-    this.r.cam.x = this.sim.walker ? row[1] : 0;
-    this.r.cam.y = this.sim.walker ? row[2] - 0.2 : 0;
+    const row = this.sim.row(), c = this.colIdx;
+    this.r.cam.x = this.sim.walker ? row[c.hip_x] : 0;
+    this.r.cam.y = this.sim.walker ? row[c.hip_y] - 0.2 : 0;
   }
 
   readTerrain(): void {
@@ -162,10 +160,8 @@ export class App {
   // -------------------------------------------------------------- live changes (recorded)
 
   set(target: string, param: string, value: number): boolean {
-    const step = this.sim.steps;
     const ok = this.attempt(() => this.sim.set(target, param, value));
     if (ok) {
-      this.recorder.recordSet(step, target, param, value);
       const k = `${target}.${param}`;
       for (const key of Object.keys(this.state.params)) {
         // A change to all PGs supersedes per-PG values of that parameter.
@@ -179,17 +175,12 @@ export class App {
   }
 
   push(target: string, value: number, duration: number): boolean {
-    const step = this.sim.steps;
-    const ok = this.attempt(() => this.sim.push(target, value, duration));
-    if (ok) this.recorder.recordPush(step, target, value, duration);
-    return ok;
+    return this.attempt(() => this.sim.push(target, value, duration));
   }
 
   setGait(key: string, value: number): boolean {
-    const step = this.sim.steps;
     const ok = this.attempt(() => this.sim.setGait(key, value));
     if (ok) {
-      this.recorder.recordWhole(step, `walker.gait.${key}`);
       this.state.gait[key] = value;
       this.updateHash();
     }
@@ -198,10 +189,8 @@ export class App {
   }
 
   setControl(c: 'manual' | 'auto'): boolean {
-    const step = this.sim.steps;
     const ok = this.attempt(() => this.sim.setControl(c));
     if (ok) {
-      this.recorder.recordWhole(step, 'walker.control');
       this.state.control = c;
       this.updateHash();
     }
@@ -221,10 +210,8 @@ export class App {
       this.load(this.presetId);
       return true;
     }
-    const step = this.sim.steps;
     const ok = this.attempt(() => this.sim.setTerrain(terrainToml(ch, this.here(), this.bundled())));
     if (ok) {
-      this.recorder.recordWhole(step, 'terrain');
       this.readTerrain();
       this.updateHash();
     }
@@ -263,8 +250,7 @@ export class App {
   }
 
   sample(row: Float64Array): void {
-    this.recorder.recordRow(row);
-    const t = row[0];
+    const t = row[this.colIdx.t];
     this.plots.add(t, row, this.sim.phase());
     if (!this.sim.walker) return;
     const c = this.colIdx;
@@ -277,7 +263,7 @@ export class App {
     this.lastStance = stance;
     const lastGhost = this.ghosts[this.ghosts.length - 1];
     if (!lastGhost || t - lastGhost.t >= this.strobeDt - 1e-9) {
-      this.ghosts.push({ pose: row.slice(1, 23), t });
+      this.ghosts.push({ pose: this.sim.pose(row), t });
       if (this.ghosts.length > STROBE_POSES) this.ghosts.shift();
     }
   }

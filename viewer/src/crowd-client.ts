@@ -5,7 +5,6 @@
 // steps: a new request goes out only when every part has answered the last one.
 
 import type { FromWorker, ToWorker } from './crowd-worker';
-import { POSE_LEN } from './wasm';
 
 /** Workers for a crowd of n: one per 500 walkers, at most one fewer than the cores (at least one). */
 export function workersFor(n: number, cores: number): number {
@@ -27,14 +26,16 @@ export class CrowdClient {
   /** Wall time of each request, from sending it to the last part's answer, ms. */
   workerMs: number[] = [];
   private sentAt = 0;
-  private posesBuf: Float32Array;
+  /** Every walker's pose (the core's pose layout: `poseLen` values each), filled as the parts answer. */
+  private posesBuf = new Float32Array(0);
+  /** Values per walker in posesBuf, from the workers' first answer (the core's pose length). */
+  poseLen = 0;
   private hipsBuf: Float64Array;
   onError: (msg: string) => void = () => undefined;
   onReady: () => void = () => undefined;
 
   constructor(module: WebAssembly.Module, toml: string, n: number, c: [number, number], k: [number, number], workers = 1, readonly maxBehind = 200) {
     const w = Math.max(1, Math.min(workers, n));
-    this.posesBuf = new Float32Array(n * POSE_LEN);
     this.hipsBuf = new Float64Array(n);
     for (let i = 0; i < w; i++) {
       const first = Math.floor((i * n) / w), count = Math.floor(((i + 1) * n) / w) - first;
@@ -53,8 +54,12 @@ export class CrowdClient {
       this.onError(m.message);
       return;
     }
-    const { first } = this.parts[i];
-    this.posesBuf.set(m.poses, first * POSE_LEN);
+    const { first, count } = this.parts[i];
+    if (m.kind === 'started' && this.poseLen === 0) {
+      this.poseLen = m.poses.length / count;
+      this.posesBuf = new Float32Array(this.hipsBuf.length * this.poseLen);
+    }
+    this.posesBuf.set(m.poses, first * this.poseLen);
     this.hipsBuf.set(m.hips, first);
     if (m.kind === 'started') {
       if (++this.started === this.workers.length) {

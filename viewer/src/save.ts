@@ -1,13 +1,12 @@
-// Saving the session: as a scenario (`[[schedule]]`/`[[disturbance]]` from session.ts), as its
-// trajectory CSV, and (exporters.ts) as BVH / glTF.
+// Saving the session: as a scenario (`[[schedule]]`/`[[disturbance]]`) and as its trajectory CSV,
+// both written by the core through the wasm (session.ts), and (exporters.ts) as BVH / glTF.
 
 import type { App } from './app';
 import { button, download } from './dom';
 import { exportControls } from './exporters';
 
 export function sessionToml(app: App): string {
-  const steps = app.sim.steps;
-  return app.recorder.toToml(app.sim.specToml(steps * app.sim.dt), steps);
+  return app.recorder.toToml();
 }
 
 export function sessionCsv(app: App): string {

@@ -4,7 +4,6 @@
 import type { App } from './app';
 import { crowdHud, hud } from './hud';
 import { strobeColor } from './render';
-import { POSE_LEN } from './wasm';
 
 export function draw(app: App, frameDt: number): void {
   const r = app.r;
@@ -20,7 +19,8 @@ export function draw(app: App, frameDt: number): void {
     if (app.frames % 3 === 0) app.plots.redraw();
     return;
   }
-  r.follow(row[1], row[2] - 0.2, frameDt);
+  const pose = app.sim.pose(row), hip = r.pose.hip;
+  r.follow(pose[hip], pose[hip + 1] - 0.2, frameDt);
   r.grid();
   const [L, R] = app.terrainPts;
   const same = L.length === R.length && L.every((v, i) => v === R[i]);
@@ -31,8 +31,8 @@ export function draw(app: App, frameDt: number): void {
     const n = app.ghosts.length;
     app.ghosts.forEach((g, i) => r.figure(g.pose, 0, 'wire', app.headR, strobeColor(n > 1 ? i / (n - 1) : 1), true, 0.55));
   }
-  r.figure(row, 1, app.look, app.headR, '#1d3b57', true);
-  r.contacts(row, 1, app.colIdx.contact_l);
+  r.figure(pose, 0, app.look, app.headR, '#1d3b57', true);
+  r.contacts(pose, 0);
   hud(app, row);
   if (app.frames % 3 === 0) app.plots.redraw();
   // Under auto control c, k and b move by themselves: keep their (disabled) sliders current.
@@ -50,7 +50,7 @@ export function drawCrowd(app: App, frameDt: number): void {
   let sum = 0;
   for (let i = 0; i < crowd.n; i++) sum += hips[i];
   const poses = crowd.poses();
-  r.follow(sum / crowd.n, poses[1] + 1.2, frameDt);
+  r.follow(sum / crowd.n, poses[r.pose.hip + 1] + 1.2, frameDt);
   r.grid();
   const [L, R] = app.terrainPts;
   r.terrain(R, '', '#8a9a6a');
@@ -58,7 +58,7 @@ export function drawCrowd(app: App, frameDt: number): void {
   const buckets = 8;
   const colors = Array.from({ length: buckets }, (_, b) => strobeColor(b / (buckets - 1)));
   const laneDy = Math.min(1.9, 4 / crowd.n);
-  r.crowd(poses, crowd.n, POSE_LEN, laneDy, (i) => Math.min(buckets - 1, Math.floor((i / crowd.n) * buckets)), colors);
+  r.crowd(poses, crowd.n, app.core.poseLen, laneDy, (i) => Math.min(buckets - 1, Math.floor((i / crowd.n) * buckets)), colors);
   let lo = Infinity, hi = -Infinity;
   for (let i = 0; i < crowd.n; i++) {
     lo = Math.min(lo, hips[i]);

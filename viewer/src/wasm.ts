@@ -33,7 +33,13 @@ interface Exports {
   cw_sim_is_auto(h: number): number;
   cw_sim_set_terrain(h: number, tp: number, tl: number): number;
   cw_sim_fault(h: number): number;
-  cw_sim_spec_toml(h: number, duration: number): number;
+  cw_sim_session_toml(h: number): number;
+  cw_sim_session_exact(h: number): number;
+  cw_sim_csv(h: number): number;
+  cw_sim_csv_truncated(h: number): number;
+  cw_sim_layout(h: number): number;
+  cw_walker_layout(): number;
+  cw_pose_len(): number;
   cw_crowd_new(p: number, l: number, n: number, c0: number, c1: number, k0: number, k1: number): number;
   cw_crowd_new_part(p: number, l: number, n: number, first: number, count: number, c0: number, c1: number, k0: number, k1: number): number;
   cw_crowd_free(h: number): void;
@@ -49,8 +55,22 @@ interface Exports {
 /** The animation formats of `cpgwalk run --bvh/--glb`. */
 export type AnimFormat = 'bvh' | 'glb';
 
-/** Values per walker in a crowd's pose buffer (bindings/wasm POSE_LEN). */
-export const POSE_LEN = 24;
+/** One column of a row: the core's `cpgwalk::layout::Column`. */
+export interface Column {
+  name: string;
+  unit: string;
+  /** time, points, angles, contacts, ground, pg_states or pg_params. */
+  group: string;
+  /** Labels the CSV writes instead of the value v (labels[v]), e.g. the stance foot. */
+  labels?: string[];
+}
+
+/** The row layout: the core's `cpgwalk::Layout` (crates/cpgwalk/src/layout.rs). */
+export interface Layout {
+  columns: Column[];
+  /** Column names of a walker's pose (body points as NAME_x, NAME_y, then contact_l, contact_r); empty for a network. */
+  pose: string[];
+}
 
 /** The loaded module: strings in and out of linear memory, typed-array views. */
 export class Core {
@@ -58,9 +78,18 @@ export class Core {
   private enc = new TextEncoder();
   private dec = new TextDecoder();
 
+  /** The walker's row layout and pose, read from the core once at startup. */
+  readonly walkerLayout: Layout;
+
   private constructor(instance: WebAssembly.Instance, module: WebAssembly.Module) {
     this.x = instance.exports as unknown as Exports;
     this.module = module;
+    this.walkerLayout = JSON.parse(this.out(this.x.cw_walker_layout())) as Layout;
+  }
+
+  /** Values per walker in a crowd's pose buffer (the walker layout's pose). */
+  get poseLen(): number {
+    return this.x.cw_pose_len();
   }
 
   /** Instantiates the module from its bytes (Node, tests), a fetch response (browser) or a compiled module (a worker). */
@@ -135,11 +164,14 @@ export interface GaitStats {
 export class Sim {
   readonly core: Core;
   readonly h: number;
+  /** The row layout, from the core. */
+  readonly layout: Layout;
   readonly columns: string[];
   readonly walker: boolean;
   readonly dt: number;
   readonly sampleEvery: number;
   private freed = false;
+  private readonly poseIdx: number[];
 
   /** Compiles scenario TOML; throws the core's message (with line numbers) on error. */
   constructor(core: Core, toml: string) {
@@ -147,7 +179,9 @@ export class Sim {
     const h = core.str(toml, (p, l) => core.x.cw_sim_new(p, l));
     if (h === 0) throw new Error(core.out());
     this.h = h;
-    this.columns = core.out(core.x.cw_sim_columns(h)).split(',');
+    this.layout = JSON.parse(core.out(core.x.cw_sim_layout(h))) as Layout;
+    this.columns = this.layout.columns.map((c) => c.name);
+    this.poseIdx = this.layout.pose.map((n) => this.col(n));
     this.walker = core.x.cw_sim_is_walker(h) === 1;
     this.dt = core.x.cw_sim_dt(h);
     this.sampleEvery = core.x.cw_sim_sample_every(h);
@@ -180,6 +214,13 @@ export class Sim {
   row(): Float64Array {
     const p = this.core.x.cw_sim_row(this.h);
     return this.core.f64(p, this.columns.length);
+  }
+
+  /** The pose of a row (the current one by default): the layout's pose values, a copy (empty for a network). */
+  pose(row: ArrayLike<number> = this.row()): Float64Array {
+    const p = new Float64Array(this.poseIdx.length);
+    for (let i = 0; i < p.length; i++) p[i] = row[this.poseIdx[i]];
+    return p;
   }
 
   col(name: string): number {
@@ -253,9 +294,24 @@ export class Sim {
     return this.core.out(this.core.x.cw_sim_fault(this.h));
   }
 
-  /** The scenario as it stands, as TOML, with `duration` set (see cw_sim_spec_toml). */
-  specToml(duration: number): string {
-    return this.core.out(this.core.x.cw_sim_spec_toml(this.h, duration));
+  /** The session so far as a scenario that replays it (the core's `Sim::session_toml`): what Save TOML downloads. */
+  sessionToml(): string {
+    return this.core.out(this.core.x.cw_sim_session_toml(this.h));
+  }
+
+  /** Whether sessionToml replays the whole session (no gait, control or terrain change after the start). */
+  get sessionExact(): boolean {
+    return this.core.x.cw_sim_session_exact(this.h) === 1;
+  }
+
+  /** The session's rows at every sample time as trajectory.csv, written by the core's CSV writer: what Save CSV downloads. */
+  sessionCsv(): string {
+    return this.core.out(this.core.x.cw_sim_csv(this.h));
+  }
+
+  /** Whether the session outgrew what the core keeps for Save CSV (later rows are missing). */
+  get csvTruncated(): boolean {
+    return this.core.x.cw_sim_csv_truncated(this.h) === 1;
   }
 }
 
@@ -279,9 +335,9 @@ export class Crowd {
     return this.core.x.cw_crowd_step(this.h, n);
   }
 
-  /** POSE_LEN f32 per walker (a view: valid until the next call into the module). */
+  /** core.poseLen f32 per walker (a view: valid until the next call into the module). */
   poses(): Float32Array {
-    return this.core.f32(this.core.x.cw_crowd_poses(this.h), this.n * POSE_LEN);
+    return this.core.f32(this.core.x.cw_crowd_poses(this.h), this.n * this.core.poseLen);
   }
 
   hips(): Float64Array {

@@ -1,7 +1,7 @@
 // The viewer's BVH and glTF downloads (Core.animation over the wasm export of cpgwalk-export)
 // equal, byte for byte, what `cpgwalk run SESSION.toml --bvh F --glb F --fps N [--in-place]`
 // writes for the same saved session scenario. The sessions are made the way the viewer makes
-// them: a Sim stepped and steered live, its changes recorded and written by SessionRecorder.
+// them: a Sim stepped and steered live; the core records its changes and writes the session TOML.
 
 import { beforeAll, describe, expect, test } from 'vitest';
 import { execFileSync } from 'node:child_process';
@@ -10,7 +10,6 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Core, Sim } from '../../src/wasm';
 import { CLI, ROOT, loadCore } from './common';
-import { SessionRecorder } from '../../src/session';
 
 
 let core: Core;
@@ -18,13 +17,12 @@ beforeAll(async () => {
   core = await loadCore();
 });
 
-/** A live session on `preset`: `live` steers the sim (recording into the recorder); returns the Save TOML text. */
-function session(preset: string, steps: number, live: (sim: Sim, rec: SessionRecorder) => void): string {
+/** A live session on `preset`: `live` steers the sim (the core records it); returns the Save TOML text. */
+function session(preset: string, steps: number, live: (sim: Sim) => void): string {
   const sim = new Sim(core, readFileSync(join(ROOT, 'scenarios', `${preset}.toml`), 'utf8'));
-  const rec = new SessionRecorder(sim.dt, sim.columns);
-  live(sim, rec);
+  live(sim);
   sim.step(steps - sim.steps);
-  const toml = rec.toToml(sim.specToml(sim.steps * sim.dt), sim.steps);
+  const toml = sim.sessionToml();
   sim.free();
   return toml;
 }
@@ -51,20 +49,18 @@ function firstDiff(a: Uint8Array, b: Uint8Array): number {
   return a.length === b.length ? -1 : n;
 }
 
-const CASES: { name: string; preset: string; steps: number; fps: number; inPlace: boolean; live: (sim: Sim, rec: SessionRecorder) => void }[] = [
+const CASES: { name: string; preset: string; steps: number; fps: number; inPlace: boolean; live: (sim: Sim) => void }[] = [
   {
     name: 'flat walk with arms, c raised and a push mid-walk, 30 fps',
     preset: 'paper/fig08_flat_arms',
     steps: 6000,
     fps: 30,
     inPlace: false,
-    live: (sim, rec) => {
+    live: (sim) => {
       sim.step(2003);
       sim.set('*', 'c', 1.4);
-      rec.recordSet(sim.steps, '*', 'c', 1.4);
       sim.step(1500);
       sim.push('hips', 0.6, 0.2);
-      rec.recordPush(sim.steps, 'hips', 0.6, 0.2);
     },
   },
   {
@@ -73,10 +69,9 @@ const CASES: { name: string; preset: string; steps: number; fps: number; inPlace
     steps: 7000,
     fps: 60,
     inPlace: true,
-    live: (sim, rec) => {
+    live: (sim) => {
       sim.step(1234);
       sim.set('LH', 'b', 0.8);
-      rec.recordSet(sim.steps, 'LH', 'b', 0.8);
     },
   },
   { name: 'uneven footing as the preset stands, 30 fps in place', preset: 'paper/fig13_uneven', steps: 5000, fps: 30, inPlace: true, live: () => undefined },

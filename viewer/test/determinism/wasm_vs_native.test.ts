@@ -7,10 +7,11 @@
 
 import { describe, expect, test, beforeAll } from 'vitest';
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { Core, Crowd, POSE_LEN, Sim } from '../../src/wasm';
+import { Core, Crowd, Sim } from '../../src/wasm';
+import { poseOffsets } from '../../src/render';
 import { CLI, ROOT, loadCore } from './common';
 import { DEFAULT_TERRAIN, TERRAIN_KINDS, terrainToml } from '../../src/terrain';
 
@@ -92,7 +93,7 @@ describe('the wasm wrapper', () => {
     expect(core.x.memory.buffer.byteLength).toBeGreaterThan(pages);
     expect(Array.from(sim.row())).toEqual(before);
     crowd.step(10);
-    expect(crowd.poses().length).toBe(2000 * POSE_LEN);
+    expect(crowd.poses().length).toBe(2000 * core.poseLen);
     crowd.free();
     expect(() => sim.set('LX', 'c', 1)).toThrow(/LX/);
     expect(() => sim.set('*', 'c', 11)).toThrow(/out of range/);
@@ -126,5 +127,63 @@ describe('terrain choices', () => {
         sim.free();
       }
     }
+  });
+});
+
+describe('the layout and the session files come from the core', () => {
+  test('the pose is the layout\'s: a crowd walker\'s pose equals the lone walker\'s Sim.pose', () => {
+    const text = readFileSync(join(ROOT, 'scenarios/paper/fig08_flat_arms.toml'), 'utf8');
+    const sim = new Sim(core, text);
+    expect(sim.layout.pose).toEqual(core.walkerLayout.pose);
+    expect(sim.layout.columns.find((c) => c.name === 'hip_x')?.unit).toBe('m');
+    expect(sim.layout.columns.find((c) => c.name === 'stance')?.labels).toEqual(['l', 'r']);
+    const o = poseOffsets(core.walkerLayout.pose);
+    const crowd = new Crowd(core, text, 1, [1, 1], [5, 5]);
+    sim.set('*', 'c', 1);
+    sim.set('*', 'k', 5);
+    sim.step(1500);
+    crowd.step(1500);
+    const pose = sim.pose();
+    expect(Array.from(crowd.poses())).toEqual(Array.from(pose, (v) => Math.fround(v)));
+    expect(pose[o.hip]).toBe(sim.row()[sim.col('hip_x')]);
+    expect(pose[o.head + 1]).toBe(sim.row()[sim.col('head_y')]);
+    expect(pose[o.contactL] + pose[o.contactR]).toBe(1);
+    crowd.free();
+    sim.free();
+    const net = new Sim(core, readFileSync(join(ROOT, 'scenarios/networks/biped4.toml'), 'utf8'));
+    expect(net.layout.pose).toEqual([]);
+    expect(net.pose().length).toBe(0);
+    net.free();
+  });
+
+  test('Save CSV is the trajectory.csv cpgwalk run writes for Save TOML, byte for byte', () => {
+    const sim = new Sim(core, readFileSync(join(ROOT, 'scenarios/paper/fig08_flat_arms.toml'), 'utf8'));
+    sim.step(2003);
+    sim.set('*', 'c', 1.3);
+    sim.step(997);
+    sim.set('hips', 'k', 6);
+    sim.push('hips', 0.5, 0.2);
+    sim.step(1500);
+    const toml = sim.sessionToml(), csv = sim.sessionCsv();
+    expect(sim.sessionExact).toBe(true);
+    expect(toml).toContain('\n[[schedule]]\n');
+    expect(toml).toContain('\n[[disturbance]]\n');
+    const dir = mkdtempSync(join(tmpdir(), 'cpgwalk-session-'));
+    try {
+      writeFileSync(join(dir, 'session.toml'), toml);
+      execFileSync(CLI, ['run', join(dir, 'session.toml'), '--out', join(dir, 'out'), '--quiet'], { stdio: ['ignore', 'ignore', 'inherit'] });
+      const native = readFileSync(join(dir, 'out', 'trajectory.csv'), 'utf8');
+      expect(csv.split('\n').length).toBe(native.split('\n').length);
+      expect(csv === native, 'Save CSV equals the native trajectory.csv').toBe(true);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+    sim.setGait('k_f', 0.4);
+    sim.step(10);
+    expect(sim.sessionExact).toBe(false);
+    expect(sim.sessionToml()).toContain('# Not exact: walker.gait.k_f');
+    sim.reset();
+    expect(sim.sessionCsv().trimEnd().split('\n').length).toBe(2);
+    sim.free();
   });
 });
