@@ -249,3 +249,44 @@ fn the_session_scenario_replays_live_changes_of_a_network() {
     sim.reset();
     assert!(sim.session().sets.is_empty() && sim.session().pushes.is_empty());
 }
+
+#[test]
+fn rows_follow_the_layout() {
+    use cpgwalk::layout::{Group, POINTS};
+    let mut sim = Sim::from_toml(FLAT).unwrap();
+    sim.step(1234);
+    let layout = sim.layout();
+    let mut row = Vec::new();
+    sim.row(&mut row);
+    assert_eq!(row.len(), layout.len());
+    let Sim::Walker { model, state, .. } = &sim else { panic!("a walker") };
+    let p = state.pose(model);
+    let at = |n: &str| row[layout.index(n).unwrap()];
+    assert_eq!((at("hip_x"), at("hip_y")), (p.hip.x, p.hip.y));
+    assert_eq!((at("head_x"), at("head_y")), (p.head.x, p.head.y));
+    assert_eq!((at("hand_r_x"), at("toe_l_y")), (p.hand[1].x, p.toe[0].y));
+    assert_eq!(at("stance"), state.stance as f64);
+    assert_eq!(at("hip_l"), state.angles.hip[0]);
+    assert_eq!(at("LH.c"), sim.get("LH", "c").unwrap());
+    assert_eq!(layout.group(Group::Points).len(), 2 * POINTS.len());
+    // The pose is the points, then the contact flags, in the layout's order.
+    let pose: Vec<f64> = layout.pose_indices().iter().map(|&i| row[i]).collect();
+    assert_eq!(&pose[..2 * POINTS.len()], &row[layout.group(Group::Points)]);
+    assert_eq!(pose[2 * POINTS.len()..], [at("contact_l"), at("contact_r")]);
+    // A network's row: t and the PG columns.
+    let net = Sim::from_toml("duration = 1.0\n[[oscillator]]\nname = \"a\"\n").unwrap();
+    assert_eq!(net.layout().names(), ["t", "a.x1", "a.x2", "a.v1", "a.v2", "a.out", "a.theta", "a.omega", "a.f"]);
+    assert!(net.layout().pose.is_empty());
+}
+
+#[test]
+fn one_cadence_formula() {
+    use cpgwalk::walker_run::cadence_spm;
+    assert_eq!(cadence_spm(1, 1.0), None);
+    assert_eq!(cadence_spm(3, 0.0), None);
+    assert_eq!(cadence_spm(7, 3.0), Some(120.0));
+    let mut sim = Sim::from_toml(FLAT).unwrap();
+    sim.step(8000);
+    let g = sim.gait_stats();
+    assert!(g.steps >= 2 && g.cadence > 60.0 && g.cadence < 200.0, "{g:?}");
+}
