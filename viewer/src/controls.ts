@@ -87,7 +87,7 @@ export function syncControls(app: App): void {
   const auto = walker && app.sim?.auto;
   for (const { input, out, s } of app.inputs.values()) {
     let v: number;
-    if (s.kind === 'pg') v = app.sim.get(s.target === '*' ? (walker ? 'LH' : app.sim.columns[1].split('.')[0]) : s.target, s.key);
+    if (s.kind === 'pg') v = app.sim.get(s.target === '*' ? (walker ? 'LH' : app.sim.pgNames[0]) : s.target, s.key);
     else {
       v = walker ? app.sim.gait(s.key) : NaN;
       if (Number.isNaN(v)) v = GAIT_DEFAULTS[s.key];

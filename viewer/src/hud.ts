@@ -6,7 +6,7 @@ import { fmt, mean } from './dom';
 
 export function hud(app: App, row: Float64Array): void {
   const s = app.sim.stats(), c = app.colIdx;
-  const lines = [`t = ${fmt(row[0], 2)} s   ${app.paused ? 'paused' : `${app.speed}×`}   ${app.sim.walker ? (app.sim.auto ? 'auto' : 'manual') : 'network'}`];
+  const lines = [`t = ${fmt(row[c.t], 2)} s   ${app.paused ? 'paused' : `${app.speed}×`}   ${app.sim.walker ? (app.sim.auto ? 'auto' : 'manual') : 'network'}`];
   if (app.sim.walker) {
     lines.push(`speed ${fmt(s.speed, 2)} m/s   cadence ${fmt(s.cadence, 0)} steps/min`);
     lines.push(`step length ${fmt(s.stepLength, 3)} m   steps ${s.steps}`);

@@ -216,6 +216,11 @@ export class Sim {
     return this.core.f64(p, this.columns.length);
   }
 
+  /** PG names, in column order (from the layout's PG columns). */
+  get pgNames(): string[] {
+    return this.layout.columns.filter((c) => c.group === 'pg_states' && c.name.endsWith('.x1')).map((c) => c.name.slice(0, -3));
+  }
+
   /** The pose of a row (the current one by default): the layout's pose values, a copy (empty for a network). */
   pose(row: ArrayLike<number> = this.row()): Float64Array {
     const p = new Float64Array(this.poseIdx.length);

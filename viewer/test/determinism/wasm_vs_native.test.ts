@@ -135,6 +135,7 @@ describe('the layout and the session files come from the core', () => {
     const text = readFileSync(join(ROOT, 'scenarios/paper/fig08_flat_arms.toml'), 'utf8');
     const sim = new Sim(core, text);
     expect(sim.layout.pose).toEqual(core.walkerLayout.pose);
+    expect(sim.pgNames).toEqual(['LH', 'RH', 'LS', 'RS']);
     expect(sim.layout.columns.find((c) => c.name === 'hip_x')?.unit).toBe('m');
     expect(sim.layout.columns.find((c) => c.name === 'stance')?.labels).toEqual(['l', 'r']);
     const o = poseOffsets(core.walkerLayout.pose);
