@@ -52,7 +52,7 @@ impl Entry {
     /// disturbance's start time shows it.
     pub(crate) fn after_push(&mut self) {
         let se = self.sim.net_model().sample_every.max(1);
-        if self.pending || self.sim.steps_taken() % se != 0 || self.rows.len() < self.cols {
+        if self.pending || !self.sim.steps_taken().is_multiple_of(se) || self.rows.len() < self.cols {
             return;
         }
         self.sim.row(&mut self.row);
@@ -69,7 +69,7 @@ impl Entry {
             let k = n.min(se - self.sim.steps_taken() % se);
             self.sim.step(k);
             n -= k;
-            self.pending = self.sim.steps_taken() % se == 0 && !self.sim.faulted();
+            self.pending = self.sim.steps_taken().is_multiple_of(se) && !self.sim.faulted();
         }
     }
 }
