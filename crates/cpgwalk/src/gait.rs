@@ -108,6 +108,29 @@ impl WindowMax {
     }
 }
 
+impl GaitParams {
+    /// A gait rule by its scenario key (`k_f`, `a_f`, … as in `[walker.gait]`).
+    pub fn get(&self, key: &str) -> Option<f64> {
+        Some(match key {
+            "k_f" => self.k_f,
+            "a_f" => self.a_f,
+            "hip_offset" => self.hip_offset,
+            "offset_window" => self.offset_window,
+            "min_swing" => self.min_swing,
+            "touchdown_ahead" => self.touchdown_ahead,
+            "knee_kp" => self.knee_kp,
+            "knee_kd" => self.knee_kd,
+            "elbow_gain" => self.elbow_gain,
+            "elbow_base" => self.elbow_base,
+            "clearance" => self.clearance,
+            "preroll" => self.preroll,
+            "step_down_gain" => self.step_down_gain,
+            "stair_lean" => self.stair_lean,
+            _ => return None,
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

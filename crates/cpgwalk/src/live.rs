@@ -14,7 +14,6 @@
 
 use crate::compile::{resolve_target, to_step};
 use crate::error::ScenarioError;
-use crate::gait::GaitParams;
 use crate::integrator;
 use crate::layout::Layout;
 use crate::model::Model;
@@ -22,7 +21,7 @@ use crate::params::Param;
 use crate::run;
 use crate::phase::PhaseTracker;
 use crate::scenario::{compile_scenario, parse_toml, Compiled};
-use crate::session::{LivePush, LiveSet, SessionLog, WholeWalkChange};
+use crate::session::{LivePush, LiveSet, SessionLog};
 use crate::spec::{Spec, Target};
 use crate::state::State;
 use crate::walker::{self, Control, WalkerModel, WalkerState};
@@ -248,30 +247,6 @@ impl Sim {
         }
     }
 
-    /// The live changes made so far in this session.
-    pub fn session(&self) -> &SessionLog {
-        match self {
-            Sim::Network { log, .. } | Sim::Walker { log, .. } => log,
-        }
-    }
-
-    fn log_mut(&mut self) -> &mut SessionLog {
-        match self {
-            Sim::Network { log, .. } | Sim::Walker { log, .. } => log,
-        }
-    }
-
-    /// The scenario that replays this session so far ([`SessionLog::scenario`]).
-    pub fn session_scenario(&self) -> Spec {
-        self.session().scenario(self.spec(), self.net_model().dt, self.steps_taken())
-    }
-
-    /// [`Sim::session_scenario`] as TOML, with comments that say what it is
-    /// ([`SessionLog::toml`]): what the viewer's Save TOML downloads.
-    pub fn session_toml(&self) -> String {
-        self.session().toml(self.spec(), self.net_model().dt, self.steps_taken())
-    }
-
     /// Back to the documented start of the scenario (live parameter changes and pushes are
     /// dropped; live gait, control and terrain changes are kept).
     pub fn reset(&mut self) {
@@ -431,18 +406,13 @@ impl Sim {
         }
     }
 
-    fn record_whole(&mut self, what: String) {
-        let step = self.steps_taken();
-        self.log_mut().whole.push(WholeWalkChange { step, what });
-    }
-
     /// The value gait rule `walker.gait.KEY` has in the running model (its default if the
     /// scenario leaves it out).
     pub fn gait(&self, key: &str) -> R<f64> {
         let Sim::Walker { model, .. } = self else {
             return Err(ScenarioError::invalid("walker", "missing", "this is a network scenario: gait rules belong to a walker"));
         };
-        gait_value(&model.gait, key).ok_or_else(|| ScenarioError::invalid(format!("walker.gait.{key}"), "?", "unknown gait rule: see docs/scenario.md, [walker.gait]"))
+        model.gait.get(key).ok_or_else(|| ScenarioError::invalid(format!("walker.gait.{key}"), "?", "unknown gait rule: see docs/scenario.md, [walker.gait]"))
     }
 
     fn walker_spec(&self) -> R<&Spec> {
@@ -471,25 +441,4 @@ fn apply_pushes(pushes: &[Push], state: &mut State) {
             state.external[p.pg] += p.value;
         }
     }
-}
-
-/// A gait rule of the compiled model by its scenario key.
-fn gait_value(g: &GaitParams, key: &str) -> Option<f64> {
-    Some(match key {
-        "k_f" => g.k_f,
-        "a_f" => g.a_f,
-        "hip_offset" => g.hip_offset,
-        "offset_window" => g.offset_window,
-        "min_swing" => g.min_swing,
-        "touchdown_ahead" => g.touchdown_ahead,
-        "knee_kp" => g.knee_kp,
-        "knee_kd" => g.knee_kd,
-        "elbow_gain" => g.elbow_gain,
-        "elbow_base" => g.elbow_base,
-        "clearance" => g.clearance,
-        "preroll" => g.preroll,
-        "step_down_gain" => g.step_down_gain,
-        "stair_lean" => g.stair_lean,
-        _ => return None,
-    })
 }
