@@ -186,6 +186,15 @@ impl Simulation {
         Scenario::from_spec(py, self.sim.spec().clone())
     }
 
+    /// The scenario that replays this session so far (the core's session record: live
+    /// parameter changes as `[[schedule]]` step changes, pushes as `[[disturbance]]` entries,
+    /// `duration` the time stepped since the start or the last `reset()`); `run(sim.session)`
+    /// ends in the state the simulation is in now.
+    #[getter]
+    fn session(&self, py: Python<'_>) -> PyResult<Scenario> {
+        Scenario::from_spec(py, self.sim.session_scenario())
+    }
+
     /// Names of the columns of `state()`.
     #[classattr]
     fn state_names(py: Python<'_>) -> PyResult<Py<PyTuple>> {

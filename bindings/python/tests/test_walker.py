@@ -130,3 +130,22 @@ def test_terrain_polyline() -> None:
     s = cpgwalk.Scenario.walker(terrain={"left": {"course": [{"flat": 1.0}, {"profile": [[0.4, 0.3]]}]}, "right": {"course": [{"flat": 2.0}]}})
     left, right = s.terrain("l"), s.terrain("r")
     assert left.shape[1] == 2 and left[-1][1] == pytest.approx(0.3) and right[-1][1] == 0.0
+
+
+def test_session_replays_the_live_changes() -> None:
+    w = cpgwalk.Walker(FLAT)
+    w.step(2000)
+    w.set("*", c=1.3)
+    w.push("hips", 0.5, 0.2)
+    w.step(1500)
+    s = w.session
+    assert s.duration == 3500 * FLAT.dt
+    d = s.to_dict()
+    assert len(d["schedule"]) == 1 and len(d["disturbance"]) == 1
+    r = cpgwalk.run(s)
+    assert np.array_equal(bits(r.data[-1]), bits(w.row())), "the replay ends where the live walk is"
+    plain = cpgwalk.run(FLAT.replace(duration=s.duration))
+    assert not np.array_equal(plain.data[-1], w.row()), "the live changes did something"
+    w.reset()
+    w.step(10)
+    assert "schedule" not in w.session.to_dict()
