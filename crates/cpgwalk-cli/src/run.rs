@@ -26,8 +26,8 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
     cpgwalk_export::check_targets(&targets(out, walker, opt)).map_err(|e| Failure::input(e.to_string()))?;
     let progress = Progress::new();
     let (files, summary) = match &compiled {
-        cpgwalk::Compiled::Network(model) => network_files(model, out, &progress)?,
-        cpgwalk::Compiled::Walker(model) => walker_files(model, out, opt, &progress)?,
+        cpgwalk::Compiled::Network(model) => network_files(&compiled, model, out, &progress)?,
+        cpgwalk::Compiled::Walker(model) => walker_files(&compiled, model, out, opt, &progress)?,
     };
     progress.phase("writing files", None, "");
     cpgwalk_export::write_files(&files).map_err(|e| if e.is_bad_input() { Failure::input(e.to_string()) } else { Failure::internal(e.to_string()) })?;
@@ -67,31 +67,31 @@ fn render(e: cpgwalk_export::ExportError) -> Failure {
     Failure::internal(e.to_string())
 }
 
-fn network_files(model: &cpgwalk::Model, out: &Path, progress: &Progress) -> Result<Files, Failure> {
+fn network_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::Model, out: &Path, progress: &Progress) -> Result<Files, Failure> {
     progress.phase("simulation", Some(model.n_steps), "steps");
-    let run = cpgwalk::run(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
-    progress.phase("metrics", None, "");
-    let metrics = cpgwalk::metrics::compute(model, &run);
+    let run = compiled.run(|done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
     progress.phase("waveforms.svg", None, "");
     let svg = cpgwalk_export::svg::waveforms(model, &run).map_err(render)?;
     progress.phase("trajectory.csv", None, "");
     let files = vec![
-        (out.join("trajectory.csv"), cpgwalk_export::csv::table(&run.columns, &run.data).into_bytes()),
-        (out.join("metrics.json"), cpgwalk_export::json::pretty(&metrics).into_bytes()),
+        (out.join("trajectory.csv"), cpgwalk_export::csv::trajectory(&run.layout, &run.data).into_bytes()),
+        (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes()),
         (out.join("waveforms.svg"), svg.into_bytes()),
     ];
-    Ok((files, pg_summary(&metrics)))
+    Ok((files, pg_summary(run.pg_metrics())))
 }
 
-fn walker_files(model: &cpgwalk::walker::WalkerModel, out: &Path, opt: &Options, progress: &Progress) -> Result<Files, Failure> {
+fn walker_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::walker::WalkerModel, out: &Path, opt: &Options, progress: &Progress) -> Result<Files, Failure> {
     progress.phase("simulation", Some(model.net.n_steps), "steps");
-    let run = cpgwalk::walker_run::run_walker(model, |done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+    let run = compiled.run(|done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
+    let summary = walker_summary(run.walker_metrics().ok_or_else(|| Failure::internal("a walker run without gait metrics"))?);
     progress.phase("strobe.svg", None, "");
     let svg = cpgwalk_export::strobe::strobe(model, &run, &opt.strobe).map_err(render)?;
     progress.phase("trajectory.csv", None, "");
-    let csv = cpgwalk_export::csv::table_labeled(&run.columns, &run.data, &[(cpgwalk::walker_run::STANCE_COLUMN, &cpgwalk::walker::FOOT_NAMES)]);
-    let mut files = vec![(out.join("trajectory.csv"), csv.into_bytes()), (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes())];
-    let summary = walker_summary(&run.metrics);
+    let mut files = vec![
+        (out.join("trajectory.csv"), cpgwalk_export::csv::trajectory(&run.layout, &run.data).into_bytes()),
+        (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes()),
+    ];
     // The animations resimulate: the run's rows are not needed any more.
     drop(run);
     if opt.png {
