@@ -1,34 +1,10 @@
-//! Analytic facts about a PG: Matsuoka's oscillation condition and frequency estimate, and
-//! the stability limit of the fixed time step.
+//! Analytic facts about a PG: Matsuoka's oscillation condition and frequency estimate
+//! (re-exported from [`crate::matsuoka`]), and the stability limit of the fixed time step.
 
-use crate::model::Integrator;
-use crate::params::{PgJointParams, PgParams};
+use crate::model::{Integrator, PgModel};
+use crate::params::PgJointParams;
 
-/// Matsuoka's condition for sustained oscillation of the PG *without* feedback
-/// (Matsuoka 2011): `1 + T1/T2 < W < 1 + B`.
-pub fn oscillation_condition(p: &PgParams) -> bool {
-    1.0 + p.t1 / p.t2 < p.w_mutual && p.w_mutual < 1.0 + p.b_adapt
-}
-
-/// Matsuoka's estimate of the free (no feedback) oscillation frequency, Hz:
-/// `sqrt(((T1 + T2)·B − T1·W) / (T1·W)) / (2π·T2)`. `None` when the expression is undefined.
-/// It is an estimate (about 17 % high at the reference values), never the result.
-pub fn matsuoka_frequency_hz(p: &PgParams) -> Option<f64> {
-    let num = (p.t1 + p.t2) * p.b_adapt - p.t1 * p.w_mutual;
-    let den = p.t1 * p.w_mutual;
-    if den <= 0.0 || num <= 0.0 {
-        return None;
-    }
-    Some((num / den).sqrt() / (2.0 * std::f64::consts::PI * p.t2))
-}
-
-/// Largest |eigenvalue| (1/s) of the neuron block, bounded by Gershgorin's theorem: the
-/// system is piecewise linear, and every piece's row sum is at most
-/// `(1 + B + W + [feedback] + Σ|w_in|) / T1` for `x` and `2/T2` for `v`.
-pub fn neuron_rate(p: &PgParams, feedback: bool, input_weight: f64) -> f64 {
-    let fb = if feedback { 1.0 } else { 0.0 };
-    ((1.0 + p.b_adapt + p.w_mutual + fb + input_weight) / p.t1).max(2.0 / p.t2)
-}
+pub use crate::matsuoka::{frequency_hz as matsuoka_frequency_hz, neuron_rate, oscillation_condition};
 
 /// The joint's eigenvalues `s` of `M·s² + b·s + k = 0` as (real, imaginary) of the one with
 /// the larger magnitude.
@@ -52,8 +28,20 @@ pub const RK4_RADIUS: f64 = 2.5;
 /// RK4: `RK4_RADIUS / (dt·ρ)` with ρ the larger of [`neuron_rate`] and |joint eigenvalue|.
 /// Semi-implicit Euler: explicit Euler needs `dt·ρ_neuron < 2`; its joint update is stable for
 /// `a = dt·b/M < 2` and `q = dt²·k/M < 4 − 2a` (Jury's conditions on the 2×2 update).
+///
+/// This is the margin of a Matsuoka PG; [`pg_step_margin`] that of a PG of any kind.
 pub fn step_margin(integrator: Integrator, p: &PgJointParams, feedback: bool, input_weight: f64, dt: f64) -> f64 {
-    let rn = neuron_rate(&p.pg, feedback, input_weight);
+    margin_with_rate(integrator, neuron_rate(&p.pg, feedback, input_weight), p, dt)
+}
+
+/// [`step_margin`] of the PG `pg` (of any kind) with parameters `p` (its own, or the worst a
+/// schedule gives it), with `ρ` from [`crate::oscillator::Kind::rate`].
+pub fn pg_step_margin(integrator: Integrator, pg: &PgModel, p: &PgJointParams, input_weight: f64, dt: f64) -> f64 {
+    margin_with_rate(integrator, pg.kind.rate(p, pg.feedback, input_weight, &pg.init), p, dt)
+}
+
+/// The margin, given the bound `rn` on the oscillator's eigenvalues.
+fn margin_with_rate(integrator: Integrator, rn: f64, p: &PgJointParams, dt: f64) -> f64 {
     match integrator {
         Integrator::Rk4 => {
             let (re, im) = joint_eigenvalue(p);
@@ -91,6 +79,7 @@ pub fn step_margin(integrator: Integrator, p: &PgJointParams, feedback: bool, in
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::params::PgParams;
 
     #[test]
     fn reference_condition_and_estimate() {

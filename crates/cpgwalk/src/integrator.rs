@@ -1,22 +1,26 @@
 //! The allocation-free step of a PG network: schedule, disturbances, then RK4 or Euler.
+//!
+//! It knows PGs only through the oscillator seam ([`crate::oscillator`]): coupling outputs,
+//! derivatives and the Euler update, whatever the kind.
 
 use crate::model::{Integrator, Model};
-use crate::oscillator::{self, Coeffs, OMEGA, STATE_LEN, THETA, V1, V2, X1, X2};
+use crate::oscillator::{self, Coeffs, STATE_LEN};
 use crate::schedule;
 use crate::state::{Fault, State};
 
-type Pg = [f64; STATE_LEN];
+type Pg = oscillator::State;
+type Out = [f64; 2];
 
-/// Derivative of PG `i` of the network state `y`.
+/// Derivative of PG `i` of the network state `y`, whose coupling outputs are `out`.
 #[inline(always)]
-fn pg_derivative(model: &Model, k: &Coeffs, d: f64, y: &[Pg], i: usize) -> Pg {
+fn pg_derivative(model: &Model, k: &Coeffs, d: f64, y: &[Pg], out: &[Out], i: usize) -> Pg {
     let (mut s1, mut s2) = (0.0, 0.0);
     let starts = &model.in_start[..y.len() + 1];
     let (lo, hi) = (starts[i], starts[i + 1]);
     for (&from, &w) in model.in_from[lo..hi].iter().zip(&model.in_w[lo..hi]) {
-        let src = &y[from];
-        s1 += w * oscillator::relu(src[X1]);
-        s2 += w * oscillator::relu(src[X2]);
+        let o = &out[from];
+        s1 += w * o[0];
+        s2 += w * o[1];
     }
     let f = oscillator::feedback_of(k, &y[i], d);
     let mut ds = [0.0; STATE_LEN];
@@ -46,6 +50,19 @@ fn advance(model: &Model, state: &mut State, events: bool) {
         return;
     }
     let n = state.step;
+    inputs(model, state, n, events);
+    match model.integrator {
+        Integrator::Rk4 => rk4(model, state),
+        Integrator::Euler => euler(model, state),
+    }
+    state.step = n + 1;
+    check_finite(model, state, n);
+}
+
+/// The inputs held for the step: scheduled parameter values, then the disturbances plus the
+/// external input of every PG.
+#[inline(always)]
+fn inputs(model: &Model, state: &mut State, n: u64, events: bool) {
     if events && !model.schedule.is_empty() {
         schedule::apply(model, state, n);
     }
@@ -56,60 +73,79 @@ fn advance(model: &Model, state: &mut State, events: bool) {
             *d = model.disturbance_at(i, n) + state.external[i];
         }
     }
+}
+
+/// The coupling outputs of the network state `y` into `out`, when the network has links.
+#[inline(always)]
+fn outputs(model: &Model, coeffs: &[Coeffs], y: &[Pg], out: &mut [Out]) {
+    if !model.in_from.is_empty() {
+        oscillator::coupling_outputs(coeffs, y, out);
+    }
+}
+
+/// One RK4 step. Four stages, each fused with the update it feeds: stage s reads the
+/// previous stage's point (all PGs, for the couplings) and writes the next one.
+#[inline(always)]
+fn rk4(model: &Model, state: &mut State) {
     let dt = model.dt;
-    let State { y, coeffs, dist, acc, tmp_a, tmp_b, .. } = state;
+    let State { y, coeffs, dist, acc, tmp_a, tmp_b, out, .. } = state;
     // Re-slicing every buffer to the same length lets the compiler drop the bounds checks.
     let n_pg = y.len();
-    let (y, acc, tmp_a, tmp_b) = (&mut y[..n_pg], &mut acc[..n_pg], &mut tmp_a[..n_pg], &mut tmp_b[..n_pg]);
+    let (y, acc, tmp_a, tmp_b, out) = (&mut y[..n_pg], &mut acc[..n_pg], &mut tmp_a[..n_pg], &mut tmp_b[..n_pg], &mut out[..n_pg]);
     let (coeffs, dist) = (&coeffs[..n_pg], &dist[..n_pg]);
-    match model.integrator {
-        Integrator::Rk4 => {
-            // Four stages, each fused with the update it feeds: stage s reads the previous
-            // stage's point (all PGs, for the couplings) and writes the next one.
-            let (hh, h6) = (0.5 * dt, dt / 6.0);
-            for i in 0..n_pg {
-                let d = pg_derivative(model, &coeffs[i], dist[i], y, i);
-                for v in 0..STATE_LEN {
-                    acc[i][v] = d[v];
-                    tmp_a[i][v] = y[i][v] + hh * d[v];
-                }
-            }
-            for i in 0..n_pg {
-                let d = pg_derivative(model, &coeffs[i], dist[i], tmp_a, i);
-                for v in 0..STATE_LEN {
-                    acc[i][v] += 2.0 * d[v];
-                    tmp_b[i][v] = y[i][v] + hh * d[v];
-                }
-            }
-            for i in 0..n_pg {
-                let d = pg_derivative(model, &coeffs[i], dist[i], tmp_b, i);
-                for v in 0..STATE_LEN {
-                    acc[i][v] += 2.0 * d[v];
-                    tmp_a[i][v] = y[i][v] + dt * d[v];
-                }
-            }
-            for i in 0..n_pg {
-                let d = pg_derivative(model, &coeffs[i], dist[i], tmp_a, i);
-                for v in 0..STATE_LEN {
-                    y[i][v] += h6 * (acc[i][v] + d[v]);
-                }
-            }
-        }
-        Integrator::Euler => {
-            for i in 0..n_pg {
-                let d = pg_derivative(model, &coeffs[i], dist[i], y, i);
-                acc[i] = d;
-            }
-            for (yi, ki) in y.iter_mut().zip(acc.iter()) {
-                for v in [X1, X2, V1, V2, OMEGA] {
-                    yi[v] += dt * ki[v];
-                }
-                yi[THETA] += dt * yi[OMEGA];
-            }
+    let (hh, h6) = (0.5 * dt, dt / 6.0);
+    outputs(model, coeffs, y, out);
+    for i in 0..n_pg {
+        let d = pg_derivative(model, &coeffs[i], dist[i], y, out, i);
+        for v in 0..STATE_LEN {
+            acc[i][v] = d[v];
+            tmp_a[i][v] = y[i][v] + hh * d[v];
         }
     }
-    state.step = n + 1;
-    // One max-abs pass catches NaN (every comparison with it fails), ±∞ and runaway values.
+    outputs(model, coeffs, tmp_a, out);
+    for i in 0..n_pg {
+        let d = pg_derivative(model, &coeffs[i], dist[i], tmp_a, out, i);
+        for v in 0..STATE_LEN {
+            acc[i][v] += 2.0 * d[v];
+            tmp_b[i][v] = y[i][v] + hh * d[v];
+        }
+    }
+    outputs(model, coeffs, tmp_b, out);
+    for i in 0..n_pg {
+        let d = pg_derivative(model, &coeffs[i], dist[i], tmp_b, out, i);
+        for v in 0..STATE_LEN {
+            acc[i][v] += 2.0 * d[v];
+            tmp_a[i][v] = y[i][v] + dt * d[v];
+        }
+    }
+    outputs(model, coeffs, tmp_a, out);
+    for i in 0..n_pg {
+        let d = pg_derivative(model, &coeffs[i], dist[i], tmp_a, out, i);
+        for v in 0..STATE_LEN {
+            y[i][v] += h6 * (acc[i][v] + d[v]);
+        }
+    }
+}
+
+/// One semi-implicit Euler step.
+#[inline(always)]
+fn euler(model: &Model, state: &mut State) {
+    let State { y, coeffs, dist, acc, out, .. } = state;
+    let n_pg = y.len();
+    let (y, acc, out, coeffs, dist) = (&mut y[..n_pg], &mut acc[..n_pg], &mut out[..n_pg], &coeffs[..n_pg], &dist[..n_pg]);
+    outputs(model, coeffs, y, out);
+    for i in 0..n_pg {
+        acc[i] = pg_derivative(model, &coeffs[i], dist[i], y, out, i);
+    }
+    for (yi, ki) in y.iter_mut().zip(acc.iter()) {
+        oscillator::euler_update(yi, ki, model.dt);
+    }
+}
+
+/// One max-abs pass catches NaN (every comparison with it fails), ±∞ and runaway values;
+/// the first bad one sets the fault.
+#[inline(always)]
+fn check_finite(model: &Model, state: &mut State, n: u64) {
     let mut ok = true;
     for s in state.y.iter() {
         for v in s {
@@ -138,7 +174,7 @@ mod tests {
         let mut st = State::new(&m);
         step(&m, &mut st);
         assert!(st.fault.is_none());
-        st.y[1][THETA] = f64::NAN;
+        st.y[1][crate::oscillator::THETA] = f64::NAN;
         step(&m, &mut st);
         let f = st.fault.expect("fault");
         assert_eq!((f.pg, f.step), (1, 1));

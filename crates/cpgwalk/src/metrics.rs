@@ -199,7 +199,7 @@ pub fn compute(model: &Model, run: &Run) -> Metrics {
                 frequency_hz: st[i].freq,
                 amplitude: st[i].amp,
                 phase_deg: phase(0, i),
-                predicted_frequency_hz: analysis::matsuoka_frequency_hz(&p.pg),
+                predicted_frequency_hz: pg.kind.predicted_frequency_hz(&p),
                 matsuoka_condition: analysis::oscillation_condition(&p.pg),
             }
         })

@@ -1,6 +1,6 @@
 //! The compiled, immutable model: everything `step` needs, validated once by `compile()`.
 
-use crate::oscillator::STATE_LEN;
+use crate::oscillator::{Kind, STATE_LEN};
 use crate::params::{Param, PgJointParams};
 
 /// Fixed-step integration scheme.
@@ -28,6 +28,8 @@ impl Integrator {
 pub struct PgModel {
     /// Unique name (CSV column prefix).
     pub name: String,
+    /// The kind of oscillator, with its kind-only parameters.
+    pub kind: Kind,
     /// Parameters at t = 0.
     pub params: PgJointParams,
     /// Whether the joint angle is fed back as `f` (false: `f` = 0 plus disturbances).
@@ -116,19 +118,27 @@ pub struct Model {
 }
 
 impl Model {
-    /// Builds the incoming-link index; called by `compile()`.
+    /// Builds the incoming-link index (a stable counting sort by receiver: file order within
+    /// each receiver, linear in the number of links); called by `compile()`.
     pub(crate) fn index_links(&mut self) {
         let n = self.pgs.len();
-        self.in_start = vec![0; n + 1];
-        self.in_from.clear();
-        self.in_w.clear();
-        for to in 0..n {
-            for l in self.links.iter().filter(|l| l.to == to) {
-                self.in_from.push(l.from);
-                self.in_w.push(l.w);
-            }
-            self.in_start[to + 1] = self.in_from.len();
+        let mut start = vec![0; n + 1];
+        for l in &self.links {
+            start[l.to + 1] += 1;
         }
+        for i in 0..n {
+            start[i + 1] += start[i];
+        }
+        let mut next = start.clone();
+        self.in_from = vec![0; self.links.len()];
+        self.in_w = vec![0.0; self.links.len()];
+        for l in &self.links {
+            let k = next[l.to];
+            self.in_from[k] = l.from;
+            self.in_w[k] = l.w;
+            next[l.to] += 1;
+        }
+        self.in_start = start;
     }
 
     /// Index of the PG with this name.

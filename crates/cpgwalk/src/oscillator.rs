@@ -1,19 +1,26 @@
-//! The Matsuoka pattern generator with its spring-damper joint (model-notes §1–2).
+//! The oscillator seam: what the network and the integrators know of a pattern generator
+//! (PG), whatever its kind. Each kind lives in its own module ([`crate::matsuoka`],
+//! [`crate::hopf`]); this one dispatches to them and adds the joint they all drive.
 //!
-//! State of one PG, in this order: `x1, x2` (firing rates), `v1, v2` (adaptation),
-//! `theta` (joint angle, rad), `omega` (joint angular velocity, rad/s).
+//! State of one PG: [`STATE_LEN`] slots. The first four belong to the oscillator
+//! (Matsuoka: `x1, x2, v1, v2`; Hopf: `x, y` in `x1, x2`, then two unused slots at 0); the
+//! last two are the joint, the same for every kind:
 //!
 //! ```text
-//! T1·dx1/dt = −x1 − B·v1 − W·y2 − [f]+ + c + s1      y_i = max(x_i, 0)
-//! T1·dx2/dt = −x2 − B·v2 − W·y1 − [f]− + c + s2      [f]+ = max(f, 0), [f]− = −min(f, 0)
-//! T2·dv_i/dt = −v_i + y_i                            θ_out = y1 − y2
 //! M·dω/dt = k·(θ_out − θ) − b·ω,  dθ/dt = ω          f = θ (+ disturbance), or 0 without feedback
 //! ```
+//!
+//! Towards the network a PG offers its θ_out and a coupling output `(o1, o2)`: a link of
+//! weight `w` adds `w·o1` to the receiver's input `s1` and `w·o2` to `s2`.
 
-use crate::params::PgJointParams;
+use crate::hopf::{self, HopfParams};
+use crate::matsuoka;
+use crate::params::{Param, PgJointParams};
 
-/// Number of state variables of one PG (neurons and joint).
+/// Number of state variables of one PG (oscillator and joint).
 pub const STATE_LEN: usize = 6;
+/// The state of one PG.
+pub type State = [f64; STATE_LEN];
 /// Index of `x1` in a PG's state.
 pub const X1: usize = 0;
 /// Index of `x2`.
@@ -26,37 +33,90 @@ pub const V2: usize = 3;
 pub const THETA: usize = 4;
 /// Index of the joint angular velocity `omega`.
 pub const OMEGA: usize = 5;
-/// Names of the state variables, as in scenario `init` tables and CSV columns.
+/// Names of the state slots, as in scenario `init` tables and CSV columns.
 pub const VAR_NAMES: [&str; STATE_LEN] = ["x1", "x2", "v1", "v2", "theta", "omega"];
+
+/// The kind of oscillator of a PG, with the parameters only that kind has (the ones every
+/// kind shares, `c` and the joint, are in [`PgJointParams`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Kind {
+    /// Matsuoka's two neurons with adaptation (`T1, T2, B, W, c`). The default.
+    #[default]
+    Matsuoka,
+    /// The Hopf normal form: amplitude `c`, its own frequency and convergence rate.
+    Hopf(HopfParams),
+}
+
+impl Kind {
+    /// Every kind's name in scenario files.
+    pub const KEYS: [&'static str; 2] = ["matsuoka", "hopf"];
+
+    /// The name used in scenario files (`kind = "…"`).
+    pub fn key(&self) -> &'static str {
+        match self {
+            Kind::Matsuoka => "matsuoka",
+            Kind::Hopf(_) => "hopf",
+        }
+    }
+
+    /// Whether parameter `p` means anything to this kind (the joint's and `c` do to all).
+    pub fn has_param(&self, p: Param) -> bool {
+        match self {
+            Kind::Matsuoka => true,
+            Kind::Hopf(_) => matches!(p, Param::C | Param::M | Param::K | Param::Damping),
+        }
+    }
+
+    /// A bound on the largest |eigenvalue| (1/s) of the oscillator's own variables with
+    /// their inputs, for the time step's stability check. `init` is the initial state.
+    pub fn rate(&self, p: &PgJointParams, feedback: bool, input_weight: f64, init: &State) -> f64 {
+        match self {
+            Kind::Matsuoka => matsuoka::neuron_rate(&p.pg, feedback, input_weight),
+            Kind::Hopf(h) => hopf::rate(h, &p.pg, feedback, input_weight, init),
+        }
+    }
+
+    /// The free (no feedback, no coupling) frequency the kind predicts, Hz: Matsuoka's
+    /// estimate, or the Hopf oscillator's exact frequency.
+    pub fn predicted_frequency_hz(&self, p: &PgJointParams) -> Option<f64> {
+        match self {
+            Kind::Matsuoka => matsuoka::frequency_hz(&p.pg),
+            Kind::Hopf(h) => Some(h.frequency),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum OscCoeffs {
+    Matsuoka(matsuoka::Coeffs),
+    Hopf(hopf::Coeffs),
+}
 
 /// Precomputed coefficients of one PG (reciprocals instead of divisions in the hot loop).
 /// Rebuilt from [`PgJointParams`] whenever a schedule changes a parameter.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coeffs {
-    inv_t1: f64,
-    inv_t2: f64,
-    b_adapt: f64,
-    w_mutual: f64,
-    c: f64,
+    osc: OscCoeffs,
     k_over_m: f64,
     b_over_m: f64,
     /// 1 when the joint angle is fed back, 0 when not.
     fb: f64,
 }
 
+impl Default for Coeffs {
+    fn default() -> Self {
+        Coeffs::new(&Kind::Matsuoka, &PgJointParams::default(), true)
+    }
+}
+
 impl Coeffs {
-    /// Coefficients for the given parameters.
-    pub fn new(p: &PgJointParams, feedback: bool) -> Self {
-        Coeffs {
-            inv_t1: 1.0 / p.pg.t1,
-            inv_t2: 1.0 / p.pg.t2,
-            b_adapt: p.pg.b_adapt,
-            w_mutual: p.pg.w_mutual,
-            c: p.pg.c,
-            k_over_m: p.joint.k / p.joint.m,
-            b_over_m: p.joint.b / p.joint.m,
-            fb: if feedback { 1.0 } else { 0.0 },
-        }
+    /// Coefficients for a PG of this kind with the given parameters.
+    pub fn new(kind: &Kind, p: &PgJointParams, feedback: bool) -> Self {
+        let osc = match kind {
+            Kind::Matsuoka => OscCoeffs::Matsuoka(matsuoka::Coeffs::new(&p.pg)),
+            Kind::Hopf(h) => OscCoeffs::Hopf(hopf::Coeffs::new(h, &p.pg)),
+        };
+        Coeffs { osc, k_over_m: p.joint.k / p.joint.m, b_over_m: p.joint.b / p.joint.m, fb: if feedback { 1.0 } else { 0.0 } }
     }
 }
 
@@ -71,13 +131,33 @@ pub fn relu(x: f64) -> f64 {
     }
 }
 
-/// θ_out = max(x1, 0) − max(x2, 0) of a PG state.
+/// θ_out of a PG state: the angle its joint follows, rad.
 #[inline(always)]
-pub fn theta_out(s: &[f64]) -> f64 {
-    relu(s[X1]) - relu(s[X2])
+pub fn theta_out(k: &Coeffs, s: &State) -> f64 {
+    match k.osc {
+        OscCoeffs::Matsuoka(_) => matsuoka::theta_out(s),
+        OscCoeffs::Hopf(_) => hopf::theta_out(s),
+    }
 }
 
-/// The feedback value `f` seen by the neurons: the joint angle when `feedback` is on
+/// The coupling output `(o1, o2)` of a PG state.
+#[inline(always)]
+pub fn coupling_output(k: &Coeffs, s: &State) -> [f64; 2] {
+    match k.osc {
+        OscCoeffs::Matsuoka(_) => matsuoka::coupling_output(s),
+        OscCoeffs::Hopf(_) => hopf::coupling_output(s),
+    }
+}
+
+/// The coupling outputs of every PG of a network state, into `out` (same length).
+#[inline(always)]
+pub fn coupling_outputs(k: &[Coeffs], y: &[State], out: &mut [[f64; 2]]) {
+    for ((o, k), s) in out.iter_mut().zip(k).zip(y) {
+        *o = coupling_output(k, s);
+    }
+}
+
+/// The feedback value `f` seen by the oscillator: the joint angle when `feedback` is on
 /// (0 when off), plus the external disturbance `d`.
 #[inline(always)]
 pub fn feedback_value(s: &[f64], feedback: bool, d: f64) -> f64 {
@@ -86,7 +166,7 @@ pub fn feedback_value(s: &[f64], feedback: bool, d: f64) -> f64 {
 
 /// [`feedback_value`] with the feedback switch taken from the coefficients.
 #[inline(always)]
-pub fn feedback_of(k: &Coeffs, s: &[f64; STATE_LEN], d: f64) -> f64 {
+pub fn feedback_of(k: &Coeffs, s: &State, d: f64) -> f64 {
     if k.fb != 0.0 {
         s[THETA] + d
     } else {
@@ -97,18 +177,23 @@ pub fn feedback_of(k: &Coeffs, s: &[f64; STATE_LEN], d: f64) -> f64 {
 /// Time derivative of one PG state `s` into `ds`, given the coupling inputs `s1, s2`
 /// and the feedback value `f` (see [`feedback_value`]).
 #[inline(always)]
-pub fn derivative(k: &Coeffs, s: &[f64; STATE_LEN], s1: f64, s2: f64, f: f64, ds: &mut [f64; STATE_LEN]) {
-    let y1 = relu(s[X1]);
-    let y2 = relu(s[X2]);
-    let f_pos = relu(f);
-    let f_neg = relu(-f);
-    // Grouped as a shallow tree (drive minus inhibition) to shorten the dependency chain.
-    ds[X1] = ((k.c + s1 - s[X1]) - (k.b_adapt * s[V1] + (k.w_mutual * y2 + f_pos))) * k.inv_t1;
-    ds[X2] = ((k.c + s2 - s[X2]) - (k.b_adapt * s[V2] + (k.w_mutual * y1 + f_neg))) * k.inv_t1;
-    ds[V1] = (y1 - s[V1]) * k.inv_t2;
-    ds[V2] = (y2 - s[V2]) * k.inv_t2;
+pub fn derivative(k: &Coeffs, s: &State, s1: f64, s2: f64, f: f64, ds: &mut State) {
+    let out = match &k.osc {
+        OscCoeffs::Matsuoka(m) => matsuoka::neurons(m, s, s1, s2, f, ds),
+        OscCoeffs::Hopf(h) => hopf::neurons(h, s, s1, s2, f, ds),
+    };
     ds[THETA] = s[OMEGA];
-    ds[OMEGA] = k.k_over_m * (y1 - y2 - s[THETA]) - k.b_over_m * s[OMEGA];
+    ds[OMEGA] = k.k_over_m * (out - s[THETA]) - k.b_over_m * s[OMEGA];
+}
+
+/// One semi-implicit Euler update of a PG state with its derivative `d`: every variable
+/// explicitly, then θ from the new ω.
+#[inline(always)]
+pub fn euler_update(s: &mut State, d: &State, dt: f64) {
+    for v in [X1, X2, V1, V2, OMEGA] {
+        s[v] += dt * d[v];
+    }
+    s[THETA] += dt * s[OMEGA];
 }
 
 #[cfg(test)]
@@ -116,35 +201,27 @@ mod tests {
     use super::*;
 
     #[test]
-    fn output_is_rectified_difference() {
-        assert_eq!(theta_out(&[0.3, -0.2, 0.0, 0.0, 0.0, 0.0]), 0.3);
-        assert_eq!(theta_out(&[-0.3, 0.2, 0.0, 0.0, 0.0, 0.0]), -0.2);
-        assert_eq!(theta_out(&[0.5, 0.2, 0.0, 0.0, 0.0, 0.0]), 0.5 - 0.2);
-    }
-
-    #[test]
-    fn positive_feedback_inhibits_neuron_one_only() {
-        let k = Coeffs::new(&PgJointParams::default(), true);
-        let s = [0.0; STATE_LEN];
-        let mut d0 = [0.0; STATE_LEN];
-        let mut d1 = [0.0; STATE_LEN];
-        derivative(&k, &s, 0.0, 0.0, 0.0, &mut d0);
-        derivative(&k, &s, 0.0, 0.0, 0.4, &mut d1);
-        assert!((d0[X1] - d1[X1] - 0.4 / 0.05).abs() < 1e-12);
-        assert_eq!(d0[X2], d1[X2]);
-        derivative(&k, &s, 0.0, 0.0, -0.4, &mut d1);
-        assert_eq!(d0[X1], d1[X1]);
-        assert!((d0[X2] - d1[X2] - 0.4 / 0.05).abs() < 1e-12);
-    }
-
-    #[test]
     fn joint_is_a_spring_damper_toward_theta_out() {
-        let k = Coeffs::new(&PgJointParams::default(), true);
+        let k = Coeffs::new(&Kind::Matsuoka, &PgJointParams::default(), true);
         let s = [0.5, 0.0, 0.0, 0.0, 0.1, 0.2];
         let mut d = [0.0; STATE_LEN];
         derivative(&k, &s, 0.0, 0.0, 0.0, &mut d);
         assert_eq!(d[THETA], 0.2);
         let expect = (5.0 * (0.5 - 0.1) - 1.0 * 0.2) / 0.2;
         assert!((d[OMEGA] - expect).abs() < 1e-12);
+        // A Hopf PG's joint follows x (θ_out) the same way, with x2 (y) < 0 rectified away.
+        let h = Coeffs::new(&Kind::Hopf(HopfParams::default()), &PgJointParams::default(), true);
+        let s = [0.5, -0.3, 0.0, 0.0, 0.1, 0.2];
+        derivative(&h, &s, 0.0, 0.0, 0.0, &mut d);
+        assert!((d[OMEGA] - expect).abs() < 1e-12);
+        assert_eq!(theta_out(&h, &s), 0.5);
+    }
+
+    #[test]
+    fn hopf_takes_only_c_and_the_joint() {
+        let h = Kind::Hopf(HopfParams::default());
+        let taken: Vec<&str> = Param::ALL.into_iter().filter(|p| h.has_param(*p)).map(|p| p.key()).collect();
+        assert_eq!(taken, ["c", "M", "k", "b"]);
+        assert!(Param::ALL.into_iter().all(|p| Kind::Matsuoka.has_param(p)));
     }
 }

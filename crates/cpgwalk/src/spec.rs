@@ -49,15 +49,21 @@ pub struct Spec {
 pub struct OscillatorSpec {
     /// Unique name (required).
     pub name: String,
-    /// Rise time constant, s. Default 0.05.
+    /// Oscillator kind: `"matsuoka"` (default) or `"hopf"` (see `docs/oscillators.md`).
+    pub kind: Option<String>,
+    /// Hopf only: frequency of the limit cycle, Hz. Default 1.0.
+    pub frequency: Option<f64>,
+    /// Hopf only: convergence rate α onto the limit cycle, 1/(rad²·s). Default 10.
+    pub rate: Option<f64>,
+    /// Matsuoka only: rise time constant, s. Default 0.05.
     pub T1: Option<f64>,
-    /// Adaptation time constant, s. Default 0.6.
+    /// Matsuoka only: adaptation time constant, s. Default 0.6.
     pub T2: Option<f64>,
-    /// Adaptation gain. Default 2.5.
+    /// Matsuoka only: adaptation gain. Default 2.5.
     pub B: Option<f64>,
-    /// Intra-PG inhibition. Default 2.0.
+    /// Matsuoka only: intra-PG inhibition. Default 2.0.
     pub W: Option<f64>,
-    /// Excitation. Default 1.0.
+    /// Excitation (Matsuoka), or the amplitude in rad (Hopf). Default 1.0.
     pub c: Option<f64>,
     /// Joint angle fed back as `f`. Default true.
     pub feedback: Option<bool>,
@@ -84,13 +90,13 @@ pub struct JointSpec {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InitSpec {
-    /// Firing rate of neuron 1.
+    /// Firing rate of neuron 1 (Matsuoka), or `x` (Hopf).
     pub x1: Option<f64>,
-    /// Firing rate of neuron 2.
+    /// Firing rate of neuron 2 (Matsuoka), or `y` (Hopf).
     pub x2: Option<f64>,
-    /// Adaptation of neuron 1.
+    /// Adaptation of neuron 1 (Matsuoka only).
     pub v1: Option<f64>,
-    /// Adaptation of neuron 2.
+    /// Adaptation of neuron 2 (Matsuoka only).
     pub v2: Option<f64>,
     /// Joint angle, rad.
     pub theta: Option<f64>,

@@ -1,7 +1,7 @@
 //! Mutable, preallocated simulation state of a compiled [`Model`].
 
 use crate::model::Model;
-use crate::oscillator::{self, Coeffs, STATE_LEN};
+use crate::oscillator::{self, Coeffs, Kind, STATE_LEN};
 use crate::params::{Param, PgJointParams};
 
 /// Where and when the state first became non-finite (NaN or ±∞).
@@ -34,7 +34,10 @@ pub struct State {
     /// Set when the state became non-finite; `step` does nothing once set.
     pub fault: Option<Fault>,
     pub(crate) coeffs: Vec<Coeffs>,
+    kinds: Vec<Kind>,
     feedback: Vec<bool>,
+    /// Coupling outputs of every PG at the current integration stage.
+    pub(crate) out: Vec<[f64; 2]>,
     /// Disturbance added to `f` of each PG during the current step.
     pub(crate) dist: Vec<f64>,
     /// Caller-supplied extra input added to `f` of each PG (live pushes), rad.
@@ -61,7 +64,9 @@ impl State {
             params: vec![PgJointParams::default(); n],
             fault: None,
             coeffs: vec![Coeffs::default(); n],
+            kinds: model.pgs.iter().map(|p| p.kind).collect(),
             feedback: model.pgs.iter().map(|p| p.feedback).collect(),
+            out: vec![[0.0; 2]; n],
             dist: vec![0.0; n],
             external: vec![0.0; n],
             acc: z.clone(),
@@ -83,7 +88,7 @@ impl State {
         for (i, pg) in model.pgs.iter().enumerate() {
             self.y[i] = pg.init;
             self.params[i] = pg.params;
-            self.coeffs[i] = Coeffs::new(&pg.params, pg.feedback);
+            self.coeffs[i] = Coeffs::new(&pg.kind, &pg.params, pg.feedback);
         }
         self.dist.iter_mut().for_each(|d| *d = 0.0);
         self.external.iter_mut().for_each(|d| *d = 0.0);
@@ -104,7 +109,7 @@ impl State {
 
     /// θ_out of PG `i`, rad.
     pub fn theta_out(&self, i: usize) -> f64 {
-        oscillator::theta_out(self.pg(i))
+        oscillator::theta_out(&self.coeffs[i], self.pg(i))
     }
 
     /// The feedback value `f` of PG `i` at the current time (joint angle or 0, plus the
@@ -125,13 +130,17 @@ impl State {
     /// Whether [`State::set_param`] would accept `v` for parameter `p` of PG `i` now (changes
     /// nothing).
     pub fn check_param(&self, model: &Model, i: usize, p: Param, v: f64) -> Result<(), String> {
+        let pg = &model.pgs[i];
+        if !pg.kind.has_param(p) {
+            return Err(format!("{} is not a parameter of PG '{}', a {} oscillator", p.key(), pg.name, pg.kind.key()));
+        }
         let (lo, hi) = p.range();
         if !(v.is_finite() && v >= lo && v <= hi) {
             return Err(format!("{} = {v} is out of range: allowed {lo} to {hi}", p.key()));
         }
         let mut q = self.params[i];
         q.set(p, v);
-        let m = crate::analysis::step_margin(model.integrator, &q, model.pgs[i].feedback, model.input_weight(i), model.dt);
+        let m = crate::analysis::pg_step_margin(model.integrator, pg, &q, model.input_weight(i), model.dt);
         if m < 1.0 {
             return Err(format!(
                 "{} = {v} would make dt = {} s unstable for PG '{}' (stability margin {m:.2} < 1)",
@@ -146,6 +155,6 @@ impl State {
     /// Writes a parameter and refreshes the precomputed coefficients (no checks).
     pub(crate) fn write_param(&mut self, i: usize, p: Param, v: f64) {
         self.params[i].set(p, v);
-        self.coeffs[i] = Coeffs::new(&self.params[i], self.feedback[i]);
+        self.coeffs[i] = Coeffs::new(&self.kinds[i], &self.params[i], self.feedback[i]);
     }
 }

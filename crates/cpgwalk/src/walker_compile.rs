@@ -243,6 +243,7 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
             feedback: Some(true),
             joint: Some(JointSpec { M: each(Param::M, M, 5)?, k: each(Param::K, k, 6)?, b: each(Param::Damping, b, 7)? }),
             init: Some(init),
+            ..OscillatorSpec::default()
         });
     }
     let link = |a: &str, b: &str| CouplingSpec { from: a.into(), to: b.into(), w: coupling, symmetric: Some(true) };
