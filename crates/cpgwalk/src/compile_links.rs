@@ -35,9 +35,17 @@ impl<'a> Names<'a> {
 
     /// The PG called `n`, or the error naming `key` and listing the names.
     pub(crate) fn get(&self, key: &str, n: &str) -> R<usize> {
-        self.index.get(n).copied().ok_or_else(|| {
-            ScenarioError::invalid(key, format!("\"{n}\""), format!("must name an oscillator: one of {}, or \"*\"", self.list.join(", ")))
-        })
+        self.find(n).ok_or_else(|| self.missing(key, n))
+    }
+
+    /// The PG called `n`.
+    pub(crate) fn find(&self, n: &str) -> Option<usize> {
+        self.index.get(n).copied()
+    }
+
+    /// The error for a name `n` at `key` that names no PG.
+    pub(crate) fn missing(&self, key: &str, n: &str) -> ScenarioError {
+        ScenarioError::invalid(key, format!("\"{n}\""), format!("must name an oscillator: one of {}, or \"*\"", self.list.join(", ")))
     }
 }
 
@@ -75,7 +83,9 @@ pub(crate) fn compile_links(spec: &Spec, names: &Names) -> R<Vec<Link>> {
     let mut made: HashMap<(usize, usize), usize> = HashMap::with_capacity(spec.couplings.len());
     for (j, c) in spec.couplings.iter().enumerate() {
         let (from, to) = ends(j, c, names)?;
-        let w = crate::compile::in_range(&format!("coupling[{j}].w"), c.w, crate::compile::W_RANGE, "")?;
+        // The key is formatted only for the error: a million links make a million keys.
+        let (lo, hi) = crate::compile::W_RANGE;
+        let w = if c.w.is_finite() && c.w >= lo && c.w <= hi { c.w } else { crate::compile::in_range(&format!("coupling[{j}].w"), c.w, (lo, hi), "")? };
         let mut add = |l: Link| -> R<()> {
             if let Some(prev) = made.insert((l.from, l.to), j) {
                 return Err(ScenarioError::invalid(
@@ -102,8 +112,8 @@ fn ends(j: usize, c: &CouplingSpec, names: &Names) -> R<(usize, usize)> {
     if c.from == "*" || c.to == "*" {
         return Err(ScenarioError::invalid(key(if c.from == "*" { "from" } else { "to" }), "\"*\"", "must name one oscillator"));
     }
-    let from = names.get(&key("from"), &c.from)?;
-    let to = names.get(&key("to"), &c.to)?;
+    let from = names.find(&c.from).ok_or_else(|| names.missing(&key("from"), &c.from))?;
+    let to = names.find(&c.to).ok_or_else(|| names.missing(&key("to"), &c.to))?;
     if from == to {
         return Err(ScenarioError::invalid(key("to"), format!("\"{}\"", c.to), "must differ from `from` (no self-coupling; use W for that)"));
     }

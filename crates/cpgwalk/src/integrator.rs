@@ -1,7 +1,9 @@
 //! The allocation-free step of a PG network: schedule, disturbances, then RK4 or Euler.
 //!
 //! It knows PGs only through the oscillator seam ([`crate::oscillator`]): coupling outputs,
-//! derivatives and the Euler update, whatever the kind.
+//! derivatives and the Euler update, whatever the kind. It is compiled twice: for networks of
+//! Matsuoka PGs only (no dispatch on the kind, the same code as before there were kinds) and
+//! for mixed ones.
 
 use crate::model::{Integrator, Model};
 use crate::oscillator::{self, Coeffs, STATE_LEN};
@@ -9,22 +11,24 @@ use crate::schedule;
 use crate::state::{Fault, State};
 
 type Pg = oscillator::State;
-type Out = [f64; 2];
 
-/// Derivative of PG `i` of the network state `y`, whose coupling outputs are `out`.
+/// Derivative of PG `i` of the network state `y`. `MIXED = false`: every PG is a Matsuoka PG
+/// (see [`oscillator::coupling_output`]).
 #[inline(always)]
-fn pg_derivative(model: &Model, k: &Coeffs, d: f64, y: &[Pg], out: &[Out], i: usize) -> Pg {
+fn pg_derivative<const MIXED: bool>(model: &Model, coeffs: &[Coeffs], d: f64, y: &[Pg], i: usize) -> Pg {
+    let k = &coeffs[i];
     let (mut s1, mut s2) = (0.0, 0.0);
     let starts = &model.in_start[..y.len() + 1];
     let (lo, hi) = (starts[i], starts[i + 1]);
     for (&from, &w) in model.in_from[lo..hi].iter().zip(&model.in_w[lo..hi]) {
-        let o = &out[from];
+        // Matsuoka only: the source's kind is known, its coefficients are not even looked up.
+        let o = if MIXED { oscillator::coupling_output::<true>(&coeffs[from], &y[from]) } else { oscillator::coupling_output::<false>(k, &y[from]) };
         s1 += w * o[0];
         s2 += w * o[1];
     }
     let f = oscillator::feedback_of(k, &y[i], d);
     let mut ds = [0.0; STATE_LEN];
-    oscillator::derivative(k, &y[i], s1, s2, f, &mut ds);
+    oscillator::derivative::<MIXED>(k, &y[i], s1, s2, f, &mut ds);
     ds
 }
 
@@ -51,9 +55,13 @@ fn advance(model: &Model, state: &mut State, events: bool) {
     }
     let n = state.step;
     inputs(model, state, n, events);
-    match model.integrator {
-        Integrator::Rk4 => rk4(model, state),
-        Integrator::Euler => euler(model, state),
+    // A network of Matsuoka PGs only (every shipped one but hopf_pair) runs code without the
+    // dispatch on the kind.
+    match (model.integrator, state.mixed) {
+        (Integrator::Rk4, false) => rk4::<false>(model, state),
+        (Integrator::Rk4, true) => rk4::<true>(model, state),
+        (Integrator::Euler, false) => euler::<false>(model, state),
+        (Integrator::Euler, true) => euler::<true>(model, state),
     }
     state.step = n + 1;
     check_finite(model, state, n);
@@ -75,52 +83,40 @@ fn inputs(model: &Model, state: &mut State, n: u64, events: bool) {
     }
 }
 
-/// The coupling outputs of the network state `y` into `out`, when the network has links.
-#[inline(always)]
-fn outputs(model: &Model, coeffs: &[Coeffs], y: &[Pg], out: &mut [Out]) {
-    if !model.in_from.is_empty() {
-        oscillator::coupling_outputs(coeffs, y, out);
-    }
-}
-
 /// One RK4 step. Four stages, each fused with the update it feeds: stage s reads the
 /// previous stage's point (all PGs, for the couplings) and writes the next one.
 #[inline(always)]
-fn rk4(model: &Model, state: &mut State) {
+fn rk4<const MIXED: bool>(model: &Model, state: &mut State) {
     let dt = model.dt;
-    let State { y, coeffs, dist, acc, tmp_a, tmp_b, out, .. } = state;
+    let State { y, coeffs, dist, acc, tmp_a, tmp_b, .. } = state;
     // Re-slicing every buffer to the same length lets the compiler drop the bounds checks.
     let n_pg = y.len();
-    let (y, acc, tmp_a, tmp_b, out) = (&mut y[..n_pg], &mut acc[..n_pg], &mut tmp_a[..n_pg], &mut tmp_b[..n_pg], &mut out[..n_pg]);
+    let (y, acc, tmp_a, tmp_b) = (&mut y[..n_pg], &mut acc[..n_pg], &mut tmp_a[..n_pg], &mut tmp_b[..n_pg]);
     let (coeffs, dist) = (&coeffs[..n_pg], &dist[..n_pg]);
     let (hh, h6) = (0.5 * dt, dt / 6.0);
-    outputs(model, coeffs, y, out);
     for i in 0..n_pg {
-        let d = pg_derivative(model, &coeffs[i], dist[i], y, out, i);
+        let d = pg_derivative::<MIXED>(model, coeffs, dist[i], y, i);
         for v in 0..STATE_LEN {
             acc[i][v] = d[v];
             tmp_a[i][v] = y[i][v] + hh * d[v];
         }
     }
-    outputs(model, coeffs, tmp_a, out);
     for i in 0..n_pg {
-        let d = pg_derivative(model, &coeffs[i], dist[i], tmp_a, out, i);
+        let d = pg_derivative::<MIXED>(model, coeffs, dist[i], tmp_a, i);
         for v in 0..STATE_LEN {
             acc[i][v] += 2.0 * d[v];
             tmp_b[i][v] = y[i][v] + hh * d[v];
         }
     }
-    outputs(model, coeffs, tmp_b, out);
     for i in 0..n_pg {
-        let d = pg_derivative(model, &coeffs[i], dist[i], tmp_b, out, i);
+        let d = pg_derivative::<MIXED>(model, coeffs, dist[i], tmp_b, i);
         for v in 0..STATE_LEN {
             acc[i][v] += 2.0 * d[v];
             tmp_a[i][v] = y[i][v] + dt * d[v];
         }
     }
-    outputs(model, coeffs, tmp_a, out);
     for i in 0..n_pg {
-        let d = pg_derivative(model, &coeffs[i], dist[i], tmp_a, out, i);
+        let d = pg_derivative::<MIXED>(model, coeffs, dist[i], tmp_a, i);
         for v in 0..STATE_LEN {
             y[i][v] += h6 * (acc[i][v] + d[v]);
         }
@@ -129,13 +125,12 @@ fn rk4(model: &Model, state: &mut State) {
 
 /// One semi-implicit Euler step.
 #[inline(always)]
-fn euler(model: &Model, state: &mut State) {
-    let State { y, coeffs, dist, acc, out, .. } = state;
+fn euler<const MIXED: bool>(model: &Model, state: &mut State) {
+    let State { y, coeffs, dist, acc, .. } = state;
     let n_pg = y.len();
-    let (y, acc, out, coeffs, dist) = (&mut y[..n_pg], &mut acc[..n_pg], &mut out[..n_pg], &coeffs[..n_pg], &dist[..n_pg]);
-    outputs(model, coeffs, y, out);
+    let (y, acc, coeffs, dist) = (&mut y[..n_pg], &mut acc[..n_pg], &coeffs[..n_pg], &dist[..n_pg]);
     for i in 0..n_pg {
-        acc[i] = pg_derivative(model, &coeffs[i], dist[i], y, out, i);
+        acc[i] = pg_derivative::<MIXED>(model, coeffs, dist[i], y, i);
     }
     for (yi, ki) in y.iter_mut().zip(acc.iter()) {
         oscillator::euler_update(yi, ki, model.dt);

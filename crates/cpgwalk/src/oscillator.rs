@@ -86,21 +86,19 @@ impl Kind {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum OscCoeffs {
-    Matsuoka(matsuoka::Coeffs),
-    Hopf(hopf::Coeffs),
-}
-
 /// Precomputed coefficients of one PG (reciprocals instead of divisions in the hot loop).
-/// Rebuilt from [`PgJointParams`] whenever a schedule changes a parameter.
+/// Rebuilt from [`PgJointParams`] whenever a schedule changes a parameter. Flat rather than
+/// an enum: a network of Matsuoka PGs reads only the first eight values, laid out as before
+/// there were kinds, and never the kind (see [`derivative`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coeffs {
-    osc: OscCoeffs,
+    m: matsuoka::Coeffs,
     k_over_m: f64,
     b_over_m: f64,
     /// 1 when the joint angle is fed back, 0 when not.
     fb: f64,
+    h: hopf::Coeffs,
+    hopf: bool,
 }
 
 impl Default for Coeffs {
@@ -112,11 +110,16 @@ impl Default for Coeffs {
 impl Coeffs {
     /// Coefficients for a PG of this kind with the given parameters.
     pub fn new(kind: &Kind, p: &PgJointParams, feedback: bool) -> Self {
-        let osc = match kind {
-            Kind::Matsuoka => OscCoeffs::Matsuoka(matsuoka::Coeffs::new(&p.pg)),
-            Kind::Hopf(h) => OscCoeffs::Hopf(hopf::Coeffs::new(h, &p.pg)),
+        let (m, h, hopf) = match kind {
+            Kind::Matsuoka => (matsuoka::Coeffs::new(&p.pg), hopf::Coeffs::default(), false),
+            Kind::Hopf(hp) => (matsuoka::Coeffs::default(), hopf::Coeffs::new(hp, &p.pg), true),
         };
-        Coeffs { osc, k_over_m: p.joint.k / p.joint.m, b_over_m: p.joint.b / p.joint.m, fb: if feedback { 1.0 } else { 0.0 } }
+        Coeffs { m, k_over_m: p.joint.k / p.joint.m, b_over_m: p.joint.b / p.joint.m, fb: if feedback { 1.0 } else { 0.0 }, h, hopf }
+    }
+
+    /// Whether this is a PG of another kind than Matsuoka.
+    pub fn is_other_kind(&self) -> bool {
+        self.hopf
     }
 }
 
@@ -134,26 +137,21 @@ pub fn relu(x: f64) -> f64 {
 /// θ_out of a PG state: the angle its joint follows, rad.
 #[inline(always)]
 pub fn theta_out(k: &Coeffs, s: &State) -> f64 {
-    match k.osc {
-        OscCoeffs::Matsuoka(_) => matsuoka::theta_out(s),
-        OscCoeffs::Hopf(_) => hopf::theta_out(s),
+    if k.hopf {
+        hopf::theta_out(s)
+    } else {
+        matsuoka::theta_out(s)
     }
 }
 
-/// The coupling output `(o1, o2)` of a PG state.
+/// The coupling output `(o1, o2)` of a PG state. `MIXED = false` promises that every PG of
+/// the network is a Matsuoka PG (the integrators then skip the dispatch on the kind).
 #[inline(always)]
-pub fn coupling_output(k: &Coeffs, s: &State) -> [f64; 2] {
-    match k.osc {
-        OscCoeffs::Matsuoka(_) => matsuoka::coupling_output(s),
-        OscCoeffs::Hopf(_) => hopf::coupling_output(s),
-    }
-}
-
-/// The coupling outputs of every PG of a network state, into `out` (same length).
-#[inline(always)]
-pub fn coupling_outputs(k: &[Coeffs], y: &[State], out: &mut [[f64; 2]]) {
-    for ((o, k), s) in out.iter_mut().zip(k).zip(y) {
-        *o = coupling_output(k, s);
+pub fn coupling_output<const MIXED: bool>(k: &Coeffs, s: &State) -> [f64; 2] {
+    if MIXED && k.hopf {
+        hopf::coupling_output(s)
+    } else {
+        matsuoka::coupling_output(s)
     }
 }
 
@@ -175,13 +173,10 @@ pub fn feedback_of(k: &Coeffs, s: &State, d: f64) -> f64 {
 }
 
 /// Time derivative of one PG state `s` into `ds`, given the coupling inputs `s1, s2`
-/// and the feedback value `f` (see [`feedback_value`]).
+/// and the feedback value `f` (see [`feedback_value`]). `MIXED` as in [`coupling_output`].
 #[inline(always)]
-pub fn derivative(k: &Coeffs, s: &State, s1: f64, s2: f64, f: f64, ds: &mut State) {
-    let out = match &k.osc {
-        OscCoeffs::Matsuoka(m) => matsuoka::neurons(m, s, s1, s2, f, ds),
-        OscCoeffs::Hopf(h) => hopf::neurons(h, s, s1, s2, f, ds),
-    };
+pub fn derivative<const MIXED: bool>(k: &Coeffs, s: &State, s1: f64, s2: f64, f: f64, ds: &mut State) {
+    let out = if MIXED && k.hopf { hopf::neurons(&k.h, s, s1, s2, f, ds) } else { matsuoka::neurons(&k.m, s, s1, s2, f, ds) };
     ds[THETA] = s[OMEGA];
     ds[OMEGA] = k.k_over_m * (out - s[THETA]) - k.b_over_m * s[OMEGA];
 }
@@ -205,14 +200,14 @@ mod tests {
         let k = Coeffs::new(&Kind::Matsuoka, &PgJointParams::default(), true);
         let s = [0.5, 0.0, 0.0, 0.0, 0.1, 0.2];
         let mut d = [0.0; STATE_LEN];
-        derivative(&k, &s, 0.0, 0.0, 0.0, &mut d);
+        derivative::<true>(&k, &s, 0.0, 0.0, 0.0, &mut d);
         assert_eq!(d[THETA], 0.2);
         let expect = (5.0 * (0.5 - 0.1) - 1.0 * 0.2) / 0.2;
         assert!((d[OMEGA] - expect).abs() < 1e-12);
         // A Hopf PG's joint follows x (θ_out) the same way, with x2 (y) < 0 rectified away.
         let h = Coeffs::new(&Kind::Hopf(HopfParams::default()), &PgJointParams::default(), true);
         let s = [0.5, -0.3, 0.0, 0.0, 0.1, 0.2];
-        derivative(&h, &s, 0.0, 0.0, 0.0, &mut d);
+        derivative::<true>(&h, &s, 0.0, 0.0, 0.0, &mut d);
         assert!((d[OMEGA] - expect).abs() < 1e-12);
         assert_eq!(theta_out(&h, &s), 0.5);
     }

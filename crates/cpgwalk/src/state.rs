@@ -36,8 +36,8 @@ pub struct State {
     pub(crate) coeffs: Vec<Coeffs>,
     kinds: Vec<Kind>,
     feedback: Vec<bool>,
-    /// Coupling outputs of every PG at the current integration stage.
-    pub(crate) out: Vec<[f64; 2]>,
+    /// Whether any PG is of another kind than Matsuoka (the step then dispatches on it).
+    pub(crate) mixed: bool,
     /// Disturbance added to `f` of each PG during the current step.
     pub(crate) dist: Vec<f64>,
     /// Caller-supplied extra input added to `f` of each PG (live pushes), rad.
@@ -66,7 +66,7 @@ impl State {
             coeffs: vec![Coeffs::default(); n],
             kinds: model.pgs.iter().map(|p| p.kind).collect(),
             feedback: model.pgs.iter().map(|p| p.feedback).collect(),
-            out: vec![[0.0; 2]; n],
+            mixed: model.pgs.iter().any(|p| p.kind != Kind::Matsuoka),
             dist: vec![0.0; n],
             external: vec![0.0; n],
             acc: z.clone(),
