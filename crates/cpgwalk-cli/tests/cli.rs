@@ -275,6 +275,11 @@ fn check_reports_condition_frequency_and_margin() {
     assert!(on.contains("with the joint feedback it may still oscillate"), "{on}");
     let net = check_output(&std::fs::read_to_string(root().join("scenarios/networks/biped4.toml")).unwrap());
     assert!(net.contains("LH -> RH: w = -1 (inhibitory)"), "{net}");
+    // A Hopf PG is summarised as one, not with Matsuoka's condition.
+    let hopf = check_output(&std::fs::read_to_string(root().join("scenarios/networks/hopf_pair.toml")).unwrap());
+    assert!(hopf.contains("L: hopf, amplitude c=0.5 frequency=1 Hz rate=10"), "{hopf}");
+    assert!(hopf.contains("theta_out = 0.5·cos(2π·1 Hz·t + φ), reached at rate 5.000/s"), "{hopf}");
+    assert!(!hopf.contains("Matsuoka condition"), "{hopf}");
 }
 
 #[test]
@@ -317,6 +322,7 @@ fn shipped_networks_show_their_patterns() {
     assert_phases("scenarios/networks/biped4.toml", &[("RH", 180.0), ("LS", 180.0), ("RS", 0.0)], 2.0);
     assert_phases("scenarios/networks/quadruped_trot.toml", &[("RF", 180.0), ("LH", 180.0), ("RH", 0.0)], 2.0);
     assert_phases("scenarios/networks/quadruped_walk.toml", &[("LF", 90.0), ("RH", 180.0), ("RF", 270.0)], 2.0);
+    assert_phases("scenarios/networks/hopf_pair.toml", &[("R", 180.0)], 2.0);
     // The ring may turn either way: 120/240 or 240/120.
     let ring = phases("scenarios/networks/ring3.toml");
     let (b, c) = (ring[1].1, ring[2].1);
