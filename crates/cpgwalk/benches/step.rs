@@ -1,4 +1,4 @@
-//! Criterion benchmarks of `step`: one PG, and the 4-PG biped network (RK4 and Euler).
+//! Criterion benchmarks of `step`: one PG, the 4-PG biped network and a Hopf pair (RK4 and Euler).
 //! Report: time per step / number of PGs = ns per PG-step.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
@@ -15,7 +15,8 @@ fn load(rel: &str, integrator: &str) -> cpgwalk::Model {
 
 fn bench_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
-    for (label, rel) in [("1pg", "paper/fig03_feedback.toml"), ("biped4", "networks/biped4.toml")] {
+    // hopf2: two Hopf PGs, the integrators' mixed-kind code (dispatch on the kind per PG and link).
+    for (label, rel) in [("1pg", "paper/fig03_feedback.toml"), ("biped4", "networks/biped4.toml"), ("hopf2", "networks/hopf_pair.toml")] {
         for integ in ["rk4", "euler"] {
             let model = load(rel, integ);
             let mut state = cpgwalk::State::new(&model);
