@@ -71,8 +71,10 @@ at = 1.0
 target = "b"
 set = { c = 0.8 }
 "#;
-    for integrator in ["rk4", "euler"] {
-        let text = text.replace("\"rk4\"", &format!("\"{integrator}\""));
+    // Matsuoka only, and with `c` a Hopf PG (the integrators' mixed-kind code).
+    for (integrator, c_kind) in [("rk4", "matsuoka"), ("euler", "matsuoka"), ("rk4", "hopf"), ("euler", "hopf")] {
+        let text = text.replace("\"rk4\"", &format!("\"{integrator}\"")).replace("name = \"c\"\n", &format!("name = \"c\"\nkind = \"{c_kind}\"\n"));
+        assert!(text.contains(&format!("kind = \"{c_kind}\"")));
         let (_s, model) = cpgwalk::compile_toml(&text).unwrap();
         let mut state = cpgwalk::State::new(&model);
         let before = allocs();
@@ -81,7 +83,7 @@ set = { c = 0.8 }
         }
         let after = allocs();
         assert!(state.fault.is_none());
-        assert_eq!(after - before, 0, "{integrator}: step allocated {} times", after - before);
+        assert_eq!(after - before, 0, "{integrator}, c {c_kind}: step allocated {} times", after - before);
         // The schedule really ran: c ramped to 1.4 on a and c, then b stepped to 0.8.
         assert_eq!(state.params[0].pg.c, 1.4);
         assert_eq!(state.params[1].pg.c, 0.8);
