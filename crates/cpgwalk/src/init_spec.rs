@@ -7,13 +7,13 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InitSpec {
-    /// Firing rate of neuron 1.
+    /// Firing rate of neuron 1 (Matsuoka), or `x` (Hopf).
     pub x1: Option<f64>,
-    /// Firing rate of neuron 2.
+    /// Firing rate of neuron 2 (Matsuoka), or `y` (Hopf).
     pub x2: Option<f64>,
-    /// Adaptation of neuron 1.
+    /// Adaptation of neuron 1 (Matsuoka only).
     pub v1: Option<f64>,
-    /// Adaptation of neuron 2.
+    /// Adaptation of neuron 2 (Matsuoka only).
     pub v2: Option<f64>,
     /// Joint angle, rad.
     pub theta: Option<f64>,

@@ -53,15 +53,21 @@ pub struct Spec {
 pub struct OscillatorSpec {
     /// Unique name (required).
     pub name: String,
-    /// Rise time constant, s. Default 0.05.
+    /// Oscillator kind: `"matsuoka"` (default) or `"hopf"` (see `docs/oscillators.md`).
+    pub kind: Option<String>,
+    /// Hopf only: frequency of the limit cycle, Hz. Default 1.0.
+    pub frequency: Option<f64>,
+    /// Hopf only: convergence rate α onto the limit cycle, 1/(rad²·s). Default 10.
+    pub rate: Option<f64>,
+    /// Matsuoka only: rise time constant, s. Default 0.05.
     pub T1: Option<f64>,
-    /// Adaptation time constant, s. Default 0.6.
+    /// Matsuoka only: adaptation time constant, s. Default 0.6.
     pub T2: Option<f64>,
-    /// Adaptation gain. Default 2.5.
+    /// Matsuoka only: adaptation gain. Default 2.5.
     pub B: Option<f64>,
-    /// Intra-PG inhibition. Default 2.0.
+    /// Matsuoka only: intra-PG inhibition. Default 2.0.
     pub W: Option<f64>,
-    /// Excitation. Default 1.0.
+    /// Excitation (Matsuoka), or the amplitude in rad (Hopf). Default 1.0.
     pub c: Option<f64>,
     /// Joint angle fed back as `f`. Default true.
     pub feedback: Option<bool>,

@@ -316,6 +316,7 @@ fn pg_oscillators(w: &WalkerSpec) -> R<Vec<OscillatorSpec>> {
             feedback: Some(true),
             joint: Some(JointSpec { M: each(Param::M, M, 5)?, k: each(Param::K, k, 6)?, b: each(Param::Damping, b, 7)? }),
             init: Some(init),
+            ..OscillatorSpec::default()
         });
     }
     Ok(oscillators)
