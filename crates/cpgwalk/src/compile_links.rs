@@ -84,8 +84,8 @@ pub(crate) fn compile_links(spec: &Spec, names: &Names) -> R<Vec<Link>> {
     for (j, c) in spec.couplings.iter().enumerate() {
         let (from, to) = ends(j, c, names)?;
         // The key is formatted only for the error: a million links make a million keys.
-        let (lo, hi) = crate::compile::W_RANGE;
-        let w = if c.w.is_finite() && c.w >= lo && c.w <= hi { c.w } else { crate::compile::in_range(&format!("coupling[{j}].w"), c.w, (lo, hi), "")? };
+        let (lo, hi) = crate::limits::W_RANGE;
+        let w = if c.w.is_finite() && c.w >= lo && c.w <= hi { c.w } else { crate::limits::in_range(&format!("coupling[{j}].w"), c.w, (lo, hi), "")? };
         let mut add = |l: Link| -> R<()> {
             if let Some(prev) = made.insert((l.from, l.to), j) {
                 return Err(ScenarioError::invalid(

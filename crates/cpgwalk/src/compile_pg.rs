@@ -1,6 +1,6 @@
 //! The `[[oscillator]]` tables into [`PgModel`]s: names, kinds, parameters, initial state.
 
-use crate::compile::{in_range, unit_of, INIT_RANGE, MAX_PGS};
+use crate::limits::{in_range, unit_of, INIT_RANGE, MAX_PGS};
 use crate::error::ScenarioError;
 use crate::hopf::{self, HopfParams};
 use crate::model::PgModel;

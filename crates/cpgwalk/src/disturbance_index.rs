@@ -5,8 +5,26 @@
 //! Each segment's value is summed over the disturbances active on it in file order, exactly as
 //! the scan summed them, so the sums (and so every output) are bit-identical to the scan's.
 
-use crate::model::DisturbanceModel;
 use std::collections::BTreeSet;
+
+/// A constant value added to `f` of one PG for `start_step <= n < end_step`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DisturbanceModel {
+    /// Index in the scenario's `[[disturbance]]` list.
+    pub source: usize,
+    /// Target PG index.
+    pub pg: usize,
+    /// Start time, s.
+    pub start: f64,
+    /// End time, s.
+    pub end: f64,
+    /// First step index at which it acts.
+    pub start_step: u64,
+    /// First step index at which it no longer acts.
+    pub end_step: u64,
+    /// Value added to `f` (rad).
+    pub value: f64,
+}
 
 /// Per PG, the steps at which the sum of its active disturbances changes, and the sum from
 /// each such step on. Built once by `compile`, read by every step; never changes.

@@ -17,7 +17,7 @@
 //! that a receiving PG of either kind sees it as it would a Matsuoka PG with the same θ_out;
 //! and it takes `s1 − s2` (= Σ w·θ_out of its sources) into `dx/dt`.
 
-use crate::oscillator::{relu, State, V1, V2, X1, X2};
+use crate::pg_state::{relu, State, V1, V2, X1, X2};
 use crate::params::PgParams;
 
 /// Allowed range of `frequency`, Hz.

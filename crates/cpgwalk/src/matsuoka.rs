@@ -10,7 +10,7 @@
 //!
 //! Its coupling output is `(y1, y2)`: neuron i of a receiving PG gets `w·y_i`.
 
-use crate::oscillator::{relu, State, V1, V2, X1, X2};
+use crate::pg_state::{relu, State, V1, V2, X1, X2};
 use crate::params::PgParams;
 
 /// Precomputed coefficients (reciprocals instead of divisions in the hot loop).

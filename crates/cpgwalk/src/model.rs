@@ -49,24 +49,7 @@ pub struct Link {
     pub w: f64,
 }
 
-/// A constant value added to `f` of one PG for `start_step <= n < end_step`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DisturbanceModel {
-    /// Index in the scenario's `[[disturbance]]` list.
-    pub source: usize,
-    /// Target PG index.
-    pub pg: usize,
-    /// Start time, s.
-    pub start: f64,
-    /// End time, s.
-    pub end: f64,
-    /// First step index at which it acts.
-    pub start_step: u64,
-    /// First step index at which it no longer acts.
-    pub end_step: u64,
-    /// Value added to `f` (rad).
-    pub value: f64,
-}
+pub use crate::disturbance_index::DisturbanceModel;
 
 /// One scheduled change of one parameter of one PG (a scenario `[[schedule]]` entry expands
 /// into one slot per target PG and parameter).

@@ -17,24 +17,7 @@ use crate::hopf::{self, HopfParams};
 use crate::matsuoka;
 use crate::params::{Param, PgJointParams};
 
-/// Number of state variables of one PG (oscillator and joint).
-pub const STATE_LEN: usize = 6;
-/// The state of one PG.
-pub type State = [f64; STATE_LEN];
-/// Index of `x1` in a PG's state.
-pub const X1: usize = 0;
-/// Index of `x2`.
-pub const X2: usize = 1;
-/// Index of `v1`.
-pub const V1: usize = 2;
-/// Index of `v2`.
-pub const V2: usize = 3;
-/// Index of the joint angle `theta`.
-pub const THETA: usize = 4;
-/// Index of the joint angular velocity `omega`.
-pub const OMEGA: usize = 5;
-/// Names of the state slots, as in scenario `init` tables and CSV columns.
-pub const VAR_NAMES: [&str; STATE_LEN] = ["x1", "x2", "v1", "v2", "theta", "omega"];
+pub use crate::pg_state::{relu, State, OMEGA, STATE_LEN, THETA, V1, V2, VAR_NAMES, X1, X2};
 
 /// The kind of oscillator of a PG, with the parameters only that kind has (the ones every
 /// kind shares, `c` and the joint, are in [`PgJointParams`]).
@@ -123,16 +106,6 @@ impl Coeffs {
     }
 }
 
-/// `[x]+ = max(x, 0)`, as one compare-and-select (`f64::max` also handles NaN, which costs
-/// extra instructions in the hot loop; a NaN here is caught by the step's finiteness check).
-#[inline(always)]
-pub fn relu(x: f64) -> f64 {
-    if x > 0.0 {
-        x
-    } else {
-        0.0
-    }
-}
 
 /// θ_out of a PG state: the angle its joint follows, rad.
 #[inline(always)]

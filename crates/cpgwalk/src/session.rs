@@ -8,7 +8,6 @@
 //! them into its spec), so the replay matches the live walk only up to the first one made after
 //! the start ([`SessionLog::exact`] says whether there was one).
 
-use crate::live::Sim;
 use crate::params::Param;
 use crate::spec::{DisturbanceSpec, ScheduleSpec, Spec, Target};
 use std::collections::BTreeMap;
@@ -123,37 +122,5 @@ impl SessionLog {
         }
         let body = toml::to_string(&scenario).unwrap_or_else(|e| format!("# could not write the scenario: {e}\n"));
         format!("{}\n{body}", notes.join("\n"))
-    }
-}
-
-/// The session of a [`Sim`]: its record and the scenario that replays it.
-impl Sim {
-    /// The live changes made so far in this session.
-    pub fn session(&self) -> &SessionLog {
-        match self {
-            Sim::Network { log, .. } | Sim::Walker { log, .. } => log,
-        }
-    }
-
-    pub(crate) fn log_mut(&mut self) -> &mut SessionLog {
-        match self {
-            Sim::Network { log, .. } | Sim::Walker { log, .. } => log,
-        }
-    }
-
-    /// The scenario that replays this session so far ([`SessionLog::scenario`]).
-    pub fn session_scenario(&self) -> Spec {
-        self.session().scenario(self.spec(), self.net_model().dt, self.steps_taken())
-    }
-
-    /// [`Sim::session_scenario`] as TOML, with comments that say what it is
-    /// ([`SessionLog::toml`]): what the viewer's Save TOML downloads.
-    pub fn session_toml(&self) -> String {
-        self.session().toml(self.spec(), self.net_model().dt, self.steps_taken())
-    }
-
-    pub(crate) fn record_whole(&mut self, what: String) {
-        let step = self.steps_taken();
-        self.log_mut().whole.push(WholeWalkChange { step, what });
     }
 }

@@ -6,6 +6,7 @@ use crate::layout::Layout;
 use crate::run::{column, push_pg_columns, Run, RunError};
 use crate::walker::{step, Touchdown, WalkerModel, WalkerState, FOOT_NAMES};
 use crate::oscillator::VAR_NAMES;
+use crate::vec2::Vec2;
 use serde::Serialize;
 
 /// Column names of a walker trajectory ([`Layout::walker`]).
@@ -174,6 +175,91 @@ pub fn each_row_around_frames(m: &WalkerModel, frame_time: f64, mut f: impl FnMu
     Ok(())
 }
 
+/// What a walker run measures as it goes, one step at a time.
+struct Tally {
+    steps: Vec<Touchdown>,
+    pen: f64,
+    slip: f64,
+    back: f64,
+    back_run_max: f64,
+    riser_hits: usize,
+    held_steps: usize,
+    in_contact: bool,
+    start_hip: Vec2,
+    steady_hip: Option<(f64, f64)>,
+}
+
+impl Tally {
+    fn new(s: &WalkerState) -> Self {
+        Tally { steps: Vec::new(), pen: 0.0, slip: 0.0, back: 0.0, back_run_max: s.hip.x, riser_hits: 0, held_steps: 0, in_contact: false, start_hip: s.hip, steady_hip: None }
+    }
+
+    /// Takes in the state after a step: touchdowns, riser contacts, holds, backward travel,
+    /// stance slip, penetration, and the hip where the steady part starts.
+    fn observe(&mut self, m: &WalkerModel, s: &WalkerState) {
+        let ev = s.events;
+        if let Some(td) = ev.touchdown {
+            self.steps.push(td);
+            self.back_run_max = s.hip.x;
+            self.in_contact = false;
+        }
+        if ev.riser_contact && !self.in_contact {
+            self.riser_hits += 1;
+            self.in_contact = true;
+        }
+        self.held_steps += ev.held as usize;
+        self.back_run_max = self.back_run_max.max(s.hip.x);
+        self.back = self.back.max(self.back_run_max - s.hip.x);
+        let p = s.pose(m);
+        self.slip = self.slip.max((p.toe[s.stance] - s.stance_toe).length());
+        self.pen = self.pen.max(s.depth());
+        if self.steady_hip.is_none() && s.t(m) >= m.net.steady_from {
+            self.steady_hip = Some((s.t(m), s.hip.x));
+        }
+    }
+
+    /// The gait metrics at the end of the run (final state `s`), with the network's `pg`.
+    fn metrics(&self, m: &WalkerModel, s: &WalkerState, pg: Metrics) -> WalkerMetrics {
+        let steady_from = m.net.steady_from;
+        let t_end = s.t(m);
+        let steady: Vec<&Touchdown> = self.steps.iter().filter(|t| t.t >= steady_from).collect();
+        let lengths: Vec<f64> = steady.windows(2).map(|w| w[1].at.x - w[0].at.x).collect();
+        let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
+        let step_length_m = mean(&lengths);
+        let step_length_cv = step_length_m.filter(|_| lengths.len() >= 2).map(|mu| {
+            let var = lengths.iter().map(|l| (l - mu) * (l - mu)).sum::<f64>() / (lengths.len() - 1) as f64;
+            var.sqrt() / mu.abs().max(1e-12)
+        });
+        let cadence_spm = steady.last().and_then(|last| cadence_spm(steady.len(), last.t - steady[0].t));
+        let (t0, x0) = self.steady_hip.unwrap_or((t_end, s.hip.x));
+        let speed_mps = if t_end > t0 { (s.hip.x - x0) / (t_end - t0) } else { 0.0 };
+        let mut last = 0.0;
+        let mut stalled = false;
+        for t in self.steps.iter().map(|t| t.t).chain(std::iter::once(t_end)) {
+            stalled |= t - last > STALL_S;
+            last = t;
+        }
+        WalkerMetrics {
+            steps: self.steps.iter().map(|t| StepRecord { t: t.t, foot: FOOT_NAMES[t.foot], x: t.at.x, y: t.at.y }).collect(),
+            steady_from_s: steady_from,
+            steady_steps: steady.len(),
+            step_length_m,
+            step_length_cv,
+            cadence_spm,
+            speed_mps,
+            distance_m: s.hip.x - self.start_hip.x,
+            height_gain_m: s.hip.y - self.start_hip.y,
+            max_penetration_m: self.pen.max(0.0),
+            max_stance_slip_m: self.slip,
+            max_backward_travel_m_per_step: self.back,
+            riser_hits: self.riser_hits,
+            held_steps: self.held_steps,
+            stalled,
+            pg,
+        }
+    }
+}
+
 /// Runs a walker from its cold start to the end of its duration.
 pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result<WalkerRun, RunError> {
     let net: &Model = &m.net;
@@ -183,36 +269,13 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
     let mut trace = Vec::with_capacity((net.n_steps as usize + 1) * 4);
     push_row(m, &s, &mut data);
     trace.extend((0..4).map(|i| s.net.theta_out(i)));
-    let mut steps: Vec<Touchdown> = Vec::new();
-    let (mut pen, mut slip, mut back, mut back_run_max) = (0.0f64, 0.0f64, 0.0f64, s.hip.x);
-    let (mut riser_hits, mut held_steps, mut in_contact) = (0usize, 0usize, false);
-    let start_hip = s.hip;
-    let mut steady_hip = None;
-    let steady_from = m.net.steady_from;
+    let mut tally = Tally::new(&s);
     for k in 1..=net.n_steps {
         step(m, &mut s);
         if let Some(e) = fault_of(m, &s) {
             return Err(e);
         }
-        let ev = s.events;
-        if let Some(td) = ev.touchdown {
-            steps.push(td);
-            back_run_max = s.hip.x;
-            in_contact = false;
-        }
-        if ev.riser_contact && !in_contact {
-            riser_hits += 1;
-            in_contact = true;
-        }
-        held_steps += ev.held as usize;
-        back_run_max = back_run_max.max(s.hip.x);
-        back = back.max(back_run_max - s.hip.x);
-        let p = s.pose(m);
-        slip = slip.max((p.toe[s.stance] - s.stance_toe).length());
-        pen = pen.max(s.depth());
-        if steady_hip.is_none() && s.t(m) >= steady_from {
-            steady_hip = Some((s.t(m), s.hip.x));
-        }
+        tally.observe(m, &s);
         trace.extend((0..4).map(|i| s.net.theta_out(i)));
         if k % net.sample_every == 0 {
             push_row(m, &s, &mut data);
@@ -224,41 +287,6 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
     progress(net.n_steps, net.n_steps);
     let net_run = Run { columns: Vec::new(), data: Vec::new(), trace, n_pgs: 4 };
     let pg = metrics::compute(net, &net_run);
-    let t_end = s.t(m);
-    let steady: Vec<&Touchdown> = steps.iter().filter(|t| t.t >= steady_from).collect();
-    let lengths: Vec<f64> = steady.windows(2).map(|w| w[1].at.x - w[0].at.x).collect();
-    let mean = |v: &[f64]| (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64);
-    let step_length_m = mean(&lengths);
-    let step_length_cv = step_length_m.filter(|_| lengths.len() >= 2).map(|mu| {
-        let var = lengths.iter().map(|l| (l - mu) * (l - mu)).sum::<f64>() / (lengths.len() - 1) as f64;
-        var.sqrt() / mu.abs().max(1e-12)
-    });
-    let cadence_spm = steady.last().and_then(|last| cadence_spm(steady.len(), last.t - steady[0].t));
-    let (t0, x0) = steady_hip.unwrap_or((t_end, s.hip.x));
-    let speed_mps = if t_end > t0 { (s.hip.x - x0) / (t_end - t0) } else { 0.0 };
-    let mut last = 0.0;
-    let mut stalled = false;
-    for t in steps.iter().map(|t| t.t).chain(std::iter::once(t_end)) {
-        stalled |= t - last > STALL_S;
-        last = t;
-    }
-    let metrics = WalkerMetrics {
-        steps: steps.iter().map(|t| StepRecord { t: t.t, foot: FOOT_NAMES[t.foot], x: t.at.x, y: t.at.y }).collect(),
-        steady_from_s: steady_from,
-        steady_steps: steady.len(),
-        step_length_m,
-        step_length_cv,
-        cadence_spm,
-        speed_mps,
-        distance_m: s.hip.x - start_hip.x,
-        height_gain_m: s.hip.y - start_hip.y,
-        max_penetration_m: pen.max(0.0),
-        max_stance_slip_m: slip,
-        max_backward_travel_m_per_step: back,
-        riser_hits,
-        held_steps,
-        stalled,
-        pg,
-    };
-    Ok(WalkerRun { columns, data, steps, metrics })
+    let metrics = tally.metrics(m, &s, pg);
+    Ok(WalkerRun { columns, data, steps: tally.steps, metrics })
 }

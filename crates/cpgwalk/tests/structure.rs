@@ -22,7 +22,7 @@ const LONG_ALLOWED: &[(&str, &str, &str)] = &[(
 /// the oscillator seam, `run_walker` with the one run output type). Listed so this branch
 /// stays green until they land; an entry that is no longer long fails the test, so the list
 /// is emptied as they do.
-const NOT_YET_SPLIT: &[(&str, &str)] = &[("compile.rs", "compile"), ("walker_run.rs", "run_walker")];
+const NOT_YET_SPLIT: &[(&str, &str)] = &[];
 
 /// The walker's layers, lowest first: a module may use modules of its own or a lower layer.
 const LAYERS: &[&[&str]] = &[&["vec2"], &["body"], &["terrain"], &["gait"], &["swing", "stairs", "stance", "auto"], &["walker"]];
