@@ -150,10 +150,15 @@ impl Failure {
 
 /// Reads and compiles a scenario file of either kind; errors are bad input.
 pub fn load(path: &Path) -> Result<(cpgwalk::Spec, cpgwalk::Compiled), Failure> {
+    let text = load_text(path)?;
+    cpgwalk::compile_scenario_toml(&text).map_err(|e| Failure::input(format!("{}: {e}", path.display())))
+}
+
+/// A scenario file's text, read through the input cap and checked as UTF-8.
+pub fn load_text(path: &Path) -> Result<String, Failure> {
     let bytes = read_scenario(path)?;
-    let fail = |e: cpgwalk::ScenarioError| Failure::input(format!("{}: {e}", path.display()));
-    let text = cpgwalk::scenario_text(&bytes).map_err(fail)?;
-    cpgwalk::compile_scenario_toml(text).map_err(fail)
+    let text = cpgwalk::scenario_text(&bytes).map_err(|e| Failure::input(format!("{}: {e}", path.display())))?;
+    Ok(text.to_string())
 }
 
 /// Reads at most [`cpgwalk::MAX_SCENARIO_BYTES`] + 1 bytes of a scenario: a larger file is

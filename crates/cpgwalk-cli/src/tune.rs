@@ -42,7 +42,7 @@ fn problem(base: &Path, opt: &Options) -> Result<(Problem, TuneOptions), Failure
     if opt.threads.is_some_and(|t| !(1..=256).contains(&t)) {
         return Err(Failure::input(format!("--threads = {}: must be from 1 to 256", opt.threads.unwrap_or(0))));
     }
-    let text = std::fs::read_to_string(base).map_err(|e| Failure::input(format!("cannot read scenario {}: {e}", base.display())))?;
+    let text = crate::load_text(base)?;
     let vary = opt.vary.iter().map(|s| Vary::parse(s)).collect::<Result<Vec<_>, _>>().map_err(input)?;
     let goals = opt.goals.iter().map(|s| Goal::parse(s)).collect::<Result<Vec<_>, _>>().map_err(input)?;
     let p = Problem::new(&text, vary, goals).map_err(|e| Failure::input(format!("{}: {e}", base.display())))?;
