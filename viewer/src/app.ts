@@ -146,7 +146,7 @@ export class App implements KeyActions, ControlActions, Messages, SaveSource {
     this.hash.update();
   }
 
-  // -------------------------------------------------------------- live changes (recorded)
+  // -------------------------------------------------------------- live changes (the core records them)
 
   set(target: string, param: string, value: number): boolean {
     const ok = this.attempt(() => this.session.set(target, param, value));
@@ -330,9 +330,9 @@ export class App implements KeyActions, ControlActions, Messages, SaveSource {
     const sim = this.session.sim, c = this.session.colIdx;
     const walker = sim.walker;
     const strobeDt = this.store.view.strobeDt;
-    const pose = (row: Float64Array) => () => row.slice(c.hip_x, c.hand_r_y + 1);
+    const pose = (row: Float64Array) => () => sim.pose(row);
     const fault = this.session.advance(n, (row) => {
-      this.plots.add(row[0], row, sim.phase());
+      this.plots.add(row[c.t], row, sim.phase());
       if (walker) this.trail.sample(row, c as unknown as TrailColumns, pose(row), strobeDt);
     });
     if (fault) {

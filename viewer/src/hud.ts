@@ -53,7 +53,7 @@ export class Hud {
     const get = (pg: string, k: string) => (c[`${pg}.${k}`] !== undefined ? row[c[`${pg}.${k}`]] : sim.get(pg, k));
     const pgs = sim.walker ? names.map((name) => ({ name, c: get(name, 'c'), k: get(name, 'k'), b: get(name, 'b') })) : [];
     const phase = names.length >= 2 ? { label: sim.walker ? 'RH behind LH' : `${names[1]} behind ${names[0]}`, deg: sim.phase() } : null;
-    const lines = hudLines({ t: row[0], paused: this.view?.paused ?? false, speed: this.view?.speed ?? 1, mode: sim.walker ? (sim.auto ? 'auto' : 'manual') : 'network', gait, pgs, phase, fps, notes });
+    const lines = hudLines({ t: row[c.t], paused: this.view?.paused ?? false, speed: this.view?.speed ?? 1, mode: sim.walker ? (sim.auto ? 'auto' : 'manual') : 'network', gait, pgs, phase, fps, notes });
     this.el.textContent = lines.join('\n');
   }
 

@@ -14,7 +14,7 @@ import { Hud } from './hud';
 import { key } from './keys';
 import { PlotPanel } from './plots';
 import { DEFAULT_PRESET } from './presets';
-import { Renderer } from './render';
+import { Renderer, poseOffsets } from './render';
 import { saveButtons, sessionCsv } from './save';
 import { Session } from './sim-session';
 import { ViewStore, defaultView } from './store';
@@ -34,7 +34,7 @@ function build(core: Core): App {
   const store = new ViewStore(view);
   const plots = new PlotPanel(byId('plots'));
   const hud = new Hud(byId('hud'));
-  const app = new App({ core, session, store, errors: new ErrorBar(byId('error')), r: new Renderer(byId('view') as HTMLCanvasElement), plots, plotsEl: byId('plots'), hud });
+  const app = new App({ core, session, store, errors: new ErrorBar(byId('error')), r: new Renderer(byId('view') as HTMLCanvasElement, poseOffsets(core.walkerLayout.pose)), plots, plotsEl: byId('plots'), hud });
   const bar = new Bar(app, byId('bar'), () => session.presetId, saveButtons(app));
   const controls = new Controls(app, byId('controls'), store.view.crowd);
   app.controls = controls;
@@ -67,7 +67,7 @@ function hook(app: App): unknown {
       const sim = app.sim, row = sim.row();
       const c = Object.fromEntries(sim.columns.map((n, i) => [n, row[i]]));
       const v = app.store.view;
-      return { t: sim.t, steps: sim.steps, walker: sim.walker, row: c, stats: sim.stats(), phase: sim.phase(), fault: sim.fault(), paused: v.paused, speed: v.speed, look: v.look, strobe: v.strobe, crowd: app.crowd?.n ?? 0, crowdSteps: app.crowd?.steps ?? 0, preset: app.session.presetId, fps: app.fps(), exact: app.recorder.exact, auto: sim.walker && sim.auto, pushes: app.recorder.pushes.length, terrain: v.terrain.kind, hud: app.hud.el.textContent, error: app.errors.text };
+      return { t: sim.t, steps: sim.steps, walker: sim.walker, row: c, stats: sim.stats(), phase: sim.phase(), fault: sim.fault(), paused: v.paused, speed: v.speed, look: v.look, strobe: v.strobe, crowd: app.crowd?.n ?? 0, crowdSteps: app.crowd?.steps ?? 0, preset: app.session.presetId, fps: app.fps(), exact: app.recorder.exact, auto: sim.walker && sim.auto, pushes: app.session.pushes, terrain: v.terrain.kind, hud: app.hud.el.textContent, error: app.errors.text };
     },
     perf: () => ({ fps: app.fps(), frameMs: mean(app.frameMs), simMs: mean(app.simMs), drawMs: mean(app.drawMs), frames: app.frames }),
     /** Steps synchronously (as the frame loop does, sample by sample); the panel catches up on the next frames. */

@@ -3,8 +3,40 @@
 
 export type Look = 'wire' | 'filled';
 
-/** Body point offsets within a pose (x at o, y at o + 1), from the hip. */
-const HIP = 0, KNEE_L = 2, KNEE_R = 4, TOE_L = 6, TOE_R = 8, NECK = 10, HEAD = 12, ELB_L = 14, ELB_R = 16, HAND_L = 18, HAND_R = 20;
+/** Offsets of the body points (x at the offset, y after it) and the contact flags within a pose. */
+export interface PoseOffsets {
+  hip: number;
+  kneeL: number;
+  kneeR: number;
+  toeL: number;
+  toeR: number;
+  neck: number;
+  head: number;
+  elbL: number;
+  elbR: number;
+  handL: number;
+  handR: number;
+  contactL: number;
+  contactR: number;
+}
+
+/** The offsets of the core's pose (`Layout.pose`: its value names, from the wasm at startup). */
+export function poseOffsets(names: readonly string[]): PoseOffsets {
+  const at = (n: string): number => {
+    const i = names.indexOf(n);
+    if (i < 0) throw new Error(`the core's pose has no ${n} (pose: ${names.join(', ')})`);
+    return i;
+  };
+  const pt = (p: string): number => {
+    const i = at(`${p}_x`);
+    if (names[i + 1] !== `${p}_y`) throw new Error(`the core's pose has no ${p}_y after ${p}_x`);
+    return i;
+  };
+  return {
+    hip: pt('hip'), kneeL: pt('knee_l'), kneeR: pt('knee_r'), toeL: pt('toe_l'), toeR: pt('toe_r'), neck: pt('neck'), head: pt('head'),
+    elbL: pt('elbow_l'), elbR: pt('elbow_r'), handL: pt('hand_l'), handR: pt('hand_r'), contactL: at('contact_l'), contactR: at('contact_r'),
+  };
+}
 
 export interface Camera {
   /** World point at the canvas centre, m. */
@@ -20,9 +52,12 @@ export class Renderer {
   w = 0;
   h = 0;
   cam: Camera = { x: 0, y: 0.9, scale: 150 };
+  /** Where the body points are in a pose (from the core's layout). */
+  readonly pose: PoseOffsets;
 
-  constructor(canvas: HTMLCanvasElement) {
+  constructor(canvas: HTMLCanvasElement, pose: PoseOffsets) {
     this.canvas = canvas;
+    this.pose = pose;
     const ctx = canvas.getContext('2d', { alpha: false });
     if (!ctx) throw new Error('no 2D canvas');
     this.ctx = ctx;
@@ -134,11 +169,12 @@ export class Renderer {
   }
 
   /**
-   * One figure from a pose at offset `o` (hip x first; the row layout of trajectory.csv from
-   * `hip_x`). `far` = the right side, drawn behind and lighter.
+   * One figure from a pose (the core's layout, `Sim.pose`) at offset `o`. The right side is
+   * drawn behind and lighter.
    */
   figure(p: ArrayLike<number>, o: number, look: Look, headR: number, color: string, arms: boolean, alpha = 1): void {
     const c = this.ctx, s = this.cam.scale;
+    const { hip: HIP, kneeL: KNEE_L, kneeR: KNEE_R, toeL: TOE_L, toeR: TOE_R, neck: NECK, head: HEAD, elbL: ELB_L, elbR: ELB_R, handL: HAND_L, handR: HAND_R } = this.pose;
     c.globalAlpha = alpha;
     c.lineCap = 'round';
     c.lineJoin = 'round';
@@ -179,11 +215,11 @@ export class Renderer {
     c.globalAlpha = 1;
   }
 
-  /** Dots on the toes that are on the ground (contact flags at `ci`, `ci + 1`). */
-  contacts(p: ArrayLike<number>, o: number, ci: number): void {
-    const c = this.ctx;
-    for (const [toe, k] of [[TOE_L, 0], [TOE_R, 1]] as const) {
-      if (p[ci + k] !== 1) continue;
+  /** Dots on the toes that are on the ground (the pose's contact flags), of a pose at offset `o`. */
+  contacts(p: ArrayLike<number>, o: number): void {
+    const c = this.ctx, q = this.pose;
+    for (const [toe, flag] of [[q.toeL, q.contactL], [q.toeR, q.contactR]] as const) {
+      if (p[o + flag] !== 1) continue;
       c.beginPath();
       c.arc(this.sx(p[o + toe]), this.sy(p[o + toe + 1]), 5, 0, Math.PI * 2);
       c.fillStyle = '#d9480f';
@@ -207,12 +243,13 @@ export class Renderer {
   }
 
   /**
-   * A crowd: `n` poses of `len` values (hip x first), walker `i` lifted by `laneY(i)` m (its
-   * lane), coloured by bucket. Small figures are drawn as a few batched strokes (legs and torso)
-   * per colour.
+   * A crowd: `n` poses of `len` values (the core's pose layout), walker `i` lifted by `laneY(i)` m
+   * (its lane), coloured by bucket. Small figures are drawn as a few batched strokes (legs and
+   * torso) per colour.
    */
   crowd(poses: Float32Array, n: number, len: number, laneY: (i: number) => number, bucketOf: (i: number) => number, colors: string[]): void {
     const c = this.ctx, s = this.cam.scale;
+    const { hip: HIP, kneeL: KNEE_L, kneeR: KNEE_R, toeL: TOE_L, toeR: TOE_R, neck: NECK, head: HEAD, elbL: ELB_L, handL: HAND_L } = this.pose;
     const simple = n > 150 || s < 60;
     const left = this.cam.x - this.w / 2 / s - 1.5, right = this.cam.x + this.w / 2 / s + 1.5;
     c.lineCap = 'round';
@@ -222,7 +259,7 @@ export class Renderer {
       for (let i = n - 1; i >= 0; i--) {
         if (bucketOf(i) !== b) continue;
         const o = i * len;
-        const hx = poses[o];
+        const hx = poses[o + HIP];
         if (hx < left || hx > right) continue;
         const dy = laneY(i) * s;
         this.seg(poses, o, HIP, KNEE_L, dy);

@@ -1,5 +1,5 @@
-// Saving the session: as a scenario (`[[schedule]]`/`[[disturbance]]` from session.ts), as its
-// trajectory CSV, and (exporters.ts) as BVH / glTF.
+// Saving the session: as a scenario (`[[schedule]]`/`[[disturbance]]`) and as its trajectory CSV,
+// both written by the core through the wasm (session.ts), and (exporters.ts) as BVH / glTF.
 
 import { button, download } from './dom';
 import { exportControls, type ExportSource } from './exporters';
@@ -13,8 +13,7 @@ export interface SaveSource extends ExportSource {
 }
 
 export function sessionToml(app: SaveSource): string {
-  const steps = app.sim.steps;
-  return app.recorder.toToml(app.sim.specToml(steps * app.sim.dt), steps);
+  return app.recorder.toToml();
 }
 
 export function sessionCsv(app: SaveSource): string {

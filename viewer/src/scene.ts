@@ -10,7 +10,6 @@ import { strobeColor, type Renderer } from './render';
 import type { Session } from './sim-session';
 import type { View } from './store';
 import { gaitView, type Trail } from './trail';
-import { POSE_LEN } from './wasm';
 
 export interface SceneInput {
   r: Renderer;
@@ -51,6 +50,7 @@ export function draw(s: SceneInput, frameDt: number): CrowdLayout | null {
     if (s.frames % 3 === 0) s.plots.redraw();
     return null;
   }
+  const pose = sim.pose(row);
   r.follow(row[c.hip_x], row[c.hip_y] - 0.2, frameDt);
   r.grid();
   const [L, R] = s.session.terrainPts;
@@ -63,9 +63,9 @@ export function draw(s: SceneInput, frameDt: number): CrowdLayout | null {
     s.trail.ghosts.forEach((g, i) => r.figure(g.pose, 0, 'wire', s.session.headR, strobeColor(n > 1 ? i / (n - 1) : 1), true, 0.55));
   }
   pushCue(s, row);
-  r.figure(row, c.hip_x, s.view.look, s.session.headR, '#1d3b57', true);
-  r.contacts(row, c.hip_x, c.contact_l);
-  s.hud.walker(s.session, row, gaitView(sim.stats(), row[0], s.trail.lastTouchdown), s.fps, s.notes);
+  r.figure(pose, 0, s.view.look, s.session.headR, '#1d3b57', true);
+  r.contacts(pose, 0);
+  s.hud.walker(s.session, row, gaitView(sim.stats(), row[c.t], s.trail.lastTouchdown), s.fps, s.notes);
   if (s.frames % 3 === 0) s.plots.redraw();
   return null;
 }
@@ -75,9 +75,9 @@ export const PUSH_CUE = '#c2255c';
 
 /** While a push lasts (and 0.3 s after), an arrow at the hip in its direction. */
 function pushCue(s: SceneInput, row: Float64Array): void {
-  const p = s.trail.push, t = row[0];
+  const c = s.session.colIdx, p = s.trail.push, t = row[c.t];
   if (!p || t < p.start || t > p.end + 0.3) return;
-  const c = s.session.colIdx, ctx = s.r.ctx, r = s.r;
+  const ctx = s.r.ctx, r = s.r;
   const X = r.sx(row[c.hip_x]), Y = r.sy(row[c.hip_y]);
   const len = 44 * p.sign;
   ctx.globalAlpha = t <= p.end ? 1 : 0.4;
@@ -96,13 +96,16 @@ function pushCue(s: SceneInput, row: Float64Array): void {
   ctx.globalAlpha = 1;
 }
 
-/** Where the crowd is: the span of its hips and its lowest hip. */
-export function crowdSpan(hips: Float64Array, poses: Float32Array, n: number): { lo: number; hi: number; lowHip: number } {
+/**
+ * Where the crowd is: the span of its hips and its lowest hip. `poses` holds `len` values per
+ * walker (the core's pose layout), the hip's height at `hipY` within each.
+ */
+export function crowdSpan(hips: Float64Array, poses: Float32Array, n: number, len: number, hipY: number): { lo: number; hi: number; lowHip: number } {
   let lo = Infinity, hi = -Infinity, lowHip = Infinity;
   for (let i = 0; i < n; i++) {
     lo = Math.min(lo, hips[i]);
     hi = Math.max(hi, hips[i]);
-    lowHip = Math.min(lowHip, poses[i * POSE_LEN + 1]);
+    lowHip = Math.min(lowHip, poses[i * len + hipY]);
   }
   return { lo, hi, lowHip };
 }
@@ -115,8 +118,8 @@ export function drawCrowd(s: SceneInput, frameDt: number): CrowdLayout | null {
     s.hud.crowd(`starting a crowd of ${s.view.crowd.n} walkers…`);
     return null;
   }
-  const poses = crowd.poses();
-  const { lo, hi, lowHip } = crowdSpan(hips, poses, crowd.n);
+  const poses = crowd.poses(), len = s.session.core.poseLen;
+  const { lo, hi, lowHip } = crowdSpan(hips, poses, crowd.n, len, r.pose.hip + 1);
   // The part of the canvas the HUD covers (none when it sits below the canvas, on a phone).
   const hb = s.hud.el.getBoundingClientRect(), cb = r.canvas.getBoundingClientRect();
   const hudBottom = hb.top < cb.bottom && hb.bottom > cb.top ? Math.min(cb.height, hb.bottom - cb.top) : 0;
@@ -132,7 +135,7 @@ export function drawCrowd(s: SceneInput, frameDt: number): CrowdLayout | null {
     r.terrain(R, '', '#8a9a6a88', b * cam.laneDy * r.cam.scale);
     r.terrain(L, b === 0 ? '#e4e0cf' : '', '#6b5b3e', b * cam.laneDy * r.cam.scale);
   }
-  r.crowd(poses, crowd.n, POSE_LEN, (i) => laneOf(i, crowd.n) * cam.laneDy, (i) => laneOf(i, crowd.n), colors);
+  r.crowd(poses, crowd.n, len, (i) => laneOf(i, crowd.n) * cam.laneDy, (i) => laneOf(i, crowd.n), colors);
   const v = s.view.crowd;
   s.hud.crowd(crowdHudText({ n: crowd.n, t: crowd.steps * s.session.sim.dt, behind: crowd.dropped * s.session.sim.dt, c: v.c, k: v.k, lo, hi, fps: s.fps, workers: crowd.workers.length, stepMs: mean(crowd.workerMs), drawMs: mean(s.drawMs) }));
   return { lo, hi, lowHip, laneDy: cam.laneDy, hudBottom };

@@ -1,7 +1,8 @@
-// The live session without any DOM: the loaded simulation (the core's `Sim`) and its recorder
-// (session.ts), loading a preset, live changes (recorded for Save TOML, and kept for the URL
-// hash only once the core has accepted them), reset, and stepping sample by sample. Every call
-// into the core that can be refused throws the core's message; the caller shows it.
+// The live session without any DOM: the loaded simulation (the core's `Sim`) and its session
+// files (session.ts: the core records every accepted live change and the sample rows, nothing is
+// recorded here), loading a preset, live changes (kept for the URL hash only once the core has
+// accepted them), reset, and stepping sample by sample. Every call into the core that can be
+// refused throws the core's message; the caller shows it.
 
 import type { Core } from './wasm';
 import { Sim } from './wasm';
@@ -31,6 +32,8 @@ export class Session {
   colIdx: Record<string, number> = {};
   headR = 0.11;
   live: LiveValues = emptyLive();
+  /** Pushes the core accepted since the load or reset (shown in the test probe; the core records them for Save TOML). */
+  pushes = 0;
   /** The ground outline under each foot (x0, y0, x1, y1, …). */
   terrainPts: [Float64Array, Float64Array] = [new Float64Array(), new Float64Array()];
   private listeners = new Set<(e: SessionEvent) => void>();
@@ -60,7 +63,7 @@ export class Session {
     this.sim?.free();
     this.sim = sim;
     this.presetId = id;
-    this.recorder = new SessionRecorder(sim.dt, sim.columns);
+    this.recorder = new SessionRecorder(sim);
     this.colIdx = Object.fromEntries(sim.columns.map((c, i) => [c, i]));
     this.headR = sim.headRadius || 0.11;
     this.live = emptyLive();
@@ -74,10 +77,10 @@ export class Session {
     this.emit('reset');
   }
 
+  /** After a load or reset (the core starts its session record again itself). */
   private restarted(): void {
-    this.recorder.clear();
+    this.pushes = 0;
     this.readTerrain();
-    this.recorder.recordRow(this.sim.row());
   }
 
   readTerrain(): void {
@@ -85,9 +88,9 @@ export class Session {
     else this.terrainPts = [new Float64Array(), new Float64Array()];
   }
 
-  /** The PGs' names (from the `NAME.theta` columns): LH, RH, LS, RS for the walker. */
+  /** The PGs' names in column order (the core's layout, `Sim.pgNames`): LH, RH, LS, RS for the walker. */
   pgNames(): string[] {
-    return this.sim.columns.filter((c) => c.endsWith('.theta')).map((c) => c.slice(0, -'.theta'.length));
+    return this.sim.pgNames;
   }
 
   /** The PG whose values stand for "all PGs" in the controls and the keys (LH on a walker). */
@@ -104,9 +107,7 @@ export class Session {
   }
 
   set(target: string, param: string, value: number): void {
-    const step = this.sim.steps;
     this.sim.set(target, param, value);
-    this.recorder.recordSet(step, target, param, value);
     // A change to all PGs supersedes per-PG values of that parameter.
     if (target === '*') for (const k of Object.keys(this.live.params)) if (k.endsWith(`.${param}`)) delete this.live.params[k];
     this.live.params[`${target}.${param}`] = value;
@@ -114,23 +115,18 @@ export class Session {
   }
 
   push(target: string, value: number, duration: number): void {
-    const step = this.sim.steps;
     this.sim.push(target, value, duration);
-    this.recorder.recordPush(step, target, value, duration);
+    this.pushes++;
   }
 
   setGait(key: string, value: number): void {
-    const step = this.sim.steps;
     this.sim.setGait(key, value);
-    this.recorder.recordWhole(step, `walker.gait.${key}`);
     this.live.gait[key] = value;
     this.emit('change');
   }
 
   setControl(c: 'manual' | 'auto'): void {
-    const step = this.sim.steps;
     this.sim.setControl(c);
-    this.recorder.recordWhole(step, 'walker.control');
     this.live.control = c;
     this.emit('change');
   }
@@ -138,15 +134,13 @@ export class Session {
   /** Lays a terrain choice (not 'preset') ahead of the walker. Throws the core's message if refused. */
   layTerrain(ch: TerrainChoice, bundled: { rough: string; mixed: string }): void {
     if (!this.sim.walker) throw new Error(`terrain: this is a network scenario (${this.presetId}); terrain belongs to a walker`);
-    const step = this.sim.steps;
     this.sim.setTerrain(terrainToml(ch, this.here(), bundled));
-    this.recorder.recordWhole(step, 'terrain');
     this.readTerrain();
     this.emit('change');
   }
 
   /**
-   * Steps n steps, visiting every sample time: the row is recorded and passed to `onSample`.
+   * Steps n steps, visiting every sample time: the row (which the core keeps for Save CSV) is passed to `onSample`.
    * Returns the core's fault message if the state became non-finite ('' if not).
    */
   advance(n: number, onSample: (row: Float64Array) => void = () => undefined): string {
@@ -159,9 +153,7 @@ export class Session {
       n -= k;
       if (faulted) return this.sim.fault() || 'the simulation stopped';
       if (steps % se === 0) {
-        const row = this.sim.row();
-        this.recorder.recordRow(row);
-        onSample(row);
+        onSample(this.sim.row());
       }
     }
     return '';

@@ -20,6 +20,7 @@ export interface Mark {
 
 /** The columns a trail reads, by index (from the session's column schema). */
 export interface TrailColumns {
+  t: number;
   stance: number;
   toe_l_x: number;
   toe_l_y: number;
@@ -44,9 +45,9 @@ export class Trail {
     this.push = null;
   }
 
-  /** Takes one sample row of a walker: `pose` is the row's body points (hip x first). */
+  /** Takes one sample row of a walker: `pose` gives the row's pose (the core's pose layout, `Sim.pose`). */
   sample(row: ArrayLike<number>, c: TrailColumns, pose: () => Float64Array, strobeDt: number): void {
-    const t = row[0];
+    const t = row[c.t];
     const stance = row[c.stance];
     if (stance !== this.lastStance && this.lastStance >= 0) {
       this.marks.push({ x: row[stance === 0 ? c.toe_l_x : c.toe_r_x], y: row[stance === 0 ? c.toe_l_y : c.toe_r_y], foot: stance });

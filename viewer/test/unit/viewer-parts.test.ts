@@ -67,14 +67,14 @@ describe('stall rule', () => {
     // A slow gait (cadence 20: 3 s a step) is not called stalled after 4 s.
     expect(gaitView({ ...stats, cadence: 20 }, 14, 10).stalledFor).toBe(0);
   });
-  test('a trail notes touchdowns from the stance column', () => {
+  test('a trail notes touchdowns from the stance column (every column by name, t too)', () => {
     const tr = new Trail();
-    const c = { stance: 1, toe_l_x: 2, toe_l_y: 3, toe_r_x: 4, toe_r_y: 5 };
+    const c = { stance: 0, toe_l_x: 1, toe_l_y: 2, toe_r_x: 3, toe_r_y: 4, t: 5 };
     const pose = () => new Float64Array(2);
-    tr.sample([0.0, 1, 0, 0, 0, 0], c, pose, 0.1);
-    tr.sample([0.5, 1, 0, 0, 0, 0], c, pose, 0.1);
+    tr.sample([1, 0, 0, 0, 0, 0.0], c, pose, 0.1);
+    tr.sample([1, 0, 0, 0, 0, 0.5], c, pose, 0.1);
     expect(tr.lastTouchdown).toBe(0);
-    tr.sample([0.7, 0, 0.3, 0, 0.5, 0], c, pose, 0.1);
+    tr.sample([0, 0.3, 0, 0.5, 0, 0.7], c, pose, 0.1);
     expect(tr.lastTouchdown).toBe(0.7);
     expect(tr.marks).toEqual([{ x: 0.3, y: 0, foot: 0 }]);
     expect(tr.ghosts.length).toBe(3);
