@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { poseOffsets } from '../../src/render';
+import { crowdSpan } from '../../src/scene';
 
 describe('poseOffsets', () => {
   const names = ['hip_x', 'hip_y', 'knee_l_x', 'knee_l_y', 'knee_r_x', 'knee_r_y', 'toe_l_x', 'toe_l_y', 'toe_r_x', 'toe_r_y', 'neck_x', 'neck_y', 'head_x', 'head_y', 'elbow_l_x', 'elbow_l_y', 'elbow_r_x', 'elbow_r_y', 'hand_l_x', 'hand_l_y', 'hand_r_x', 'hand_r_y', 'contact_l', 'contact_r'];
@@ -18,5 +19,15 @@ describe('poseOffsets', () => {
     const swapped = [...names];
     [swapped[0], swapped[1]] = [swapped[1], swapped[0]];
     expect(() => poseOffsets(swapped)).toThrow(/hip_y/);
+  });
+});
+
+describe('crowdSpan', () => {
+  test('reads each walker\'s hip height where the pose layout puts it', () => {
+    // Three walkers of 3 values each, the hip's height last (not at offset 1).
+    const poses = new Float32Array([9, 9, 0.9, 9, 9, 0.8, 9, 9, 0.95]);
+    const s = crowdSpan(new Float64Array([1, -2, 3]), poses, 3, 3, 2);
+    expect([s.lo, s.hi]).toEqual([-2, 3]);
+    expect(s.lowHip).toBe(Math.fround(0.8));
   });
 });
