@@ -146,7 +146,15 @@ fn check(scenario: &Path, csv: &Csv) -> Found {
         (None, Some(l), Some(r)) => (l.course.clone(), r.course.clone()),
         _ => (Vec::new(), Vec::new()),
     };
-    let grounds = [Ground::new(&left), Ground::new(&right)];
+    let mut grounds = [Ground::new(&left), Ground::new(&right)];
+    if terrain.random.is_some() {
+        // A random course cannot be rebuilt from segments: take the generated polyline (the
+        // generator has its own tests) and judge the legs against it with this file's height.
+        let (_, compiled) = cpgwalk::compile_scenario_toml(&text).unwrap();
+        let cpgwalk::Compiled::Walker(m) = compiled else { panic!("{}: not a walker", scenario.display()) };
+        let pts = |c: &cpgwalk::terrain::Course| Ground(c.points().iter().map(|p| (p.x, p.y)).collect());
+        grounds = [pts(&m.terrain.left), pts(&m.terrain.right)];
+    }
     let body = spec.walker.as_ref().and_then(|w| w.body).unwrap_or_default();
     let thigh = body.thigh.unwrap_or(0.45);
     let shank = body.shank.unwrap_or(0.45);
