@@ -7,6 +7,9 @@ pub struct GaitParams {
     pub k_f: f64,
     /// Knee rule bias `a_f`, rad/s. Default 0.3.
     pub a_f: f64,
+    /// Smallest knee flexion the knee rule asks for, rad (a crouch; see `docs/styles.md`).
+    /// Default 0.
+    pub knee_min: f64,
     /// Hip offset as a fraction of the recent maximum of the hip PG's θ_out (the paper's
     /// 25 %). Default 0.25.
     pub hip_offset: f64,
@@ -43,6 +46,7 @@ impl Default for GaitParams {
         GaitParams {
             k_f: 0.35,
             a_f: 0.3,
+            knee_min: 0.0,
             hip_offset: 0.25,
             offset_window: 1.5,
             min_swing: 0.15,

@@ -259,7 +259,7 @@ fn hip_angle(s: &WalkerState, leg: usize) -> f64 {
 
 /// The knee rule: flexion target `k_f·(ω_hip + a_f) + extra`, clamped to the knee range.
 fn knee_rule(m: &WalkerModel, s: &WalkerState, leg: usize, extra: f64) -> f64 {
-    (m.gait.k_f * (s.net.pg(leg)[OMEGA] + m.gait.a_f) + extra).clamp(0.0, m.body.knee_max)
+    (m.gait.k_f * (s.net.pg(leg)[OMEGA] + m.gait.a_f) + extra).clamp(m.gait.knee_min.min(m.body.knee_max), m.body.knee_max)
 }
 
 /// A hip angle the ground, a joint limit or a rule imposes becomes the hip joint's angle in

@@ -77,6 +77,7 @@ fn gait(w: &WalkerSpec, dt: f64) -> R<GaitParams> {
     let gait = GaitParams {
         k_f: opt("walker.gait.k_f", g.k_f, d.k_f, (0.0, 2.0), "s")?,
         a_f: opt("walker.gait.a_f", g.a_f, d.a_f, (-5.0, 5.0), "rad/s")?,
+        knee_min: deg("walker.gait.knee_min_deg", g.knee_min_deg, d.knee_min, (0.0, 90.0))?,
         hip_offset: opt("walker.gait.hip_offset", g.hip_offset, d.hip_offset, (0.0, 1.0), "")?,
         offset_window: opt("walker.gait.offset_window", g.offset_window, d.offset_window, (0.1, 10.0), "s")?,
         min_swing: opt("walker.gait.min_swing", g.min_swing, d.min_swing, (0.0, 2.0), "s")?,
@@ -194,6 +195,9 @@ fn terrain(spec: &Spec) -> R<Terrain> {
 
 /// Validates a walker scenario and builds the model.
 pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
+    if let Some(styled) = crate::style_spec::styled(spec, |s| compile_walker(s).map(|_| ()))? {
+        return compile_walker(&styled);
+    }
     let w = spec.walker.as_ref().ok_or_else(|| ScenarioError::invalid("walker", "missing", "a walker scenario needs a [walker] table"))?;
     if !spec.oscillators.is_empty() {
         return Err(ScenarioError::invalid("oscillator", "[…]", "a walker scenario defines its own four PGs (LH, RH, LS, RS): use [walker] and [walker.pg.NAME] instead of [[oscillator]]"));

@@ -42,6 +42,12 @@ pub struct WalkerSpec {
     pub gait: Option<GaitSpec>,
     /// Parameters of `control = "auto"`.
     pub auto: Option<AutoSpec>,
+    /// Walking style: a preset name or a `[walker.style]` table (see `docs/styles.md`).
+    pub style: Option<crate::style_spec::StyleSpec>,
+    /// Target walking speed on flat ground, m/s (sets stride and tempo; `docs/styles.md`).
+    pub speed: Option<f64>,
+    /// Target cadence, steps/min (sets the tempo).
+    pub cadence: Option<f64>,
 }
 
 /// A `[walker.pg.NAME]` table: overrides for one PG.
@@ -105,6 +111,8 @@ pub struct GaitSpec {
     pub k_f: Option<f64>,
     /// Knee rule bias, rad/s.
     pub a_f: Option<f64>,
+    /// Smallest knee flexion, degrees.
+    pub knee_min_deg: Option<f64>,
     /// Hip offset fraction.
     pub hip_offset: Option<f64>,
     /// Offset window, s.

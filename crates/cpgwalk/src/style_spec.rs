@@ -1,0 +1,174 @@
+//! `[walker] style`, `[walker.style]`, `speed` and `cadence` of a scenario: read and checked
+//! into a [`Style`], then written into the walker's own keys (per-PG values and gait rules)
+//! before the walker is compiled. A scenario without them is left untouched.
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+use crate::auto::AutoParams;
+use crate::compile::in_range;
+use crate::error::ScenarioError;
+use crate::gait::GaitParams;
+use crate::params::{JointParams, PgParams};
+use crate::spec::Spec;
+use crate::style::{map, preset, preset_names, Levers, Style, KNOBS};
+use crate::style_target::{resolve, CADENCE_REF};
+use crate::walker::PG_NAMES;
+use crate::walker_spec::{AutoSpec, GaitSpec, WalkerSpec};
+
+type R<T> = Result<T, ScenarioError>;
+
+/// `style = "tired"` or a `[walker.style]` table (`preset = "tired"` and knob overrides).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum StyleSpec {
+    /// A preset name.
+    Preset(String),
+    /// `preset` and knobs.
+    Table(BTreeMap<String, StyleValue>),
+}
+
+/// A value in a `[walker.style]` table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum StyleValue {
+    /// A number (a knob).
+    Number(f64),
+    /// A name (`preset`).
+    Name(String),
+}
+
+fn knob_names() -> String {
+    KNOBS.iter().map(|k| k.0).collect::<Vec<_>>().join(", ")
+}
+
+fn named_preset(key: &str, name: &str) -> R<Style> {
+    preset(name).ok_or_else(|| ScenarioError::invalid(key, format!("\"{name}\""), format!("unknown preset: use one of {}", preset_names())))
+}
+
+/// The style a walker spec asks for (`None` when it names none).
+pub fn style_of(w: &WalkerSpec) -> R<Option<Style>> {
+    let table = match &w.style {
+        None => return Ok(None),
+        Some(StyleSpec::Preset(name)) => return named_preset("walker.style", name).map(Some),
+        Some(StyleSpec::Table(t)) => t,
+    };
+    let mut style = match table.get("preset") {
+        None => Style::default(),
+        Some(StyleValue::Name(n)) => named_preset("walker.style.preset", n)?,
+        Some(StyleValue::Number(v)) => return Err(ScenarioError::invalid("walker.style.preset", v, format!("must be a preset name: one of {}", preset_names()))),
+    };
+    for (knob, v) in table.iter().filter(|(k, _)| k.as_str() != "preset") {
+        let key = format!("walker.style.{knob}");
+        let Some(&(_, range, unit)) = KNOBS.iter().find(|k| k.0 == knob) else {
+            return Err(ScenarioError::invalid(key, "…", format!("unknown style knob: use `preset` or one of {}", knob_names())));
+        };
+        let v = match v {
+            StyleValue::Number(v) => in_range(&key, *v, range, unit)?,
+            StyleValue::Name(n) => return Err(ScenarioError::invalid(key, format!("\"{n}\""), format!("must be a number from {} to {} {unit}", range.0, range.1))),
+        };
+        style.set(knob, v);
+    }
+    Ok(Some(style))
+}
+
+/// Keys a speed or cadence target cannot be combined with: the inverse map was fitted with
+/// the reference PGs.
+fn check_reference_pgs(w: &WalkerSpec, target: &str) -> R<()> {
+    let top = [("c", w.c), ("k", w.k), ("b", w.b), ("M", w.M), ("T1", w.T1), ("T2", w.T2), ("B", w.B), ("W", w.W)];
+    let mut set: Vec<(String, f64)> = top.iter().filter_map(|(k, v)| v.map(|v| (format!("walker.{k}"), v))).collect();
+    for (name, p) in &w.pg {
+        let each = [("c", p.c), ("k", p.k), ("b", p.b), ("M", p.M), ("T1", p.T1), ("T2", p.T2), ("B", p.B), ("W", p.W)];
+        set.extend(each.iter().filter_map(|(k, v)| v.map(|v| (format!("walker.pg.{name}.{k}"), v))));
+    }
+    match set.first() {
+        Some((key, v)) => Err(ScenarioError::invalid(key.clone(), v, format!("`walker.{target}` sets the PGs itself (its map is fitted with the reference PGs): remove this key or the target"))),
+        None => Ok(()),
+    }
+}
+
+/// The style with the scenario's speed and cadence targets resolved into stride and tempo.
+fn with_targets(w: &WalkerSpec, style: Style) -> R<Style> {
+    if w.speed.is_none() && w.cadence.is_none() {
+        return Ok(style);
+    }
+    let target = if w.speed.is_some() { "speed" } else { "cadence" };
+    check_reference_pgs(w, target)?;
+    resolve(&style, w.speed, w.cadence).map_err(|u| {
+        let (value, unit) = if u.key == "speed" { (w.speed, "m/s") } else { (w.cadence, "steps/min") };
+        let note = if u.key == "cadence" { format!(" (tempo {}–{} × {CADENCE_REF})", KNOBS[1].1 .0, KNOBS[1].1 .1) } else { String::new() };
+        ScenarioError::invalid(format!("walker.{}", u.key), value.unwrap_or(f64::NAN), format!("out of the reachable range {:.3}–{:.3} {unit} on flat ground{note}", u.range.0, u.range.1))
+    })
+}
+
+/// The levers of a walker spec: its own values, or the defaults.
+fn levers(w: &WalkerSpec) -> Levers {
+    let (p, j, g) = (PgParams::default(), JointParams::default(), GaitParams::default());
+    let gs = w.gait.unwrap_or_default();
+    let mut l = Levers {
+        c: [0.0; 4],
+        b: [0.0; 4],
+        T1: [0.0; 4],
+        T2: [0.0; 4],
+        M: [0.0; 4],
+        k_f: gs.k_f.unwrap_or(g.k_f),
+        a_f: gs.a_f.unwrap_or(g.a_f),
+        knee_min: gs.knee_min_deg.map(f64::to_radians).unwrap_or(g.knee_min),
+        knee_kp: gs.knee_kp.unwrap_or(g.knee_kp),
+        knee_kd: gs.knee_kd.unwrap_or(g.knee_kd),
+        times: [gs.min_swing.unwrap_or(g.min_swing), gs.offset_window.unwrap_or(g.offset_window), gs.preroll.unwrap_or(g.preroll)],
+    };
+    for (i, name) in PG_NAMES.iter().enumerate() {
+        let o = w.pg.get(*name).cloned().unwrap_or_default();
+        l.c[i] = o.c.or(w.c).unwrap_or(p.c);
+        l.b[i] = o.b.or(w.b).unwrap_or(j.b);
+        l.T1[i] = o.T1.or(w.T1).unwrap_or(p.t1);
+        l.T2[i] = o.T2.or(w.T2).unwrap_or(p.t2);
+        l.M[i] = o.M.or(w.M).unwrap_or(j.m);
+    }
+    l
+}
+
+/// Writes styled levers back into the walker's keys (and, under `control = "auto"`, scales
+/// the controller's `c` by the stride and its damping and time constant by the tempo).
+fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
+    for (i, name) in PG_NAMES.iter().enumerate() {
+        let o = w.pg.entry(name.to_string()).or_default();
+        (o.c, o.b, o.T1, o.T2, o.M) = (Some(l.c[i]), Some(l.b[i]), Some(l.T1[i]), Some(l.T2[i]), Some(l.M[i]));
+    }
+    let g = w.gait.get_or_insert_with(GaitSpec::default);
+    (g.k_f, g.a_f, g.knee_min_deg, g.knee_kp, g.knee_kd) = (Some(l.k_f), Some(l.a_f), Some(l.knee_min.to_degrees()), Some(l.knee_kp), Some(l.knee_kd));
+    (g.min_swing, g.offset_window, g.preroll) = (Some(l.times[0]), Some(l.times[1]), Some(l.times[2]));
+    if w.control.as_deref() == Some("auto") {
+        let d = AutoParams::default();
+        let a = w.auto.get_or_insert_with(AutoSpec::default);
+        let (c, s) = (style.stride, style.tempo);
+        a.c_flat = Some(a.c_flat.unwrap_or(d.c_flat) * c);
+        a.c_uphill5 = Some(a.c_uphill5.unwrap_or(d.c_uphill5) * c);
+        a.c_stairs = Some(a.c_stairs.unwrap_or(d.c_stairs) * c);
+        a.c_stairs_down = Some(a.c_stairs_down.unwrap_or(d.c_stairs_down) * c);
+        a.b_high = Some(a.b_high.unwrap_or(d.b_high) / s);
+        a.b_low = Some(a.b_low.unwrap_or(d.b_low) / s);
+        a.tau = Some(a.tau.unwrap_or(d.tau) / s);
+    }
+}
+
+/// The scenario with its style and targets written into the walker's own keys, or `None`
+/// when it has neither (it is then compiled as it is, byte for byte). `check` compiles the
+/// scenario without the style first, so that the user's own values are checked under their
+/// own keys before they are styled.
+pub fn styled(spec: &Spec, check: impl Fn(&Spec) -> R<()>) -> R<Option<Spec>> {
+    let Some(w) = &spec.walker else { return Ok(None) };
+    if w.style.is_none() && w.speed.is_none() && w.cadence.is_none() {
+        return Ok(None);
+    }
+    let style = with_targets(w, style_of(w)?.unwrap_or_default())?;
+    let mut plain = w.clone();
+    (plain.style, plain.speed, plain.cadence) = (None, None, None);
+    let mut out = Spec { walker: Some(plain.clone()), ..spec.clone() };
+    check(&out)?;
+    let styled = map(&style, &levers(&plain));
+    write(&mut plain, &styled, &style);
+    out.walker = Some(plain);
+    Ok(Some(out))
+}
