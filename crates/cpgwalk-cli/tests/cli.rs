@@ -356,7 +356,7 @@ const WALK: &str = "duration = 2.0\n[walker]\n";
 
 #[test]
 fn bad_walker_input() {
-    rejects("walker-unknown", &format!("{WALK}speed = 2.0\n"), &["speed", "line 3"]);
+    rejects("walker-unknown", &format!("{WALK}velocity = 2.0\n"), &["velocity", "line 3"]);
     rejects("walker-control", &format!("{WALK}control = \"cruise\"\n"), &["walker.control", "cruise", "manual"]);
     rejects("walker-c", &format!("{WALK}c = -1.0\n"), &["walker.c", "-1", "line 3"]);
     rejects("walker-pg-name", &format!("{WALK}[walker.pg.LK]\nb = 0.4\n"), &["walker.pg.LK", "LH, RH, LS or RS"]);

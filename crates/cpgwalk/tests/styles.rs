@@ -1,0 +1,240 @@
+//! Walking styles, presets and speed/cadence targets, measured from the trajectory's points
+//! on flat ground: speed from the hip's x, cadence and stance times from the touchdowns, arm
+//! swing from the hand relative to the neck, hip height, and knee flexion from the hip, knee
+//! and toe points.
+
+use cpgwalk::style::{map, Levers, Style, KNOBS, PRESETS};
+use cpgwalk::style_target::{CADENCE_REF, C_TABLE, SPEED_TABLE};
+use cpgwalk::walker_run::{run_walker, WalkerRun};
+use cpgwalk::{compile_scenario_toml, Compiled};
+use proptest::prelude::*;
+
+fn run(walker: &str) -> WalkerRun {
+    let text = format!("duration = 12.0\ndt = 0.001\nsample_rate = 200\n[walker]\n{walker}\n");
+    let (_, c) = compile_scenario_toml(&text).unwrap_or_else(|e| panic!("{walker}: {e}"));
+    let Compiled::Walker(m) = c else { panic!("not a walker") };
+    run_walker(&m, |_, _| {}).unwrap()
+}
+
+/// From 3 s on (the targets' settling time).
+const FROM: f64 = 3.0;
+
+/// Gait measures of a run, from its points.
+#[derive(Debug, Clone, Copy)]
+struct Gait {
+    speed: f64,
+    cadence: f64,
+    step_length: f64,
+    hip_height: f64,
+    arm_swing: f64,
+    knee_peak: f64,
+    stance: [f64; 2],
+}
+
+fn mean(v: &[f64]) -> f64 {
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+fn measure(r: &WalkerRun) -> Gait {
+    let col = |n: &str| r.column(n).unwrap();
+    let (t, hx, hy) = (col("t"), col("hip_x"), col("hip_y"));
+    let i0 = t.iter().position(|&t| t >= FROM).unwrap();
+    let n = t.len() - 1;
+    let speed = (hx[n] - hx[i0]) / (t[n] - t[i0]);
+    let hip_height = mean(&hy[i0..]);
+    let (hand, neck) = (col("hand_l_x"), col("neck_x"));
+    let rel: Vec<f64> = (i0..=n).map(|i| hand[i] - neck[i]).collect();
+    let arm_swing = rel.iter().cloned().fold(f64::MIN, f64::max) - rel.iter().cloned().fold(f64::MAX, f64::min);
+    let (kx, ky, tx, ty) = (col("knee_l_x"), col("knee_l_y"), col("toe_l_x"), col("toe_l_y"));
+    let knee_peak = (i0..=n)
+        .map(|i| {
+            let (a, b) = ((kx[i] - hx[i], ky[i] - hy[i]), (tx[i] - kx[i], ty[i] - ky[i]));
+            (a.0 * b.1 - a.1 * b.0).atan2(a.0 * b.0 + a.1 * b.1).abs()
+        })
+        .fold(0.0, f64::max);
+    let steps: Vec<_> = r.steps.iter().filter(|s| s.t >= FROM).collect();
+    assert!(steps.len() >= 6, "too few steps: {}", steps.len());
+    let cadence = 60.0 * (steps.len() - 1) as f64 / (steps[steps.len() - 1].t - steps[0].t);
+    let lengths: Vec<f64> = steps.windows(2).map(|w| w[1].at.x - w[0].at.x).collect();
+    let mut stance = [Vec::new(), Vec::new()];
+    for w in steps.windows(2) {
+        stance[w[0].foot].push(w[1].t - w[0].t);
+    }
+    Gait { speed, cadence, step_length: mean(&lengths), hip_height, arm_swing, knee_peak, stance: [mean(&stance[0]), mean(&stance[1])] }
+}
+
+/// The walker's usual guarantees on flat ground.
+fn assert_clean(r: &WalkerRun, label: &str) {
+    let m = &r.metrics;
+    assert!(m.max_penetration_m < 0.002, "{label}: penetration {}", m.max_penetration_m);
+    assert!(m.max_stance_slip_m < 1e-9, "{label}: slip {}", m.max_stance_slip_m);
+    assert!(m.max_backward_travel_m_per_step < 1e-9, "{label}: backward {}", m.max_backward_travel_m_per_step);
+    assert!(!m.stalled, "{label}: stalled");
+}
+
+fn preset(name: &str) -> Gait {
+    let r = run(&format!("style = \"{name}\""));
+    assert_clean(&r, name);
+    measure(&r)
+}
+
+fn neutral() -> Gait {
+    measure(&run(""))
+}
+
+#[test]
+fn no_style_and_neutral_are_bit_identical() {
+    let (a, b) = (run(""), run("style = \"neutral\""));
+    assert_eq!(a.data, b.data);
+    let c = run("[walker.style]\npreset = \"neutral\"\nstride = 1.0\ntempo = 1.0");
+    assert_eq!(a.data, c.data);
+}
+
+#[test]
+fn brisk_is_faster() {
+    let (n, p) = (neutral(), preset("brisk"));
+    assert!(p.speed >= 1.25 * n.speed, "{p:?} vs {n:?}");
+}
+
+#[test]
+fn stroll_is_slower() {
+    let (n, p) = (neutral(), preset("stroll"));
+    assert!(p.speed <= 0.8 * n.speed, "{p:?} vs {n:?}");
+}
+
+#[test]
+fn tired_is_slower_with_less_arm_swing() {
+    let (n, p) = (neutral(), preset("tired"));
+    assert!(p.speed <= 0.85 * n.speed, "{p:?} vs {n:?}");
+    assert!(p.arm_swing <= 0.75 * n.arm_swing, "{p:?} vs {n:?}");
+}
+
+#[test]
+fn elderly_takes_shorter_steps() {
+    let (n, p) = (neutral(), preset("elderly"));
+    assert!(p.step_length <= 0.85 * n.step_length, "{p:?} vs {n:?}");
+    assert!(p.cadence < n.cadence, "{p:?} vs {n:?}");
+}
+
+#[test]
+fn proud_swings_the_arms_more() {
+    let (n, p) = (neutral(), preset("proud"));
+    assert!(p.arm_swing >= 1.15 * n.arm_swing, "{p:?} vs {n:?}");
+}
+
+#[test]
+fn sneak_is_low() {
+    let (n, p) = (neutral(), preset("sneak"));
+    assert!(p.hip_height <= 0.92 * n.hip_height, "{p:?} vs {n:?}");
+}
+
+#[test]
+fn limps_shorten_the_favoured_stance() {
+    let (l, r) = (preset("limp_left"), preset("limp_right"));
+    assert!(l.stance[0] <= 0.85 * l.stance[1], "limp_left {l:?}");
+    assert!(r.stance[1] <= 0.85 * r.stance[0], "limp_right {r:?}");
+}
+
+#[test]
+fn march_lifts_the_knees() {
+    let (n, p) = (neutral(), preset("march"));
+    assert!(p.knee_peak >= 1.2 * n.knee_peak, "{p:?} vs {n:?}");
+}
+
+#[test]
+fn speed_targets_are_held_within_5_percent() {
+    for v in [0.8, 1.1, 1.4, 1.7] {
+        let r = run(&format!("speed = {v}"));
+        assert_clean(&r, "speed");
+        let g = measure(&r);
+        assert!((g.speed / v - 1.0).abs() < 0.05, "target {v}: {g:?}");
+    }
+}
+
+#[test]
+fn cadence_targets_are_held_within_5_percent() {
+    for f in [100.0, 120.0] {
+        let g = measure(&run(&format!("speed = 1.2\ncadence = {f}")));
+        assert!((g.cadence / f - 1.0).abs() < 0.05, "target {f}: {g:?}");
+        assert!((g.speed / 1.2 - 1.0).abs() < 0.05, "target {f}: {g:?}");
+    }
+}
+
+/// The speed table of `style_target` is what the walker does: every fourth entry re-measured
+/// (with the test's own measure) within 1 %.
+#[test]
+fn speed_table_matches_the_walker() {
+    for i in (0..C_TABLE.len()).step_by(4) {
+        let g = measure(&run(&format!("c = {}", C_TABLE[i])));
+        assert!((g.speed / SPEED_TABLE[i] - 1.0).abs() < 0.01, "c = {}: {} vs table {}", C_TABLE[i], g.speed, SPEED_TABLE[i]);
+        assert!((g.cadence / CADENCE_REF - 1.0).abs() < 0.01, "c = {}: cadence {}", C_TABLE[i], g.cadence);
+    }
+}
+
+#[allow(non_snake_case)]
+fn levers() -> impl Strategy<Value = Levers> {
+    let arr = |lo: f64, hi: f64| prop::array::uniform4(lo..hi);
+    (arr(0.2, 3.0), arr(0.1, 3.0), arr(0.01, 0.2), arr(0.2, 2.0), arr(0.05, 1.0), 0.1..1.0f64, -1.0..1.0f64, 0.0..0.5f64, 100.0..2000.0f64, 10.0..100.0f64, prop::array::uniform3(0.1..5.0f64))
+        .prop_map(|(c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times)| Levers { c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times })
+}
+
+fn style() -> impl Strategy<Value = Style> {
+    let r = |i: usize| KNOBS[i].1 .0..KNOBS[i].1 .1;
+    (r(0), r(1), r(2), r(3), r(4), r(5)).prop_map(|(stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp)| Style { stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn the_default_style_is_the_identity(l in levers()) {
+        prop_assert_eq!(map(&Style::default(), &l), l);
+    }
+
+    /// Tempo is a time rescaling: every time constant divided by it, inertia by its square,
+    /// the knee rule's constant part kept; stride and arm swing are the amplitudes.
+    #[test]
+    fn the_map_rescales_time_and_amplitude(l in levers(), s in style()) {
+        let o = map(&s, &l);
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1.0);
+        for pg in 0..4 {
+            prop_assert!(close(o.T1[pg] * s.tempo, l.T1[pg]));
+            prop_assert!(close(o.T2[pg] * s.tempo, l.T2[pg]));
+            prop_assert!(close(o.M[pg] * s.tempo * s.tempo, l.M[pg]));
+            let arm = if pg >= 2 { s.arm_swing } else { 1.0 };
+            prop_assert!(close(o.c[pg], l.c[pg] * s.stride * arm));
+        }
+        // The limp lowers the favoured side's damping and raises the other's.
+        let (bl, br) = (o.b[0] * s.tempo / l.b[0], o.b[1] * s.tempo / l.b[1]);
+        prop_assert!(close(bl, 1.0 - 0.5 * s.limp) && close(br, 1.0 + 0.5 * s.limp));
+        prop_assert!(close(o.k_f * o.a_f, l.k_f * l.a_f));
+        prop_assert!(close(o.k_f * s.tempo, l.k_f * s.knee_lift));
+        prop_assert!(o.knee_min >= l.knee_min);
+        for i in 0..3 {
+            prop_assert!(close(o.times[i] * s.tempo, l.times[i]));
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4))]
+
+    /// Tempo changes the cadence by its own factor and leaves the step length alone.
+    #[test]
+    fn tempo_scales_cadence_at_the_same_step_length(tempo in 0.65..1.45f64, stride in 0.6..1.6f64) {
+        let base = measure(&run(&format!("[walker.style]\nstride = {stride}")));
+        let g = measure(&run(&format!("[walker.style]\nstride = {stride}\ntempo = {tempo}")));
+        prop_assert!((g.cadence / (base.cadence * tempo) - 1.0).abs() < 0.01, "{:?} vs {:?}", g, base);
+        prop_assert!((g.step_length / base.step_length - 1.0).abs() < 0.02, "{:?} vs {:?}", g, base);
+    }
+}
+
+#[test]
+fn every_preset_is_named_and_walks() {
+    assert_eq!(PRESETS.len(), 10);
+    for (name, _) in PRESETS {
+        let r = run(&format!("style = \"{name}\""));
+        assert_clean(&r, name);
+        assert!(measure(&r).speed > 0.3, "{name}");
+    }
+}
