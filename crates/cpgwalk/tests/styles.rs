@@ -238,3 +238,24 @@ fn every_preset_is_named_and_walks() {
         assert!(measure(&r).speed > 0.3, "{name}");
     }
 }
+
+/// Every preset under `control = "auto"` on 5° up and down and on 0.15 × 0.30 stairs up and
+/// down: the walker's guarantees hold, and it gets up and down the course.
+#[test]
+fn every_preset_walks_slopes_and_stairs_under_auto() {
+    let courses = [
+        ("up5", "[{ flat = 1.0 }, { slope = 5.0, length = 30.0 }]", 0.5),
+        ("down5", "[{ flat = 1.0 }, { slope = -5.0, length = 30.0 }]", -0.5),
+        ("stairs up", "[{ flat = 1.5 }, { stairs = 20, rise = 0.15, run = 0.30 }]", 2.0),
+        ("stairs down", "[{ flat = 1.5 }, { stairs = 15, rise = -0.15, run = 0.30 }]", -2.2),
+    ];
+    for (name, _) in PRESETS {
+        for (label, course, gain) in courses {
+            let r = run(&format!("control = \"auto\"\nstyle = \"{name}\"\n[terrain]\ncourse = {course}"));
+            let l = format!("{name} on {label}");
+            assert_clean(&r, &l);
+            let h = r.metrics.height_gain_m;
+            assert!(if gain > 0.0 { h >= gain } else { h <= gain }, "{l}: height gain {h}");
+        }
+    }
+}
