@@ -322,6 +322,31 @@ impl Sim {
         Ok(())
     }
 
+    /// Sets the walking style (a preset name or a `[walker.style]` table; `docs/styles.md`)
+    /// from the next step on, at once (no blend): the PGs' styled parameters, the gait rules
+    /// and the controller's values are replaced; the body's state is kept, so no joint jumps
+    /// (the knee PD and the PGs follow the new values). The style applies to the scenario's
+    /// own values, not on top of the previous style. Validated like the file (keys under
+    /// `walker.style`); on error nothing changes.
+    pub fn set_style(&mut self, style: crate::style_spec::StyleSpec) -> R<()> {
+        let mut spec = self.walker_spec()?.clone();
+        spec.walker.as_mut().expect("a walker").style = Some(style);
+        let m = compile_walker(&spec)?;
+        if let Sim::Walker { state, .. } = self {
+            for (i, pg) in m.net.pgs.iter().enumerate() {
+                for p in [Param::C, Param::Damping, Param::T1, Param::T2, Param::M] {
+                    state.net.write_param(i, p, pg.params.get(p));
+                }
+            }
+        }
+        self.replace_walker(spec, |model| {
+            model.net = m.net;
+            model.gait = m.gait;
+            model.control = m.control;
+        });
+        Ok(())
+    }
+
     /// Switches the walker between `"manual"` and `"auto"` control, from the next step on.
     /// Manual control keeps the values auto control had reached.
     pub fn set_control(&mut self, control: &str) -> R<()> {

@@ -259,3 +259,52 @@ fn every_preset_walks_slopes_and_stairs_under_auto() {
         }
     }
 }
+
+/// Rows of a live walk of `n` steps (one row per step), with `each` run before step `i`.
+fn live_rows(sim: &mut cpgwalk::Sim, n: u64, mut each: impl FnMut(&mut cpgwalk::Sim, u64)) -> Vec<Vec<f64>> {
+    let mut rows = Vec::new();
+    let mut row = Vec::new();
+    for i in 0..n {
+        each(sim, i);
+        sim.step(1);
+        sim.row(&mut row);
+        rows.push(row.clone());
+    }
+    rows
+}
+
+/// The largest change of any joint angle (hips, knees, shoulders, elbows) in one step over
+/// `range` of the rows.
+fn largest_joint_step(cols: &[String], rows: &[Vec<f64>], range: std::ops::Range<usize>) -> f64 {
+    let idx: Vec<usize> = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"].iter().map(|n| cols.iter().position(|c| c == n).unwrap()).collect();
+    range.map(|i| idx.iter().map(|&j| (rows[i + 1][j] - rows[i][j]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max)
+}
+
+#[test]
+fn a_live_style_change_acts_at_once_without_a_joint_jump() {
+    use cpgwalk::style_spec::StyleSpec;
+    let text = "duration = 12.0\ndt = 0.001\n[walker]\n";
+    let mut sim = cpgwalk::Sim::from_toml(text).unwrap();
+    let cols = sim.columns();
+    let hx = cols.iter().position(|c| c == "hip_x").unwrap();
+    let at = 4000u64;
+    let rows = live_rows(&mut sim, 12000, |s, i| {
+        if i == at {
+            s.set_style(StyleSpec::Preset("brisk".into())).unwrap();
+        }
+    });
+    let speed = |a: usize, b: usize| (rows[b][hx] - rows[a][hx]) / ((b - a) as f64 * 0.001);
+    let (before, after) = (speed(1000, 3999), speed(7000, 11999));
+    assert!(after >= 1.25 * before, "brisk after the change: {after} vs {before}");
+    // No jump: around the change no joint moves more in a step than 3× the steady walk's
+    // largest per-step change (brisk is 1.15× as fast, so its steps are larger too).
+    let steady = largest_joint_step(&cols, &rows, 1000..3990);
+    let around = largest_joint_step(&cols, &rows, 3990..4100);
+    assert!(around <= 3.0 * steady, "{around} vs steady {steady}");
+    // A bad style changes nothing.
+    let mut a = cpgwalk::Sim::from_toml(text).unwrap();
+    let mut b = cpgwalk::Sim::from_toml(text).unwrap();
+    let e = a.set_style(StyleSpec::Preset("lazy".into())).unwrap_err();
+    assert_eq!(e.key(), Some("walker.style"));
+    assert_eq!(live_rows(&mut a, 3000, |_, _| {}), live_rows(&mut b, 3000, |_, _| {}));
+}
