@@ -42,6 +42,11 @@ fn bad_styles_are_rejected_naming_the_key_and_the_choices() {
     rejects("knob", &format!("{WALK}[walker.style]\npreset = \"tired\"\nswagger = 0.5\n"), &["walker.style.swagger", "stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp"]);
     rejects("range", &format!("{WALK}[walker.style]\narm_swing = 5.0\n"), &["walker.style.arm_swing", "5", "0.2 to 2"]);
     rejects("nan", &format!("{WALK}[walker.style]\nlimp = nan\n"), &["walker.style.limp", "NaN", "-1 to 1"]);
+    rejects("schedule-preset", &format!("{WALK}[[schedule]]\nat = 1.0\nstyle = \"lazy\"\n"), &["schedule[0].style", "lazy", presets]);
+    rejects("schedule-knob", &format!("{WALK}[[schedule]]\nat = 1.0\nstyle = {{ preset = \"tired\", wobble = 1.0 }}\n"), &["schedule[0].style.wobble", "stride"]);
+    rejects("schedule-auto", &format!("{WALK}control = \"auto\"\n[[schedule]]\nat = 1.0\nstyle = \"tired\"\n"), &["schedule[0].style", "manual control"]);
+    rejects("schedule-both", &format!("{WALK}[[schedule]]\nat = 1.0\nstyle = \"tired\"\nset = {{ c = 1.2 }}\n"), &["schedule[0].set", "either"]);
+    rejects("schedule-empty", &format!("{WALK}[[schedule]]\nat = 1.0\n"), &["schedule[0].set", "at least one"]);
     rejects("knob-text", &format!("{WALK}[walker.style]\ntempo = \"fast\"\n"), &["walker.style.tempo", "fast", "number"]);
 }
 

@@ -149,12 +149,24 @@ pub struct DisturbanceSpec {
 pub struct ScheduleSpec {
     /// Time of the change, s.
     pub at: f64,
-    /// Which PG(s).
+    /// Which PG(s). Default `"*"` (all).
+    #[serde(default = "Target::all")]
     pub target: Target,
     /// Parameter keys and their new values (`T1, T2, B, W, c, M, k, b`).
+    #[serde(default)]
     pub set: BTreeMap<String, f64>,
     /// Ramp duration, s; 0 (default) is a step change.
     pub ramp: Option<f64>,
+    /// Walker only: a walking style to change to instead of `set` (`docs/styles.md`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub style: Option<crate::style_spec::StyleSpec>,
+}
+
+impl Target {
+    /// `"*"`: every PG.
+    pub fn all() -> Target {
+        Target::One("*".to_string())
+    }
 }
 
 /// The `[metrics]` table.

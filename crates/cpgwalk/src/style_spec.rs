@@ -10,7 +10,7 @@ use crate::compile::in_range;
 use crate::error::ScenarioError;
 use crate::gait::GaitParams;
 use crate::params::{JointParams, PgParams};
-use crate::spec::Spec;
+use crate::spec::{ScheduleSpec, Spec};
 use crate::style::{map, preset, preset_names, Levers, Style, KNOBS};
 use crate::style_target::{resolve, CADENCE_REF};
 use crate::walker::PG_NAMES;
@@ -48,18 +48,23 @@ fn named_preset(key: &str, name: &str) -> R<Style> {
 
 /// The style a walker spec asks for (`None` when it names none).
 pub fn style_of(w: &WalkerSpec) -> R<Option<Style>> {
-    let table = match &w.style {
-        None => return Ok(None),
-        Some(StyleSpec::Preset(name)) => return named_preset("walker.style", name).map(Some),
-        Some(StyleSpec::Table(t)) => t,
+    w.style.as_ref().map(|s| style_from("walker.style", s)).transpose()
+}
+
+/// The style a `style` value under `key` names.
+pub fn style_from(key: &str, spec: &StyleSpec) -> R<Style> {
+    let table = match spec {
+        StyleSpec::Preset(name) => return named_preset(key, name),
+        StyleSpec::Table(t) => t,
     };
     let mut style = match table.get("preset") {
         None => Style::default(),
-        Some(StyleValue::Name(n)) => named_preset("walker.style.preset", n)?,
-        Some(StyleValue::Number(v)) => return Err(ScenarioError::invalid("walker.style.preset", v, format!("must be a preset name: one of {}", preset_names()))),
+        Some(StyleValue::Name(n)) => named_preset(&format!("{key}.preset"), n)?,
+        Some(StyleValue::Number(v)) => return Err(ScenarioError::invalid(format!("{key}.preset"), v, format!("must be a preset name: one of {}", preset_names()))),
     };
+    let prefix = key;
     for (knob, v) in table.iter().filter(|(k, _)| k.as_str() != "preset") {
-        let key = format!("walker.style.{knob}");
+        let key = format!("{prefix}.{knob}");
         let Some(&(_, range, unit)) = KNOBS.iter().find(|k| k.0 == knob) else {
             return Err(ScenarioError::invalid(key, "…", format!("unknown style knob: use `preset` or one of {}", knob_names())));
         };
@@ -69,7 +74,7 @@ pub fn style_of(w: &WalkerSpec) -> R<Option<Style>> {
         };
         style.set(knob, v);
     }
-    Ok(Some(style))
+    Ok(style)
 }
 
 /// Keys a speed or cadence target cannot be combined with: the inverse map was fitted with
@@ -159,16 +164,50 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
 /// own keys before they are styled.
 pub fn styled(spec: &Spec, check: impl Fn(&Spec) -> R<()>) -> R<Option<Spec>> {
     let Some(w) = &spec.walker else { return Ok(None) };
-    if w.style.is_none() && w.speed.is_none() && w.cadence.is_none() {
+    let scheduled = spec.schedule.iter().any(|s| s.style.is_some());
+    if w.style.is_none() && w.speed.is_none() && w.cadence.is_none() && !scheduled {
         return Ok(None);
     }
     let style = with_targets(w, style_of(w)?.unwrap_or_default())?;
     let mut plain = w.clone();
     (plain.style, plain.speed, plain.cadence) = (None, None, None);
+    let base = levers(&plain);
     let mut out = Spec { walker: Some(plain.clone()), ..spec.clone() };
+    expand_schedule(&mut out, &base, plain.control.as_deref() == Some("auto"))?;
     check(&out)?;
-    let styled = map(&style, &levers(&plain));
-    write(&mut plain, &styled, &style);
+    if style != Style::default() || w.speed.is_some() || w.cadence.is_some() {
+        write(&mut plain, &map(&style, &base), &style);
+    }
     out.walker = Some(plain);
     Ok(Some(out))
+}
+
+/// `[[schedule]]` entries with a `style`: each becomes one entry per PG that sets (with the
+/// entry's ramp) the PG values the style maps the scenario's own values to. The first takes
+/// the entry's place, so later entries keep their index in messages. The gait rules stay
+/// those of the start (see `docs/styles.md`).
+fn expand_schedule(spec: &mut Spec, base: &Levers, auto: bool) -> R<()> {
+    let n = spec.schedule.len();
+    for j in 0..n {
+        let Some(st) = spec.schedule[j].style.take() else { continue };
+        let key = format!("schedule[{j}].style");
+        if auto {
+            return Err(ScenarioError::invalid(key, "…", "walker.control = \"auto\" sets c and b itself: a scheduled style needs manual control"));
+        }
+        if !spec.schedule[j].set.is_empty() {
+            return Err(ScenarioError::invalid(format!("schedule[{j}].set"), "{…}", "give either `style` or `set` in one entry"));
+        }
+        if spec.schedule[j].target != crate::spec::Target::all() {
+            return Err(ScenarioError::invalid(format!("schedule[{j}].target"), "…", "a style applies to all four PGs: leave `target` out"));
+        }
+        let l = map(&style_from(&key, &st)?, base);
+        let entry = |pg: usize| {
+            let set = [("c", l.c[pg]), ("b", l.b[pg]), ("T1", l.T1[pg]), ("T2", l.T2[pg]), ("M", l.M[pg])].into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+            ScheduleSpec { target: crate::spec::Target::One(PG_NAMES[pg].to_string()), set, style: None, ..spec.schedule[j].clone() }
+        };
+        let rest: Vec<ScheduleSpec> = (1..4).map(entry).collect();
+        spec.schedule[j] = entry(0);
+        spec.schedule.extend(rest);
+    }
+    Ok(())
 }

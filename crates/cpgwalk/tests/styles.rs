@@ -308,3 +308,35 @@ fn a_live_style_change_acts_at_once_without_a_joint_jump() {
     assert_eq!(e.key(), Some("walker.style"));
     assert_eq!(live_rows(&mut a, 3000, |_, _| {}), live_rows(&mut b, 3000, |_, _| {}));
 }
+
+/// A scheduled blend neutral → tired → neutral (ramps of 1 s): tired while it lasts, no joint
+/// jump (no step changes a joint by more than 3× the steady walk's largest per-step change),
+/// no slip, and no extra touchdown (the feet alternate, every swing at least the minimum).
+#[test]
+fn a_scheduled_style_blends_without_jumps_or_extra_touchdowns() {
+    let blend = "[[schedule]]\nat = 4.0\nstyle = \"tired\"\nramp = 1.0\n[[schedule]]\nat = 8.0\nstyle = \"neutral\"\nramp = 1.0";
+    let r = run(&format!("\n{blend}"));
+    assert_clean(&r, "blend");
+    let steady = run("");
+    let (t, hx) = (r.column("t").unwrap(), r.column("hip_x").unwrap());
+    let at = |s: f64| t.iter().position(|&x| x >= s).unwrap();
+    let speed = |x: &[f64], a: f64, b: f64| (x[at(b)] - x[at(a)]) / (b - a);
+    let n_hx = steady.column("hip_x").unwrap();
+    assert!(speed(&hx, 5.5, 8.0) <= 0.9 * speed(&n_hx, 5.5, 8.0), "not slower while tired");
+    assert!((speed(&hx, 10.0, 12.0) / speed(&n_hx, 10.0, 12.0) - 1.0).abs() < 0.05, "not back to neutral");
+    let joints = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"];
+    let largest = |run: &WalkerRun, a: usize, b: usize| {
+        joints.iter().map(|j| {
+            let c = run.column(j).unwrap();
+            (a..b).map(|i| (c[i + 1] - c[i]).abs()).fold(0.0, f64::max)
+        }).fold(0.0, f64::max)
+    };
+    let calm = largest(&steady, at(3.0), at(12.0) - 1);
+    let moving = largest(&r, at(3.0), at(12.0) - 1);
+    // (Sampled every 5 ms: the change per sample, a bound on the change per 1 ms step.)
+    assert!(moving <= 3.0 * calm, "largest per-sample joint change {moving} vs steady {calm}");
+    for w in r.steps.windows(2) {
+        assert_ne!(w[0].foot, w[1].foot, "same foot twice at {}", w[1].t);
+        assert!(w[1].t - w[0].t >= 0.15 - 1e-9, "a touchdown {} s after the last", w[1].t - w[0].t);
+    }
+}
