@@ -34,7 +34,7 @@ pub fn speed_at(c: f64) -> f64 {
 
 /// The hips' `c` that walks at `v` m/s at tempo 1, if `v` is within the table.
 pub fn c_for(v: f64) -> Option<f64> {
-    (v >= SPEED_TABLE[0] && v <= SPEED_TABLE[16]).then(|| lerp(&SPEED_TABLE, &C_TABLE, v))
+    (SPEED_TABLE[0]..=SPEED_TABLE[16]).contains(&v).then(|| lerp(&SPEED_TABLE, &C_TABLE, v))
 }
 
 /// Which target could not be reached, and the reachable range.
