@@ -239,6 +239,18 @@ impl Walker {
         Ok(())
     }
 
+    /// Sets the walking style from the next step on, at once: a preset name (`"tired"`) or a
+    /// dict of `[walker.style]` keys (`{"preset": "tired", "arm_swing": 0.4}`); see
+    /// docs/styles.md. Validated like the file; on error nothing changes.
+    fn set_style(mut slf: PyRefMut<'_, Self>, py: Python<'_>, style: &Bound<'_, PyAny>) -> PyResult<()> {
+        let value = to_value(style, "walker.style").map_err(|e| Simulation::err(py, e))?;
+        let Some(value) = value else {
+            return Err(Simulation::err(py, parse_error("walker.style", "None is not a style: give a preset name or a dict of knobs")));
+        };
+        let spec: cpgwalk::style_spec::StyleSpec = value.try_into().map_err(|e: toml::de::Error| Simulation::err(py, parse_error("walker.style", e.message().to_string())))?;
+        slf.as_super().sim.set_style(spec).map_err(|e| Simulation::err(py, e))
+    }
+
     /// Switches between `"manual"` and `"auto"` control from the next step on.
     fn set_control(mut slf: PyRefMut<'_, Self>, py: Python<'_>, control: &str) -> PyResult<()> {
         slf.as_super().sim.set_control(control).map_err(|e| Simulation::err(py, e))
