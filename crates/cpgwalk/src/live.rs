@@ -331,6 +331,22 @@ impl Sim {
     pub fn set_style(&mut self, style: crate::style_spec::StyleSpec) -> R<()> {
         let mut spec = self.walker_spec()?.clone();
         spec.walker.as_mut().expect("a walker").style = Some(style);
+        self.restyle(spec)
+    }
+
+    /// Sets speed (m/s) and/or cadence (steps/min) targets (`None` clears one) from the next
+    /// step on, at once, as [`Sim::set_style`] does (the `[walker] speed`/`cadence` keys;
+    /// `docs/styles.md`). Validated like the file; on error nothing changes.
+    pub fn set_target(&mut self, speed: Option<f64>, cadence: Option<f64>) -> R<()> {
+        let mut spec = self.walker_spec()?.clone();
+        let w = spec.walker.as_mut().expect("a walker");
+        (w.speed, w.cadence) = (speed, cadence);
+        self.restyle(spec)
+    }
+
+    /// Compiles a walker spec whose style or targets changed and takes over its PG values,
+    /// gait rules, controller and network model, keeping the body's state.
+    fn restyle(&mut self, spec: Spec) -> R<()> {
         let m = compile_walker(&spec)?;
         if let Sim::Walker { state, .. } = self {
             for (i, pg) in m.net.pgs.iter().enumerate() {

@@ -340,3 +340,24 @@ fn a_scheduled_style_blends_without_jumps_or_extra_touchdowns() {
         assert!(w[1].t - w[0].t >= 0.15 - 1e-9, "a touchdown {} s after the last", w[1].t - w[0].t);
     }
 }
+
+#[test]
+fn a_live_speed_target_is_reached_and_a_bad_one_changes_nothing() {
+    let text = "duration = 12.0\ndt = 0.001\n[walker]\n";
+    let mut sim = cpgwalk::Sim::from_toml(text).unwrap();
+    let hx = sim.columns().iter().position(|c| c == "hip_x").unwrap();
+    let rows = live_rows(&mut sim, 12000, |s, i| {
+        if i == 3000 {
+            s.set_target(Some(0.9), None).unwrap();
+        }
+    });
+    let v = (rows[11999][hx] - rows[7000][hx]) / 4.999;
+    assert!((v / 0.9 - 1.0).abs() < 0.05, "speed {v}");
+    let mut untouched = cpgwalk::Sim::from_toml(text).unwrap();
+    let mut tried = untouched.clone();
+    let e = tried.set_target(Some(9.0), None).unwrap_err();
+    assert_eq!(e.key(), Some("walker.speed"));
+    let e = tried.set_target(None, Some(400.0)).unwrap_err();
+    assert_eq!(e.key(), Some("walker.cadence"));
+    assert_eq!(live_rows(&mut tried, 3000, |_, _| {}), live_rows(&mut untouched, 3000, |_, _| {}));
+}
