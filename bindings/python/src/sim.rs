@@ -251,6 +251,13 @@ impl Walker {
         slf.as_super().sim.set_style(spec).map_err(|e| Simulation::err(py, e))
     }
 
+    /// Sets flat-ground targets from the next step on, at once: `speed` in m/s and/or
+    /// `cadence` in steps/min (`None` clears one); see docs/styles.md.
+    #[pyo3(signature = (speed=None, cadence=None))]
+    fn set_target(mut slf: PyRefMut<'_, Self>, py: Python<'_>, speed: Option<f64>, cadence: Option<f64>) -> PyResult<()> {
+        slf.as_super().sim.set_target(speed, cadence).map_err(|e| Simulation::err(py, e))
+    }
+
     /// Switches between `"manual"` and `"auto"` control from the next step on.
     fn set_control(mut slf: PyRefMut<'_, Self>, py: Python<'_>, control: &str) -> PyResult<()> {
         slf.as_super().sim.set_control(control).map_err(|e| Simulation::err(py, e))

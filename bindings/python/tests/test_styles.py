@@ -39,3 +39,18 @@ def test_set_style_acts_live_and_rejects_bad_styles() -> None:
         w.set_style("lazy")
     with pytest.raises(cpgwalk.ScenarioError, match="walker.style.swagger"):
         w.set_style({"preset": "tired", "swagger": 1.0})
+
+
+def test_set_target_reaches_the_speed() -> None:
+    w = cpgwalk.Walker(cpgwalk.Scenario.walker(duration=12.0))
+    cols = list(w.columns)
+    rows = []
+    for i in range(12000):
+        if i == 3000:
+            w.set_target(speed=0.9)
+        w.step()
+        rows.append(w.row())
+    v = hip_speed(np.array(rows), cols, 7000, 11999, w.scenario.dt)
+    assert abs(v / 0.9 - 1.0) < 0.05
+    with pytest.raises(cpgwalk.ScenarioError, match="walker.speed"):
+        w.set_target(speed=9.0)
