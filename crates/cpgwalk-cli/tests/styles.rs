@@ -46,6 +46,8 @@ fn bad_styles_are_rejected_naming_the_key_and_the_choices() {
     rejects("schedule-knob", &format!("{WALK}[[schedule]]\nat = 1.0\nstyle = {{ preset = \"tired\", wobble = 1.0 }}\n"), &["schedule[0].style.wobble", "stride"]);
     rejects("schedule-auto", &format!("{WALK}control = \"auto\"\n[[schedule]]\nat = 1.0\nstyle = \"tired\"\n"), &["schedule[0].style", "manual control"]);
     rejects("schedule-both", &format!("{WALK}[[schedule]]\nat = 1.0\nstyle = \"tired\"\nset = {{ c = 1.2 }}\n"), &["schedule[0].set", "either"]);
+    rejects("schedule-speed", &format!("{WALK}[[schedule]]\nat = 1.0\nspeed = 7.0\n"), &["schedule[0].speed", "7", "0.468–2.923 m/s"]);
+    rejects("schedule-speed-with-c", &format!("{WALK}c = 1.2\n[[schedule]]\nat = 1.0\nspeed = 1.0\n"), &["walker.c", "schedule[0].speed"]);
     rejects("schedule-empty", &format!("{WALK}[[schedule]]\nat = 1.0\n"), &["schedule[0].set", "at least one"]);
     rejects("knob-text", &format!("{WALK}[walker.style]\ntempo = \"fast\"\n"), &["walker.style.tempo", "fast", "number"]);
 }

@@ -160,6 +160,12 @@ pub struct ScheduleSpec {
     /// Walker only: a walking style to change to instead of `set` (`docs/styles.md`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub style: Option<crate::style_spec::StyleSpec>,
+    /// Walker only: a flat-ground speed target to change to, m/s (`docs/styles.md`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed: Option<f64>,
+    /// Walker only: a cadence target to change to, steps/min.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cadence: Option<f64>,
 }
 
 impl Target {

@@ -87,22 +87,27 @@ fn check_reference_pgs(w: &WalkerSpec, target: &str) -> R<()> {
         set.extend(each.iter().filter_map(|(k, v)| v.map(|v| (format!("walker.pg.{name}.{k}"), v))));
     }
     match set.first() {
-        Some((key, v)) => Err(ScenarioError::invalid(key.clone(), v, format!("`walker.{target}` sets the PGs itself (its map is fitted with the reference PGs): remove this key or the target"))),
+        Some((key, v)) => Err(ScenarioError::invalid(key.clone(), v, format!("`{target}` sets the PGs itself (its map is fitted with the reference PGs): remove this key or the target"))),
         None => Ok(()),
     }
 }
 
 /// The style with the scenario's speed and cadence targets resolved into stride and tempo.
 fn with_targets(w: &WalkerSpec, style: Style) -> R<Style> {
-    if w.speed.is_none() && w.cadence.is_none() {
+    targets_at("walker", w, style, w.speed, w.cadence)
+}
+
+/// The style with `speed` and `cadence` (given under `prefix`) resolved into stride and tempo.
+fn targets_at(prefix: &str, w: &WalkerSpec, style: Style, speed: Option<f64>, cadence: Option<f64>) -> R<Style> {
+    if speed.is_none() && cadence.is_none() {
         return Ok(style);
     }
-    let target = if w.speed.is_some() { "speed" } else { "cadence" };
-    check_reference_pgs(w, target)?;
-    resolve(&style, w.speed, w.cadence).map_err(|u| {
-        let (value, unit) = if u.key == "speed" { (w.speed, "m/s") } else { (w.cadence, "steps/min") };
+    let target = if speed.is_some() { "speed" } else { "cadence" };
+    check_reference_pgs(w, &format!("{prefix}.{target}"))?;
+    resolve(&style, speed, cadence).map_err(|u| {
+        let (value, unit) = if u.key == "speed" { (speed, "m/s") } else { (cadence, "steps/min") };
         let note = if u.key == "cadence" { format!(" (tempo {}–{} × {CADENCE_REF})", KNOBS[1].1 .0, KNOBS[1].1 .1) } else { String::new() };
-        ScenarioError::invalid(format!("walker.{}", u.key), value.unwrap_or(f64::NAN), format!("out of the reachable range {:.3}–{:.3} {unit} on flat ground{note}", u.range.0, u.range.1))
+        ScenarioError::invalid(format!("{prefix}.{}", u.key), value.unwrap_or(f64::NAN), format!("out of the reachable range {:.3}–{:.3} {unit} on flat ground{note}", u.range.0, u.range.1))
     })
 }
 
@@ -164,16 +169,17 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
 /// own keys before they are styled.
 pub fn styled(spec: &Spec, check: impl Fn(&Spec) -> R<()>) -> R<Option<Spec>> {
     let Some(w) = &spec.walker else { return Ok(None) };
-    let scheduled = spec.schedule.iter().any(|s| s.style.is_some());
+    let scheduled = spec.schedule.iter().any(|s| s.style.is_some() || s.speed.is_some() || s.cadence.is_some());
     if w.style.is_none() && w.speed.is_none() && w.cadence.is_none() && !scheduled {
         return Ok(None);
     }
-    let style = with_targets(w, style_of(w)?.unwrap_or_default())?;
+    let own = style_of(w)?.unwrap_or_default();
+    let style = with_targets(w, own)?;
     let mut plain = w.clone();
     (plain.style, plain.speed, plain.cadence) = (None, None, None);
     let base = levers(&plain);
     let mut out = Spec { walker: Some(plain.clone()), ..spec.clone() };
-    expand_schedule(&mut out, &base, plain.control.as_deref() == Some("auto"))?;
+    expand_schedule(&mut out, &base, w, own)?;
     check(&out)?;
     if style != Style::default() || w.speed.is_some() || w.cadence.is_some() {
         write(&mut plain, &map(&style, &base), &style);
@@ -186,24 +192,36 @@ pub fn styled(spec: &Spec, check: impl Fn(&Spec) -> R<()>) -> R<Option<Spec>> {
 /// entry's ramp) the PG values the style maps the scenario's own values to. The first takes
 /// the entry's place, so later entries keep their index in messages. The gait rules stay
 /// those of the start (see `docs/styles.md`).
-fn expand_schedule(spec: &mut Spec, base: &Levers, auto: bool) -> R<()> {
+fn expand_schedule(spec: &mut Spec, base: &Levers, w: &WalkerSpec, own: Style) -> R<()> {
+    let auto = w.control.as_deref() == Some("auto");
     let n = spec.schedule.len();
     for j in 0..n {
-        let Some(st) = spec.schedule[j].style.take() else { continue };
-        let key = format!("schedule[{j}].style");
+        let e = &mut spec.schedule[j];
+        let (speed, cadence) = (e.speed.take(), e.cadence.take());
+        let st = e.style.take();
+        if st.is_none() && speed.is_none() && cadence.is_none() {
+            continue;
+        }
+        let what = if st.is_some() { "style" } else if speed.is_some() { "speed" } else { "cadence" };
+        let key = format!("schedule[{j}].{what}");
         if auto {
-            return Err(ScenarioError::invalid(key, "…", "walker.control = \"auto\" sets c and b itself: a scheduled style needs manual control"));
+            return Err(ScenarioError::invalid(key, "…", "walker.control = \"auto\" sets c and b itself: a scheduled style or target needs manual control"));
         }
         if !spec.schedule[j].set.is_empty() {
-            return Err(ScenarioError::invalid(format!("schedule[{j}].set"), "{…}", "give either `style` or `set` in one entry"));
+            return Err(ScenarioError::invalid(format!("schedule[{j}].set"), "{…}", "give either `style`/`speed`/`cadence` or `set` in one entry"));
         }
         if spec.schedule[j].target != crate::spec::Target::all() {
             return Err(ScenarioError::invalid(format!("schedule[{j}].target"), "…", "a style applies to all four PGs: leave `target` out"));
         }
-        let l = map(&style_from(&key, &st)?, base);
+        // The entry's style, or the walker's own, with the entry's targets.
+        let style = match &st {
+            Some(st) => style_from(&format!("schedule[{j}].style"), st)?,
+            None => own,
+        };
+        let l = map(&targets_at(&format!("schedule[{j}]"), w, style, speed, cadence)?, base);
         let entry = |pg: usize| {
             let set = [("c", l.c[pg]), ("b", l.b[pg]), ("T1", l.T1[pg]), ("T2", l.T2[pg]), ("M", l.M[pg])].into_iter().map(|(k, v)| (k.to_string(), v)).collect();
-            ScheduleSpec { target: crate::spec::Target::One(PG_NAMES[pg].to_string()), set, style: None, ..spec.schedule[j].clone() }
+            ScheduleSpec { target: crate::spec::Target::One(PG_NAMES[pg].to_string()), set, ..spec.schedule[j].clone() }
         };
         let rest: Vec<ScheduleSpec> = (1..4).map(entry).collect();
         spec.schedule[j] = entry(0);

@@ -361,3 +361,23 @@ fn a_live_speed_target_is_reached_and_a_bad_one_changes_nothing() {
     assert_eq!(e.key(), Some("walker.cadence"));
     assert_eq!(live_rows(&mut tried, 3000, |_, _| {}), live_rows(&mut untouched, 3000, |_, _| {}));
 }
+
+/// A scheduled speed target (with the gait rules of the start, so tempo is the PGs' part
+/// only): held within 5 % once the ramp is over; so is a scheduled cadence.
+#[test]
+fn scheduled_targets_are_reached() {
+    for (v, f) in [(0.9, None), (1.6, None), (1.2, Some(110.0))] {
+        let cad = f.map_or(String::new(), |f| format!("cadence = {f}\n"));
+        let r = run(&format!("\n[[schedule]]\nat = 3.0\nspeed = {v}\n{cad}ramp = 1.0"));
+        assert_clean(&r, "scheduled speed");
+        let (t, hx) = (r.column("t").unwrap(), r.column("hip_x").unwrap());
+        let at = |s: f64| t.iter().position(|&x| x >= s).unwrap();
+        let speed = (hx[at(11.9)] - hx[at(6.0)]) / (t[at(11.9)] - t[at(6.0)]);
+        assert!((speed / v - 1.0).abs() < 0.05, "target {v}: {speed}");
+        if let Some(f) = f {
+            let steps: Vec<_> = r.steps.iter().filter(|s| s.t >= 6.0).collect();
+            let cadence = 60.0 * (steps.len() - 1) as f64 / (steps[steps.len() - 1].t - steps[0].t);
+            assert!((cadence / f - 1.0).abs() < 0.05, "cadence {f}: {cadence}");
+        }
+    }
+}
