@@ -79,6 +79,7 @@ fn gait(w: &WalkerSpec, dt: f64) -> R<GaitParams> {
     let gait = GaitParams {
         k_f: opt("walker.gait.k_f", g.k_f, d.k_f, (0.0, 2.0), "s")?,
         a_f: opt("walker.gait.a_f", g.a_f, d.a_f, (-5.0, 5.0), "rad/s")?,
+        knee_min: deg("walker.gait.knee_min_deg", g.knee_min_deg, d.knee_min, (0.0, 90.0))?,
         hip_offset: opt("walker.gait.hip_offset", g.hip_offset, d.hip_offset, (0.0, 1.0), "")?,
         offset_window: opt("walker.gait.offset_window", g.offset_window, d.offset_window, (0.1, 10.0), "s")?,
         min_swing: opt("walker.gait.min_swing", g.min_swing, d.min_swing, (0.0, 2.0), "s")?,
@@ -247,6 +248,9 @@ fn terrain(spec: &Spec) -> R<Terrain> {
 /// 4-PG network it stands for (compiled like any network, errors under the walker's keys),
 /// then the body, gait, terrain and the automatic controller's constraints.
 pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
+    if let Some(styled) = crate::style_spec::styled(spec, |s| compile_walker(s).map(|_| ()))? {
+        return compile_walker(&styled);
+    }
     let w = walker_table(spec)?;
     let control = control(w)?;
     let first_stance = match w.first_stance.as_deref().unwrap_or("r") {
