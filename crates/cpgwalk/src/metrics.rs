@@ -120,8 +120,9 @@ pub struct PgMetrics {
     pub phase_deg: Option<f64>,
     /// Matsuoka's estimate of the free (no feedback) frequency at the final parameters, Hz.
     pub predicted_frequency_hz: Option<f64>,
-    /// Whether Matsuoka's oscillation condition holds (for the PG without feedback).
-    pub matsuoka_condition: bool,
+    /// Whether Matsuoka's oscillation condition holds (for the PG without feedback); `null`
+    /// for a PG of another kind, where it means nothing.
+    pub matsuoka_condition: Option<bool>,
 }
 
 /// Phase relation of one coupled pair.
@@ -217,7 +218,7 @@ pub fn compute(model: &Model, run: &Run) -> Metrics {
                 amplitude: st[i].amp,
                 phase_deg: phase(0, i),
                 predicted_frequency_hz: pg.kind.predicted_frequency_hz(&p),
-                matsuoka_condition: analysis::oscillation_condition(&p.pg),
+                matsuoka_condition: matches!(pg.kind, crate::oscillator::Kind::Matsuoka).then(|| analysis::oscillation_condition(&p.pg)),
             }
         })
         .collect();

@@ -125,3 +125,13 @@ fn kinds_mix_in_one_network() {
     assert!(fh > fh0.min(fm0) && fh < fh0.max(fm0), "locked at {fh} Hz, outside {fh0}..{fm0} Hz");
     assert!(p > 90.0 && p < 270.0, "phase {p}°, expected the anti-phase side");
 }
+
+/// Matsuoka's condition means nothing for a Hopf PG: metrics.json says `null` there.
+#[test]
+fn a_hopf_pg_has_no_matsuoka_condition_in_its_metrics() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/networks/hopf_pair.toml")).unwrap();
+    let (_, model) = cpgwalk::compile_toml(&text).unwrap();
+    let run = cpgwalk::run(&model, |_, _| {}).unwrap();
+    let m = cpgwalk::metrics::compute(&model, &run);
+    assert!(m.oscillators.iter().all(|o| o.matsuoka_condition.is_none()), "{:?}", m.oscillators);
+}

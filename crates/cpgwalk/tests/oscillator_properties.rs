@@ -101,8 +101,8 @@ fn matsuoka_condition_without_feedback() {
     // 1 + T1/T2 = 1.083 < W < 1 + B = 3.5 at the reference values.
     for (w, expect) in [(1.0, false), (1.2, true), (3.3, true), (3.6, false)] {
         let m = lone(Pg::new("pg").feedback(false).set("W", w));
-        eprintln!("feedback off, W = {w}: oscillating {}, frequency {:?} Hz, amplitude {:.5} rad, condition {}", m.oscillating, m.frequency_hz, m.amplitude, m.matsuoka_condition);
-        assert_eq!(m.matsuoka_condition, expect, "W = {w}: analytic condition");
+        eprintln!("feedback off, W = {w}: oscillating {}, frequency {:?} Hz, amplitude {:.5} rad, condition {:?}", m.oscillating, m.frequency_hz, m.amplitude, m.matsuoka_condition);
+        assert_eq!(m.matsuoka_condition, Some(expect), "W = {w}: analytic condition");
         assert_eq!(m.oscillating, expect, "W = {w}: oscillating should be {expect}: {m:?}");
     }
 }
@@ -111,8 +111,8 @@ fn matsuoka_condition_without_feedback() {
 fn feedback_sustains_oscillation_outside_matsuoka_condition() {
     for w in [1.0, 4.0] {
         let m = lone(Pg::new("pg").set("W", w));
-        eprintln!("feedback on, W = {w}: oscillating {}, frequency {:?} Hz, amplitude {:.5} rad, condition {}", m.oscillating, m.frequency_hz, m.amplitude, m.matsuoka_condition);
-        assert!(!m.matsuoka_condition);
+        eprintln!("feedback on, W = {w}: oscillating {}, frequency {:?} Hz, amplitude {:.5} rad, condition {:?}", m.oscillating, m.frequency_hz, m.amplitude, m.matsuoka_condition);
+        assert_eq!(m.matsuoka_condition, Some(false));
         assert!(m.oscillating, "W = {w} with feedback should still oscillate: {m:?}");
     }
 }
