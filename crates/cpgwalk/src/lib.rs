@@ -63,6 +63,7 @@ mod stairs;
 mod stance;
 pub mod style;
 pub mod style_spec;
+pub mod style_toml;
 pub mod style_target;
 mod swing;
 pub mod terrain;

@@ -169,7 +169,7 @@ pub struct ScheduleSpec {
     pub ramp: Option<f64>,
     /// Walker only: a walking style to change to instead of `set` (`docs/styles.md`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub style: Option<crate::style_spec::StyleSpec>,
+    pub style: Option<crate::style_toml::StyleSpec>,
     /// Walker only: a flat-ground speed target to change to, m/s (`docs/styles.md`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed: Option<f64>,

@@ -2,11 +2,9 @@
 //! into a [`Style`], then written into the walker's own keys (per-PG values and gait rules)
 //! before the walker is compiled. A scenario without them is left untouched.
 
-use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
 
 use crate::auto::AutoParams;
-use crate::compile::in_range;
+use crate::limits::in_range;
 use crate::error::ScenarioError;
 use crate::gait::GaitParams;
 use crate::params::{JointParams, PgParams};
@@ -18,25 +16,7 @@ use crate::walker_spec::{AutoSpec, GaitSpec, WalkerSpec};
 
 type R<T> = Result<T, ScenarioError>;
 
-/// `style = "tired"` or a `[walker.style]` table (`preset = "tired"` and knob overrides).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum StyleSpec {
-    /// A preset name.
-    Preset(String),
-    /// `preset` and knobs.
-    Table(BTreeMap<String, StyleValue>),
-}
-
-/// A value in a `[walker.style]` table.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum StyleValue {
-    /// A number (a knob).
-    Number(f64),
-    /// A name (`preset`).
-    Name(String),
-}
+pub use crate::style_toml::{StyleSpec, StyleValue};
 
 fn knob_names() -> String {
     KNOBS.iter().map(|k| k.0).collect::<Vec<_>>().join(", ")

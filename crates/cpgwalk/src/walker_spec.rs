@@ -43,7 +43,7 @@ pub struct WalkerSpec {
     /// Parameters of `control = "auto"`.
     pub auto: Option<AutoSpec>,
     /// Walking style: a preset name or a `[walker.style]` table (see `docs/styles.md`).
-    pub style: Option<crate::style_spec::StyleSpec>,
+    pub style: Option<crate::style_toml::StyleSpec>,
     /// Target walking speed on flat ground, m/s (sets stride and tempo; `docs/styles.md`).
     pub speed: Option<f64>,
     /// Target cadence, steps/min (sets the tempo).
