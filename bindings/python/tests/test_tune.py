@@ -53,5 +53,13 @@ def test_tune_stops_when_progress_raises():
         if gen["generation"] == 2:
             raise KeyError("enough")
 
+    seen = []
+
+    def stop_and_count(gen):
+        seen.append(gen["generation"])
+        stop(gen)
+
+    # max:speed_mps is never met, so the search would run its whole budget (25 generations).
     with pytest.raises(KeyError):
-        cpgwalk.tune(SLOPE, vary={"walker.c": (0.8, 2.5)}, goals=["clean"], budget=100, progress=stop)
+        cpgwalk.tune(SLOPE, vary={"walker.c": (0.8, 2.5)}, goals=["max:speed_mps"], budget=100, progress=stop_and_count)
+    assert seen == [1, 2]
