@@ -1,4 +1,5 @@
-//! The animation outputs of `cpgwalk run` for walker scenarios: `--bvh`, `--glb`, `--gif`.
+//! The animation outputs of `cpgwalk run` for walker scenarios: `--bvh`, `--glb`,
+//! `--contacts` (with `--loop`, `--in-place`, `--fps`, `--scale`) and `--gif`.
 //!
 //! They are resampled from the simulation itself, not from the sampled trajectory: the rows
 //! of the two steps around each frame time, linearly interpolated.
@@ -6,7 +7,7 @@
 use crate::Failure;
 use cpgwalk::walker::WalkerModel;
 use cpgwalk::walker_run::rows_around_frames;
-use cpgwalk_export::anim::{animation, Format};
+use cpgwalk_export::anim::{walk, AnimError, ClipOptions, Format};
 use cpgwalk_export::clip::{Clip, FPS_CHOICES};
 use cpgwalk_export::skeleton::SkeletonOptions;
 use std::path::PathBuf;
@@ -20,6 +21,10 @@ pub struct AnimOptions {
     pub glb: Option<PathBuf>,
     /// Where to write the animated GIF.
     pub gif: Option<PathBuf>,
+    /// Where to write the foot contacts (JSON) of the BVH/glTF clip.
+    pub contacts: Option<PathBuf>,
+    /// BVH/glTF/contacts: one steady gait cycle that loops, instead of the whole run.
+    pub looped: bool,
     /// Frames per second of the BVH and glTF animation (24, 30, 60 or 120).
     pub fps: u32,
     /// Remove the root's forward travel.
@@ -31,13 +36,16 @@ pub struct AnimOptions {
 impl AnimOptions {
     /// Whether any animation output was asked for.
     pub fn any(&self) -> bool {
-        self.bvh.is_some() || self.glb.is_some() || self.gif.is_some()
+        self.bvh.is_some() || self.glb.is_some() || self.gif.is_some() || self.contacts.is_some()
     }
 
     /// Checks the values (before anything runs): bad input is exit code 2.
     pub fn validate(&self) -> Result<(), Failure> {
         if !FPS_CHOICES.contains(&self.fps) {
             return Err(Failure::input(format!("--fps = {}: must be 24, 30, 60 or 120", self.fps)));
+        }
+        if self.looped && self.bvh.is_none() && self.glb.is_none() && self.contacts.is_none() {
+            return Err(Failure::input("--loop: applies to --bvh, --glb and --contacts; none was given"));
         }
         if !(self.scale.is_finite() && self.scale >= 0.001 && self.scale <= 1000.0) {
             return Err(Failure::input(format!("--scale = {}: must be from 0.001 to 1000 (1 = metres, 100 = centimetres)", self.scale)));
@@ -48,7 +56,7 @@ impl AnimOptions {
     /// The option names given, for the error about a network scenario.
     pub fn names(&self) -> String {
         let mut v = Vec::new();
-        for (flag, set) in [("--bvh", self.bvh.is_some()), ("--glb", self.glb.is_some()), ("--gif", self.gif.is_some())] {
+        for (flag, set) in [("--bvh", self.bvh.is_some()), ("--glb", self.glb.is_some()), ("--gif", self.gif.is_some()), ("--contacts", self.contacts.is_some())] {
             if set {
                 v.push(flag);
             }
@@ -57,15 +65,40 @@ impl AnimOptions {
     }
 }
 
-/// The requested animation files of walker `m` (already run once without a fault).
-pub fn files(m: &WalkerModel, opt: &AnimOptions) -> Result<Vec<(PathBuf, Vec<u8>)>, Failure> {
+/// The requested animation files of walker `m` (already run once without a fault), and for
+/// a loop a line about its cycle. A walk without a closing cycle is bad input (exit code 2).
+pub fn files(m: &WalkerModel, opt: &AnimOptions) -> Result<(Vec<(PathBuf, Vec<u8>)>, Option<String>), Failure> {
     let internal = |e: &dyn std::fmt::Display| Failure::internal(e.to_string());
     let mut files = Vec::new();
+    let mut note = None;
     let options = SkeletonOptions { scale: opt.scale, in_place: opt.in_place };
-    for (path, format) in [(&opt.bvh, Format::Bvh), (&opt.glb, Format::Glb)] {
-        if let Some(p) = path {
-            files.push((p.clone(), animation(m, format, opt.fps, options).map_err(|e| internal(&e))?));
+    if opt.bvh.is_some() || opt.glb.is_some() || opt.contacts.is_some() {
+        let w = walk(m, ClipOptions { fps: opt.fps, looped: opt.looped }).map_err(|e| match e {
+            AnimError::Cycle(_) => Failure::input(e.to_string()),
+            _ => internal(&e),
+        })?;
+        for (path, format) in [(&opt.bvh, Format::Bvh), (&opt.glb, Format::Glb)] {
+            if let Some(p) = path {
+                files.push((p.clone(), w.file(m, format, options)));
+            }
         }
+        if let Some(p) = &opt.contacts {
+            files.push((p.clone(), cpgwalk_export::json::pretty(&w.contacts_json()).into_bytes()));
+        }
+        note = w.cycle.map(|c| {
+            format!(
+                "  loop: {:.3} s to {:.3} s ({:.3} s, {} frames at {:.3} fps), root displacement {:.4} m forward, {:.4} m up; first and last frame {:.3}° and {:.2} mm apart\n",
+                c.start,
+                c.end,
+                c.end - c.start,
+                w.clip.frames.len(),
+                1.0 / w.clip.frame_time,
+                c.root_displacement[0],
+                c.root_displacement[1],
+                c.closure.angle_deg,
+                c.closure.position_m * 1000.0
+            )
+        });
     }
     if let Some(p) = &opt.gif {
         let delay = cpgwalk_export::gif::delay_cs(opt.fps);
@@ -74,5 +107,5 @@ pub fn files(m: &WalkerModel, opt: &AnimOptions) -> Result<Vec<(PathBuf, Vec<u8>
         let bytes = cpgwalk_export::gif::gif(m, &clip, delay, &Default::default()).map_err(|e| internal(&e))?;
         files.push((p.clone(), bytes));
     }
-    Ok(files)
+    Ok((files, note))
 }

@@ -72,9 +72,17 @@ enum Command {
         /// Frame rate of the BVH/glTF animation (24, 30, 60 or 120), resampled from the run.
         #[arg(long, default_value_t = 30, value_name = "N")]
         fps: u32,
-        /// BVH/glTF: remove the root's forward travel (the character walks on the spot).
+        /// BVH/glTF: remove the forward travel from the Root bone (the character walks on the spot).
         #[arg(long)]
         in_place: bool,
+        /// BVH/glTF/contacts: one steady gait cycle whose first and last frames are the same
+        /// pose (a loop for game engines), instead of the whole run.
+        #[arg(long = "loop")]
+        looped: bool,
+        /// Walker scenarios: write the BVH/glTF clip's foot contact intervals and gait phase
+        /// per frame as JSON.
+        #[arg(long, value_name = "FILE")]
+        contacts: Option<PathBuf>,
         /// BVH/glTF: length unit factor (1 = metres, 100 = centimetres).
         #[arg(long, default_value_t = 1.0, value_name = "S")]
         scale: f64,
@@ -131,8 +139,8 @@ fn main() -> ExitCode {
         }
     };
     let result = match cli.command {
-        Command::Run { scenario, out, quiet, strobe_interval, arms, png, bvh, glb, gif, fps, in_place, scale } => {
-            let anim = anim::AnimOptions { bvh, glb, gif, fps, in_place, scale };
+        Command::Run { scenario, out, quiet, strobe_interval, arms, png, bvh, glb, gif, fps, in_place, looped, contacts, scale } => {
+            let anim = anim::AnimOptions { bvh, glb, gif, contacts, looped, fps, in_place, scale };
             run::run(&scenario, &out, &run::Options { quiet, strobe: cpgwalk_export::strobe::StrobeOptions { interval: strobe_interval, arms, ..Default::default() }, png, anim })
         }
         Command::Check { scenario } => check::check(&scenario),

@@ -84,8 +84,9 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
                 files.push((out.join("strobe.png"), cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?));
             }
             files.push((out.join("strobe.svg"), svg.into_bytes()));
-            files.extend(crate::anim::files(model, &opt.anim)?);
-            (files, walker_summary(&run.metrics))
+            let (anim, note) = crate::anim::files(model, &opt.anim)?;
+            files.extend(anim);
+            (files, walker_summary(&run.metrics) + &note.unwrap_or_default())
         }
     };
     drop(progress);

@@ -1,14 +1,22 @@
 //! A walker's animation file (BVH or binary glTF) at a frame rate: the one pipeline behind
-//! `cpgwalk run --bvh/--glb` and the viewer's downloads, so both write the same bytes.
+//! `cpgwalk run --bvh/--glb/--contacts` and the viewer's downloads, so both write the same
+//! bytes.
 //!
 //! The frames are resampled from the simulation itself (the rows of the two steps around each
-//! frame time, see [`cpgwalk::walker_run::rows_around_frames`]), not from the sampled
-//! trajectory.
+//! frame time, see [`cpgwalk::walker_run::rows_around_times`]), not from the sampled
+//! trajectory. A looping clip ([`ClipOptions::looped`]) is one steady gait cycle
+//! ([`crate::cycle`]): its frame time is the cycle's period divided by a whole number of
+//! frames (the nearest to the frame rate), so that its last frame falls on the cycle's end,
+//! and its `Root` starts at Z = 0.
 
-use crate::clip::{Clip, ClipError};
+use crate::clip::{Clip, ClipError, FPS_CHOICES};
+use crate::contacts::{self, Contacts};
+use crate::cycle::{Cycle, CycleError};
 use crate::skeleton::{Skeleton, SkeletonOptions};
 use cpgwalk::walker::WalkerModel;
+use cpgwalk::walker_run::{rows_around_frames, rows_around_times, run_walker};
 use cpgwalk::RunError;
+use serde_json::{json, Value};
 use thiserror::Error;
 
 /// Animation file formats.
@@ -29,31 +37,146 @@ pub enum AnimError {
     /// The frame rate or the rows were unusable.
     #[error(transparent)]
     Clip(#[from] ClipError),
+    /// A loop was asked for and the walk has none.
+    #[error(transparent)]
+    Cycle(#[from] CycleError),
 }
 
-/// The animation of walker `m` in `format` at `fps` (24, 30, 60 or 120), on the skeleton
-/// `options` describe.
-pub fn animation(
-    m: &WalkerModel,
-    format: Format,
-    fps: u32,
-    options: SkeletonOptions,
-) -> Result<Vec<u8>, AnimError> {
-    if !crate::clip::FPS_CHOICES.contains(&fps) {
-        return Err(ClipError::Fps(fps).into());
+/// Which part of the walk becomes the clip, and how often it is sampled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ClipOptions {
+    /// Frames per second: 24, 30, 60 or 120. Default 30.
+    pub fps: u32,
+    /// One steady gait cycle whose first and last frames are the same pose (`--loop`) instead
+    /// of the whole run. Default false.
+    pub looped: bool,
+}
+
+impl Default for ClipOptions {
+    fn default() -> Self {
+        ClipOptions { fps: 30, looped: false }
     }
-    let (columns, data) = cpgwalk::walker_run::rows_around_frames(m, 1.0 / fps as f64)?;
-    let clip = Clip::at_fps(&columns, &data, fps)?;
-    let sk = Skeleton::new(&m.body, options);
-    Ok(match format {
-        Format::Bvh => crate::bvh::bvh(&sk, &clip).into_bytes(),
-        Format::Glb => {
-            let name = if m.net.name.is_empty() {
-                "cpgwalk walk"
-            } else {
-                &m.net.name
-            };
-            crate::gltf::glb(&sk, &clip, name)
+}
+
+/// The clip of a walk with its foot contacts, ready to be written in any format.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Walk {
+    /// The frames.
+    pub clip: Clip,
+    /// The feet's contact intervals and the gait phase of each frame.
+    pub contacts: Contacts,
+    /// For a looping clip, the gait cycle it is.
+    pub cycle: Option<Cycle>,
+}
+
+/// The clip of walker `m` that `options` ask for.
+pub fn walk(m: &WalkerModel, options: ClipOptions) -> Result<Walk, AnimError> {
+    if !FPS_CHOICES.contains(&options.fps) {
+        return Err(ClipError::Fps(options.fps).into());
+    }
+    let ground = |x: f64| 0.5 * (m.terrain.course(0).height(x) + m.terrain.course(1).height(x));
+    // The touchdowns, and the rows at the start and at each of them.
+    let steps = run_walker(m, |_, _| {})?.steps;
+    let times: Vec<f64> = std::iter::once(0.0).chain(steps.iter().map(|s| s.t)).collect();
+    let (columns, rows) = rows_around_times(m, &times)?;
+    let frame_at = |t: f64| -> Result<crate::clip::Frame, ClipError> {
+        let mut c = Clip::span(&columns, &rows, Some((t, 1)), 1.0)?;
+        c.set_ground(ground);
+        Ok(c.frames[0])
+    };
+    let changes = contact_changes(&columns, &rows, &times)?;
+    let left: Vec<f64> = steps.iter().filter(|s| s.foot == 0).map(|s| s.t).collect();
+    let (clip, cycle) = if options.looped {
+        let frames = left.iter().map(|&t| frame_at(t)).collect::<Result<Vec<_>, _>>()?;
+        let cycle = crate::cycle::choose(&m.body, &frames, m.net.steady_from)?;
+        (cycle_clip(m, &cycle, options.fps, ground)?, Some(cycle))
+    } else {
+        let (columns, data) = rows_around_frames(m, 1.0 / options.fps as f64)?;
+        let mut clip = Clip::at_fps(&columns, &data, options.fps)?;
+        clip.set_ground(ground);
+        (clip, None)
+    };
+    let (t0, t1) = (clip.frames[0].t, clip.frames[clip.frames.len() - 1].t);
+    let phase = match cycle {
+        Some(_) => (0..clip.frames.len()).map(|i| Some(i as f64 / (clip.frames.len() - 1) as f64)).collect(),
+        None => contacts::phases(clip.frames.iter().map(|f| f.t), &left),
+    };
+    let contacts = Contacts { intervals: contacts::intervals(&changes, t0, t1), phase };
+    Ok(Walk { clip, contacts, cycle })
+}
+
+/// The frames of one gait cycle, the `Root` starting at Z = 0.
+fn cycle_clip(m: &WalkerModel, cycle: &Cycle, fps: u32, ground: impl Fn(f64) -> f64) -> Result<Clip, AnimError> {
+    let period = cycle.end - cycle.start;
+    let n = ((period * fps as f64).round() as usize).max(1);
+    let frame_time = period / n as f64;
+    let times: Vec<f64> = (0..=n).map(|i| cycle.start + i as f64 * frame_time).collect();
+    let (columns, data) = rows_around_times(m, &times)?;
+    let mut clip = Clip::span(&columns, &data, Some((cycle.start, n + 1)), frame_time)?;
+    clip.set_ground(ground);
+    let x0 = clip.frames[0].hip[0];
+    for f in &mut clip.frames {
+        f.hip[0] -= x0;
+    }
+    Ok(clip)
+}
+
+/// The contact flags at the start and at every touchdown (`times`), from the rows there.
+fn contact_changes(columns: &[String], rows: &[f64], times: &[f64]) -> Result<Vec<(f64, [bool; 2])>, ClipError> {
+    let col = |name: &'static str| columns.iter().position(|c| c == name).ok_or(ClipError::MissingColumn(name));
+    let (t, l, r) = (col("t")?, col("contact_l")?, col("contact_r")?);
+    let w = columns.len().max(1);
+    let rows: Vec<&[f64]> = rows.chunks_exact(w).collect();
+    Ok(times
+        .iter()
+        .filter_map(|&at| {
+            // The row of the step at that time (touchdowns are at step times).
+            let k = rows.partition_point(|row| row[t] <= at + 1e-9);
+            (k > 0).then(|| (rows[k - 1][t], [rows[k - 1][l] != 0.0, rows[k - 1][r] != 0.0]))
+        })
+        .collect())
+}
+
+impl Walk {
+    /// What engines read besides the motion: the contacts, and for a loop its cycle — the
+    /// glTF animation's `extras`.
+    pub fn extras(&self) -> Value {
+        let mut v = json!({ "contacts": self.contacts.intervals_json(), "start_s": self.clip.frames[0].t });
+        if let Some(c) = &self.cycle {
+            v["loop"] = json!({
+                "period_s": c.end - c.start,
+                "root_displacement_m": { "forward": c.root_displacement[0], "up": c.root_displacement[1] },
+                "closure_max_joint_deg": c.closure.angle_deg,
+                "closure_max_position_m": c.closure.position_m,
+            });
         }
-    })
+        v
+    }
+
+    /// The `--contacts` sidecar: the extras plus the frame timing and each frame's phase.
+    pub fn contacts_json(&self) -> Value {
+        let mut v = self.extras();
+        v["frame_time_s"] = json!(self.clip.frame_time);
+        v["frames"] = json!(self.clip.frames.len());
+        v["phase"] = json!(self.contacts.phase);
+        v
+    }
+
+    /// The clip as a file in `format` on the skeleton of walker `m` that `options` describe.
+    pub fn file(&self, m: &WalkerModel, format: Format, options: SkeletonOptions) -> Vec<u8> {
+        let sk = Skeleton::new(&m.body, options);
+        match format {
+            Format::Bvh => crate::bvh::bvh(&sk, &self.clip).into_bytes(),
+            Format::Glb => {
+                let name = if m.net.name.is_empty() { "cpgwalk walk" } else { &m.net.name };
+                crate::gltf::glb(&sk, &self.clip, name, &self.extras())
+            }
+        }
+    }
+}
+
+/// The animation of walker `m` (the whole run) in `format` at `fps` (24, 30, 60 or 120), on
+/// the skeleton `options` describe.
+pub fn animation(m: &WalkerModel, format: Format, fps: u32, options: SkeletonOptions) -> Result<Vec<u8>, AnimError> {
+    Ok(walk(m, ClipOptions { fps, looped: false })?.file(m, format, options))
 }

@@ -1,15 +1,16 @@
 //! Biovision Hierarchy (BVH) text of a walk: the [`Skeleton`] as `HIERARCHY`, the clip as
 //! `MOTION`.
 //!
-//! The root has six channels `Xposition Yposition Zposition Zrotation Xrotation Yrotation`,
-//! every other joint three, `Zrotation Xrotation Yrotation` (the rotation is
-//! `Rz·Rx·Ry`, Y applied first), in degrees; leaves end in an `End Site`. The root's `OFFSET`
-//! is zero, so its position channels are its world position however a reader combines the
-//! two. Numbers are plain decimals with six places (never exponents, never `-0`); the frame
-//! time has eight.
+//! The root (`Root`, at ground level) and `Hips` have six channels `Xposition Yposition
+//! Zposition Zrotation Xrotation Yrotation`, every other joint three, `Zrotation Xrotation
+//! Yrotation` (the rotation is `Rz·Rx·Ry`, Y applied first), in degrees; leaves end in an
+//! `End Site`. The `OFFSET` of both translating joints is zero, so their position channels
+//! are the root's world position and the hips' position relative to the root however a
+//! reader combines offset and channels. Numbers are plain decimals with six places (never
+//! exponents, never `-0`); the frame time has eight.
 
 use crate::clip::Clip;
-use crate::skeleton::Skeleton;
+use crate::skeleton::{joint, Skeleton};
 use std::fmt::Write;
 
 /// BVH text of `clip` on `skeleton`.
@@ -21,10 +22,15 @@ pub fn bvh(skeleton: &Skeleton, clip: &Clip) -> String {
     for f in &clip.frames {
         let pose = skeleton.pose(f);
         let mut line = String::with_capacity(skeleton.joints.len() * 33);
-        for v in pose.root {
-            push_num(&mut line, v);
-        }
-        for q in &pose.local {
+        for (i, q) in pose.local.iter().enumerate() {
+            let position = match i {
+                joint::ROOT => Some(pose.root),
+                joint::HIPS => Some(pose.hips),
+                _ => None,
+            };
+            for v in position.into_iter().flatten() {
+                push_num(&mut line, v);
+            }
             let (z, x, y) = q.to_euler_zxy();
             for a in [z, x, y] {
                 push_num(&mut line, a.to_degrees());
@@ -42,8 +48,9 @@ fn write_joint(s: &mut String, sk: &Skeleton, i: usize, depth: usize) {
     let pad = "\t".repeat(depth);
     let _ = writeln!(s, "{pad}{} {}", if j.parent.is_none() { "ROOT" } else { "JOINT" }, j.name);
     let _ = writeln!(s, "{pad}{{");
-    let _ = writeln!(s, "{pad}\tOFFSET {}", triple(j.offset));
-    if j.parent.is_none() {
+    let translating = i == joint::ROOT || i == joint::HIPS;
+    let _ = writeln!(s, "{pad}\tOFFSET {}", triple(if translating { [0.0; 3] } else { j.offset }));
+    if translating {
         let _ = writeln!(s, "{pad}\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation");
     } else {
         let _ = writeln!(s, "{pad}\tCHANNELS 3 Zrotation Xrotation Yrotation");
@@ -84,7 +91,7 @@ mod tests {
         let frames = (0..5)
             .map(|i| {
                 let t = i as f64 / 30.0;
-                Frame { t, hip: [1.3 * t, 0.88], angles: Angles { hip: [0.3 - t, -0.2 + t], knee: [0.1, 0.6 * t], shoulder: [-0.2, 0.2], elbow: [0.3, 0.3] } }
+                Frame { t, hip: [1.3 * t, 0.88], ground: 0.08, angles: Angles { hip: [0.3 - t, -0.2 + t], knee: [0.1, 0.6 * t], shoulder: [-0.2, 0.2], elbow: [0.3, 0.3] } }
             })
             .collect();
         Clip { frame_time: 1.0 / 30.0, frames }
@@ -95,9 +102,9 @@ mod tests {
         let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions::default());
         let text = bvh(&sk, &clip());
         assert!(text.starts_with(
-            "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0.000000 0.000000 0.000000\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+            "HIERARCHY\nROOT Root\n{\n\tOFFSET 0.000000 0.000000 0.000000\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n\tJOINT Hips\n\t{\n\t\tOFFSET 0.000000 0.000000 0.000000\n\t\tCHANNELS 6 Xposition"
         ));
-        assert_eq!(text.matches("JOINT ").count(), 15);
+        assert_eq!(text.matches("JOINT ").count(), 16);
         assert_eq!(text.matches("End Site").count(), 5);
         assert_eq!(text.matches('{').count(), text.matches('}').count());
         assert!(text.contains("MOTION\nFrames: 5\nFrame Time: 0.03333333\n"));
@@ -105,18 +112,19 @@ mod tests {
         assert_eq!(motion.len(), 5);
         for line in &motion {
             let vals: Vec<&str> = line.split(' ').collect();
-            assert_eq!(vals.len(), 6 + 3 * 15);
+            assert_eq!(vals.len(), 6 + 6 + 3 * 15);
             for v in vals {
                 assert!(!v.contains('e') && !v.contains('E') && v != "-0.000000", "{v}");
                 assert_eq!(v.split('.').nth(1).map(str::len), Some(6), "{v}");
                 v.parse::<f64>().unwrap();
             }
         }
-        // The root's world position: the hip, x → Z.
+        // The root's world position: the hip's ground projection, x → Z; the hips above it.
         let last: Vec<f64> = motion[4].split(' ').map(|v| v.parse().unwrap()).collect();
-        assert_eq!(&last[..3], &[0.0, 0.88, 0.173333]);
-        // The left hip joint (first after the root) turns about X by minus the hip angle.
-        assert!((last[7] - (-(0.3 - 4.0 / 30.0f64).to_degrees())).abs() < 1e-6, "{}", last[7]);
+        assert_eq!(&last[..3], &[0.0, 0.08, 0.173333]);
+        assert_eq!(&last[6..9], &[0.0, 0.8, 0.0]);
+        // The left hip joint (first after the hips) turns about X by minus the hip angle.
+        assert!((last[13] - (-(0.3 - 4.0 / 30.0f64).to_degrees())).abs() < 1e-6, "{}", last[13]);
     }
 
     #[test]

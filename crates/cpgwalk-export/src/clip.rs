@@ -25,13 +25,17 @@ pub enum ClipError {
     TooShort,
 }
 
-/// One frame: time, the hip (pelvis) position and every joint angle of the 2D body.
+/// One frame: time, the hip (pelvis) position, the ground under it and every joint angle of
+/// the 2D body.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frame {
     /// Time since the start of the run, s.
     pub t: f64,
     /// Hip position in the sagittal plane (x forward, y up), m.
     pub hip: [f64; 2],
+    /// Height of the ground under the hip (where the `Root` bone stands), m; 0 until
+    /// [`Clip::set_ground`] is called.
+    pub ground: f64,
     /// Joint angles, rad (conventions of `cpgwalk::body`).
     pub angles: Angles,
 }
@@ -59,6 +63,13 @@ impl Clip {
 
     /// A walker trajectory resampled every `frame_time` seconds, up to its last row.
     pub fn every(columns: &[String], data: &[f64], frame_time: f64) -> Result<Clip, ClipError> {
+        Clip::span(columns, data, None, frame_time)
+    }
+
+    /// A walker trajectory resampled every `frame_time` seconds from `t0` for `frames` frames
+    /// (`span = Some((t0, frames))`), or from its first row to its last (`None`). Frames
+    /// outside the rows take the nearest row.
+    pub fn span(columns: &[String], data: &[f64], span: Option<(f64, usize)>, frame_time: f64) -> Result<Clip, ClipError> {
         if !(frame_time.is_finite() && frame_time > 0.0) {
             return Err(ClipError::Interval(frame_time));
         }
@@ -72,8 +83,7 @@ impl Clip {
         if t.len() < 2 || t.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
             return Err(ClipError::TooShort);
         }
-        let (t0, t1) = (t[0], t[t.len() - 1]);
-        let n = ((t1 - t0) / frame_time + 1e-9).floor() as usize + 1;
+        let (t0, n) = span.unwrap_or_else(|| (t[0], ((t[t.len() - 1] - t[0]) / frame_time + 1e-9).floor() as usize + 1));
         let frames = (0..n)
             .map(|i| {
                 let ti = t0 + i as f64 * frame_time;
@@ -81,10 +91,17 @@ impl Clip {
                 let j = t.partition_point(|&x| x <= ti).clamp(1, t.len() - 1) - 1;
                 let u = ((ti - t[j]) / (t[j + 1] - t[j])).clamp(0.0, 1.0);
                 let v = |c: usize| cols[c][j] + (cols[c][j + 1] - cols[c][j]) * u;
-                Frame { t: ti, hip: [v(1), v(2)], angles: Angles { hip: [v(3), v(4)], knee: [v(5), v(6)], shoulder: [v(7), v(8)], elbow: [v(9), v(10)] } }
+                Frame { t: ti, hip: [v(1), v(2)], ground: 0.0, angles: Angles { hip: [v(3), v(4)], knee: [v(5), v(6)], shoulder: [v(7), v(8)], elbow: [v(9), v(10)] } }
             })
             .collect();
         Ok(Clip { frame_time, frames })
+    }
+
+    /// Sets every frame's [`Frame::ground`] to `height(hip x)`.
+    pub fn set_ground(&mut self, height: impl Fn(f64) -> f64) {
+        for f in &mut self.frames {
+            f.ground = height(f.hip[0]);
+        }
     }
 
     /// Duration from the first to the last frame, s.

@@ -1,6 +1,9 @@
 //! Binary glTF 2.0 (`.glb`) of a walk: the [`Skeleton`] as a node hierarchy (rest pose in the
-//! nodes' TRS), a skinned box body bound to it, and one animation `walk` with a rotation
-//! channel per joint (unit quaternions) and the root's translation, all `LINEAR`.
+//! nodes' TRS; `Root` at the origin, the figure standing on it), a skinned box body bound to
+//! it, and one animation `walk` with a rotation channel per joint (unit quaternions) and the
+//! translations of `Root` (the root motion) and `Hips` (relative to `Root`), all `LINEAR`.
+//! The animation's `extras` carry what the caller gives (the foot contacts, see
+//! [`crate::contacts`]).
 //!
 //! The document is built with `serde_json` (sorted keys) and the binary chunk from
 //! little-endian `f32`/`u16`/`u8` data, so the same clip gives the same bytes.
@@ -8,7 +11,7 @@
 use crate::clip::Clip;
 use crate::gltf_mesh::{body_meshes, GroupMesh};
 use crate::quat::Quat;
-use crate::skeleton::Skeleton;
+use crate::skeleton::{joint, Skeleton};
 use serde_json::{json, Value};
 
 const FLOAT: u32 = 5126;
@@ -92,8 +95,9 @@ fn primitive(bin: &mut Bin, g: &GroupMesh, material: usize) -> Value {
     })
 }
 
-/// `.glb` bytes of `clip` on `skeleton`; `name` becomes the scene's and the file's title.
-pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str) -> Vec<u8> {
+/// `.glb` bytes of `clip` on `skeleton`; `name` becomes the scene's and the file's title;
+/// `extras` (unless null) becomes the animation's `extras`.
+pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str, extras: &Value) -> Vec<u8> {
     let mut bin = Bin::default();
     let n = skeleton.joints.len();
     let rest = skeleton.rest_positions();
@@ -109,9 +113,6 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str) -> Vec<u8> {
             node
         })
         .collect();
-    // The rest pose stands on the ground: the root at leg length above the origin.
-    let leg_length = -(rest[crate::skeleton::joint::LEFT_FOOT][1]);
-    nodes[0]["translation"] = json!([0.0, leg_length, 0.0]);
     for (i, node) in nodes.iter_mut().enumerate() {
         let children: Vec<usize> = (0..n).filter(|&c| skeleton.joints[c].parent == Some(i)).collect();
         if !children.is_empty() {
@@ -120,12 +121,12 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str) -> Vec<u8> {
     }
     nodes.push(json!({ "name": "Body", "mesh": 0, "skin": 0 }));
 
-    let primitives: Vec<Value> = body_meshes(skeleton, [0.0, leg_length, 0.0]).iter().enumerate().map(|(m, g)| primitive(&mut bin, g, m)).collect();
+    let primitives: Vec<Value> = body_meshes(skeleton, [0.0; 3]).iter().enumerate().map(|(m, g)| primitive(&mut bin, g, m)).collect();
     // Inverse bind matrices: rest rotations are the identity, so each is a translation by
-    // minus the joint's rest position (column-major), measured from the standing root.
+    // minus the joint's rest position (column-major).
     let ibm: Vec<f32> = rest
         .iter()
-        .flat_map(|p| [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -p[0], -(p[1] + leg_length), -p[2], 1.0].map(|v| v as f32))
+        .flat_map(|p| [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -p[0], -p[1], -p[2], 1.0].map(|v| v as f32))
         .collect();
     let ibm = bin.floats(&ibm, 16, "MAT4", None, false);
 
@@ -133,9 +134,13 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str) -> Vec<u8> {
     let times: Vec<f32> = (0..clip.frames.len()).map(|i| (i as f64 * clip.frame_time) as f32).collect();
     let input = bin.floats(&times, 1, "SCALAR", None, true);
     let poses: Vec<_> = clip.frames.iter().map(|f| skeleton.pose(f)).collect();
-    let root: Vec<f32> = poses.iter().flat_map(|p| p.root.map(|v| v as f32)).collect();
-    let mut samplers = vec![json!({ "input": input, "output": bin.floats(&root, 3, "VEC3", None, false), "interpolation": "LINEAR" })];
-    let mut channels = vec![json!({ "sampler": 0, "target": { "node": 0, "path": "translation" } })];
+    let mut samplers = Vec::new();
+    let mut channels = Vec::new();
+    for (node, at) in [(joint::ROOT, (|p: &crate::skeleton::SkeletonPose| p.root) as fn(&_) -> [f64; 3]), (joint::HIPS, |p| p.hips)] {
+        let v: Vec<f32> = poses.iter().flat_map(|p| at(p).map(|v| v as f32)).collect();
+        samplers.push(json!({ "input": input, "output": bin.floats(&v, 3, "VEC3", None, false), "interpolation": "LINEAR" }));
+        channels.push(json!({ "sampler": samplers.len() - 1, "target": { "node": node, "path": "translation" } }));
+    }
     for j in 0..n {
         let mut prev = Quat::IDENTITY;
         let mut q = Vec::with_capacity(poses.len() * 4);
@@ -156,6 +161,10 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str) -> Vec<u8> {
     while bin.bytes.len() & 3 != 0 {
         bin.bytes.push(0);
     }
+    let mut animation = json!({ "name": "walk", "channels": channels, "samplers": samplers });
+    if !extras.is_null() {
+        animation["extras"] = extras.clone();
+    }
     let doc = json!({
         "asset": { "version": "2.0", "generator": concat!("cpgwalk ", env!("CARGO_PKG_VERSION")) },
         "scene": 0,
@@ -164,7 +173,7 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str) -> Vec<u8> {
         "meshes": [{ "name": "Body", "primitives": primitives }],
         "materials": materials,
         "skins": [{ "name": "Skeleton", "joints": (0..n).collect::<Vec<_>>(), "skeleton": 0, "inverseBindMatrices": ibm }],
-        "animations": [{ "name": "walk", "channels": channels, "samplers": samplers }],
+        "animations": [animation],
         "buffers": [{ "byteLength": bin.bytes.len() }],
         "bufferViews": bin.views,
         "accessors": bin.accessors,
@@ -201,7 +210,7 @@ mod tests {
 
     fn clip() -> Clip {
         let frames = (0..4)
-            .map(|i| Frame { t: i as f64 / 24.0, hip: [0.05 * i as f64, 0.87], angles: Angles { hip: [0.3, -0.3], knee: [0.1, 0.5], ..Angles::default() } })
+            .map(|i| Frame { t: i as f64 / 24.0, hip: [0.05 * i as f64, 0.87], ground: 0.0, angles: Angles { hip: [0.3, -0.3], knee: [0.1, 0.5], ..Angles::default() } })
             .collect();
         Clip { frame_time: 1.0 / 24.0, frames }
     }
@@ -209,7 +218,7 @@ mod tests {
     #[test]
     fn container_layout() {
         let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions::default());
-        let bytes = glb(&sk, &clip(), "test");
+        let bytes = glb(&sk, &clip(), "test", &json!({ "contacts": { "left": [[0.0, 0.1]] } }));
         assert_eq!(&bytes[0..4], b"glTF");
         assert_eq!(u32::from_le_bytes(bytes[8..12].try_into().unwrap()) as usize, bytes.len());
         let jlen = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
@@ -220,9 +229,15 @@ mod tests {
         assert_eq!(&bytes[24 + jlen..28 + jlen], b"BIN\0");
         assert_eq!(doc["buffers"][0]["byteLength"].as_u64().unwrap() as usize, blen);
         assert_eq!(28 + jlen + blen, bytes.len());
-        assert_eq!(doc["nodes"].as_array().unwrap().len(), 17);
-        assert_eq!(doc["animations"][0]["channels"].as_array().unwrap().len(), 17);
-        assert_eq!(doc["nodes"][3]["name"], "LeftFoot");
-        assert_eq!(bytes, glb(&sk, &clip(), "test"), "deterministic");
+        assert_eq!(doc["nodes"].as_array().unwrap().len(), 18);
+        assert_eq!(doc["animations"][0]["channels"].as_array().unwrap().len(), 19);
+        assert_eq!(doc["nodes"][4]["name"], "LeftFoot");
+        assert_eq!(doc["nodes"][0]["name"], "Root");
+        assert_eq!(doc["animations"][0]["extras"]["contacts"]["left"][0][1], 0.1);
+        assert_eq!(bytes, glb(&sk, &clip(), "test", &json!({ "contacts": { "left": [[0.0, 0.1]] } })), "deterministic");
+        let plain = glb(&sk, &clip(), "test", &Value::Null);
+        let plen = u32::from_le_bytes(plain[12..16].try_into().unwrap()) as usize;
+        let plain: Value = serde_json::from_slice(&plain[20..20 + plen]).unwrap();
+        assert!(plain["animations"][0].get("extras").is_none());
     }
 }

@@ -8,7 +8,9 @@ pub mod anim;
 pub mod atomic;
 pub mod bvh;
 pub mod clip;
+pub mod contacts;
 pub mod csv;
+pub mod cycle;
 #[cfg(feature = "figures")]
 pub mod gif;
 pub mod gltf;

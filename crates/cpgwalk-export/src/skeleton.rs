@@ -8,7 +8,11 @@
 //! Rest pose: a standing T-pose — legs straight down, torso, neck and head straight up, arms
 //! straight out to the sides (left arm along +X), feet pointing forward (+Z) — with every
 //! joint's rest rotation the identity, so a joint's rest offset is also its direction in the
-//! world. The pelvis (`Hips`) is the root.
+//! world. The root is `Root`, at ground level: in the rest pose at the origin with `Hips`
+//! (the pelvis, the simulation's hip point) a leg length above it. In a pose, `Root` is the
+//! hip's ground projection (x of the hip, height of the ground there) facing +Z, and carries
+//! the forward travel (root motion); `Hips` moves relative to it (the bob and the lean-free
+//! height above the ground).
 
 use crate::clip::Frame;
 use crate::quat::Quat;
@@ -26,42 +30,45 @@ pub const HAND_STUB: f64 = 0.08;
 
 /// Joint indices, parents before children (the depth-first order of the BVH hierarchy).
 pub mod joint {
-    /// The pelvis, the root (the simulation's hip point).
-    pub const HIPS: usize = 0;
+    /// The ground-level root: the hip's ground projection, carrying the forward travel.
+    pub const ROOT: usize = 0;
+    /// The pelvis (the simulation's hip point).
+    pub const HIPS: usize = 1;
     /// Left hip joint.
-    pub const LEFT_UP_LEG: usize = 1;
+    pub const LEFT_UP_LEG: usize = 2;
     /// Left knee.
-    pub const LEFT_LEG: usize = 2;
+    pub const LEFT_LEG: usize = 3;
     /// Left toe (the shank's end).
-    pub const LEFT_FOOT: usize = 3;
+    pub const LEFT_FOOT: usize = 4;
     /// Right hip joint.
-    pub const RIGHT_UP_LEG: usize = 4;
+    pub const RIGHT_UP_LEG: usize = 5;
     /// Right knee.
-    pub const RIGHT_LEG: usize = 5;
+    pub const RIGHT_LEG: usize = 6;
     /// Right toe.
-    pub const RIGHT_FOOT: usize = 6;
+    pub const RIGHT_FOOT: usize = 7;
     /// Mid-torso.
-    pub const SPINE: usize = 7;
+    pub const SPINE: usize = 8;
     /// Top of the torso, at shoulder height.
-    pub const NECK: usize = 8;
+    pub const NECK: usize = 9;
     /// Head centre.
-    pub const HEAD: usize = 9;
+    pub const HEAD: usize = 10;
     /// Left shoulder.
-    pub const LEFT_ARM: usize = 10;
+    pub const LEFT_ARM: usize = 11;
     /// Left elbow.
-    pub const LEFT_FORE_ARM: usize = 11;
+    pub const LEFT_FORE_ARM: usize = 12;
     /// Left hand (wrist).
-    pub const LEFT_HAND: usize = 12;
+    pub const LEFT_HAND: usize = 13;
     /// Right shoulder.
-    pub const RIGHT_ARM: usize = 13;
+    pub const RIGHT_ARM: usize = 14;
     /// Right elbow.
-    pub const RIGHT_FORE_ARM: usize = 14;
+    pub const RIGHT_FORE_ARM: usize = 15;
     /// Right hand.
-    pub const RIGHT_HAND: usize = 15;
+    pub const RIGHT_HAND: usize = 16;
     /// Number of joints.
-    pub const COUNT: usize = 16;
+    pub const COUNT: usize = 17;
     /// Bone names, in index order.
     pub const NAMES: [&str; COUNT] = [
+        "Root",
         "Hips",
         "LeftUpLeg",
         "LeftLeg",
@@ -86,8 +93,9 @@ pub mod joint {
 pub struct SkeletonOptions {
     /// Length unit factor: 1 for metres (default), 100 for centimetres.
     pub scale: f64,
-    /// Remove the forward travel of the root (the vertical bob stays), for game engines that
-    /// move the character themselves.
+    /// Remove the forward travel from the `Root` bone (it stays at Z = 0; its height, the
+    /// ground's, and the hips' bob stay), for game engines that move the character
+    /// themselves. Default false (the root motion is in the clip).
     pub in_place: bool,
 }
 
@@ -119,11 +127,14 @@ pub struct Skeleton {
     pub options: SkeletonOptions,
 }
 
-/// A posed skeleton: the root's position and every joint's rotation relative to its parent.
+/// A posed skeleton: the positions of `Root` and `Hips` and every joint's rotation relative
+/// to its parent.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SkeletonPose {
-    /// Position of the root joint (`Hips`) in the world (scaled).
+    /// Position of the root joint (`Root`) in the world (scaled).
     pub root: [f64; 3],
+    /// Position of `Hips` relative to `Root` (scaled); it replaces the rest offset.
+    pub hips: [f64; 3],
     /// Local rotation of each joint (relative to its parent's frame), in [`joint`] order.
     pub local: Vec<Quat>,
 }
@@ -137,7 +148,8 @@ impl Skeleton {
         let v = |x: f64, y: f64, z: f64| [x * s, y * s, z * s];
         let mut joints = [Joint { name: "", parent: None, offset: [0.0; 3], end: None }; COUNT];
         let mut set = |i: usize, parent: Option<usize>, offset, end| joints[i] = Joint { name: NAMES[i], parent, offset, end };
-        set(HIPS, None, v(0.0, 0.0, 0.0), None);
+        set(ROOT, None, v(0.0, 0.0, 0.0), None);
+        set(HIPS, Some(ROOT), v(0.0, body.thigh + body.shank, 0.0), None);
         set(SPINE, Some(HIPS), v(0.0, body.torso / 2.0, 0.0), None);
         set(NECK, Some(SPINE), v(0.0, body.torso / 2.0, 0.0), None);
         set(HEAD, Some(NECK), v(0.0, body.neck, 0.0), Some(v(0.0, body.head_radius, 0.0)));
@@ -152,7 +164,7 @@ impl Skeleton {
         Skeleton { joints: joints.to_vec(), options }
     }
 
-    /// Rest positions of every joint in the world (root at the origin).
+    /// Rest positions of every joint in the world (`Root` at the origin, standing on it).
     pub fn rest_positions(&self) -> Vec<[f64; 3]> {
         let mut p: Vec<[f64; 3]> = Vec::with_capacity(self.joints.len());
         for j in &self.joints {
@@ -184,7 +196,7 @@ impl Skeleton {
         });
         let sc = self.options.scale;
         let z = if self.options.in_place { 0.0 } else { f.hip[0] * sc };
-        SkeletonPose { root: [0.0, f.hip[1] * sc, z], local: local.collect() }
+        SkeletonPose { root: [0.0, f.ground * sc, z], hips: [0.0, (f.hip[1] - f.ground) * sc, 0.0], local: local.collect() }
     }
 
     /// World positions of every joint in a pose (forward kinematics).
@@ -195,7 +207,7 @@ impl Skeleton {
             let (r, p) = match j.parent {
                 None => (pose.local[i], pose.root),
                 Some(q) => {
-                    let o = rot[q].rotate(j.offset);
+                    let o = rot[q].rotate(if i == joint::HIPS { pose.hips } else { j.offset });
                     (rot[q] * pose.local[i], [pos[q][0] + o[0], pos[q][1] + o[1], pos[q][2] + o[2]])
                 }
             };
@@ -220,7 +232,7 @@ mod tests {
         let p2 = Pose::from_angles(&body, hip, &angles);
         for scale in [1.0, 100.0] {
             let sk = Skeleton::new(&body, SkeletonOptions { scale, in_place: false });
-            let w = sk.world_positions(&sk.pose(&Frame { t: 0.0, hip: [hip.x, hip.y], angles }));
+            let w = sk.world_positions(&sk.pose(&Frame { t: 0.0, hip: [hip.x, hip.y], ground: 0.3, angles }));
             let check = |j: usize, x: f64, q: Vec2| {
                 let want = [x * scale, q.y * scale, q.x * scale];
                 let err = (0..3).map(|k| (w[j][k] - want[k]).abs()).fold(0.0, f64::max);
@@ -228,6 +240,7 @@ mod tests {
             };
             use joint::*;
             check(HIPS, 0.0, p2.hip);
+            check(ROOT, 0.0, Vec2::new(hip.x, 0.3));
             check(NECK, 0.0, p2.neck);
             check(HEAD, 0.0, p2.head);
             for (s, x, xs) in [(0, HIP_HALF_WIDTH, SHOULDER_HALF_WIDTH), (1, -HIP_HALF_WIDTH, -SHOULDER_HALF_WIDTH)] {
@@ -252,9 +265,14 @@ mod tests {
         for (i, j) in sk.joints.iter().enumerate() {
             assert!(j.parent.map_or(i == 0, |p| p < i));
         }
-        // In place: no forward travel.
+        assert_eq!(sk.joints[joint::HIPS].parent, Some(joint::ROOT));
+        // The rest pose stands on the ground: toes at the root's height.
+        let rest = sk.rest_positions();
+        assert!(rest[joint::LEFT_FOOT][1].abs() < 1e-12 && rest[joint::HIPS][1] > 0.5);
+        // In place: no forward travel on the root; its height is the ground's.
         let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions { scale: 1.0, in_place: true });
-        let pose = sk.pose(&Frame { t: 0.0, hip: [3.0, 0.9], angles: Angles::default() });
-        assert_eq!(pose.root, [0.0, 0.9, 0.0]);
+        let pose = sk.pose(&Frame { t: 0.0, hip: [3.0, 0.9], ground: 0.2, angles: Angles::default() });
+        assert_eq!(pose.root, [0.0, 0.2, 0.0]);
+        assert!((pose.hips[1] - 0.7).abs() < 1e-12);
     }
 }

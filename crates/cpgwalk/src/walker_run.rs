@@ -138,15 +138,28 @@ fn fault_of(m: &WalkerModel, s: &WalkerState) -> Option<RunError> {
 /// viewer's downloads both take their rows from here, so their files are the same bytes.
 pub fn rows_around_frames(m: &WalkerModel, frame_time: f64) -> Result<(Vec<String>, Vec<f64>), RunError> {
     let (dt, n) = (m.net.dt, m.net.n_steps);
-    let mut wanted: Vec<u64> = Vec::new();
+    let mut times: Vec<f64> = Vec::new();
     let mut i = 0u64;
     loop {
-        let k = (i as f64 * frame_time / dt + 1e-9).floor() as u64;
-        if k > n {
+        let t = i as f64 * frame_time;
+        if (t / dt + 1e-9).floor() as u64 > n {
             break;
         }
-        wanted.extend([k, (k + 1).min(n)]);
+        times.push(t);
         i += 1;
+    }
+    rows_around_times(m, &times)
+}
+
+/// Trajectory rows at just the steps around each of `times` (s since the start, any order):
+/// the step at or before each time and the one after, as [`rows_around_frames`] does for
+/// evenly spaced frames. Times past the run's end get its last step.
+pub fn rows_around_times(m: &WalkerModel, times: &[f64]) -> Result<(Vec<String>, Vec<f64>), RunError> {
+    let (dt, n) = (m.net.dt, m.net.n_steps);
+    let mut wanted: Vec<u64> = Vec::with_capacity(2 * times.len());
+    for &t in times {
+        let k = ((t.max(0.0) / dt + 1e-9).floor() as u64).min(n);
+        wanted.extend([k, (k + 1).min(n)]);
     }
     wanted.sort_unstable();
     wanted.dedup();
