@@ -449,3 +449,130 @@ fn bad_options_and_unwritable_paths_are_exit_2_with_nothing_written() {
     let leftovers: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).filter(|n| n.to_string_lossy().starts_with('.')).collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
 }
+
+/// Contact intervals of the `--contacts` sidecar or the glb extras: per foot, [start, end] s.
+fn intervals(v: &serde_json::Value) -> [Vec<[f64; 2]>; 2] {
+    ["left", "right"].map(|f| v[f].as_array().unwrap().iter().map(|p| [p[0].as_f64().unwrap(), p[1].as_f64().unwrap()]).collect())
+}
+
+/// The glb's JSON chunk.
+fn glb_json(bytes: &[u8]) -> serde_json::Value {
+    let n = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
+    serde_json::from_slice(&bytes[20..20 + n]).unwrap()
+}
+
+/// Every full-rate row from `t0` (sim time) for `duration` s: a foot's contact column is 1
+/// exactly when the row's clip time lies in one of its intervals (start <= t < end; the
+/// clip's last instant is in the interval that ends there, or for a loop, whose last frame is
+/// its first, in the one that starts at 0); returns the rows checked.
+fn check_contacts(reference: &Trajectory, iv: &[Vec<[f64; 2]>; 2], t0: f64, duration: f64, looped: bool) -> usize {
+    let ts = &reference.0["t"];
+    let mut rows = 0;
+    for (i, &t) in ts.iter().enumerate() {
+        let mut c = t - t0;
+        if c < -1e-9 || c > duration + 1e-9 {
+            continue;
+        }
+        let end = c > duration - 1e-9;
+        if looped && end {
+            c = 0.0;
+        }
+        rows += 1;
+        for (foot, col) in ["contact_l", "contact_r"].iter().enumerate() {
+            let want = reference.0[*col][i] != 0.0;
+            let inside = iv[foot].iter().any(|&[a, b]| c >= a - 1e-9 && (c < b - 1e-9 || (end && !looped && b >= duration - 1e-9)));
+            assert_eq!(inside, want, "{col} at {t} s (clip time {c}): intervals {:?}", iv[foot]);
+        }
+    }
+    rows
+}
+
+#[test]
+fn looped_glb_closes_and_its_contacts_match_the_trajectory() {
+    let dir = scratch("loop");
+    let sc = root().join("scenarios/paper/fig08_flat_arms.toml");
+    let (glb, bvh, json) = (dir.join("loop.glb"), dir.join("loop.bvh"), dir.join("contacts.json"));
+    let o = cpgwalk(&["run", s(&sc), "--out", s(&dir), "--glb", s(&glb), "--bvh", s(&bvh), "--loop", "--contacts", s(&json)]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("loop: ") && stdout.contains("root displacement"), "{stdout}");
+    let sidecar: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let bytes = std::fs::read(&glb).unwrap();
+    let extras = &glb_json(&bytes)["animations"][0]["extras"];
+    assert_eq!(extras["contacts"], sidecar["contacts"], "the glb carries the sidecar's intervals");
+    let (t0, period) = (sidecar["start_s"].as_f64().unwrap(), sidecar["loop"]["period_s"].as_f64().unwrap());
+    let frames = sidecar["frames"].as_u64().unwrap() as usize;
+    let frame_time = sidecar["frame_time_s"].as_f64().unwrap();
+    assert!((frame_time * (frames - 1) as f64 - period).abs() < 1e-9 && (1.0 / frame_time - 30.0).abs() < 30.0 / (frames - 1) as f64);
+    // First and last frame: the same pose relative to Root, every named joint within 1 mm.
+    let (times, world) = glb_world_positions(&bytes);
+    assert_eq!(times.len(), frames);
+    let last = frames - 1;
+    let mut worst = 0.0f64;
+    for (name, p) in &world {
+        if name == "Body" {
+            continue;
+        }
+        for k in 0..3 {
+            worst = worst.max(((p[last][k] - world["Root"][last][k]) - (p[0][k] - world["Root"][0][k])).abs());
+        }
+    }
+    assert!(worst < 0.001, "first and last frame {worst} m apart");
+    // The root's travel over the cycle is the reported displacement; it starts at Z = 0.
+    let forward = sidecar["loop"]["root_displacement_m"]["forward"].as_f64().unwrap();
+    assert!(world["Root"][0][2].abs() < 1e-6 && (world["Root"][last][2] - forward).abs() < 1e-5 && forward > 0.5, "{forward}");
+    // Each frame is the simulation's pose at its time, the root shifted to start at 0.
+    let reference = Trajectory::read(&full_rate_reference(&sc, &dir.join("trajectory.csv"), &dir));
+    let x0 = reference.at("hip_x", t0);
+    for f in 0..frames {
+        let t = t0 + f as f64 * frame_time;
+        for (bone, point, x) in CHECKS {
+            let p = world[bone][f];
+            let want = [x, reference.at(&format!("{point}_y"), t), reference.at(&format!("{point}_x"), t) - x0];
+            for k in 0..3 {
+                assert!((p[k] - want[k]).abs() < 0.01, "{bone} frame {f}: {p:?} vs {want:?}");
+            }
+        }
+    }
+    // The cycle starts and ends at a left touchdown; the contacts equal the trajectory's.
+    let iv = intervals(&sidecar["contacts"]);
+    assert!(iv[0][0][0] == 0.0 && iv[1].len() == 1 && iv[0].len() == 1, "{iv:?}");
+    let rows = check_contacts(&reference, &iv, t0, period, true);
+    assert!(rows > 900, "{rows} rows");
+    let phase: Vec<f64> = sidecar["phase"].as_array().unwrap().iter().map(|p| p.as_f64().unwrap()).collect();
+    assert!(phase.len() == frames && phase[0] == 0.0 && phase[last] == 1.0 && phase.windows(2).all(|w| w[1] > w[0]));
+    // The BVH is the same clip: as many frames, at the same frame time.
+    let text = std::fs::read_to_string(&bvh).unwrap();
+    assert!(text.contains(&format!("Frames: {frames}\nFrame Time: {frame_time:.8}\n")) && text.contains("ROOT Root"));
+}
+
+#[test]
+fn whole_run_contacts_match_the_trajectory_and_loops_that_do_not_close_are_exit_2() {
+    let dir = scratch("contacts");
+    let sc = root().join("scenarios/paper/fig13_uneven.toml");
+    let json = dir.join("contacts.json");
+    let o = cpgwalk(&["run", s(&sc), "--out", s(&dir), "--quiet", "--contacts", s(&json), "--fps", "24"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let sidecar: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert!(sidecar.get("loop").is_none() && sidecar["start_s"] == 0.0);
+    let reference = Trajectory::read(&full_rate_reference(&sc, &dir.join("trajectory.csv"), &dir));
+    let frames = sidecar["frames"].as_u64().unwrap() as usize;
+    let duration = (frames - 1) as f64 / 24.0;
+    let iv = intervals(&sidecar["contacts"]);
+    assert!(iv[0].len() > 5 && iv[1].len() > 5, "{iv:?}");
+    assert!(check_contacts(&reference, &iv, 0.0, duration, false) > 5000);
+    let phase = sidecar["phase"].as_array().unwrap();
+    assert_eq!(phase.len(), frames);
+    assert!(phase[0].is_null() && phase.iter().filter(|p| p.is_number()).count() > frames / 2);
+    // Stairs: no cycle closes within 0.5° and 1 mm; nothing is written.
+    let out = dir.join("stairs");
+    let glb = dir.join("stairs.glb");
+    let o = cpgwalk(&["run", s(&root().join("scenarios/paper/fig12_stairs.toml")), "--out", s(&out), "--glb", s(&glb), "--loop"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("--loop: no gait cycle closes"), "{err}");
+    assert!(!out.exists() && !glb.exists());
+    let o = cpgwalk(&["run", s(&sc), "--out", s(&out), "--loop"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--loop: applies to --bvh, --glb and --contacts"));
+}

@@ -6,7 +6,9 @@
 //! (see `cpgwalk::walker`), so a foot's contact is constant between touchdowns: the intervals
 //! are built from the trajectory's `contact_l`/`contact_r` columns at the start and at every
 //! touchdown. An interval `[start, end]` means the foot is in contact for `start <= t < end`;
-//! at `end` the other foot has landed (the last interval of a clip ends at its last frame).
+//! at `end` the other foot has landed. The last interval of a clip ends at its last frame;
+//! that instant belongs to it for a whole run, and for a loop (whose last frame is its first,
+//! a left touchdown) to the interval that starts at 0.
 //! Times are clip times, s: 0 at the clip's first frame.
 
 use serde_json::{json, Value};
