@@ -14,6 +14,11 @@ Y = sim y, X = the constant lateral offset of the joint (left side +X).
 For BVH it also checks the leaf bones, which end at the file's end sites: the feet stay level
 and point forward, the hands point along the forearm (within 0.01 rad).
 
+A case with "loop": true is a looped clip (cpgwalk run --loop) instead: its first and last
+frame must be the same pose, every bone's head within 1 mm relative to the Root bone; its
+"contacts" sidecar (and, for a glb, the intervals in the animation's extras, read from the
+file) must equal the reference trajectory's contact_l/contact_r columns over the cycle.
+
 Writes RESULT.json ({"cases": [{name, frames, max_error_m, max_error_on_rows_m, worst, ...}]})
 and exits 1 if any error is 1 cm or more (0.1 mm at frames that fall on a trajectory row, where
 the reference needs no interpolation), or if a case cannot be imported.
@@ -97,7 +102,9 @@ def import_file(case):
         result = bpy.ops.import_anim.bvh(filepath=case["file"], update_scene_fps=True, update_scene_duration=True)
     else:
         # glTF has times, not frames: the importer keys at time × the scene's frame rate.
-        scene.render.fps, scene.render.fps_base = case["fps"], 1.0
+        # A loop's frame rate is not a whole number: fps / fps_base.
+        scene.render.fps = int(round(case["fps"]))
+        scene.render.fps_base = scene.render.fps / case["fps"]
         result = bpy.ops.import_scene.gltf(filepath=case["file"])
     if result != {"FINISHED"}:
         raise RuntimeError("import failed: %s" % result)
@@ -152,6 +159,68 @@ def check(case):
     return result
 
 
+LOOP_TOLERANCE_M = 0.001
+
+
+def check_loop(case):
+    """A looped clip: first frame = last frame (relative to Root); contacts = trajectory."""
+    arm = import_file(case)
+    scene = bpy.context.scene
+    first, last = arm.animation_data.action.frame_range
+    names = [b.name for b in arm.pose.bones]
+    if "Root" not in names:
+        raise RuntimeError("no Root bone after import: %s" % names)
+
+    def relative(frame):
+        # At the keyframe itself: a loop's keys need not fall on whole frames.
+        whole = int(frame // 1)
+        scene.frame_set(whole, subframe=frame - whole)
+        root = arm.matrix_world @ arm.pose.bones["Root"].head
+        return {n: (arm.matrix_world @ arm.pose.bones[n].head) - root for n in names}
+
+    a, b = relative(first), relative(last)
+    closure = max((a[n] - b[n]).length for n in names) / case["scale"]
+    with _open(case["contacts"]) as f:
+        sidecar = json.load(f)
+    if case["kind"] == "glb":
+        with _open(case["file"], "rb") as f:
+            data = f.read()
+        n = int.from_bytes(data[12:16], "little")
+        extras = json.loads(data[20:20 + n])["animations"][0]["extras"]
+        if extras["contacts"] != sidecar["contacts"]:
+            raise RuntimeError("glb extras contacts differ from the sidecar")
+    rows = contact_rows(case["csv"], sidecar)
+    frames = int(round(last - first)) + 1
+    if frames != sidecar["frames"]:
+        raise RuntimeError("%d frames imported, the sidecar says %d" % (frames, sidecar["frames"]))
+    return {"name": case["name"], "frames": frames, "closure_m": closure, "contact_rows": rows, "max_error_m": closure, "max_error_on_rows_m": 0.0}
+
+
+def contact_rows(csv_path, sidecar):
+    """Checks every reference row of the cycle against the sidecar's intervals (start <= t <
+    end; the loop's last instant is its first); returns the number of rows checked."""
+    with _open(csv_path, newline="") as f:
+        rows = list(csv.reader(f))
+    cols = {name: i for i, name in enumerate(rows[0])}
+    t0, period = sidecar["start_s"], sidecar["loop"]["period_s"]
+    checked = 0
+    for r in rows[1:]:
+        c = float(r[cols["t"]]) - t0
+        if c < -1e-9 or c > period + 1e-9:
+            continue
+        if c > period - 1e-9:
+            c = 0.0
+        checked += 1
+        for foot, col in (("left", "contact_l"), ("right", "contact_r")):
+            want = float(r[cols[col]]) != 0.0
+            got = any(a - 1e-9 <= c < b - 1e-9 for a, b in sidecar["contacts"][foot])
+            if got != want:
+                raise RuntimeError("%s at clip time %.6f s: trajectory %s, intervals %s" % (col, c, want, sidecar["contacts"][foot]))
+    if checked < 100:
+        raise RuntimeError("only %d reference rows in the cycle" % checked)
+    return checked
+
+
 def LEAVES(sim, t):
     """Expected directions (file axes) of the leaf bones at time t."""
     hand = {}
@@ -170,14 +239,20 @@ def main():
     results, failed = [], 0
     for case in cases:
         try:
-            r = check(case)
-            r["ok"] = r["max_error_m"] < TOLERANCE_M and r["max_error_on_rows_m"] < ROW_TOLERANCE_M and r.get("max_leaf_angle_rad", 0.0) < LEAF_TOLERANCE_RAD
+            if case.get("loop"):
+                r = check_loop(case)
+                r["ok"] = r["closure_m"] < LOOP_TOLERANCE_M
+            else:
+                r = check(case)
+                r["ok"] = r["max_error_m"] < TOLERANCE_M and r["max_error_on_rows_m"] < ROW_TOLERANCE_M and r.get("max_leaf_angle_rad", 0.0) < LEAF_TOLERANCE_RAD
         except Exception as e:  # report every case, then fail
             r = {"name": case["name"], "ok": False, "error": repr(e)}
         failed += not r["ok"]
         results.append(r)
         r["kind"] = case["kind"]
-        if r["ok"]:
+        if r["ok"] and case.get("loop"):
+            print("ok blender-%s %s: %d frames, first and last frame %.2e m apart (relative to Root), contacts equal the trajectory at %d rows" % (case["kind"], r["name"], r["frames"], r["closure_m"], r["contact_rows"]))
+        elif r["ok"]:
             leaf = ", leaf bones within %.1e rad" % r["max_leaf_angle_rad"] if "max_leaf_angle_rad" in r else ""
             print("ok blender-%s %s: %d frames, max error %.2e m (%.2e m at trajectory rows)%s" % (case["kind"], r["name"], r["frames"], r["max_error_m"], r["max_error_on_rows_m"], leaf))
         else:

@@ -7,7 +7,9 @@
 #   - The Khronos glTF validator (npm gltf-validator) reports zero errors for each .glb
 #     (validate.mjs).
 # Besides the default export (30 fps, world-space root motion, metres) three variants are
-# checked: 120 fps in place in centimetres, 24 fps, and 60 fps in place.
+# checked: 120 fps in place in centimetres, 24 fps, and 60 fps in place; and looped clips
+# (--loop, with --contacts) of the flat walk and of the slope in place in centimetres: first
+# and last frame within 1 mm, contact intervals equal to the trajectory's contact columns.
 #
 # Usage: tests/export/run.sh [--append-to LOG]
 # With --append-to, a line "test result: ok. N passed; F failed; ..." (cargo's format) is
@@ -74,6 +76,21 @@ for s in scenarios/paper/*.toml; do
   # shellcheck disable=SC2086
   "$BIN" run "$s" --out "$d/variant" --quiet --bvh "$d/variant.bvh" --glb "$d/variant.glb" $v
   add_cases "$n ($v)" "$ref" "$fps" "$scale" "$inplace" "$d/variant.bvh" "$d/variant.glb"
+  # Looped clips (--loop) of the walkers whose gait closes: first frame = last frame, and
+  # the contacts sidecar and glb extras equal the trajectory's contact columns.
+  case "$n" in
+    fig08_flat_arms) lv="--fps 30"; lscale=1 ;;
+    fig11_slope_c15) lv="--fps 60 --in-place --scale 100"; lscale=100 ;;
+    *) continue ;;
+  esac
+  # shellcheck disable=SC2086
+  "$BIN" run "$s" --out "$d/loop" --quiet --loop --bvh "$d/loop.bvh" --glb "$d/loop.glb" --contacts "$d/loop.json" $lv
+  # A loop's frame time is its period over a whole number of frames: its own frame rate.
+  lfps=$(python3 -c 'import json, sys; print(repr(1 / json.load(open(sys.argv[1]))["frame_time_s"]))' "$d/loop.json")
+  for k in bvh glb; do
+    cases+=("{\"name\": \"$n (--loop $lv)\", \"kind\": \"$k\", \"loop\": true, \"file\": \"$PWD/$d/loop.$k\", \"contacts\": \"$PWD/$d/loop.json\", \"csv\": \"$PWD/$ref\", \"fps\": $lfps, \"scale\": $lscale}")
+  done
+  glbs+=("$d/loop.glb")
 done
 
 { echo "["; (IFS=,; echo "${cases[*]}"); echo "]"; } > "$OUT/cases.json"
