@@ -5,6 +5,8 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
+# test-deps, wheel, test-wheel: see below.
+.PHONY: test-deps wheel test-wheel
 .PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python
 
 ## demo: build the CLI, the core as wasm and the viewer, then serve the viewer at http://127.0.0.1:8080/
@@ -86,8 +88,27 @@ bench-python:
 	@[ -x $(PY_VENV)/bin/python ] || $(MAKE) --no-print-directory test-python
 	$(PY_VENV)/bin/python bindings/python/benchmarks/batch_speedup.py
 
+## test-deps: install what the tests need on a fresh Debian machine with Rust and Node (apt
+## packages, the wasm target, npm packages; tools/install-test-deps.sh says which); `make test`
+## runs it first
+test-deps:
+	@bash tools/install-test-deps.sh
+
+## wheel: the Python package as an abi3 wheel (CPython >= 3.9, any version) in target/wheels/,
+## built by maturin (pip-installed into target/wheel-venv)
+WHEEL_VENV := target/wheel-venv
+wheel:
+	@[ -x $(WHEEL_VENV)/bin/python ] || $(PYTHON) -m venv $(WHEEL_VENV)
+	@$(WHEEL_VENV)/bin/python -m pip install -q --disable-pip-version-check 'maturin>=1.9,<2'
+	cd bindings/python && ../../$(WHEEL_VENV)/bin/maturin build --release --out ../../target/wheels
+
+## test-wheel: install the wheel into a fresh venv with no Rust toolchain on PATH and run a walk
+## (tools/test-wheel.sh); one `test result:` line is appended to target/test.log
+test-wheel: wheel
+	@bash tools/test-wheel.sh --append-to target/test.log
+
 ## test: every test of the workspace (doc tests, unit, integration, CLI), then a total
-test:
+test: test-deps
 	@mkdir -p target
 	@set -o pipefail; ( $(CARGO) test --workspace --doc && $(CARGO) test --workspace --all-targets ) 2>&1 | tee target/test.log
 	@$(MAKE) --no-print-directory test-viewer || grep -q '(viewer ' target/test.log || echo "test result: FAILED. 0 passed; 1 failed; (viewer: make test-viewer failed before its tests ran)" | tee -a target/test.log
