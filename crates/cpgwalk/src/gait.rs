@@ -1,4 +1,4 @@
-//! Gait rules of the walker (model-notes §5): hip offset, knee rule, elbows, stance/swing.
+//! Gait rules of the walker (docs/model.md §5): hip offset, knee rule, elbows, stance/swing.
 
 /// Parameters of the gait rules.
 #[derive(Clone, Copy, Debug, PartialEq)]

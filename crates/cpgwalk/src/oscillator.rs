@@ -1,4 +1,4 @@
-//! The Matsuoka pattern generator with its spring-damper joint (model-notes §1–2).
+//! The Matsuoka pattern generator with its spring-damper joint (docs/model.md §1–2).
 //!
 //! State of one PG, in this order: `x1, x2` (firing rates), `v1, v2` (adaptation),
 //! `theta` (joint angle, rad), `omega` (joint angular velocity, rad/s).

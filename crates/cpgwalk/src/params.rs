@@ -1,7 +1,7 @@
 //! Plain parameter structs of one pattern generator (PG) and its joint.
 //!
 //! Units are SI (seconds, radians, kg·m²). Reference values are those of
-//! `model-notes.md` §1–2 and are what `Default` gives.
+//! `docs/model.md` §1–2 and are what `Default` gives.
 
 /// Parameters of one Matsuoka oscillator (two mutually inhibiting neurons with adaptation).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,7 +25,7 @@ impl Default for PgParams {
 }
 
 impl PgParams {
-    /// The reference values of `model-notes.md` §1 (Taga-like).
+    /// The reference values of `docs/model.md` §1 (Taga-like).
     pub const REFERENCE: PgParams = PgParams { t1: 0.05, t2: 0.6, b_adapt: 2.5, w_mutual: 2.0, c: 1.0 };
 }
 
@@ -47,7 +47,7 @@ impl Default for JointParams {
 }
 
 impl JointParams {
-    /// The reference values of `model-notes.md` §2.
+    /// The reference values of `docs/model.md` §2.
     pub const REFERENCE: JointParams = JointParams { m: 0.2, k: 5.0, b: 1.0 };
     /// The stiff stair-climbing joint of the paper's Fig. 12 (`k = 13`).
     pub const STAIRS: JointParams = JointParams { m: 0.2, k: 13.0, b: 1.0 };

@@ -1,4 +1,4 @@
-//! Phase locking of coupled PGs (model-notes §4–5): pairs, the 4-PG biped network, a ring
+//! Phase locking of coupled PGs (docs/model.md §4–5): pairs, the 4-PG biped network, a ring
 //! of three, and quadruped trot and walk networks, each from random initial states.
 //!
 //! Phases are measured here from the full-rate θ_out traces (`metrics::crossings` and
@@ -104,7 +104,7 @@ fn two_pgs_excitatory_lock_in_phase() {
     check_network("pair w=+1", &["a", "b"], &[coupling("a", "b", 1.0, true)], &[("a", "b", &[0.0])], 102);
 }
 
-/// The biped network of model-notes §5.
+/// The biped network of docs/model.md §5.
 pub fn biped_couplings() -> Vec<Coupling> {
     vec![coupling("LH", "RH", -1.0, true), coupling("LS", "RS", -1.0, true), coupling("LH", "LS", -1.0, true), coupling("RH", "RS", -1.0, true)]
 }

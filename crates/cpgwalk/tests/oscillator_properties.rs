@@ -1,4 +1,4 @@
-//! Properties of a single pattern generator (model-notes §1–2): reference frequencies and
+//! Properties of a single pattern generator (docs/model.md §1–2): reference frequencies and
 //! amplitude, scaling with `c`, dependence on the joint's `k` and `M`, recovery after a
 //! disturbance of `f`, and Matsuoka's oscillation condition.
 //!
