@@ -65,9 +65,12 @@ impl AnimOptions {
     }
 }
 
+/// Files to write: path and bytes.
+pub type Files = Vec<(PathBuf, Vec<u8>)>;
+
 /// The requested animation files of walker `m` (already run once without a fault), and for
 /// a loop a line about its cycle. A walk without a closing cycle is bad input (exit code 2).
-pub fn files(m: &WalkerModel, opt: &AnimOptions) -> Result<(Vec<(PathBuf, Vec<u8>)>, Option<String>), Failure> {
+pub fn files(m: &WalkerModel, opt: &AnimOptions) -> Result<(Files, Option<String>), Failure> {
     let internal = |e: &dyn std::fmt::Display| Failure::internal(e.to_string());
     let mut files = Vec::new();
     let mut note = None;

@@ -524,6 +524,7 @@ fn looped_glb_closes_and_its_contacts_match_the_trajectory() {
     // Each frame is the simulation's pose at its time, the root shifted to start at 0.
     let reference = Trajectory::read(&full_rate_reference(&sc, &dir.join("trajectory.csv"), &dir));
     let x0 = reference.at("hip_x", t0);
+    #[allow(clippy::needless_range_loop)] // f indexes every bone's track
     for f in 0..frames {
         let t = t0 + f as f64 * frame_time;
         for (bone, point, x) in CHECKS {
