@@ -117,9 +117,12 @@ python3 - "$OUT/blender.json" <<'EOF' || true
 import json, sys
 r = json.load(open(sys.argv[1]))["cases"]
 for kind in ("bvh", "glb"):
-    errs = [c["max_error_m"] for c in r if c.get("kind") == kind and "max_error_m" in c]
+    errs = [c["max_error_m"] for c in r if c.get("kind") == kind and "max_error_m" in c and "closure_m" not in c]
     if errs:
         print("test-export: Blender %s import: max FK error %.2e m over %d files" % (kind, max(errs), len(errs)))
+    loops = [c["closure_m"] for c in r if c.get("kind") == kind and "closure_m" in c]
+    if loops:
+        print("test-export: Blender %s loops: first and last frame at most %.2e m apart over %d files" % (kind, max(loops), len(loops)))
 EOF
 DONE=1
 [ "$FAIL" = 0 ]
