@@ -5,7 +5,7 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
-.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python test-counts fuzz
+.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python test-counts fuzz test-deps wheel test-wheel
 
 ## demo: build the CLI, the core as wasm and the viewer, then serve the viewer at http://127.0.0.1:8080/
 demo: build viewer-build
@@ -86,6 +86,25 @@ bench-python:
 	@[ -x $(PY_VENV)/bin/python ] || $(MAKE) --no-print-directory test-python
 	$(PY_VENV)/bin/python bindings/python/benchmarks/batch_speedup.py
 
+## test-deps: install what the tests need on a fresh Debian machine with Rust and Node (apt
+## packages, the wasm target, npm packages; tools/install-test-deps.sh says which); `make test`
+## runs it first
+test-deps:
+	@bash tools/install-test-deps.sh
+
+## wheel: the Python package as an abi3 wheel (CPython >= 3.9, any version) in target/wheels/,
+## built by maturin (pip-installed into target/wheel-venv)
+WHEEL_VENV := target/wheel-venv
+wheel:
+	@[ -x $(WHEEL_VENV)/bin/python ] || $(PYTHON) -m venv $(WHEEL_VENV)
+	@$(WHEEL_VENV)/bin/python -m pip install -q --disable-pip-version-check 'maturin>=1.9,<2'
+	cd bindings/python && ../../$(WHEEL_VENV)/bin/maturin build --release --out ../../target/wheels
+
+## test-wheel: install the wheel into a fresh venv with no Rust toolchain on PATH and run a walk
+## (tools/test-wheel.sh); one `test result:` line is appended to target/test.log
+test-wheel: wheel
+	@bash tools/test-wheel.sh --append-to target/test.log
+
 ## test-c: libcpgwalk (bindings/c) as target/release/libcpgwalk.so and .a; its C example (cc, shared
 ## and static) and the C# example (Debian's mono-mcs, installed if missing; run under mono) equal
 ## `cpgwalk run`'s trajectory.csv bit for bit, in 1 and 2 threads at once; one `test result:` line
@@ -101,13 +120,14 @@ ALLOW_SKIPS ?= 0
 ## checks, the Python package's, the C and C# examples), each run even when another fails, then a total. Fails if any
 ## suite returned nonzero, failed a test, skipped one (ALLOW_SKIPS=1 allows skips), or ran fewer
 ## tests than tests/suites.txt expects (tests/check_suites.sh; `make test-counts` prints the counts)
-test:
+test: test-deps
 	@mkdir -p target; rm -f target/test.log target/test-rc.log
-	@set -o pipefail; ( $(CARGO) test --workspace --doc && $(CARGO) test --workspace --all-targets ) 2>&1 | tee target/test.log; echo "cargo $$?" >> target/test-rc.log
+	@set -o pipefail; ( $(CARGO) test --workspace --doc && $(CARGO) test --workspace --all-targets --no-fail-fast ) 2>&1 | tee target/test.log; echo "cargo $$?" >> target/test-rc.log
 	@$(MAKE) --no-print-directory test-viewer; echo "viewer $$?" >> target/test-rc.log
 	@$(MAKE) --no-print-directory test-export; echo "export $$?" >> target/test-rc.log
 	@$(MAKE) --no-print-directory test-python; echo "python $$?" >> target/test-rc.log
 	@$(MAKE) --no-print-directory test-c; echo "c $$?" >> target/test-rc.log
+	@$(MAKE) --no-print-directory test-wheel; echo "wheel $$?" >> target/test-rc.log
 	@bash tests/check_suites_test.sh && ALLOW_SKIPS=$(ALLOW_SKIPS) bash tests/check_suites.sh target/test.log target/test-rc.log tests/suites.txt
 
 ## test-counts: the tests each suite ran in the last `make test` (target/test.log), in the format

@@ -100,8 +100,9 @@ pub unsafe extern "C" fn cpgwalk_sim_joint_positions(sim: *const CpgwalkSim, out
 /// The skeleton pose of the walker's current state.
 fn current_pose(h: &CpgwalkSim) -> Result<SkeletonPose, Fail> {
     let sk = h.skeleton()?;
-    let Sim::Walker { state, .. } = &h.sim else { return Err(Fail::Invalid("not a walker".into())) };
-    let frame = Frame { t: h.sim.t(), hip: [state.hip.x, state.hip.y], angles: state.angles };
+    let Sim::Walker { model, state, .. } = &h.sim else { return Err(Fail::Invalid("not a walker".into())) };
+    let ground = cpgwalk_export::anim::ground_under(model, state.hip.x);
+    let frame = Frame { t: h.sim.t(), hip: [state.hip.x, state.hip.y], ground, angles: state.angles };
     Ok(sk.pose(&frame))
 }
 

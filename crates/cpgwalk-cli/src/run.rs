@@ -52,7 +52,7 @@ fn targets(out: &Path, walker: bool, opt: &Options) -> Vec<(String, std::path::P
         (true, png) => names.extend(if png { &["strobe.png", "strobe.svg"][..] } else { &["strobe.svg"][..] }),
     }
     let mut t: Vec<(String, std::path::PathBuf)> = names.into_iter().map(|n| (format!("--out {n}"), out.join(n))).collect();
-    for (flag, path) in [("--bvh", &opt.anim.bvh), ("--glb", &opt.anim.glb), ("--gif", &opt.anim.gif)] {
+    for (flag, path) in [("--bvh", &opt.anim.bvh), ("--glb", &opt.anim.glb), ("--contacts", &opt.anim.contacts), ("--gif", &opt.anim.gif)] {
         if let Some(p) = path {
             t.push((flag.to_string(), p.clone()));
         }
@@ -99,8 +99,9 @@ fn walker_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::walker::WalkerMod
         files.push((out.join("strobe.png"), cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?));
     }
     files.push((out.join("strobe.svg"), svg.into_bytes()));
-    files.extend(crate::anim::files(model, &opt.anim, progress)?);
-    Ok((files, summary))
+    let (anim, note) = crate::anim::files(model, &opt.anim, progress)?;
+    files.extend(anim);
+    Ok((files, summary + &note.unwrap_or_default()))
 }
 
 fn pg_summary(metrics: &cpgwalk::metrics::Metrics) -> String {

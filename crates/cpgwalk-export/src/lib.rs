@@ -9,9 +9,11 @@ pub mod atomic;
 pub mod targets;
 pub mod bvh;
 pub mod clip;
+pub mod contacts;
 #[cfg(feature = "figures")]
 pub mod convergence;
 pub mod csv;
+pub mod cycle;
 #[cfg(feature = "figures")]
 pub mod gif;
 pub mod gltf;
