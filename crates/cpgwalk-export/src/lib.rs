@@ -6,8 +6,11 @@
 
 pub mod anim;
 pub mod atomic;
+pub mod targets;
 pub mod bvh;
 pub mod clip;
+#[cfg(feature = "figures")]
+pub mod convergence;
 pub mod csv;
 #[cfg(feature = "figures")]
 pub mod gif;
@@ -24,3 +27,4 @@ pub mod strobe;
 pub mod svg;
 
 pub use atomic::{write_files, ExportError};
+pub use targets::check_targets;
