@@ -50,6 +50,14 @@ impl Default for BodyParams {
 }
 
 impl BodyParams {
+    /// The default body with feet: thigh and shank (knee to ankle) from Winter's proportions
+    /// of the height whose hip is at the paper's 0.90 m with the ankle 0.066 m above the sole
+    /// (0.416 m and 0.418 m; see `foot.rs`).
+    pub fn with_feet() -> BodyParams {
+        use crate::foot::{winter, DEFAULT_HEIGHT};
+        BodyParams { thigh: winter::THIGH * DEFAULT_HEIGHT, shank: winter::SHANK * DEFAULT_HEIGHT, ..BodyParams::default() }
+    }
+
     /// Knee and toe of a leg hanging from `hip` with hip angle `phi` and knee flexion `kappa`.
     pub fn knee_toe(&self, hip: Vec2, phi: f64, kappa: f64) -> (Vec2, Vec2) {
         let knee = hip + Vec2::down_at(phi) * self.thigh;
@@ -118,8 +126,12 @@ pub struct Pose {
     pub hip: Vec2,
     /// Knees (left, right).
     pub knee: [Vec2; 2],
-    /// Toes, the shank ends (left, right).
+    /// Toes: the shank ends, or with feet the tips of the feet (left, right).
     pub toe: [Vec2; 2],
+    /// Ankles, the shank ends (left, right; the toes for point feet).
+    pub ankle: [Vec2; 2],
+    /// Heels (left, right; the toes for point feet).
+    pub heel: [Vec2; 2],
     /// Neck (top of the torso; the shoulders).
     pub neck: Vec2,
     /// Head centre.
@@ -137,6 +149,7 @@ impl Pose {
         let mut p = Pose { hip, neck, head: neck + Vec2::new(0.0, body.neck), ..Pose::default() };
         for s in 0..2 {
             (p.knee[s], p.toe[s]) = body.knee_toe(hip, a.hip[s], a.knee[s]);
+            (p.ankle[s], p.heel[s]) = (p.toe[s], p.toe[s]);
             p.elbow[s] = neck + Vec2::down_at(a.shoulder[s]) * body.upper_arm;
             p.hand[s] = p.elbow[s] + Vec2::down_at(a.shoulder[s] + a.elbow[s]) * body.forearm;
         }

@@ -19,8 +19,13 @@ pub fn columns() -> Vec<String> {
     for pg in PG_NAMES {
         c.extend(["c", "k", "b"].iter().map(|v| format!("{pg}.{v}")));
     }
+    c.extend(FOOT_COLUMNS.iter().map(|s| s.to_string()));
     c
 }
+
+/// The feet's columns (issue 10), last: heel and ankle points (m) and the ankle angles (rad, +
+/// = dorsiflexion). For point feet heel and ankle are the toe and the angles 0.
+pub const FOOT_COLUMNS: [&str; 10] = ["heel_l_x", "heel_l_y", "heel_r_x", "heel_r_y", "ankle_l_x", "ankle_l_y", "ankle_r_x", "ankle_r_y", "ankle_l", "ankle_r"];
 
 /// Index of the `stance` column (stored as 0 = left, 1 = right; written as `l`/`r`).
 pub const STANCE_COLUMN: usize = 31;
@@ -44,6 +49,11 @@ pub fn push_row(m: &WalkerModel, s: &WalkerState, out: &mut Vec<f64>) {
         let q = s.net.params[pg];
         out.extend_from_slice(&[q.pg.c, q.joint.k, q.joint.b]);
     }
+    for v in [p.heel[0], p.heel[1], p.ankle[0], p.ankle[1]] {
+        out.push(v.x);
+        out.push(v.y);
+    }
+    out.extend_from_slice(&s.ankle_angles(m));
 }
 
 /// One touchdown, as written to `metrics.json`.
@@ -203,7 +213,10 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
         back_run_max = back_run_max.max(s.hip.x);
         back = back.max(back_run_max - s.hip.x);
         let p = s.pose(m);
-        slip = slip.max((p.toe[s.stance] - s.stance_toe).length());
+        // The point that carries the body: the toe (point feet: heel = toe), or the heel before
+        // heel off.
+        let carry = if s.on_toe { p.toe[s.stance] } else { p.heel[s.stance] };
+        slip = slip.max((carry - s.stance_toe).length());
         pen = pen.max(s.depth());
         if steady_hip.is_none() && s.t(m) >= steady_from {
             steady_hip = Some((s.t(m), s.hip.x));
