@@ -53,6 +53,7 @@ mod stairs;
 mod stance;
 mod swing;
 pub mod terrain;
+mod trail;
 pub mod vec2;
 pub mod walker;
 pub mod walker_compile;
