@@ -11,7 +11,8 @@ use crate::vec2::Vec2;
 pub struct BodyParams {
     /// Thigh length (hip to knee), m. Default 0.45.
     pub thigh: f64,
-    /// Shank length (knee to toe; the foot is the shank's end point), m. Default 0.45.
+    /// Shank length (knee to toe, the foot being the shank's end point; with feet knee to
+    /// ankle), m. Default 0.45 (with feet 0.418, [`BodyParams::with_feet`]).
     pub shank: f64,
     /// Torso length (hip to neck), m. Default 0.60.
     pub torso: f64,
