@@ -35,6 +35,7 @@ pub mod body;
 pub mod compile;
 pub mod error;
 pub mod foot;
+mod foot_stance;
 pub mod gait;
 pub mod gait_timing;
 mod init_spec;
