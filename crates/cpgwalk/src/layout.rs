@@ -17,7 +17,7 @@ use std::ops::Range;
 /// Per-PG columns of a trajectory, after the PG's name and a dot.
 pub const PG_COLUMNS: [&str; 8] = ["x1", "x2", "v1", "v2", "out", "theta", "omega", "f"];
 
-/// Units of [`PG_COLUMNS`] (the neuron states and θ_out are angles in rad, as in model-notes §1).
+/// Units of [`PG_COLUMNS`] (the neuron states and θ_out are angles in rad, as in docs/model.md §1).
 pub const PG_UNITS: [&str; 8] = ["rad", "rad", "rad", "rad", "rad", "rad", "rad/s", "rad"];
 
 /// The walker's body points, in row and pose order (each written as `NAME_x, NAME_y`, m).

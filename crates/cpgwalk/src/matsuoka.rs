@@ -1,4 +1,4 @@
-//! The Matsuoka oscillator (model-notes §1): two mutually inhibiting neurons with adaptation.
+//! The Matsuoka oscillator (docs/model.md §1): two mutually inhibiting neurons with adaptation.
 //!
 //! Its four variables sit in state slots `x1, x2, v1, v2` (see [`crate::oscillator`]):
 //!

@@ -7,7 +7,7 @@
 //! the knee PD gains by `s²` and `s` (with `k`, `c`, `B`, `W` and the geometry unchanged)
 //! gives the same walk `s` times faster: cadence × `s`, step length unchanged. So *tempo*
 //! is exact and independent of *stride*, which is the hips' `c` (the PG amplitude scales
-//! exactly with `c`, model-notes §1). Everything here is a pure function of its inputs.
+//! exactly with `c`, docs/model.md §1). Everything here is a pure function of its inputs.
 
 use crate::walker::{LH, LS, RH, RS};
 

@@ -1,5 +1,5 @@
 //! Convergence of the fixed-step integrators, measured against an independent integrator
-//! written here in test code from model-notes §1–2 (not the library's RK4), one PG with
+//! written here in test code from docs/model.md §1–2 (not the library's RK4), one PG with
 //! feedback at the reference values.
 //!
 //! - The library's RK4 agrees with the independent RK4 at the same step to round-off.
@@ -37,7 +37,7 @@ struct Traj {
 }
 
 // ---------------------------------------------------------------------------------------
-// The independent implementation: model-notes §1–2 written out directly, reference values
+// The independent implementation: docs/model.md §1–2 written out directly, reference values
 // T1 = 0.05, T2 = 0.6, B = 2.5, W = 2, c = 1, M = 0.2, k = 5, b = 1, feedback f = theta,
 // no inputs from other PGs.
 
