@@ -325,15 +325,16 @@ fn const_readers_of_one_handle_run_at_once() {
     let mut alone = vec![0.0; w];
     unsafe { assert_eq!(cpgwalk_sim_row(sim, alone.as_mut_ptr(), w), CPGWALK_OK) };
     let shared = sim as usize;
+    let np = 3 * unsafe { cpgwalk_sim_joints(sim) };
     let rows: Vec<Vec<u64>> = std::thread::scope(|sc| {
         let h: Vec<_> = (0..2)
             .map(|_| {
                 sc.spawn(move || {
                     let mut r = vec![0.0; w];
-                    let mut pos = vec![0.0; 48];
+                    let mut pos = vec![0.0; np];
                     for _ in 0..2000 {
                         assert_eq!(unsafe { cpgwalk_sim_row(shared as *const CpgwalkSim, r.as_mut_ptr(), w) }, CPGWALK_OK);
-                        assert_eq!(unsafe { cpgwalk_sim_joint_positions(shared as *const CpgwalkSim, pos.as_mut_ptr(), 48) }, CPGWALK_OK);
+                        assert_eq!(unsafe { cpgwalk_sim_joint_positions(shared as *const CpgwalkSim, pos.as_mut_ptr(), np) }, CPGWALK_OK);
                     }
                     bits(&r)
                 })

@@ -234,7 +234,7 @@ fn export_writes_bvh_and_glb_of_a_walker_or_says_why_not() {
         out(cw_out_len())
     );
     let bvh = String::from_utf8(bytes(cw_out_len())).unwrap();
-    assert!(bvh.starts_with("HIERARCHY\nROOT Hips"), "{}", &bvh[..40]);
+    assert!(bvh.starts_with("HIERARCHY\nROOT Root"), "{}", &bvh[..40]);
     assert!(bvh.contains("MOTION\nFrames: 61\nFrame Time: 0.03333333\n"));
     // In place: the root's x stays 0 in every frame (first channel of each motion line).
     assert_eq!(unsafe { cw_export_bvh(s.0, s.1, 60, 1) }, 0);

@@ -76,7 +76,8 @@ pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress) -> Result<
     let mut note = None;
     let options = SkeletonOptions { scale: opt.scale, in_place: opt.in_place };
     if opt.bvh.is_some() || opt.glb.is_some() || opt.contacts.is_some() {
-        progress.phase("animation clip", None, "");
+        let names: Vec<&str> = [(opt.bvh.is_some(), "BVH"), (opt.glb.is_some(), "glTF"), (opt.contacts.is_some(), "contacts")].into_iter().filter_map(|(on, n)| on.then_some(n)).collect();
+        progress.phase(&names.join(" and "), None, "");
         let w = walk(m, ClipOptions { fps: opt.fps, looped: opt.looped }).map_err(|e| match e {
             AnimError::Cycle(_) => Failure::input(e.to_string()),
             _ => internal(&e),

@@ -61,7 +61,7 @@ const CATALOGUE: &[Case] = &[
     toml("unknown-top", "duration = 2.0\nspeed = 3\n[[oscillator]]\nname = \"a\"\n", &["`speed`", "line 2"]),
     toml("unknown-pg", "duration = 2.0\n[[oscillator]]\nname = \"a\"\nT3 = 1.0\n", &["`oscillator[0].T3`", "line 4"]),
     toml("unknown-joint", "duration = 2.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\njoint = { M = 0.2, kk = 1 }\n", &["`oscillator[1].joint.kk`", "line 6"]),
-    toml("unknown-walker", "duration = 2.0\n[walker]\nspeed = 2.0\n", &["`walker.speed`", "line 3"]),
+    toml("unknown-walker", "duration = 2.0\n[walker]\nvelocity = 2.0\n", &["`walker.velocity`", "line 3"]),
     toml("unknown-walker-gait", "duration = 2.0\n[walker.gait]\nkf = 0.3\n", &["`walker.gait.kf`", "line 3"]),
     // Wrong types: the dotted path and the line.
     toml("type-string-for-float", "duration = 2.0\n[[oscillator]]\nname = \"a\"\nT1 = \"fast\"\n", &["`oscillator[0].T1`", "line 4", "expected f64"]),
