@@ -7,6 +7,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde_json::json;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Options of `cpgwalk tune`.
 pub struct Options {
@@ -49,9 +50,16 @@ fn problem(base: &Path, opt: &Options) -> Result<(Problem, TuneOptions), Failure
     Ok((p, TuneOptions { budget: opt.budget, seed: opt.seed, ..Default::default() }))
 }
 
+/// Set by Ctrl-C: the search stops after the generation it is in and writes the best so far.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
 pub fn tune(base: &Path, opt: &Options) -> Result<(), Failure> {
     cpgwalk_export::check_targets(&targets(opt)).map_err(|e| Failure::input(e.to_string()))?;
     let (p, options) = problem(base, opt)?;
+    ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::SeqCst)).map_err(|e| Failure::internal(format!("cannot catch Ctrl-C: {e}")))?;
+    if !opt.quiet {
+        outln!("tuning {} key(s) towards {} goal(s), at most {} runs (Ctrl-C stops and keeps the best so far)", p.vary.len(), p.goals.len(), options.budget);
+    }
     let bar = ProgressBar::with_draw_target(Some(options.budget as u64), ProgressDrawTarget::hidden());
     if !opt.quiet && std::io::stderr().is_terminal() {
         bar.set_draw_target(ProgressDrawTarget::stderr());
@@ -65,7 +73,7 @@ pub fn tune(base: &Path, opt: &Options) -> Result<(), Failure> {
             cpgwalk_tune::tune(&p, &options, |g| {
                 bar.set_position(g.evals as u64);
                 bar.set_message(format!("{:.4}", g.overall_best_cost));
-                true
+                !INTERRUPTED.load(Ordering::SeqCst)
             })
         })
         .map_err(input)?;
@@ -80,6 +88,9 @@ pub fn tune(base: &Path, opt: &Options) -> Result<(), Failure> {
         for (f, _) in &files {
             outln!("wrote {}", f.display());
         }
+    }
+    if INTERRUPTED.load(Ordering::SeqCst) {
+        return Err(Failure { code: 130, message: format!("interrupted after {} runs; the best so far is in {}", tuned.evals, opt.out.display()) });
     }
     Ok(())
 }

@@ -67,3 +67,31 @@ fn tune_bad_input_exits_2_naming_what_is_wrong_and_writes_nothing() {
     let r = tune(&["--vary", "walker.c=0.8:2", "--goal", "clean", "--out", "/dev/null"]);
     assert_eq!(r.status.code(), Some(2), "{}", String::from_utf8_lossy(&r.stderr));
 }
+
+/// Ctrl-C stops the search after the generation it is in; the best so far is written, exit 130.
+#[test]
+fn tune_ctrl_c_stops_and_keeps_the_best_so_far() {
+    use std::io::{BufRead, BufReader};
+    let d = scratch("ctrlc");
+    let out = d.join("t.toml");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_cpgwalk"))
+        .arg("tune")
+        .arg(root().join("scenarios/paper/fig11_slope_c10.toml"))
+        .args(["--vary", "walker.c=0.8:2.5", "--goal", "max:speed_mps", "--budget", "100000", "--threads", "1", "--out", out.to_str().unwrap()])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The first line is printed once the handler is in place: the handshake.
+    let mut line = String::new();
+    BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
+    assert!(line.starts_with("tuning 1 key(s)"), "{line}");
+    assert!(Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap().success());
+    let o = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    assert!(err.contains("interrupted after") && err.contains("best so far"), "{err}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.starts_with("# Tuned by cpgwalk tune"));
+    assert!(cpgwalk::compile_scenario_toml(&text).is_ok());
+}
