@@ -171,12 +171,8 @@ pub fn write_files(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ExportError> {
 /// step's IO error. For tests of the rollback and the lock.
 #[doc(hidden)]
 pub fn write_files_with(files: &[(PathBuf, Vec<u8>)], hook: &mut dyn FnMut(Stage, &Path) -> std::io::Result<()>) -> Result<(), ExportError> {
-    let mut real = Vec::with_capacity(files.len());
-    for (path, _) in files {
-        real.push(crate::targets::resolve(path)?);
-    }
     let labels: Vec<(String, PathBuf)> = files.iter().map(|(p, _)| (p.display().to_string(), p.clone())).collect();
-    crate::targets::check_targets(&labels)?;
+    let real = crate::targets::checked(&labels, false)?;
     let mut made: Vec<PathBuf> = Vec::new();
     let result = lock_dirs(&real, &mut made).and_then(|_locks| {
         let bytes: Vec<&[u8]> = files.iter().map(|(_, b)| b.as_slice()).collect();

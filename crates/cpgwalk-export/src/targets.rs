@@ -106,15 +106,24 @@ fn check_ancestors(named: &Path, p: &Path) -> Result<(), ExportError> {
 /// and no two may resolve to the same file. `what` names the option that gave the path (for
 /// example `--bvh`), for the message.
 pub fn check_targets<S: AsRef<str>>(targets: &[(S, PathBuf)]) -> Result<(), ExportError> {
+    checked(targets, true).map(|_| ())
+}
+
+/// [`check_targets`], returning each target's resolved path (what [`resolve`] gives) for the
+/// writer; `name` puts the option in front of a refusal's path.
+pub(crate) fn checked<S: AsRef<str>>(targets: &[(S, PathBuf)], name: bool) -> Result<Vec<PathBuf>, ExportError> {
     let mut seen: Vec<(PathBuf, &str, &Path)> = Vec::with_capacity(targets.len());
+    let mut resolved = Vec::with_capacity(targets.len());
     for (what, path) in targets {
-        let real = normalize(&resolve(path).map_err(|e| e.named(what.as_ref()))?);
-        if let Some((_, other, other_path)) = seen.iter().find(|(r, _, _)| *r == real) {
+        let r = resolve(path).map_err(|e| if name { e.named(what.as_ref()) } else { e })?;
+        let real = normalize(&r);
+        if let Some((_, other, other_path)) = seen.iter().find(|(n, _, _)| *n == real) {
             return Err(refused(path, format!("{} ({}) and {} ({}) are the same file: each output needs a path of its own", other, other_path.display(), what.as_ref(), path.display())));
         }
         seen.push((real, what.as_ref(), path));
+        resolved.push(r);
     }
-    Ok(())
+    Ok(resolved)
 }
 
 #[cfg(all(test, unix))]
