@@ -91,7 +91,7 @@ mod tests {
         let frames = (0..5)
             .map(|i| {
                 let t = i as f64 / 30.0;
-                Frame { t, hip: [1.3 * t, 0.88], ground: 0.08, angles: Angles { hip: [0.3 - t, -0.2 + t], knee: [0.1, 0.6 * t], shoulder: [-0.2, 0.2], elbow: [0.3, 0.3] } }
+                Frame { t, hip: [1.3 * t, 0.88], ground: 0.08, angles: Angles { hip: [0.3 - t, -0.2 + t], knee: [0.1, 0.6 * t], shoulder: [-0.2, 0.2], elbow: [0.3, 0.3] , ..Angles::default() } }
             })
             .collect();
         Clip { frame_time: 1.0 / 30.0, frames }

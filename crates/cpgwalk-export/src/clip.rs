@@ -50,7 +50,7 @@ pub struct Clip {
 }
 
 /// The trajectory columns a clip reads.
-pub const COLUMNS: [&str; 11] = ["t", "hip_x", "hip_y", "hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"];
+pub const COLUMNS: [&str; 13] = ["t", "hip_x", "hip_y", "hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "ankle_l", "ankle_r"];
 
 impl Clip {
     /// A walker trajectory (`columns` and row-major `data`, as in `WalkerRun`) resampled at
@@ -92,7 +92,7 @@ impl Clip {
                 let j = t.partition_point(|&x| x <= ti).clamp(1, t.len() - 1) - 1;
                 let u = ((ti - t[j]) / (t[j + 1] - t[j])).clamp(0.0, 1.0);
                 let v = |c: usize| cols[c][j] + (cols[c][j + 1] - cols[c][j]) * u;
-                Frame { t: ti, hip: [v(1), v(2)], ground: 0.0, angles: Angles { hip: [v(3), v(4)], knee: [v(5), v(6)], shoulder: [v(7), v(8)], elbow: [v(9), v(10)] } }
+                Frame { t: ti, hip: [v(1), v(2)], ground: 0.0, angles: Angles { hip: [v(3), v(4)], knee: [v(5), v(6)], shoulder: [v(7), v(8)], elbow: [v(9), v(10)], ankle: [v(11), v(12)] } }
             })
             .collect();
         Ok(Clip { frame_time, frames })

@@ -227,7 +227,7 @@ mod tests {
     #[test]
     fn forward_kinematics_matches_the_2d_body() {
         let body = BodyParams::default();
-        let angles = Angles { hip: [0.4, -0.3], knee: [0.2, 0.9], shoulder: [-0.35, 0.3], elbow: [0.5, 0.1] };
+        let angles = Angles { hip: [0.4, -0.3], knee: [0.2, 0.9], shoulder: [-0.35, 0.3], elbow: [0.5, 0.1] , ..Angles::default() };
         let hip = Vec2::new(2.5, 0.87);
         let p2 = Pose::from_angles(&body, hip, &angles);
         for scale in [1.0, 100.0] {

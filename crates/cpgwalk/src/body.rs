@@ -109,6 +109,9 @@ pub struct Angles {
     pub shoulder: [f64; 2],
     /// Elbow flexions (left, right).
     pub elbow: [f64; 2],
+    /// Ankle angles (left, right), + = dorsiflexion (the toe raised towards the shank); 0 with
+    /// point feet.
+    pub ankle: [f64; 2],
 }
 
 /// Every point of the body, m.
@@ -128,6 +131,10 @@ pub struct Pose {
     pub elbow: [Vec2; 2],
     /// Hands (left, right).
     pub hand: [Vec2; 2],
+    /// Heels (left, right); the toe with point feet.
+    pub heel: [Vec2; 2],
+    /// Ankles (left, right), the shank's lower end with feet; the toe with point feet.
+    pub ankle: [Vec2; 2],
 }
 
 impl Pose {
@@ -139,8 +146,23 @@ impl Pose {
             (p.knee[s], p.toe[s]) = body.knee_toe(hip, a.hip[s], a.knee[s]);
             p.elbow[s] = neck + Vec2::down_at(a.shoulder[s]) * body.upper_arm;
             p.hand[s] = p.elbow[s] + Vec2::down_at(a.shoulder[s] + a.elbow[s]) * body.forearm;
+            (p.heel[s], p.ankle[s]) = (p.toe[s], p.toe[s]);
         }
         p
+    }
+
+    /// The points in the order of [`crate::layout::POINTS`].
+    pub fn points(&self) -> [Vec2; 15] {
+        let p = self;
+        [p.hip, p.knee[0], p.knee[1], p.toe[0], p.toe[1], p.neck, p.head, p.elbow[0], p.elbow[1], p.hand[0], p.hand[1], p.heel[0], p.heel[1], p.ankle[0], p.ankle[1]]
+    }
+}
+
+impl Angles {
+    /// The angles in the order of [`crate::layout::ANGLES`].
+    pub fn values(&self) -> [f64; 10] {
+        let a = self;
+        [a.hip[0], a.hip[1], a.knee[0], a.knee[1], a.shoulder[0], a.shoulder[1], a.elbow[0], a.elbow[1], a.ankle[0], a.ankle[1]]
     }
 }
 

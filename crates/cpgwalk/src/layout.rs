@@ -21,10 +21,13 @@ pub const PG_COLUMNS: [&str; 8] = ["x1", "x2", "v1", "v2", "out", "theta", "omeg
 pub const PG_UNITS: [&str; 8] = ["rad", "rad", "rad", "rad", "rad", "rad", "rad/s", "rad"];
 
 /// The walker's body points, in row and pose order (each written as `NAME_x, NAME_y`, m).
-pub const POINTS: [&str; 11] = ["hip", "knee_l", "knee_r", "toe_l", "toe_r", "neck", "head", "elbow_l", "elbow_r", "hand_l", "hand_r"];
+/// `toe_*` is the tip of the foot, `heel_*` its back end, `ankle_*` the shank's lower end; with
+/// point feet (`[walker.body] feet = false`) heel and ankle are the toe.
+pub const POINTS: [&str; 15] = ["hip", "knee_l", "knee_r", "toe_l", "toe_r", "neck", "head", "elbow_l", "elbow_r", "hand_l", "hand_r", "heel_l", "heel_r", "ankle_l", "ankle_r"];
 
-/// The walker's joint angles, in row order (rad from the downward vertical, + forward).
-pub const ANGLES: [&str; 8] = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"];
+/// The walker's joint angles, in row order (rad; hips and shoulders from the downward vertical,
+/// + forward; knees and elbows as flexions; ankles + = dorsiflexion, 0 with point feet).
+pub const ANGLES: [&str; 10] = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "ankle_l", "ankle_r"];
 
 /// The walker's live PG parameters written after the PG columns (`PG.c`, `PG.k`, `PG.b`).
 pub const PARAMS: [(&str, &str); 3] = [("c", "rad"), ("k", "N·m/rad"), ("b", "N·m·s/rad")];
@@ -191,6 +194,8 @@ mod tests {
         assert_eq!(sum, l.len());
         assert_eq!(l.labels(), vec![(l.index("stance").unwrap(), &FOOT_NAMES[..])]);
         assert_eq!(l.pose_len(), 2 * POINTS.len() + 2);
+        let _points_in_pose_order: [crate::vec2::Vec2; POINTS.len()] = crate::body::Pose::default().points();
+        let _angles_in_row_order: [f64; ANGLES.len()] = crate::body::Angles::default().values();
         assert_eq!(l.pose_indices().len(), l.pose_len());
         let names = l.names();
         let mut unique = names.clone();

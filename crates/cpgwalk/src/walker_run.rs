@@ -18,12 +18,11 @@ pub fn columns() -> Vec<String> {
 pub fn push_row(m: &WalkerModel, s: &WalkerState, out: &mut Vec<f64>) {
     let p = s.pose(m);
     out.push(s.t(m));
-    for v in [p.hip, p.knee[0], p.knee[1], p.toe[0], p.toe[1], p.neck, p.head, p.elbow[0], p.elbow[1], p.hand[0], p.hand[1]] {
+    for v in p.points() {
         out.push(v.x);
         out.push(v.y);
     }
-    let a = &s.angles;
-    out.extend_from_slice(&[a.hip[0], a.hip[1], a.knee[0], a.knee[1], a.shoulder[0], a.shoulder[1], a.elbow[0], a.elbow[1]]);
+    out.extend_from_slice(&s.angles.values());
     out.push(s.stance as f64);
     out.extend_from_slice(&[(s.stance == 0) as u8 as f64, (s.stance == 1) as u8 as f64]);
     out.push(m.terrain.course(0).height(p.toe[0].x));
