@@ -49,7 +49,10 @@ fn targets(out: &Path, walker: bool, opt: &Options) -> Vec<(String, std::path::P
     let mut names = vec!["trajectory.csv", "metrics.json"];
     match (walker, opt.png) {
         (false, _) => names.push("waveforms.svg"),
-        (true, png) => names.extend(if png { &["strobe.png", "strobe.svg"][..] } else { &["strobe.svg"][..] }),
+        (true, png) => {
+            names.extend(if png { &["strobe.png", "strobe.svg"][..] } else { &["strobe.svg"][..] });
+            names.extend(["gait_cycle.csv", "gait_cycle.svg"]);
+        }
     }
     let mut t: Vec<(String, std::path::PathBuf)> = names.into_iter().map(|n| (format!("--out {n}"), out.join(n))).collect();
     for (flag, path) in [("--bvh", &opt.anim.bvh), ("--glb", &opt.anim.glb), ("--contacts", &opt.anim.contacts), ("--gif", &opt.anim.gif)] {
@@ -92,6 +95,10 @@ fn walker_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::walker::WalkerMod
         (out.join("trajectory.csv"), cpgwalk_export::csv::trajectory(&run.layout, &run.data).into_bytes()),
         (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes()),
     ];
+    progress.phase("gait_cycle.svg", None, "");
+    let cycle = cpgwalk::gait_cycle::gait_cycle(&run.layout, &run.data, model.net.steady_from, |foot, x| model.terrain.course(foot).height(x));
+    files.push((out.join("gait_cycle.csv"), cpgwalk_export::gait_cycle::csv(cycle.as_ref()).into_bytes()));
+    files.push((out.join("gait_cycle.svg"), cpgwalk_export::gait_cycle_svg::gait_cycle_svg(&model.net.name, cycle.as_ref()).map_err(render)?.into_bytes()));
     // The animations resimulate: the run's rows are not needed any more.
     drop(run);
     if opt.png {

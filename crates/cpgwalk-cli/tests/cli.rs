@@ -348,6 +348,20 @@ fn walker_run_writes_trajectory_metrics_and_strobe() {
         assert!(m.get(k).is_some(), "metrics.json lacks {k}");
     }
     assert!(m["steps"].as_array().unwrap().len() >= 10);
+    // The human measures (docs/metrics.md): point feet have no ankle and (to a row) no double
+    // support; the rest are numbers.
+    for k in ["double_support_fraction", "stance_fraction", "knee_peak_swing_deg", "knee_peak_stance_deg", "hip_flexion_peak_deg", "hip_extension_peak_deg", "arm_swing_deg", "toe_clearance_min_m", "hip_vertical_excursion_m"] {
+        assert!(m[k].is_number(), "metrics.json {k} = {}", m[k]);
+    }
+    assert!(m["ankle_dorsiflexion_peak_deg"].is_null() && m["ankle_plantarflexion_peak_deg"].is_null());
+    assert!(m["double_support_fraction"].as_f64().unwrap() < 0.02);
+    // The gait cycle: a row per percent, the ankle empty with point feet, the band in the figure.
+    let cycle = std::fs::read_to_string(out.join("gait_cycle.csv")).unwrap();
+    assert_eq!(cycle.lines().count(), 102);
+    assert!(cycle.starts_with("percent,hip_mean_deg,hip_sd_deg,knee_mean_deg,knee_sd_deg,ankle_mean_deg,ankle_sd_deg\n0,"));
+    assert!(cycle.lines().nth(1).unwrap().ends_with(",,"));
+    let fig = std::fs::read_to_string(out.join("gait_cycle.svg")).unwrap();
+    assert!(fig.starts_with("<svg") && fig.contains("Schwartz") && fig.contains("steady strides"));
     let svg = std::fs::read_to_string(out.join("strobe.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("x [m]") && svg.contains("y [m]"));
     let png = std::fs::read(out.join("strobe.png")).unwrap();

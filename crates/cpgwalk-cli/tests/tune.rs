@@ -54,7 +54,6 @@ fn tune_bad_input_exits_2_naming_what_is_wrong_and_writes_nothing() {
         (vec!["--vary", "walker.c=0.8:2", "--goal", "clean", "--budget", "0"], "--budget"),
         (vec!["--vary", "walker.c=0.8:2", "--goal", "clean", "--threads", "0"], "--threads"),
         (vec!["--vary", "walker.c=0.8:2", "--vary", "walker.c=1:2", "--goal", "clean"], "twice"),
-        (vec!["--vary", "walker.c=0.8:2", "--goal", "human"], "foot model"),
     ] {
         let mut a = args.clone();
         a.extend(["--out", o]);
@@ -66,6 +65,20 @@ fn tune_bad_input_exits_2_naming_what_is_wrong_and_writes_nothing() {
     }
     let r = tune(&["--vary", "walker.c=0.8:2", "--goal", "clean", "--out", "/dev/null"]);
     assert_eq!(r.status.code(), Some(2), "{}", String::from_utf8_lossy(&r.stderr));
+}
+
+/// `--goal human` tunes toward the corridors: the best point costs no more than the base, and
+/// the report names the goal.
+#[test]
+fn tune_human_goal_runs_and_does_not_get_worse() {
+    let d = scratch("human");
+    let (out, rep) = (d.join("h.toml"), d.join("rep"));
+    let o = tune(&["--vary", "walker.c=0.8:2.5", "--goal", "human", "--budget", "16", "--seed", "3", "--out", out.to_str().unwrap(), "--report", rep.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(rep.join("report.json")).unwrap()).unwrap();
+    assert_eq!(report["goals"][0], "human", "{report}");
+    let (base, best) = (report["base"]["cost"].as_f64().unwrap(), report["best"]["cost"].as_f64().unwrap());
+    assert!(best <= base && best > 0.0, "base {base}, best {best} (point feet cannot meet the double-support corridor)");
 }
 
 /// Ctrl-C stops the search after the generation it is in; the best so far is written, exit 130.

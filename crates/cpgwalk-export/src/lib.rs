@@ -14,6 +14,9 @@ pub mod contacts;
 pub mod convergence;
 pub mod csv;
 pub mod cycle;
+pub mod gait_cycle;
+#[cfg(feature = "figures")]
+pub mod gait_cycle_svg;
 #[cfg(feature = "figures")]
 pub mod gif;
 pub mod gltf;

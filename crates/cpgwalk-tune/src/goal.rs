@@ -13,6 +13,10 @@ pub enum Goal {
     /// The walker gets past the last change of ground height (the top of the stairs, the end of
     /// a slope). Penalty: how far short the last touchdown is, m.
     ReachEnd,
+    /// Walk like a person: every human measure inside its corridor on flat ground
+    /// ([`crate::corridors::CORRIDORS`]). Penalty: the sum of the distances outside, each in
+    /// corridor widths (1 for a missing measure).
+    Human,
     /// A scalar metric close to a value (`speed_mps=1.4`, `cadence_spm=110`,
     /// `step_length_m=0.7`, or any metric key). Penalty: the relative error |got − want| / |want|
     /// (1 when the metric is missing, e.g. no steady steps).
@@ -29,7 +33,7 @@ pub enum Goal {
 }
 
 /// What `--goal` accepts, for messages.
-pub const GOALS: &str = "clean, reach_end, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
+pub const GOALS: &str = "clean, reach_end, human, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
 
 /// The penalty of a run that failed (could not compile or became non-finite).
 pub const FAILED: f64 = 1e6;
@@ -42,7 +46,7 @@ impl Goal {
         match s {
             "clean" => return Ok(Goal::Clean),
             "reach_end" => return Ok(Goal::ReachEnd),
-            "human" => return Err(TuneError::Input("--goal human: the human-likeness corridors come with the foot model of the human-like walker, which has not landed yet".into())),
+            "human" => return Ok(Goal::Human),
             _ => {}
         }
         if let Some(k) = s.strip_prefix("min:") {
@@ -66,6 +70,7 @@ impl Goal {
         match self {
             Goal::Clean => "clean".into(),
             Goal::ReachEnd => "reach_end".into(),
+            Goal::Human => "human".into(),
             Goal::Target { key, value } => format!("{key}={value}"),
             Goal::Min(k) => format!("min:{k}"),
             Goal::Max(k) => format!("max:{k}"),
@@ -86,6 +91,7 @@ impl Goal {
                 let last = metrics.get("steps").and_then(Value::as_array).and_then(|s| s.iter().filter_map(|t| t.get("x")?.as_f64()).reduce(f64::max)).unwrap_or(0.0);
                 (feature_end - last).max(0.0)
             }
+            Goal::Human => crate::corridors::penalty(metrics),
             Goal::Target { key, value } => num(key).map_or(1.0, |g| ((g - value) / value).abs()),
             Goal::Min(k) => num(k).unwrap_or(1e3),
             Goal::Max(k) => num(k).map_or(1e3, |g| -g),
@@ -96,8 +102,8 @@ impl Goal {
     /// a metric that is only missing while the walk has no steady steps).
     pub fn check(&self, metrics: &Value, walker: bool) -> Result<(), TuneError> {
         let key = match self {
-            Goal::Clean | Goal::ReachEnd if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
-            Goal::Clean | Goal::ReachEnd => return Ok(()),
+            Goal::Clean | Goal::ReachEnd | Goal::Human if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
+            Goal::Clean | Goal::ReachEnd | Goal::Human => return Ok(()),
             Goal::Target { key, .. } | Goal::Min(key) | Goal::Max(key) => key,
         };
         if lookup(metrics, key).is_some_and(|v| v.is_number() || v.is_null() || v.is_boolean()) {
@@ -139,7 +145,9 @@ mod tests {
         for s in ["fast", "speed_mps=abc", "min:", "speed_mps=0"] {
             assert!(Goal::parse(s).unwrap_err().to_string().contains("allowed: clean"), "{s}");
         }
-        assert!(Goal::parse("human").unwrap_err().to_string().contains("foot model"));
+        assert_eq!(Goal::parse("human").unwrap(), Goal::Human);
+        assert_eq!(Goal::Human.name(), "human");
+        assert!(Goal::Human.check(&json!({}), false).unwrap_err().to_string().contains("needs a walker"));
     }
 
     #[test]

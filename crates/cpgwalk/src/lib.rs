@@ -39,6 +39,8 @@ mod compile_pg;
 mod disturbance_index;
 pub mod error;
 pub mod gait;
+pub mod gait_cycle;
+pub mod human;
 pub mod hopf;
 mod init_spec;
 pub mod integrator;

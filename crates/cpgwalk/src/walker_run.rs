@@ -7,6 +7,7 @@ use crate::run::{column, push_pg_columns, Run, RunError};
 use crate::walker::{step, Touchdown, WalkerModel, WalkerState, FOOT_NAMES};
 use crate::oscillator::VAR_NAMES;
 use crate::vec2::Vec2;
+use crate::human::{self, Measures};
 use serde::Serialize;
 
 /// Column names of a walker trajectory ([`Layout::walker`]).
@@ -82,6 +83,10 @@ pub struct WalkerMetrics {
     pub held_steps: usize,
     /// Whether there was no touchdown for 2 s at some point.
     pub stalled: bool,
+    /// The human measures from the trajectory's points (double support, joint peaks, arm
+    /// swing, toe clearance, hip excursion; [`crate::human`]).
+    #[serde(flatten)]
+    pub human: Measures,
     /// The PG metrics (frequency, amplitude, phases).
     #[serde(flatten)]
     pub pg: Metrics,
@@ -239,7 +244,7 @@ impl Tally {
     }
 
     /// The gait metrics at the end of the run (final state `s`), with the network's `pg`.
-    fn metrics(&self, m: &WalkerModel, s: &WalkerState, pg: Metrics) -> WalkerMetrics {
+    fn metrics(&self, m: &WalkerModel, s: &WalkerState, pg: Metrics, human: Measures) -> WalkerMetrics {
         let steady_from = m.net.steady_from;
         let t_end = s.t(m);
         let steady: Vec<&Touchdown> = self.steps.iter().filter(|t| t.t >= steady_from).collect();
@@ -275,6 +280,7 @@ impl Tally {
             riser_hits: self.riser_hits,
             held_steps: self.held_steps,
             stalled,
+            human,
             pg,
         }
     }
@@ -307,6 +313,7 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
     progress(net.n_steps, net.n_steps);
     let net_run = Run { columns: Vec::new(), data: Vec::new(), trace, n_pgs: 4 };
     let pg = metrics::compute(net, &net_run);
-    let metrics = tally.metrics(m, &s, pg);
+    let human = human::measures(&Layout::walker(), &data, net.steady_from, |foot, x| m.terrain.course(foot).height(x));
+    let metrics = tally.metrics(m, &s, pg, human);
     Ok(WalkerRun { columns, data, steps: tally.steps, metrics })
 }
