@@ -12,6 +12,7 @@
 use crate::clip::{Clip, ClipError, COLUMNS, FPS_CHOICES};
 use crate::contacts::{self, Contacts};
 use crate::cycle::{Cycle, CycleError};
+use crate::foot_shape::FootShape;
 use crate::skeleton::{Skeleton, SkeletonOptions};
 use cpgwalk::walker::WalkerModel;
 use cpgwalk::walker_run::{rows_around_frames, rows_around_times, run_walker};
@@ -67,6 +68,8 @@ pub struct Walk {
     pub contacts: Contacts,
     /// For a looping clip, the gait cycle it is.
     pub cycle: Option<Cycle>,
+    /// The feet's shape, measured from the first row; `None` with point feet.
+    pub foot: Option<FootShape>,
 }
 
 /// The clip of walker `m` that `options` ask for.
@@ -79,6 +82,7 @@ pub fn walk(m: &WalkerModel, options: ClipOptions) -> Result<Walk, AnimError> {
     let steps = run_walker(m, |_, _| {})?.steps;
     let times: Vec<f64> = std::iter::once(0.0).chain(steps.iter().map(|s| s.t)).collect();
     let (columns, rows) = rows_around_times(m, &times)?;
+    let foot = FootShape::of_row(&cpgwalk::Layout::walker(), rows.get(..columns.len()).unwrap_or(&[]));
     let frame_at = |t: f64| -> Result<crate::clip::Frame, ClipError> {
         let mut c = Clip::span(&columns, &rows, Some((t, 1)), 1.0)?;
         c.set_ground(ground);
@@ -102,7 +106,7 @@ pub fn walk(m: &WalkerModel, options: ClipOptions) -> Result<Walk, AnimError> {
         None => contacts::phases(clip.frames.iter().map(|f| f.t), &left),
     };
     let contacts = Contacts { intervals: contacts::intervals(&changes, t0, t1), phase };
-    Ok(Walk { clip, contacts, cycle })
+    Ok(Walk { clip, contacts, cycle, foot })
 }
 
 /// The frames of one gait cycle, the `Root` starting at Z = 0.
@@ -164,7 +168,7 @@ impl Walk {
 
     /// The clip as a file in `format` on the skeleton of walker `m` that `options` describe.
     pub fn file(&self, m: &WalkerModel, format: Format, options: SkeletonOptions) -> Vec<u8> {
-        let sk = Skeleton::new(&m.body, options);
+        let sk = Skeleton::new(&m.body, options).with_foot(self.foot);
         match format {
             Format::Bvh => crate::bvh::bvh(&sk, &self.clip).into_bytes(),
             Format::Glb => {

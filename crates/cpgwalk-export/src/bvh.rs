@@ -19,10 +19,11 @@ pub fn bvh(skeleton: &Skeleton, clip: &Clip) -> String {
     s.push_str("HIERARCHY\n");
     write_joint(&mut s, skeleton, 0, 0);
     let _ = writeln!(s, "MOTION\nFrames: {}\nFrame Time: {:.8}", clip.frames.len(), clip.frame_time);
+    let order = hierarchy_order(skeleton, 0);
     for f in &clip.frames {
         let pose = skeleton.pose(f);
         let mut line = String::with_capacity(skeleton.joints.len() * 33);
-        for (i, q) in pose.local.iter().enumerate() {
+        for (i, q) in order.iter().map(|&i| (i, &pose.local[i])) {
             let position = match i {
                 joint::ROOT => Some(pose.root),
                 joint::HIPS => Some(pose.hips),
@@ -40,6 +41,17 @@ pub fn bvh(skeleton: &Skeleton, clip: &Clip) -> String {
         s.push('\n');
     }
     s
+}
+
+/// Joint `i` and its subtree in the order `HIERARCHY` lists them (depth first, children in
+/// index order), which is the order of the channels in `MOTION`. With point feet it is the
+/// index order; the toe bases, appended last, come right after their feet.
+fn hierarchy_order(sk: &Skeleton, i: usize) -> Vec<usize> {
+    let mut out = vec![i];
+    for c in (i + 1..sk.joints.len()).filter(|&c| sk.joints[c].parent == Some(i)) {
+        out.extend(hierarchy_order(sk, c));
+    }
+    out
 }
 
 /// Writes joint `i` and its subtree (children follow their parent in index order).
@@ -132,5 +144,23 @@ mod tests {
         let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions { scale: 100.0, in_place: true });
         assert_eq!(bvh(&sk, &clip()), bvh(&sk, &clip()));
         assert!(bvh(&sk, &clip()).contains("OFFSET 9.000000 0.000000 0.000000"));
+    }
+
+    /// With feet the toe bases come right after their feet in HIERARCHY and in MOTION (they are
+    /// appended last to the joints): a toe base's channels are its identity rotation, where the
+    /// index order would have put the right hip's.
+    #[test]
+    fn toe_bases_follow_their_feet_in_hierarchy_and_motion() {
+        let shape = crate::foot_shape::FootShape { shank: 0.42, heel: [-0.05, -0.06], toe: [0.15, -0.06] };
+        let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions::default()).with_foot(Some(shape));
+        let text = bvh(&sk, &clip());
+        let names: Vec<&str> = text.lines().filter_map(|l| l.trim().strip_prefix("JOINT ")).collect();
+        assert_eq!(&names[..5], ["Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase"]);
+        assert_eq!(names.len(), 18);
+        let motion: Vec<f64> = text.lines().last().unwrap().split_whitespace().map(|v| v.parse().unwrap()).collect();
+        assert_eq!(motion.len(), 12 + 3 * 17);
+        // Root 6, Hips 6, LeftUpLeg 3, LeftLeg 3, LeftFoot 3, then LeftToeBase.
+        assert!(motion[21..24].iter().all(|v| *v == 0.0), "{:?}", &motion[18..27]);
+        assert!(motion[24..27].iter().any(|v| *v != 0.0), "the right hip after the toe base");
     }
 }

@@ -129,9 +129,17 @@ fn draw(pm: &mut Pixmap, m: &WalkerModel, pose: &Pose, cx: f64, cy: f64, opt: &G
     };
     // Far side (right) first, then the torso, then the near side (left).
     chain(&[pose.neck, pose.elbow[1], pose.hand[1]], LIMB_FAR[1]);
-    chain(&[pose.hip, pose.knee[1], pose.toe[1]], LIMB_FAR[1]);
+    // A leg ends in its foot (ankle – heel – toe – ankle) when it has one, else at the toe.
+    let leg = |s: usize| {
+        if (pose.toe[s] - pose.heel[s]).length() >= crate::foot_shape::POINT_FOOT_M {
+            vec![pose.hip, pose.knee[s], pose.ankle[s], pose.heel[s], pose.toe[s], pose.ankle[s]]
+        } else {
+            vec![pose.hip, pose.knee[s], pose.toe[s]]
+        }
+    };
+    chain(&leg(1), LIMB_FAR[1]);
     chain(&[pose.hip, pose.neck, pose.head], TORSO);
-    chain(&[pose.hip, pose.knee[0], pose.toe[0]], LIMB[0]);
+    chain(&leg(0), LIMB[0]);
     chain(&[pose.neck, pose.elbow[0], pose.hand[0]], LIMB[0]);
     let (hx, hy) = px(pose.head);
     if let Some(head) = PathBuilder::from_circle(hx, hy, (m.body.head_radius * k) as f32) {

@@ -52,9 +52,19 @@ fn bones(sk: &Skeleton) -> Vec<Bone> {
     for (up, arm, group) in [(LEFT_UP_LEG, LEFT_ARM, Group::Left), (RIGHT_UP_LEG, RIGHT_ARM, Group::Right)] {
         out.push(Bone { joint: up, a: [0.0; 3], b: j[up + 1].offset, w: 0.06 * s, group });
         out.push(Bone { joint: up + 1, a: [0.0; 3], b: j[up + 2].offset, w: 0.05 * s, group });
-        // The foot's sole at the toe's height, so a toe on the ground shows no sinking foot.
         let f = 0.03 * s;
-        out.push(Bone { joint: up + 2, a: [0.0, f, -f], b: [0.0, f, end(up + 2)[2]], w: f, group });
+        match sk.foot {
+            // With feet: the foot from the heel to the toe point on `LeftFoot`, the toes on
+            // `LeftToeBase`, their lower faces on the sole.
+            Some(shape) => {
+                let toe = LEFT_TOE_BASE + (up - LEFT_UP_LEG) / (RIGHT_UP_LEG - LEFT_UP_LEG);
+                let (h, t) = ([0.0, (shape.heel[1] * s) + f, shape.heel[0] * s], [0.0, shape.toe[1] * s + f, shape.toe[0] * s]);
+                out.push(Bone { joint: up + 2, a: h, b: t, w: f, group });
+                out.push(Bone { joint: toe, a: [0.0, f, 0.0], b: [0.0, f, end(toe)[2]], w: f, group });
+            }
+            // The foot's sole at the toe's height, so a toe on the ground shows no sinking foot.
+            None => out.push(Bone { joint: up + 2, a: [0.0, f, -f], b: [0.0, f, end(up + 2)[2]], w: f, group }),
+        }
         out.push(Bone { joint: arm, a: [0.0; 3], b: j[arm + 1].offset, w: 0.045 * s, group });
         out.push(Bone { joint: arm + 1, a: [0.0; 3], b: j[arm + 2].offset, w: 0.04 * s, group });
         out.push(Bone { joint: arm + 2, a: [0.0; 3], b: end(arm + 2), w: 0.035 * s, group });

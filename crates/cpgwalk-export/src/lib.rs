@@ -13,6 +13,7 @@ pub mod contacts;
 #[cfg(feature = "figures")]
 pub mod convergence;
 pub mod csv;
+pub mod foot_shape;
 pub mod cycle;
 pub mod gait_cycle;
 #[cfg(feature = "figures")]

@@ -15,6 +15,7 @@
 //! height above the ground).
 
 use crate::clip::Frame;
+use crate::foot_shape::FootShape;
 use crate::quat::Quat;
 use cpgwalk::body::BodyParams;
 use std::f64::consts::FRAC_PI_2;
@@ -25,6 +26,9 @@ pub const HIP_HALF_WIDTH: f64 = 0.09;
 pub const SHOULDER_HALF_WIDTH: f64 = 0.18;
 /// Length of the display-only foot stub ahead of the toe (the `LeftFoot` end site), m.
 pub const FOOT_STUB: f64 = 0.10;
+/// Length of the display-only toe stub ahead of the toe point (the `LeftToeBase` end site,
+/// with feet), m.
+pub const TOE_STUB: f64 = 0.05;
 /// Length of the display-only hand stub (the `LeftHand` end site), m.
 pub const HAND_STUB: f64 = 0.08;
 
@@ -38,7 +42,7 @@ pub mod joint {
     pub const LEFT_UP_LEG: usize = 2;
     /// Left knee.
     pub const LEFT_LEG: usize = 3;
-    /// Left toe (the shank's end).
+    /// Left foot: the shank's end — the toe with point feet, the ankle with feet.
     pub const LEFT_FOOT: usize = 4;
     /// Right hip joint.
     pub const RIGHT_UP_LEG: usize = 5;
@@ -64,8 +68,17 @@ pub mod joint {
     pub const RIGHT_FORE_ARM: usize = 15;
     /// Right hand.
     pub const RIGHT_HAND: usize = 16;
-    /// Number of joints.
+    /// Number of joints with point feet.
     pub const COUNT: usize = 17;
+    /// Left toe base (the toe point, where the foot rolls off), child of `LeftFoot`; only with
+    /// feet. Appended after the point-foot joints so their indices never change.
+    pub const LEFT_TOE_BASE: usize = 17;
+    /// Right toe base; only with feet.
+    pub const RIGHT_TOE_BASE: usize = 18;
+    /// Number of joints with feet.
+    pub const COUNT_WITH_FEET: usize = 19;
+    /// Names of the toe bases, left then right.
+    pub const TOE_NAMES: [&str; 2] = ["LeftToeBase", "RightToeBase"];
     /// Bone names, in index order.
     pub const NAMES: [&str; COUNT] = [
         "Root",
@@ -125,6 +138,9 @@ pub struct Skeleton {
     pub joints: Vec<Joint>,
     /// The options it was built with.
     pub options: SkeletonOptions,
+    /// The feet's shape with feet (then `LeftFoot` is the ankle and `LeftToeBase` the toe);
+    /// `None` with point feet.
+    pub foot: Option<FootShape>,
 }
 
 /// A posed skeleton: the positions of `Root` and `Hips` and every joint's rotation relative
@@ -161,7 +177,24 @@ impl Skeleton {
             set(arm + 1, Some(arm), v(x * body.upper_arm, 0.0, 0.0), None);
             set(arm + 2, Some(arm + 1), v(x * body.forearm, 0.0, 0.0), Some(v(x * HAND_STUB, 0.0, 0.0)));
         }
-        Skeleton { joints: joints.to_vec(), options }
+        Skeleton { joints: joints.to_vec(), options, foot: None }
+    }
+
+    /// The same skeleton with feet of `shape` (`None`: point feet, unchanged): `LeftFoot` at the
+    /// ankle (the shank `shape.shank` long), `LeftToeBase` at the toe point, ending in a
+    /// [`TOE_STUB`] along the sole.
+    pub fn with_foot(mut self, shape: Option<FootShape>) -> Skeleton {
+        use joint::*;
+        let Some(f) = shape else { return self };
+        let s = self.options.scale;
+        self.joints.truncate(COUNT);
+        for (foot, name) in [LEFT_FOOT, RIGHT_FOOT].into_iter().zip(TOE_NAMES) {
+            self.joints[foot].offset = [0.0, -f.shank * s, 0.0];
+            self.joints[foot].end = None;
+            self.joints.push(Joint { name, parent: Some(foot), offset: [0.0, f.toe[1] * s, f.toe[0] * s], end: Some([0.0, 0.0, TOE_STUB * s]) });
+        }
+        self.foot = Some(f);
+        self
     }
 
     /// Rest positions of every joint in the world (`Root` at the origin, standing on it).
@@ -176,16 +209,22 @@ impl Skeleton {
 
     /// The pose of one frame. World rotations: legs turn about X by minus the sagittal angle
     /// (so positive = forward, towards +Z); arms first turn down from the T-pose (about Z),
-    /// then swing about X; the feet stay level; torso, neck and head stay upright.
+    /// then swing about X; the feet stay level with point feet and with feet turn with the
+    /// shank and the ankle angle (the toe base rigidly with the foot); torso, neck and head
+    /// stay upright.
     pub fn pose(&self, f: &Frame) -> SkeletonPose {
         use joint::*;
         let a = &f.angles;
-        let mut world = [Quat::IDENTITY; COUNT];
+        let mut world = vec![Quat::IDENTITY; self.joints.len()];
         for s in 0..2 {
             let (up, arm) = if s == 0 { (LEFT_UP_LEG, LEFT_ARM) } else { (RIGHT_UP_LEG, RIGHT_ARM) };
             let down = Quat::z(if s == 0 { -FRAC_PI_2 } else { FRAC_PI_2 });
             world[up] = Quat::x(-a.hip[s]);
             world[up + 1] = Quat::x(-(a.hip[s] - a.knee[s]));
+            if self.foot.is_some() {
+                world[up + 2] = Quat::x(-(a.hip[s] - a.knee[s] + a.ankle[s]));
+                world[LEFT_TOE_BASE + s] = world[up + 2];
+            }
             world[arm] = Quat::x(-a.shoulder[s]) * down;
             world[arm + 1] = Quat::x(-(a.shoulder[s] + a.elbow[s])) * down;
             world[arm + 2] = world[arm + 1];
@@ -252,6 +291,52 @@ mod tests {
                 check(arm + 2, xs, p2.hand[s]);
             }
         }
+    }
+
+    /// With feet: `LeftFoot` at the ankle, `LeftToeBase` at the toe, and the heel carried by
+    /// the foot bone's rotation, all where the 2D foot puts them.
+    #[test]
+    fn forward_kinematics_with_feet_puts_ankle_toe_and_heel_on_the_2d_foot() {
+        use joint::*;
+        let body = BodyParams::default();
+        let shape = FootShape { shank: 0.42, heel: [-0.05, -0.06], toe: [0.15, -0.06] };
+        let angles = Angles { hip: [0.4, -0.3], knee: [0.2, 0.9], ankle: [0.25, -0.35], ..Angles::default() };
+        let hip = Vec2::new(2.5, 0.87);
+        for scale in [1.0, 100.0] {
+            let sk = Skeleton::new(&body, SkeletonOptions { scale, in_place: false }).with_foot(Some(shape));
+            assert_eq!(sk.joints.len(), COUNT_WITH_FEET);
+            assert_eq!(sk.joints[LEFT_TOE_BASE].name, "LeftToeBase");
+            let pose = sk.pose(&Frame { t: 0.0, hip: [hip.x, hip.y], ground: 0.0, angles });
+            let w = sk.world_positions(&pose);
+            // World rotation of a joint: its chain of local rotations.
+            let rot = |mut j: usize| {
+                let mut q = pose.local[j];
+                while let Some(p) = sk.joints[j].parent {
+                    q = pose.local[p] * q;
+                    j = p;
+                }
+                q
+            };
+            for (s, x) in [(0, HIP_HALF_WIDTH), (1, -HIP_HALF_WIDTH)] {
+                let knee = hip + Vec2::down_at(angles.hip[s]) * body.thigh;
+                let down = Vec2::down_at(angles.hip[s] - angles.knee[s]);
+                let ankle = knee + down * shape.shank;
+                let (heel, toe) = shape.points(ankle, down, angles.ankle[s]);
+                let foot = [LEFT_FOOT, RIGHT_FOOT][s];
+                let r = sk.joints[LEFT_TOE_BASE + s].offset;
+                let h = rot(foot).rotate([0.0, shape.heel[1] * scale, shape.heel[0] * scale]);
+                let heel3 = [w[foot][0] + h[0], w[foot][1] + h[1], w[foot][2] + h[2]];
+                assert_eq!(r, [0.0, shape.toe[1] * scale, shape.toe[0] * scale]);
+                for (got, want, what) in [(w[foot], ankle, "ankle"), (w[LEFT_TOE_BASE + s], toe, "toe"), (heel3, heel, "heel")] {
+                    let want = [x * scale, want.y * scale, want.x * scale];
+                    let err = (0..3).map(|k| (got[k] - want[k]).abs()).fold(0.0, f64::max);
+                    assert!(err < 1e-9 * scale, "{what} {s}: {got:?} {want:?}");
+                }
+            }
+        }
+        // Point feet: the skeleton is today's.
+        let sk = Skeleton::new(&body, SkeletonOptions::default());
+        assert_eq!(sk.clone().with_foot(None), sk);
     }
 
     #[test]

@@ -39,7 +39,7 @@ fn ground_line(c: &Course, x0: f64, x1: f64) -> Vec<(f64, f64)> {
 pub fn strobe(m: &WalkerModel, run: &Output, opt: &StrobeOptions) -> Result<String, ExportError> {
     let col = |n: &str| run.column(n).unwrap_or_default();
     let t = col("t");
-    let names = ["hip", "knee_l", "knee_r", "toe_l", "toe_r", "neck", "head", "elbow_l", "elbow_r", "hand_l", "hand_r"];
+    let names = ["hip", "knee_l", "knee_r", "toe_l", "toe_r", "neck", "head", "elbow_l", "elbow_r", "hand_l", "hand_r", "heel_l", "heel_r", "ankle_l", "ankle_r"];
     let pts: Vec<(Vec<f64>, Vec<f64>)> = names.iter().map(|n| (col(&format!("{n}_x")), col(&format!("{n}_y")))).collect();
     let p = |k: usize, i: usize| (pts[k].0[i], pts[k].1[i]);
     // Which rows to draw: the first row at or after each multiple of the interval.
@@ -96,7 +96,18 @@ pub fn strobe(m: &WalkerModel, run: &Output, opt: &StrobeOptions) -> Result<Stri
             let u = ((t[i] - t0) / (t1 - t0)).clamp(0.0, 1.0);
             let color = HSLColor(0.66 * (1.0 - u), 0.85, 0.42).stroke_width(1);
             let seg = |a: usize, b: usize| PathElement::new(vec![p(a, i), p(b, i)], color);
-            let mut lines = vec![seg(0, 1), seg(1, 3), seg(0, 2), seg(2, 4), seg(0, 5)];
+            let mut lines = Vec::new();
+            for (knee, toe, heel, ankle) in [(1, 3, 11, 13), (2, 4, 12, 14)] {
+                // A foot (heel – ankle – toe) when it has one, else the shank to the toe.
+                lines.push(seg(0, knee));
+                let (a, b) = (p(toe, i), p(heel, i));
+                if (a.0 - b.0).hypot(a.1 - b.1) >= crate::foot_shape::POINT_FOOT_M {
+                    lines.extend([seg(knee, ankle), seg(ankle, heel), seg(heel, toe), seg(toe, ankle)]);
+                } else {
+                    lines.push(seg(knee, toe));
+                }
+            }
+            lines.push(seg(0, 5));
             if opt.arms {
                 lines.extend([seg(5, 7), seg(7, 9), seg(5, 8), seg(8, 10)]);
             }
