@@ -67,7 +67,8 @@ LEAF_TOLERANCE_RAD = 1e-6
 # Lateral offsets of the skeleton (crates/cpgwalk-export/src/skeleton.rs), metres.
 HIP_HALF_WIDTH = 0.09
 SHOULDER_HALF_WIDTH = 0.18
-# bone -> (trajectory.csv point, lateral offset X)
+# bone -> (trajectory.csv point, lateral offset X), point feet: LeftFoot is the shank's end,
+# the toe (= heel = ankle).
 CHECKS = {
     "Hips": ("hip", 0.0),
     "LeftLeg": ("knee_l", HIP_HALF_WIDTH),
@@ -77,6 +78,14 @@ CHECKS = {
     "LeftHand": ("hand_l", SHOULDER_HALF_WIDTH),
     "RightHand": ("hand_r", -SHOULDER_HALF_WIDTH),
 }
+# With feet (the armature has LeftToeBase): LeftFoot is the ankle, LeftToeBase the toe.
+FEET_CHECKS = dict(CHECKS, LeftFoot=("ankle_l", HIP_HALF_WIDTH), RightFoot=("ankle_r", -HIP_HALF_WIDTH), LeftToeBase=("toe_l", HIP_HALF_WIDTH), RightToeBase=("toe_r", -HIP_HALF_WIDTH))
+# The heel and the toe must be within 1 cm of the trajectory's heel and toe points (issue 10).
+# With feet the heel is no joint: it is the trajectory's heel at the first frame, carried by the
+# foot bone's deformation (rest to pose) to every other frame. With point feet the heel is the
+# toe, LeftFoot's head.
+FOOT_TOLERANCE_M = 0.01
+HEELS = {"LeftFoot": ("heel_l", HIP_HALF_WIDTH), "RightFoot": ("heel_r", -HIP_HALF_WIDTH)}
 
 
 def read_csv(path):
@@ -85,7 +94,8 @@ def read_csv(path):
     header = rows[0]
     cols = {name: i for i, name in enumerate(header)}
     data = {}
-    for name in ["t", "elbow_l_x", "elbow_l_y", "elbow_r_x", "elbow_r_y"] + [p + "_" + a for p, _ in CHECKS.values() for a in ("x", "y")]:
+    points = set(p for p, _ in FEET_CHECKS.values()) | set(p for p, _ in HEELS.values())
+    for name in ["t", "elbow_l_x", "elbow_l_y", "elbow_r_x", "elbow_r_y"] + [p + "_" + a for p in points for a in ("x", "y")]:
         data[name] = [float(r[cols[name]]) for r in rows[1:]]
     return data
 
@@ -117,9 +127,25 @@ def import_file(case):
     return next(o for o in scene.objects if o.type == "ARMATURE")
 
 
+def heel_error(arm, sim, t, hip_x, scale, rest, first):
+    """The largest distance (m) of a heel from the trajectory's at time t; `rest` holds each
+    heel's rest-pose position (filled at the first frame)."""
+    worst = 0.0
+    for bone, (point, lateral) in HEELS.items():
+        want = Vector((lateral, -(at(sim, point + "_x", t) - hip_x), at(sim, point + "_y", t))) * scale
+        b = arm.pose.bones[bone]
+        deform = arm.matrix_world @ b.matrix @ b.bone.matrix_local.inverted()
+        if first:
+            rest[bone] = deform.inverted() @ want
+        worst = max(worst, ((deform @ rest[bone]) - want).length / scale)
+    return worst
+
+
 def check(case):
     arm = import_file(case)
-    missing = [b for b in CHECKS if b not in arm.pose.bones]
+    feet = "LeftToeBase" in arm.pose.bones
+    checks = FEET_CHECKS if feet else CHECKS
+    missing = [b for b in checks if b not in arm.pose.bones]
     if missing:
         raise RuntimeError("bones missing after import: %s" % missing)
     sim = read_csv(case["csv"])
@@ -132,13 +158,13 @@ def check(case):
     frames = int(round(last - first)) + 1
     if frames != expected_frames:
         raise RuntimeError("%d frames imported, expected %d" % (frames, expected_frames))
-    worst, on_rows, leaf_angle = (0.0, None), 0.0, 0.0
+    worst, on_rows, leaf_angle, foot_err, rest = (0.0, None), 0.0, 0.0, 0.0, {}
     row_times = set(round(t * 1e6) for t in sim["t"])
     for i in range(frames):
         scene.frame_set(int(round(first)) + i)
         t = sim["t"][0] + i / fps
         hip_x = at(sim, "hip_x", t) if case["in_place"] else 0.0
-        for bone, (point, lateral) in CHECKS.items():
+        for bone, (point, lateral) in checks.items():
             w = arm.matrix_world @ arm.pose.bones[bone].head
             # Blender (x, y, z) = file (X, -Z, Y) with either importer's default axes: back
             # to the file's axes, then to metres.
@@ -149,15 +175,25 @@ def check(case):
                 worst = (err, {"frame": i, "t": t, "bone": bone, "got": got, "want": want})
             if round(t * 1e6) in row_times:
                 on_rows = max(on_rows, err)
+            if bone.endswith("ToeBase") or (bone.endswith("Foot") and not feet):
+                foot_err = max(foot_err, err)
+        if feet:
+            foot_err = max(foot_err, heel_error(arm, sim, t, hip_x, scale, rest, i == 0))
+        else:
+            # Point feet: the heel is the toe, LeftFoot's head.
+            for bone, (point, lateral) in HEELS.items():
+                w = arm.matrix_world @ arm.pose.bones[bone].head
+                want = (lateral, at(sim, point + "_y", t), at(sim, point + "_x", t) - hip_x)
+                foot_err = max(foot_err, max(abs(g - e) for g, e in zip((w.x / scale, w.z / scale, -w.y / scale), want)))
         if case["kind"] == "bvh":
             # The leaves' orientation (their bones end at the BVH end sites): feet level and
             # pointing forward, hands along the forearm.
-            for bone, want in LEAVES(sim, t).items():
+            for bone, want in LEAVES(sim, t, feet).items():
                 b = arm.pose.bones[bone]
                 d = arm.matrix_world.to_3x3() @ (b.tail - b.head)
                 got = Vector((d.x, d.z, -d.y))
                 leaf_angle = max(leaf_angle, got.angle(Vector(want)))
-    result = {"name": case["name"], "frames": frames, "max_error_m": worst[0], "max_error_on_rows_m": on_rows, "worst": worst[1]}
+    result = {"name": case["name"], "frames": frames, "max_error_m": worst[0], "max_error_on_rows_m": on_rows, "worst": worst[1], "feet": feet, "max_heel_toe_error_m": foot_err}
     if case["kind"] == "bvh":
         result["max_leaf_angle_rad"] = leaf_angle
     return result
@@ -225,14 +261,18 @@ def contact_rows(csv_path, sidecar):
     return checked
 
 
-def LEAVES(sim, t):
-    """Expected directions (file axes) of the leaf bones at time t."""
+def LEAVES(sim, t, feet=False):
+    """Expected directions (file axes) of the leaf bones at time t (with feet the toe bases,
+    whose direction the heel check covers, are not listed)."""
     hand = {}
     for side in ("l", "r"):
         dx = at(sim, "hand_%s_x" % side, t) - at(sim, "elbow_%s_x" % side, t)
         dy = at(sim, "hand_%s_y" % side, t) - at(sim, "elbow_%s_y" % side, t)
         hand[side] = (0.0, dy, dx)
-    return {"LeftFoot": (0.0, 0.0, 1.0), "RightFoot": (0.0, 0.0, 1.0), "LeftHand": hand["l"], "RightHand": hand["r"]}
+    leaves = {"LeftHand": hand["l"], "RightHand": hand["r"]}
+    if not feet:
+        leaves.update({"LeftFoot": (0.0, 0.0, 1.0), "RightFoot": (0.0, 0.0, 1.0)})
+    return leaves
 
 
 def main():
@@ -248,7 +288,7 @@ def main():
                 r["ok"] = r["closure_m"] < LOOP_TOLERANCE_M
             else:
                 r = check(case)
-                r["ok"] = r["max_error_m"] < TOLERANCE_M and r["max_error_on_rows_m"] < ROW_TOLERANCE_M and r.get("max_leaf_angle_rad", 0.0) < LEAF_TOLERANCE_RAD
+                r["ok"] = r["max_error_m"] < TOLERANCE_M and r["max_error_on_rows_m"] < ROW_TOLERANCE_M and r.get("max_leaf_angle_rad", 0.0) < LEAF_TOLERANCE_RAD and r["max_heel_toe_error_m"] < FOOT_TOLERANCE_M
         except Exception as e:  # report every case, then fail
             r = {"name": case["name"], "ok": False, "error": repr(e)}
         failed += not r["ok"]
@@ -258,7 +298,7 @@ def main():
             print("ok blender-%s %s: %d frames, first and last frame %.2e m apart (relative to Root), contacts equal the trajectory at %d rows" % (case["kind"], r["name"], r["frames"], r["closure_m"], r["contact_rows"]))
         elif r["ok"]:
             leaf = ", leaf bones within %.1e rad" % r["max_leaf_angle_rad"] if "max_leaf_angle_rad" in r else ""
-            print("ok blender-%s %s: %d frames, max error %.2e m (%.2e m at trajectory rows)%s" % (case["kind"], r["name"], r["frames"], r["max_error_m"], r["max_error_on_rows_m"], leaf))
+            print("ok blender-%s %s: %d frames, max error %.2e m (%.2e m at trajectory rows)%s, heel and toe within %.1e m (%s)" % (case["kind"], r["name"], r["frames"], r["max_error_m"], r["max_error_on_rows_m"], leaf, r["max_heel_toe_error_m"], "feet" if r["feet"] else "point feet"))
         else:
             print("FAIL blender-%s %s: %s" % (case["kind"], r["name"], r.get("error") or r))
     with _open(result_path, "w") as f:

@@ -122,3 +122,33 @@ pub fn strobe(m: &WalkerModel, run: &Output, opt: &StrobeOptions) -> Result<Stri
     }
     Ok(buf)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A foot (heel, ankle and toe apart) is drawn as ankle–heel–toe–ankle from the knee: six
+    /// more segments per pose than a point foot's knee–toe line, two legs per pose.
+    #[test]
+    fn a_foot_is_drawn_when_the_rows_have_one() {
+        let (_, c) = cpgwalk::compile_scenario_toml("duration = 2.0\n[walker]\n").unwrap();
+        let cpgwalk::Compiled::Walker(m) = &c else { panic!("a walker") };
+        let run = c.run(|_, _| {}).unwrap();
+        let opt = StrobeOptions { interval: 0.5, ..StrobeOptions::default() };
+        let point = strobe(m, &run, &opt).unwrap();
+        let mut feet = run.clone();
+        let l = feet.layout.clone();
+        for row in feet.data.chunks_exact_mut(l.len()) {
+            for s in ["l", "r"] {
+                let (tx, ty) = (row[l.index(&format!("toe_{s}_x")).unwrap()], row[l.index(&format!("toe_{s}_y")).unwrap()]);
+                row[l.index(&format!("heel_{s}_x")).unwrap()] = tx - 0.2;
+                row[l.index(&format!("ankle_{s}_x")).unwrap()] = tx - 0.15;
+                row[l.index(&format!("ankle_{s}_y")).unwrap()] = ty + 0.07;
+            }
+        }
+        let with_feet = strobe(m, &feet, &opt).unwrap();
+        let lines = |s: &str| s.matches("<polyline").count();
+        let poses = 5; // t = 0, 0.5, 1, 1.5, 2
+        assert_eq!(lines(&with_feet) - lines(&point), 2 * 3 * poses, "{} vs {}", lines(&with_feet), lines(&point));
+    }
+}
