@@ -13,7 +13,11 @@ pub mod contacts;
 #[cfg(feature = "figures")]
 pub mod convergence;
 pub mod csv;
+pub mod foot_shape;
 pub mod cycle;
+pub mod gait_cycle;
+#[cfg(feature = "figures")]
+pub mod gait_cycle_svg;
 #[cfg(feature = "figures")]
 pub mod gif;
 pub mod gltf;
