@@ -1,0 +1,166 @@
+//! The foot (issue 10, first part): segment proportions from an anthropometric table, and the
+//! foot's geometry — ankle, heel and toe — with the three stance rolls (about the heel, flat,
+//! about the toe) in which the point that carries the body does not move.
+//!
+//! Proportions of body height `H` (Winter, *Biomechanics and Motor Control of Human Movement*,
+//! 4th ed., 2009, Fig. 4.1, after Drillis & Contini 1966): thigh (hip–knee) 0.245 H, leg
+//! (knee–ankle) 0.246 H, ankle height above the sole 0.039 H, foot length 0.152 H. The
+//! horizontal distance from the heel to the ankle is not in that table: a quarter of the foot
+//! length is this project's choice (the ankle sits over the rear of the foot).
+//!
+//! Pure: no walker state. Angles in radians; `pitch` is the sole's angle from the horizontal,
+//! + = toe up.
+
+use crate::vec2::Vec2;
+
+/// Winter's proportions of body height.
+pub mod winter {
+    /// Thigh, hip to knee.
+    pub const THIGH: f64 = 0.245;
+    /// Leg (shank), knee to ankle.
+    pub const SHANK: f64 = 0.246;
+    /// Ankle above the sole.
+    pub const ANKLE_HEIGHT: f64 = 0.039;
+    /// Foot length, heel to toe.
+    pub const FOOT_LENGTH: f64 = 0.152;
+}
+
+/// Body height whose Winter hip height (thigh + shank + ankle height) is the paper's 0.90 m
+/// leg, m.
+pub const DEFAULT_HEIGHT: f64 = 0.90 / (winter::THIGH + winter::SHANK + winter::ANKLE_HEIGHT);
+
+/// Dimensions of a foot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FootParams {
+    /// Heel to toe, m. Default 0.152 × 1.698 m = 0.258 m (Winter).
+    pub length: f64,
+    /// Ankle joint above the sole, m. Default 0.039 × 1.698 m = 0.066 m (Winter).
+    pub ankle_height: f64,
+    /// Ankle joint ahead of the heel, along the sole, m. Default a quarter of the length.
+    pub heel_back: f64,
+}
+
+impl FootParams {
+    /// The foot of a person `height` m tall (Winter's proportions).
+    pub fn winter(height: f64) -> FootParams {
+        let length = winter::FOOT_LENGTH * height;
+        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length }
+    }
+}
+
+impl Default for FootParams {
+    fn default() -> Self {
+        FootParams::winter(DEFAULT_HEIGHT)
+    }
+}
+
+/// The points of a foot, m.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FootPoints {
+    /// Ankle joint.
+    pub ankle: Vec2,
+    /// Heel (rear end of the sole).
+    pub heel: Vec2,
+    /// Toe (front end of the sole).
+    pub toe: Vec2,
+}
+
+/// How the stance foot lies on the ground.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Roll {
+    /// After heel strike: on the heel, the toe up by this pitch (≥ 0), rad.
+    Heel(f64),
+    /// Foot flat: heel and toe on the ground (of this slope, rad).
+    Flat(f64),
+    /// Heel off: on the toe, the heel up (pitch ≤ 0), rad.
+    Toe(f64),
+}
+
+impl Roll {
+    /// The sole's pitch, rad.
+    pub fn pitch(self) -> f64 {
+        match self {
+            Roll::Heel(p) | Roll::Flat(p) | Roll::Toe(p) => p,
+        }
+    }
+}
+
+impl FootParams {
+    /// Ankle → heel and ankle → toe at `pitch`.
+    fn offsets(&self, pitch: f64) -> (Vec2, Vec2) {
+        let (s, c) = libm::sincos(pitch);
+        // Sole direction (heel to toe) and the sole's normal (up).
+        let (along, up) = (Vec2::new(c, s), Vec2::new(-s, c));
+        let heel = along * -self.heel_back + up * -self.ankle_height;
+        let toe = along * (self.length - self.heel_back) + up * -self.ankle_height;
+        (heel, toe)
+    }
+
+    /// The foot's points with its ankle at `ankle` and its sole at `pitch`.
+    pub fn points(&self, ankle: Vec2, pitch: f64) -> FootPoints {
+        let (h, t) = self.offsets(pitch);
+        FootPoints { ankle, heel: ankle + h, toe: ankle + t }
+    }
+
+    /// The stance foot in `roll` about `pivot`: the heel for [`Roll::Heel`] and
+    /// [`Roll::Flat`], the toe for [`Roll::Toe`]. The pivot is where that point is, whatever
+    /// the pitch: rolling about it does not move it.
+    pub fn stance(&self, roll: Roll, pivot: Vec2) -> FootPoints {
+        let (h, t) = self.offsets(roll.pitch());
+        let ankle = match roll {
+            Roll::Heel(_) | Roll::Flat(_) => pivot - h,
+            Roll::Toe(_) => pivot - t,
+        };
+        FootPoints { ankle, heel: ankle + h, toe: ankle + t }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn winter_defaults_give_the_papers_leg() {
+        let h = DEFAULT_HEIGHT;
+        assert!((h - 1.698).abs() < 1e-3, "{h}");
+        let f = FootParams::default();
+        assert!((winter::THIGH * h + winter::SHANK * h + f.ankle_height - 0.90).abs() < 1e-12);
+        assert!((f.length - 0.258).abs() < 1e-3 && (f.ankle_height - 0.066).abs() < 1e-3);
+    }
+
+    proptest! {
+        #[test]
+        fn the_sole_keeps_its_length_and_the_ankle_its_height(x in -5.0..5.0f64, y in -1.0..1.0f64, pitch in -1.2..1.2f64) {
+            let f = FootParams::default();
+            let p = f.points(Vec2::new(x, y), pitch);
+            prop_assert!(((p.toe - p.heel).length() - f.length).abs() < 1e-12);
+            // The ankle's distance from the sole's line is the ankle height.
+            let along = (p.toe - p.heel) * (1.0 / f.length);
+            let a = p.ankle - p.heel;
+            prop_assert!(((along.x * a.y - along.y * a.x) - f.ankle_height).abs() < 1e-12);
+        }
+
+        #[test]
+        fn rolling_does_not_move_the_pivot(x in -5.0..5.0f64, p0 in 0.0..0.5f64, p1 in 0.0..0.5f64) {
+            let f = FootParams::default();
+            let pivot = Vec2::new(x, 0.1);
+            let (a, b) = (f.stance(Roll::Heel(p0), pivot), f.stance(Roll::Heel(p1), pivot));
+            prop_assert!((a.heel - pivot).length() < 1e-12 && (b.heel - pivot).length() < 1e-12);
+            let (a, b) = (f.stance(Roll::Toe(-p0), pivot), f.stance(Roll::Toe(-p1), pivot));
+            prop_assert!((a.toe - pivot).length() < 1e-12 && (b.toe - pivot).length() < 1e-12);
+            // Flat on level ground: heel and toe at the pivot's height.
+            let flat = f.stance(Roll::Flat(0.0), pivot);
+            prop_assert!((flat.heel.y - pivot.y).abs() < 1e-12 && (flat.toe.y - pivot.y).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn heel_strike_lifts_the_toe_and_heel_off_the_heel() {
+        let f = FootParams::default();
+        let on_heel = f.stance(Roll::Heel(0.2), Vec2::new(0.0, 0.0));
+        assert!(on_heel.toe.y > 0.04 && on_heel.toe.x > 0.0);
+        let on_toe = f.stance(Roll::Toe(-0.3), Vec2::new(0.0, 0.0));
+        assert!(on_toe.heel.y > 0.06 && on_toe.heel.x < 0.0);
+    }
+}
