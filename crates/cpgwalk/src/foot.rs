@@ -38,13 +38,17 @@ pub struct FootParams {
     pub ankle_height: f64,
     /// Ankle joint ahead of the heel, along the sole, m. Default a quarter of the length.
     pub heel_back: f64,
+    /// Ankle dorsiflexion at heel off, rad: the foot lies flat while the shank tilts forward
+    /// by up to this much, then the heel rises. Default 10° (0.175 rad; Perry 1992: peak
+    /// stance dorsiflexion about 10° at heel off).
+    pub heel_off: f64,
 }
 
 impl FootParams {
     /// The foot of a person `height` m tall (Winter's proportions).
     pub fn winter(height: f64) -> FootParams {
         let length = winter::FOOT_LENGTH * height;
-        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length }
+        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians() }
     }
 }
 
@@ -115,6 +119,30 @@ impl FootParams {
     }
 }
 
+impl FootParams {
+    /// How the stance foot lies, from the shank's angle `shank` (from the downward vertical,
+    /// + = its lower end ahead of the knee) on ground of slope `slope` (rad, + = rising): the
+    /// ankle at neutral (sole perpendicular to the shank), the foot is on its heel while
+    /// `shank > slope`; it lies flat while `slope − heel_off ≤ shank ≤ slope` (the ankle
+    /// dorsiflexing by up to `heel_off`); beyond, the heel rises and the foot rolls about its
+    /// toe with the ankle held at `heel_off`. The pitch is continuous across the changes.
+    pub fn stance_roll(&self, shank: f64, slope: f64) -> Roll {
+        if shank > slope {
+            Roll::Heel(shank)
+        } else if shank >= slope - self.heel_off {
+            Roll::Flat(slope)
+        } else {
+            Roll::Toe(shank + self.heel_off)
+        }
+    }
+}
+
+/// Ankle dorsiflexion (+) or plantarflexion (−) of a foot in `roll` under a shank at `shank`,
+/// rad: the sole's pitch less the neutral pitch (the sole perpendicular to the shank).
+pub fn dorsiflexion(roll: Roll, shank: f64) -> f64 {
+    roll.pitch() - shank
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -153,6 +181,33 @@ mod tests {
             let flat = f.stance(Roll::Flat(0.0), pivot);
             prop_assert!((flat.heel.y - pivot.y).abs() < 1e-12 && (flat.toe.y - pivot.y).abs() < 1e-12);
         }
+    }
+
+    proptest! {
+        #[test]
+        fn the_roll_is_continuous_and_the_ankle_stays_in_range(slope in -0.15..0.15f64, s0 in -0.6..0.6f64) {
+            let f = FootParams::default();
+            let ds = 1e-4;
+            let (a, b) = (f.stance_roll(s0, slope), f.stance_roll(s0 - ds, slope));
+            prop_assert!((a.pitch() - b.pitch()).abs() <= ds + 1e-12, "{a:?} -> {b:?}");
+            let d = dorsiflexion(a, s0);
+            prop_assert!((-1e-12..=f.heel_off + 1e-12).contains(&d), "{d}");
+        }
+    }
+
+    #[test]
+    fn the_phases_come_in_order_and_heel_off_does_not_move_the_foot() {
+        let f = FootParams::default();
+        let slope = 0.05;
+        let kinds: Vec<u8> = (0..=120).map(|i| 0.6 - 0.01 * i as f64).map(|s| match f.stance_roll(s, slope) { Roll::Heel(_) => 0, Roll::Flat(_) => 1, Roll::Toe(_) => 2 }).collect();
+        assert!(kinds.windows(2).all(|w| w[0] <= w[1]) && kinds[0] == 0 && kinds[120] == 2, "{kinds:?}");
+        // Flat on the slope: heel and toe on the ground line; at heel off the toe becomes the
+        // pivot where the flat foot's toe already is.
+        let heel = Vec2::new(1.0, 0.3);
+        let flat = f.stance(Roll::Flat(slope), heel);
+        assert!(((flat.toe.y - heel.y) - libm::tan(slope) * (flat.toe.x - heel.x)).abs() < 1e-12);
+        let off = f.stance(f.stance_roll(slope - f.heel_off - 1e-9, slope), flat.toe);
+        assert!((off.heel - flat.heel).length() < 1e-8 && (off.ankle - flat.ankle).length() < 1e-8);
     }
 
     #[test]
