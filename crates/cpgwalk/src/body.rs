@@ -50,6 +50,14 @@ impl Default for BodyParams {
 }
 
 impl BodyParams {
+    /// The default body with feet: thigh and shank (knee to ankle) from Winter's proportions
+    /// of the height whose hip is at the paper's 0.90 m with the ankle 0.066 m above the sole
+    /// (0.416 m and 0.418 m; see `foot.rs`).
+    pub fn with_feet() -> BodyParams {
+        use crate::foot::{winter, DEFAULT_HEIGHT};
+        BodyParams { thigh: winter::THIGH * DEFAULT_HEIGHT, shank: winter::SHANK * DEFAULT_HEIGHT, ..BodyParams::default() }
+    }
+
     /// Knee and toe of a leg hanging from `hip` with hip angle `phi` and knee flexion `kappa`.
     pub fn knee_toe(&self, hip: Vec2, phi: f64, kappa: f64) -> (Vec2, Vec2) {
         let knee = hip + Vec2::down_at(phi) * self.thigh;
@@ -121,7 +129,7 @@ pub struct Pose {
     pub hip: Vec2,
     /// Knees (left, right).
     pub knee: [Vec2; 2],
-    /// Toes, the shank ends (left, right).
+    /// Toes: the shank ends, or with feet the tips of the feet (left, right).
     pub toe: [Vec2; 2],
     /// Neck (top of the torso; the shoulders).
     pub neck: Vec2,

@@ -42,13 +42,17 @@ pub struct FootParams {
     /// by up to this much, then the heel rises. Default 10° (0.175 rad; Perry 1992: peak
     /// stance dorsiflexion about 10° at heel off).
     pub heel_off: f64,
+    /// Swing ankle dorsiflexion while the shank is behind the vertical, rad: the foot is held
+    /// up off neutral to clear the ground, easing to neutral as the shank comes forward for
+    /// the heel strike (see [`FootParams::swing_pitch`]). Default 10° (0.175 rad).
+    pub swing_dorsiflexion: f64,
 }
 
 impl FootParams {
     /// The foot of a person `height` m tall (Winter's proportions).
     pub fn winter(height: f64) -> FootParams {
         let length = winter::FOOT_LENGTH * height;
-        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians() }
+        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians(), swing_dorsiflexion: 10f64.to_radians() }
     }
 }
 
@@ -137,6 +141,34 @@ impl FootParams {
     }
 }
 
+/// Shank angle behind the vertical (rad) from which the swing foot is held at its full
+/// dorsiflexion; between it and the vertical the dorsiflexion eases linearly to neutral.
+const SWING_EASE: f64 = 0.2;
+
+impl FootParams {
+    /// The swing foot's sole pitch under a shank at `shank` (rad from the downward vertical, +
+    /// = lower end ahead): neutral plus `swing_dorsiflexion` while the shank is behind the
+    /// vertical by `SWING_EASE` or more, easing to neutral at the vertical and staying neutral
+    /// ahead of it — so the landing pitch is the stance's [`Roll::Heel`] pitch and heel strike
+    /// does not turn the foot.
+    pub fn swing_pitch(&self, shank: f64) -> f64 {
+        shank + self.swing_dorsiflexion * (-shank / SWING_EASE).clamp(0.0, 1.0)
+    }
+
+    /// How far the ankle is above the foot's lowest point (heel or toe) at `pitch`, m.
+    pub fn sole_depth(&self, pitch: f64) -> f64 {
+        let (h, t) = self.offsets(pitch);
+        -h.y.min(t.y)
+    }
+
+    /// The ground's slope (rad, + = rising) around `x`, from its heights half a heel length
+    /// either side.
+    pub fn slope_at(&self, course: &crate::terrain::Course, x: f64) -> f64 {
+        let d = 0.5 * self.heel_back;
+        libm::atan((course.height(x + d) - course.height(x - d)) / (2.0 * d))
+    }
+}
+
 /// Ankle dorsiflexion (+) or plantarflexion (−) of a foot in `roll` under a shank at `shank`,
 /// rad: the sole's pitch less the neutral pitch (the sole perpendicular to the shank).
 pub fn dorsiflexion(roll: Roll, shank: f64) -> f64 {
@@ -208,6 +240,22 @@ mod tests {
         assert!(((flat.toe.y - heel.y) - libm::tan(slope) * (flat.toe.x - heel.x)).abs() < 1e-12);
         let off = f.stance(f.stance_roll(slope - f.heel_off - 1e-9, slope), flat.toe);
         assert!((off.heel - flat.heel).length() < 1e-8 && (off.ankle - flat.ankle).length() < 1e-8);
+    }
+
+    proptest! {
+        #[test]
+        fn the_swing_foot_is_continuous_and_lands_neutral(s0 in -1.0..1.0f64) {
+            let f = FootParams::default();
+            let ds = 1e-5;
+            prop_assert!((f.swing_pitch(s0) - f.swing_pitch(s0 + ds)).abs() <= ds * (1.0 + f.swing_dorsiflexion / SWING_EASE) + 1e-12);
+            let d = f.swing_pitch(s0) - s0;
+            prop_assert!((-1e-12..=f.swing_dorsiflexion + 1e-12).contains(&d), "{d}");
+            if s0 >= 0.0 {
+                prop_assert_eq!(f.swing_pitch(s0), s0);
+            }
+            // The lowest point is the heel or the toe, at least the ankle height down.
+            prop_assert!(f.sole_depth(s0) >= f.ankle_height * libm::cos(s0) - 1e-12);
+        }
     }
 
     #[test]

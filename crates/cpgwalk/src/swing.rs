@@ -12,8 +12,13 @@ use crate::vec2::Vec2;
 /// a face since `prev_toe`, no ground vertex above the shank, no riser looming just ahead),
 /// whether a face (a riser, or a drop walked backward into) or the shank is the obstacle, and
 /// whether the toe touches the ground. Risers beyond `horizon` do not loom (on stairs up the
-/// toe lands before the next riser: see `stairs.rs`).
-pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64, horizon: f64) -> Swing {
+/// toe lands before the next riser: see `stairs.rs`). With feet the leg's end is the ankle
+/// and `sole` how far the foot's lowest point is below it (0 for point feet): every height
+/// test is of that lowest point (at the ankle's x).
+// The leg's shape and the limits it is checked against, each a plain number: bundling them
+// would only rename them.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64, horizon: f64, sole: f64) -> Swing {
     let (knee, toe) = body.knee_toe(hip, phi, kappa);
     let (x0, x1) = (prev_toe.x.min(toe.x), prev_toe.x.max(toe.x));
     let forward = toe.x >= prev_toe.x;
@@ -21,16 +26,16 @@ pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f6
         // Height of the toe's path where it crosses the face.
         let u = if (toe.x - prev_toe.x).abs() < 1e-15 { 1.0 } else { (x - prev_toe.x) / (toe.x - prev_toe.x) };
         let y = prev_toe.y + u * (toe.y - prev_toe.y);
-        rises == forward && y < top - NOSING_TOLERANCE && x != prev_toe.x
+        rises == forward && y < top + sole - NOSING_TOLERANCE && x != prev_toe.x
     });
     let shank = course.depth_under_segment(knee, toe) > 1e-9;
-    let above = toe.y >= course.height(toe.x) + margin;
+    let above = toe.y >= course.height(toe.x) + sole + margin;
     // Anticipation: a riser just ahead of a toe moving forward must be cleared before the toe
     // gets there (people lift the foot over a step they see, they do not stub it first).
     let reach = ANTICIPATION + (toe.x - prev_toe.x).max(0.0) * ANTICIPATION_STEPS;
-    let looming = forward && course.faces_in(toe.x, (toe.x + reach).min(horizon)).any(|(x, _, top, rises)| rises && x > toe.x && toe.y < top + margin);
+    let looming = forward && course.faces_in(toe.x, (toe.x + reach).min(horizon)).any(|(x, _, top, rises)| rises && x > toe.x && toe.y < top + sole + margin);
     let clear = above && !face && !shank && !looming;
-    Swing { clear, hit: face || shank, touching: toe.y <= course.height(toe.x), toe }
+    Swing { clear, hit: face || shank, touching: toe.y <= course.height(toe.x) + sole, toe }
 }
 
 /// What [`check_swing`] found.
@@ -91,6 +96,8 @@ pub(crate) struct SwingLeg {
     pub prev_toe: Vec2,
     /// Risers beyond this x do not loom (see [`check_swing`]), m.
     pub horizon: f64,
+    /// The foot's lowest point below the leg's end (see [`check_swing`]), m.
+    pub sole: f64,
 }
 
 /// What the knee reflex does to the swing leg.
@@ -121,8 +128,8 @@ impl Lift {
 /// the leg is blocked: its toe stays where it was (two-link IK from the new hip position).
 /// What cannot be avoided even so is reported as penetration, never hidden.
 pub(crate) fn lift(body: &BodyParams, course: &Course, clearance: f64, leg: &SwingLeg) -> Lift {
-    let SwingLeg { hip, phi, kappa: k0, prev_phi, prev_toe, horizon } = *leg;
-    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, clearance, horizon).clear;
+    let SwingLeg { hip, phi, kappa: k0, prev_phi, prev_toe, horizon, sole } = *leg;
+    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, clearance, horizon, sole).clear;
     if let Some(k) = least_flexion(body, k0, ok) {
         return Lift::Flexed(k);
     }
@@ -133,7 +140,7 @@ pub(crate) fn lift(body: &BodyParams, course: &Course, clearance: f64, leg: &Swi
             return Lift::Extended(k);
         }
     }
-    blocked(body, course, hip, prev_phi, k0, prev_toe)
+    blocked(body, course, hip, prev_phi, k0, prev_toe, sole)
 }
 
 /// The least knee flexion from `k0` up to the knee's range that is `ok`: a coarse scan, then
@@ -162,7 +169,7 @@ fn least_flexion(body: &BodyParams, k0: f64, ok: impl Fn(f64) -> bool) -> Option
 
 /// A blocked swing leg: the toe stays at `prev_toe` (two-link IK from `hip`), the hip angle
 /// within its range.
-fn blocked(body: &BodyParams, course: &Course, hip: Vec2, prev_phi: f64, k0: f64, prev_toe: Vec2) -> Lift {
+fn blocked(body: &BodyParams, course: &Course, hip: Vec2, prev_phi: f64, k0: f64, prev_toe: Vec2, sole: f64) -> Lift {
     let reach = (prev_toe - hip).length();
     let (phi_b, k_b) = match leg_ik(body, prev_toe - hip) {
         Some((p, k)) if k <= body.knee_max => (p, k),
@@ -172,5 +179,5 @@ fn blocked(body: &BodyParams, course: &Course, hip: Vec2, prev_phi: f64, k0: f64
     };
     let phi_b = phi_b.clamp(body.hip_range.0, body.hip_range.1);
     let toe = hip + body.leg(phi_b, k_b);
-    Lift::Blocked { hip: phi_b, knee: k_b, penetration: (course.height(toe.x) - toe.y).max(0.0) }
+    Lift::Blocked { hip: phi_b, knee: k_b, penetration: (course.height(toe.x) - (toe.y - sole)).max(0.0) }
 }

@@ -14,6 +14,7 @@
 
 use crate::auto::{self, AutoParams, AutoState, Setting};
 use crate::body::{Angles, BodyParams, Pose};
+use crate::foot::{FootParams, FootPoints, Roll};
 use crate::gait::{GaitParams, WindowMax};
 use crate::model::Model;
 use crate::oscillator::{OMEGA, THETA};
@@ -54,6 +55,9 @@ pub struct WalkerModel {
     pub net: Model,
     /// Body dimensions and joint ranges.
     pub body: BodyParams,
+    /// The feet (`None`: the paper's point feet, the shank's end being the toe). With feet the
+    /// shank ends at the ankle.
+    pub foot: Option<FootParams>,
     /// Gait rules.
     pub gait: GaitParams,
     /// Ground under each foot.
@@ -97,8 +101,13 @@ pub struct WalkerState {
     pub net: State,
     /// Stance foot (0 = left, 1 = right).
     pub stance: usize,
-    /// Where the stance toe is pinned, m.
+    /// Where the stance foot is pinned, m: the toe for point feet; with feet the point that
+    /// carries the body (the heel, or after heel off the toe: see `on_toe`).
     pub stance_toe: Vec2,
+    /// With feet: the stance foot carries the body on its toe (after heel off).
+    pub on_toe: bool,
+    /// With feet: each sole's pitch, rad (+ = toe up; 0 for point feet).
+    pub pitch: [f64; 2],
     /// Hip position, m.
     pub hip: Vec2,
     /// Joint angles.
@@ -131,6 +140,8 @@ impl WalkerState {
             net,
             stance: m.first_stance,
             stance_toe: Vec2::default(),
+            on_toe: false,
+            pitch: [0.0; 2],
             hip: Vec2::default(),
             angles: Angles::default(),
             knee_vel: [0.0; 2],
@@ -168,8 +179,14 @@ impl WalkerState {
         }
         set_arms(m, self);
         let st = self.stance;
-        self.hip = self.stance_toe - m.body.leg(self.angles.hip[st], self.angles.knee[st]);
-        self.depth = legs_depth(m, self.hip, &self.angles);
+        self.on_toe = false;
+        let ankle = match m.foot {
+            Some(f) => start_stance_foot(m, self, &f),
+            None => self.stance_toe,
+        };
+        self.hip = ankle - m.body.leg(self.angles.hip[st], self.angles.knee[st]);
+        set_swing_pitch(m, self);
+        self.depth = legs_depth(m, self.hip, &self.angles, &self.pitch);
         if self.depth > 0.0 {
             lift_start_swing_leg(m, self);
         }
@@ -191,7 +208,23 @@ impl WalkerState {
 
     /// Every point of the body now.
     pub fn pose(&self, m: &WalkerModel) -> Pose {
-        Pose::from_angles(&m.body, self.hip, &self.angles)
+        let mut p = Pose::from_angles(&m.body, self.hip, &self.angles);
+        if let Some(f) = m.foot {
+            for leg in 0..2 {
+                let fp = f.points(p.ankle[leg], self.pitch[leg]);
+                (p.heel[leg], p.toe[leg]) = (fp.heel, fp.toe);
+            }
+        }
+        p
+    }
+
+    /// Ankle dorsiflexion (+) of each foot, rad (0 for point feet): the sole's pitch less the
+    /// neutral pitch (the sole perpendicular to the shank).
+    pub fn ankle_angles(&self, m: &WalkerModel) -> [f64; 2] {
+        match m.foot {
+            Some(_) => [0, 1].map(|leg| crate::foot::dorsiflexion(Roll::Flat(self.pitch[leg]), self.angles.hip[leg] - self.angles.knee[leg])),
+            None => [0.0; 2],
+        }
     }
 
     /// How deep any point of either leg (knee, toe, shank) is in its ground now, m (≤ 0 when
@@ -258,13 +291,18 @@ const START_TRIES: usize = 24;
 /// How far a leg may be in the ground before the body is stopped, m.
 const DEPTH_TOLERANCE: f64 = 0.001;
 
-/// How deep any point of either leg (knee, toe, shank) is in its ground, m (≤ 0 when clear).
-fn legs_depth(m: &WalkerModel, hip: Vec2, a: &Angles) -> f64 {
+/// How deep any point of either leg (knee, toe, shank; with feet also heel and toe at the
+/// soles' `pitch`) is in its ground, m (≤ 0 when clear).
+fn legs_depth(m: &WalkerModel, hip: Vec2, a: &Angles, pitch: &[f64; 2]) -> f64 {
     let mut depth = f64::NEG_INFINITY;
-    for leg in 0..2 {
+    for (leg, &pitch) in pitch.iter().enumerate() {
         let c = m.terrain.course(leg);
         let (knee, toe) = m.body.knee_toe(hip, a.hip[leg], a.knee[leg]);
         depth = depth.max(c.height(toe.x) - toe.y).max(c.height(knee.x) - knee.y).max(c.depth_under_segment(knee, toe));
+        if let Some(f) = m.foot {
+            let fp = f.points(toe, pitch);
+            depth = depth.max(c.height(fp.heel.x) - fp.heel.y).max(c.height(fp.toe.x) - fp.toe.y);
+        }
     }
     depth
 }
@@ -299,7 +337,8 @@ fn lift_start_swing_leg(m: &WalkerModel, s: &mut WalkerState) {
         let u = i as f64 / START_TRIES as f64;
         s.angles.hip[sw] = phi0 + u * (phi1 - phi0);
         s.angles.knee[sw] = k0 + u * (k1 - k0);
-        s.depth = legs_depth(m, s.hip, &s.angles);
+        set_swing_pitch(m, s);
+        s.depth = legs_depth(m, s.hip, &s.angles, &s.pitch);
         if s.depth <= 0.0 {
             break;
         }
@@ -329,6 +368,7 @@ struct Before {
     toe: Vec2,
     hip: Vec2,
     angles: Angles,
+    pitch: [f64; 2],
     depth: f64,
 }
 
@@ -348,7 +388,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         follow_auto(m, s, &p, auto::rate(&p, m.net.dt));
     }
     let sw = s.swing();
-    let before = Before { toe: s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]), hip: s.hip, angles: s.angles, depth: s.depth };
+    let before = Before { toe: s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]), hip: s.hip, angles: s.angles, pitch: s.pitch, depth: s.depth };
     crate::integrator::step(&m.net, &mut s.net);
     if s.net.fault.is_some() {
         return;
@@ -365,6 +405,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     if let Some(toe) = settle_swing_leg(m, s, phi_sw, before.toe, horizon) {
         touch_down(m, s, toe);
     }
+    set_swing_pitch(m, s);
     stop_at_ground(m, s, &before);
     set_arms(m, s);
     let finite = s.hip.x.is_finite() && s.hip.y.is_finite() && s.angles.knee.iter().chain(&s.angles.hip).all(|a| a.is_finite());
@@ -407,12 +448,35 @@ fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
     }
 }
 
-/// Stance leg: toe pinned, the hip where [`stance::place`] puts it; a constrained hip angle
+/// Fixed-point passes of the stance solve with feet (the ankle moves with the shank as the
+/// foot rolls, so the hip angle the constraints want is solved again from the moved ankle).
+const FOOT_PASSES: usize = 4;
+
+/// Stance leg: toe pinned (with feet: the heel, then after heel off the toe — the ankle where
+/// the foot's roll puts it), the hip where [`stance::place`] puts it; a constrained hip angle
 /// is fed back to the stance hip's PG.
 fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     let st = s.stance;
-    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st] };
-    let out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+    let (phi, kappa) = (hip_angle(s, st), s.angles.knee[st]);
+    let mut leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi, kappa, prev_phi: s.angles.hip[st] };
+    let out = match m.foot {
+        None => stance::place(&m.body, m.gait.stair_lean, &leg, up),
+        Some(f) => {
+            let mut foot = stance_foot(m, s, &f, phi - kappa);
+            leg.toe = foot.points.ankle;
+            let mut out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+            for _ in 1..FOOT_PASSES {
+                foot = stance_foot(m, s, &f, out.phi - out.kappa);
+                leg.toe = foot.points.ankle;
+                out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+            }
+            foot = stance_foot(m, s, &f, out.phi - out.kappa);
+            out.hip = foot.points.ankle - m.body.leg(out.phi, out.kappa);
+            s.pitch[st] = foot.roll.pitch();
+            (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+            out
+        }
+    };
     if out.straightened {
         s.angles.knee[st] = out.kappa;
         s.knee_vel[st] = 0.0;
@@ -423,6 +487,56 @@ fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     s.events.held |= out.held;
     s.angles.hip[st] = out.phi;
     s.hip = out.hip;
+}
+
+/// The stance foot this step (with feet).
+struct StanceFoot {
+    points: FootPoints,
+    roll: Roll,
+    /// The point that carries the body, m.
+    pivot: Vec2,
+    on_toe: bool,
+}
+
+/// The stance foot under a shank at `shank`: its roll by [`FootParams::stance_roll`] on the
+/// slope under its pivot; at heel off the pivot moves to where the flat foot's toe is (the
+/// foot does not move); once on the toe it stays on the toe.
+fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> StanceFoot {
+    let slope = f.slope_at(m.terrain.course(s.stance), s.stance_toe.x);
+    let roll = f.stance_roll(shank, slope);
+    let (roll, on_toe, pivot) = match (roll, s.on_toe) {
+        (Roll::Toe(_), false) => (roll, true, f.stance(Roll::Flat(slope), s.stance_toe).toe),
+        (Roll::Toe(_), true) => (roll, true, s.stance_toe),
+        (_, true) => (Roll::Toe(roll.pitch().min(slope)), true, s.stance_toe),
+        (_, false) => (roll, false, s.stance_toe),
+    };
+    StanceFoot { points: f.stance(roll, pivot), roll, pivot, on_toe }
+}
+
+/// The first stance foot at the start: its pivot at the start's pinned point, its roll from
+/// the stance shank. Returns the ankle.
+fn start_stance_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams) -> Vec2 {
+    let st = s.stance;
+    let foot = stance_foot(m, s, f, s.angles.hip[st] - s.angles.knee[st]);
+    // A foot starting on its toe has that toe at the start point.
+    let foot = if foot.on_toe { StanceFoot { points: f.stance(foot.roll, s.stance_toe), pivot: s.stance_toe, ..foot } } else { foot };
+    s.pitch[st] = foot.roll.pitch();
+    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    foot.points.ankle
+}
+
+/// With feet, the swing sole's pitch from its shank ([`FootParams::swing_pitch`]).
+fn set_swing_pitch(m: &WalkerModel, s: &mut WalkerState) {
+    if let Some(f) = m.foot {
+        let sw = s.swing();
+        s.pitch[sw] = f.swing_pitch(s.angles.hip[sw] - s.angles.knee[sw]);
+    }
+}
+
+/// With feet, how far the swing foot's lowest point is below its ankle, m (0 for point feet).
+fn swing_sole(m: &WalkerModel, s: &WalkerState, phi: f64) -> f64 {
+    let sw = s.swing();
+    m.foot.map_or(0.0, |f| f.sole_depth(f.swing_pitch(phi - s.angles.knee[sw])))
 }
 
 /// Swing leg: follows its PG. On stairs (`stairs.rs`) the toe lands on the next tread: going
@@ -452,7 +566,8 @@ fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64, prev_toe:
     let (body, gait, sw) = (&m.body, &m.gait, s.swing());
     let course = m.terrain.course(sw);
     let prev_phi = s.angles.hip[sw];
-    let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon);
+    let sole = swing_sole(m, s, phi_sw);
+    let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon, sole);
     s.angles.hip[sw] = phi_sw;
     let land = touching && !hit && in_front(m, s, toe) && s.swing_time >= gait.min_swing;
     if clear || land {
@@ -463,14 +578,14 @@ fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64, prev_toe:
     // then does keeps it out; it is never drawn through).
     s.events.riser_contact = hit;
     let descending = toe.y < prev_toe.y;
-    let leg = SwingLeg { hip: s.hip, phi: phi_sw, kappa: s.angles.knee[sw], prev_phi, prev_toe, horizon };
+    let leg = SwingLeg { hip: s.hip, phi: phi_sw, kappa: s.angles.knee[sw], prev_phi, prev_toe, horizon, sole };
     let lift = swing::lift(body, course, gait.clearance, &leg);
     apply_lift(s, lift);
     // A descending foot pressed into the ground ahead that no knee flexion can lift lands
     // (after half the minimum swing time): the ground decides. Only a foot that is really
     // on the ground lands (a blocked foot may be held in the air, against a riser).
     let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
-    let on_ground = (held_toe.y - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
+    let on_ground = (held_toe.y - sole - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
     let land = !lift.cleared() && !hit && in_front(m, s, held_toe) && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
     land.then_some(held_toe)
 }
@@ -509,6 +624,16 @@ fn apply_lift(s: &mut WalkerState, lift: Lift) {
 /// penetration).
 fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     let sw = s.swing();
+    let (toe, on_toe) = match m.foot {
+        // With feet the foot's lowest point lands: the heel (heel strike), or a toe first.
+        Some(f) => {
+            s.pitch[sw] = f.swing_pitch(s.angles.hip[sw] - s.angles.knee[sw]);
+            let fp = f.points(toe, s.pitch[sw]);
+            if fp.heel.y <= fp.toe.y { (fp.heel, false) } else { (fp.toe, true) }
+        }
+        None => (toe, false),
+    };
+    s.on_toe = on_toe;
     let at = Vec2::new(toe.x, m.terrain.course(sw).height(toe.x));
     s.events.penetration = s.events.penetration.max(at.y - toe.y);
     s.hip = s.hip + (at - toe);
@@ -523,10 +648,11 @@ fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
 /// hip PGs, and the rhythm goes on against them. A stall is reported; a leg drawn through a
 /// step is not allowed.
 fn stop_at_ground(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
-    s.depth = legs_depth(m, s.hip, &s.angles);
+    s.depth = legs_depth(m, s.hip, &s.angles, &s.pitch);
     if s.events.touchdown.is_none() && s.depth > DEPTH_TOLERANCE && before.depth <= DEPTH_TOLERANCE {
         s.hip = before.hip;
         s.angles = before.angles;
+        s.pitch = before.pitch;
         s.knee_vel = [0.0; 2];
         for leg in 0..2 {
             impose_hip(s, leg, s.angles.hip[leg]);

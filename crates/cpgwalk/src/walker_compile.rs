@@ -5,6 +5,7 @@ use crate::auto::AutoParams;
 use crate::body::BodyParams;
 use crate::compile::{compile, in_range, unit_of};
 use crate::error::ScenarioError;
+use crate::foot::FootParams;
 use crate::gait::GaitParams;
 use crate::model::Model;
 use crate::params::Param;
@@ -54,8 +55,13 @@ fn deg(key: &str, v: Option<f64>, default_rad: f64, range_deg: (f64, f64)) -> R<
     Ok(opt(key, v, default_rad.to_degrees(), range_deg, "degrees")?.to_radians())
 }
 
+/// The feet, if `[walker.body] feet = true` (default false: the paper's point-footed body).
+fn foot(w: &WalkerSpec) -> Option<FootParams> {
+    w.body.and_then(|b| b.feet).unwrap_or(false).then(FootParams::default)
+}
+
 fn body(w: &WalkerSpec) -> R<BodyParams> {
-    let d = BodyParams::default();
+    let d = if foot(w).is_some() { BodyParams::with_feet() } else { BodyParams::default() };
     let b = w.body.unwrap_or_default();
     let len = (0.05, 3.0);
     let body = BodyParams {
@@ -263,7 +269,7 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
     if let Control::Auto(a) = control {
         check_auto(spec, &a, &net)?;
     }
-    Ok(WalkerModel { net, body: body(w)?, gait, terrain: terrain(spec)?, control, first_stance })
+    Ok(WalkerModel { net, body: body(w)?, foot: foot(w), gait, terrain: terrain(spec)?, control, first_stance })
 }
 
 /// The `[walker]` table, in a scenario without `[[oscillator]]` or `[[coupling]]` and with

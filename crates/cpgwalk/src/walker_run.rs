@@ -231,7 +231,10 @@ impl Tally {
         self.back_run_max = self.back_run_max.max(s.hip.x);
         self.back = self.back.max(self.back_run_max - s.hip.x);
         let p = s.pose(m);
-        self.slip = self.slip.max((p.toe[s.stance] - s.stance_toe).length());
+        // The point that carries the body: the toe (point feet: heel = toe), or with feet the
+        // heel before heel off.
+        let carry = if s.on_toe { p.toe[s.stance] } else { p.heel[s.stance] };
+        self.slip = self.slip.max((carry - s.stance_toe).length());
         self.pen = self.pen.max(s.depth());
         if self.steady_hip.is_none() && s.t(m) >= m.net.steady_from {
             self.steady_hip = Some((s.t(m), s.hip.x));

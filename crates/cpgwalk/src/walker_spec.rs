@@ -101,6 +101,9 @@ pub struct BodySpec {
     pub hip_max_deg: Option<f64>,
     /// Largest elbow flexion, degrees.
     pub elbow_max_deg: Option<f64>,
+    /// Feet (issue 10): an ankle and a foot per leg rolling heel -> flat -> toe in stance.
+    /// Default false (the paper's point-footed body).
+    pub feet: Option<bool>,
 }
 
 /// `[walker.gait]`.

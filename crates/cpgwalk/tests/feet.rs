@@ -39,3 +39,64 @@ fn timing_from_the_points_of_a_flat_walk() {
     assert!(agreement >= 0.9, "{agreement}");
     assert_eq!(m.flight, 0.0, "a walker always has a foot on the ground");
 }
+
+fn run_text(text: &str) -> cpgwalk::walker_run::WalkerRun {
+    let (_s, c) = cpgwalk::compile_scenario_toml(text).unwrap();
+    let Compiled::Walker(m) = c else { panic!("not a walker") };
+    run_walker(&m, |_, _| {}).unwrap()
+}
+
+/// The Fig. 8 flat walk with `[walker.body] feet = true`.
+fn flat_with_feet() -> cpgwalk::walker_run::WalkerRun {
+    let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    run_text(&format!("{base}\n[walker.body]\nfeet = true\n"))
+}
+
+/// Which of a stance foot's points are on the (flat) ground: heel, toe.
+fn down(heel_y: f64, toe_y: f64) -> (bool, bool) {
+    (heel_y.abs() <= 1e-6, toe_y.abs() <= 1e-6)
+}
+
+#[test]
+fn with_feet_the_stance_foot_rolls_heel_flat_toe_and_its_carrying_point_never_slides() {
+    let r = flat_with_feet();
+    let col = |n: &str| r.column(n).unwrap();
+    let (t, stance) = (col("t"), col("stance"));
+    let heel = [[col("heel_l_x"), col("heel_l_y")], [col("heel_r_x"), col("heel_r_y")]];
+    let toe = [[col("toe_l_x"), col("toe_l_y")], [col("toe_r_x"), col("toe_r_y")]];
+    let ankle_y = [col("ankle_l_y"), col("ankle_r_y")];
+    let mut phases = [0usize; 3];
+    let mut rolls_in_order = 0;
+    let mut last_phase = 0;
+    for i in 1..t.len() {
+        let f = stance[i] as usize;
+        // No point of either foot in the ground; the ankle above the sole.
+        for g in 0..2 {
+            assert!(heel[g][1][i] >= -1e-9 && toe[g][1][i] >= -1e-9, "t = {}: foot {g} in the ground", t[i]);
+            assert!(ankle_y[g][i] > 0.05, "t = {}: ankle {g} at {}", t[i], ankle_y[g][i]);
+        }
+        let (h, o) = down(heel[f][1][i], toe[f][1][i]);
+        assert!(h || o, "t = {}: the stance foot {f} has no point on the ground", t[i]);
+        let phase = match (h, o) { (true, false) => 0, (true, true) => 1, _ => 2 };
+        phases[phase] += 1;
+        if stance[i - 1] as usize == f {
+            // Same stance: the phases only go forward, and the point that carries stays put.
+            assert!(phase >= last_phase, "t = {}: roll went back from {last_phase} to {phase}", t[i]);
+            let (hp, op) = down(heel[f][1][i - 1], toe[f][1][i - 1]);
+            let moved = |p: &[Vec<f64>; 2]| ((p[0][i] - p[0][i - 1]).powi(2) + (p[1][i] - p[1][i - 1]).powi(2)).sqrt();
+            if h && hp {
+                assert!(moved(&heel[f]) < 1e-9, "t = {}: the heel slid {}", t[i], moved(&heel[f]));
+            } else if o && op {
+                assert!(moved(&toe[f]) < 1e-9, "t = {}: the toe slid {}", t[i], moved(&toe[f]));
+            }
+        } else {
+            // A new stance starts with a heel strike; the last one ended on its toe.
+            assert_eq!(phase, 0, "t = {}: the landing foot is not on its heel", t[i]);
+            rolls_in_order += (last_phase == 2) as usize;
+        }
+        last_phase = phase;
+    }
+    eprintln!("feet, flat: stance samples on the heel {} flat {} on the toe {}; {rolls_in_order} stances ended on the toe", phases[0], phases[1], phases[2]);
+    assert!(phases.iter().all(|&n| n > 100), "{phases:?}");
+    assert!(rolls_in_order >= 10, "{rolls_in_order}");
+}
