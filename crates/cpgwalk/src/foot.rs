@@ -161,11 +161,17 @@ impl FootParams {
         -h.y.min(t.y)
     }
 
-    /// The ground's slope (rad, + = rising) around `x`, from its heights half a heel length
-    /// either side.
-    pub fn slope_at(&self, course: &crate::terrain::Course, x: f64) -> f64 {
-        let d = 0.5 * self.heel_back;
-        libm::atan((course.height(x + d) - course.height(x - d)) / (2.0 * d))
+    /// The pitch at which a foot with one end at `pivot` (on the ground) has its other end
+    /// on the ground too: the toe ahead of a heel pivot, or (`on_toe`) the heel behind a toe
+    /// pivot (rad, + = rising; the ground's slope on a plane, the foot's chord across a bend).
+    pub fn slope_at(&self, course: &crate::terrain::Course, pivot: Vec2, on_toe: bool) -> f64 {
+        let (l, dir) = (self.length, if on_toe { -1.0 } else { 1.0 });
+        let mut pitch = 0.0;
+        for _ in 0..3 {
+            let x = pivot.x + dir * l * libm::cos(pitch);
+            pitch = libm::asin((dir * (course.height(x) - pivot.y) / l).clamp(-0.9, 0.9));
+        }
+        pitch
     }
 }
 

@@ -13,29 +13,68 @@ use crate::vec2::Vec2;
 /// whether a face (a riser, or a drop walked backward into) or the shank is the obstacle, and
 /// whether the toe touches the ground. Risers beyond `horizon` do not loom (on stairs up the
 /// toe lands before the next riser: see `stairs.rs`). With feet the leg's end is the ankle
-/// and `sole` how far the foot's lowest point is below it (0 for point feet): every height
-/// test is of that lowest point (at the ankle's x).
+/// and `sole` where the foot's heel and toe are from it (zero for point feet): the ground
+/// tests are of the leg's end and both of them, a face crossing of the foot's lowest point.
 // The leg's shape and the limits it is checked against, each a plain number: bundling them
 // would only rename them.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64, horizon: f64, sole: f64) -> Swing {
+pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64, horizon: f64, sole: Sole) -> Swing {
     let (knee, toe) = body.knee_toe(hip, phi, kappa);
+    let low = sole.low();
     let (x0, x1) = (prev_toe.x.min(toe.x), prev_toe.x.max(toe.x));
     let forward = toe.x >= prev_toe.x;
     let face = course.faces_in(x0, x1).any(|(x, _, top, rises)| {
         // Height of the toe's path where it crosses the face.
         let u = if (toe.x - prev_toe.x).abs() < 1e-15 { 1.0 } else { (x - prev_toe.x) / (toe.x - prev_toe.x) };
         let y = prev_toe.y + u * (toe.y - prev_toe.y);
-        rises == forward && y < top + sole - NOSING_TOLERANCE && x != prev_toe.x
+        rises == forward && y < top - low - NOSING_TOLERANCE && x != prev_toe.x
     });
     let shank = course.depth_under_segment(knee, toe) > 1e-9;
-    let above = toe.y >= course.height(toe.x) + sole + margin;
+    let above = sole.above(course, toe, margin);
     // Anticipation: a riser just ahead of a toe moving forward must be cleared before the toe
     // gets there (people lift the foot over a step they see, they do not stub it first).
+    let tip = toe.x + sole.toe.x.max(0.0);
     let reach = ANTICIPATION + (toe.x - prev_toe.x).max(0.0) * ANTICIPATION_STEPS;
-    let looming = forward && course.faces_in(toe.x, (toe.x + reach).min(horizon)).any(|(x, _, top, rises)| rises && x > toe.x && toe.y < top + sole + margin);
+    let looming = forward && course.faces_in(tip, (tip + reach).min(horizon)).any(|(x, _, top, rises)| rises && x > tip && toe.y < top - low + margin);
     let clear = above && !face && !shank && !looming;
-    Swing { clear, hit: face || shank, touching: toe.y <= course.height(toe.x) + sole, toe }
+    Swing { clear, hit: face || shank, touching: sole.touching(course, toe), toe }
+}
+
+/// Where a foot's heel and toe are from the leg's end (the ankle), m; zero for point feet.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Sole {
+    /// Ankle to heel.
+    pub heel: Vec2,
+    /// Ankle to toe.
+    pub toe: Vec2,
+}
+
+impl Sole {
+    /// The foot's lowest point below the leg's end (≤ 0), m.
+    fn low(&self) -> f64 {
+        self.heel.y.min(self.toe.y).min(0.0)
+    }
+
+    /// The three points: the leg's end at `end`, the heel and the toe.
+    fn points(&self, end: Vec2) -> [Vec2; 3] {
+        [end, end + self.heel, end + self.toe]
+    }
+
+    /// How deep the deepest of the leg's end at `end`, the heel and the toe is in the ground,
+    /// m (< 0: clear by that much).
+    pub(crate) fn depth(&self, course: &Course, end: Vec2) -> f64 {
+        self.points(end).iter().map(|p| course.height(p.x) - p.y).fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// Whether all three are at least `margin` above the ground.
+    fn above(&self, course: &Course, end: Vec2, margin: f64) -> bool {
+        self.points(end).iter().all(|p| p.y >= course.height(p.x) + margin)
+    }
+
+    /// Whether any of the three is at or below the ground.
+    fn touching(&self, course: &Course, end: Vec2) -> bool {
+        self.points(end).iter().any(|p| p.y <= course.height(p.x))
+    }
 }
 
 /// What [`check_swing`] found.
@@ -96,8 +135,8 @@ pub(crate) struct SwingLeg {
     pub prev_toe: Vec2,
     /// Risers beyond this x do not loom (see [`check_swing`]), m.
     pub horizon: f64,
-    /// The foot's lowest point below the leg's end (see [`check_swing`]), m.
-    pub sole: f64,
+    /// The foot's heel and toe from the leg's end (see [`check_swing`]).
+    pub sole: Sole,
 }
 
 /// What the knee reflex does to the swing leg.
@@ -169,7 +208,7 @@ fn least_flexion(body: &BodyParams, k0: f64, ok: impl Fn(f64) -> bool) -> Option
 
 /// A blocked swing leg: the toe stays at `prev_toe` (two-link IK from `hip`), the hip angle
 /// within its range.
-fn blocked(body: &BodyParams, course: &Course, hip: Vec2, prev_phi: f64, k0: f64, prev_toe: Vec2, sole: f64) -> Lift {
+fn blocked(body: &BodyParams, course: &Course, hip: Vec2, prev_phi: f64, k0: f64, prev_toe: Vec2, sole: Sole) -> Lift {
     let reach = (prev_toe - hip).length();
     let (phi_b, k_b) = match leg_ik(body, prev_toe - hip) {
         Some((p, k)) if k <= body.knee_max => (p, k),
@@ -179,5 +218,5 @@ fn blocked(body: &BodyParams, course: &Course, hip: Vec2, prev_phi: f64, k0: f64
     };
     let phi_b = phi_b.clamp(body.hip_range.0, body.hip_range.1);
     let toe = hip + body.leg(phi_b, k_b);
-    Lift::Blocked { hip: phi_b, knee: k_b, penetration: (course.height(toe.x) - (toe.y - sole)).max(0.0) }
+    Lift::Blocked { hip: phi_b, knee: k_b, penetration: sole.depth(course, toe).max(0.0) }
 }

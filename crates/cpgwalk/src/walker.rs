@@ -22,7 +22,7 @@ use crate::params::Param;
 use crate::stairs::{step_up_ahead, stop_over_lower_tread, swing_onto, StepUp};
 use crate::stance::{self, StanceLeg};
 use crate::state::State;
-use crate::swing::{self, check_swing, Lift, Swing, SwingLeg, LANDING_TOLERANCE, STEP_DOWN_MIN};
+use crate::swing::{self, check_swing, Lift, Sole, Swing, SwingLeg, LANDING_TOLERANCE, STEP_DOWN_MIN};
 use crate::terrain::Terrain;
 use crate::vec2::Vec2;
 
@@ -502,7 +502,7 @@ struct StanceFoot {
 /// slope under its pivot; at heel off the pivot moves to where the flat foot's toe is (the
 /// foot does not move); once on the toe it stays on the toe.
 fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> StanceFoot {
-    let slope = f.slope_at(m.terrain.course(s.stance), s.stance_toe.x);
+    let slope = f.slope_at(m.terrain.course(s.stance), s.stance_toe, s.on_toe);
     let roll = f.stance_roll(shank, slope);
     let (roll, on_toe, pivot) = match (roll, s.on_toe) {
         (Roll::Toe(_), false) => (roll, true, f.stance(Roll::Flat(slope), s.stance_toe).toe),
@@ -533,10 +533,13 @@ fn set_swing_pitch(m: &WalkerModel, s: &mut WalkerState) {
     }
 }
 
-/// With feet, how far the swing foot's lowest point is below its ankle, m (0 for point feet).
-fn swing_sole(m: &WalkerModel, s: &WalkerState, phi: f64) -> f64 {
+/// With feet, where the swing foot's heel and toe are from its ankle (zero for point feet).
+fn swing_sole(m: &WalkerModel, s: &WalkerState, phi: f64) -> Sole {
     let sw = s.swing();
-    m.foot.map_or(0.0, |f| f.sole_depth(f.swing_pitch(phi - s.angles.knee[sw])))
+    m.foot.map_or(Sole::default(), |f| {
+        let p = f.points(Vec2::default(), f.swing_pitch(phi - s.angles.knee[sw]));
+        Sole { heel: p.heel, toe: p.toe }
+    })
 }
 
 /// Swing leg: follows its PG. On stairs (`stairs.rs`) the toe lands on the next tread: going
@@ -585,7 +588,7 @@ fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64, prev_toe:
     // (after half the minimum swing time): the ground decides. Only a foot that is really
     // on the ground lands (a blocked foot may be held in the air, against a riser).
     let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
-    let on_ground = (held_toe.y - sole - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
+    let on_ground = sole.depth(course, held_toe).abs() < LANDING_TOLERANCE;
     let land = !lift.cleared() && !hit && in_front(m, s, held_toe) && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
     land.then_some(held_toe)
 }
@@ -629,7 +632,9 @@ fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
         Some(f) => {
             s.pitch[sw] = f.swing_pitch(s.angles.hip[sw] - s.angles.knee[sw]);
             let fp = f.points(toe, s.pitch[sw]);
-            if fp.heel.y <= fp.toe.y { (fp.heel, false) } else { (fp.toe, true) }
+            let c = m.terrain.course(sw);
+            let below = |p: Vec2| c.height(p.x) - p.y;
+            if below(fp.heel) >= below(fp.toe) { (fp.heel, false) } else { (fp.toe, true) }
         }
         None => (toe, false),
     };

@@ -100,3 +100,29 @@ fn with_feet_the_stance_foot_rolls_heel_flat_toe_and_its_carrying_point_never_sl
     assert!(phases.iter().all(|&n| n > 100), "{phases:?}");
     assert!(rolls_in_order >= 10, "{rolls_in_order}");
 }
+
+/// Slopes (Fig. 11 uphill at c = 1.5, 5° downhill) and rough ground with feet: walked through
+/// without a stall, no heel, toe or ankle more than 1 mm in the ground (read off the points
+/// against the scenario's own terrain), and the stance foot's carrying point never slides.
+#[test]
+fn with_feet_slopes_and_rough_ground_stay_clean() {
+    for path in ["scenarios/paper/fig11_slope_c15.toml", "scenarios/terrain/downhill_5deg.toml", "scenarios/terrain/rough.toml"] {
+        let base = std::fs::read_to_string(format!("{}/../../{path}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+        let (_s, c) = cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\n")).unwrap();
+        let Compiled::Walker(m) = c else { panic!("not a walker") };
+        let r = run_walker(&m, |_, _| {}).unwrap();
+        let col = |n: &str| r.column(n).unwrap();
+        let mut deepest = f64::NEG_INFINITY;
+        for (f, side) in ["l", "r"].iter().enumerate() {
+            let course = m.terrain.course(f);
+            for p in ["heel", "toe", "ankle"] {
+                let (x, y) = (col(&format!("{p}_{side}_x")), col(&format!("{p}_{side}_y")));
+                deepest = x.iter().zip(&y).map(|(x, y)| course.height(*x) - y).fold(deepest, f64::max);
+            }
+        }
+        eprintln!("{path} with feet: deepest foot point {deepest:.4} m, {} steps, slip {:.1e} m, distance {:.2} m", r.metrics.steps.len(), r.metrics.max_stance_slip_m, r.metrics.distance_m);
+        assert!(deepest <= 1e-3, "{path}: a foot point {deepest} m in the ground");
+        assert!(!r.metrics.stalled && r.metrics.distance_m > 3.0, "{path}: stalled");
+        assert!(r.metrics.max_stance_slip_m < 1e-9, "{path}: slip {}", r.metrics.max_stance_slip_m);
+    }
+}
