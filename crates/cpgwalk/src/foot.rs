@@ -46,13 +46,17 @@ pub struct FootParams {
     /// up off neutral to clear the ground, easing to neutral as the shank comes forward for
     /// the heel strike (see [`FootParams::swing_pitch`]). Default 10° (0.175 rad).
     pub swing_dorsiflexion: f64,
+    /// Ankle plantarflexion at toe off, rad: in double support the trailing foot leaves the
+    /// ground when its ankle has plantarflexed this far. Default 20° (0.349 rad; Perry 1992:
+    /// about 20° of plantarflexion at toe off).
+    pub push_off: f64,
 }
 
 impl FootParams {
     /// The foot of a person `height` m tall (Winter's proportions).
     pub fn winter(height: f64) -> FootParams {
         let length = winter::FOOT_LENGTH * height;
-        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians(), swing_dorsiflexion: 10f64.to_radians() }
+        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians(), swing_dorsiflexion: 10f64.to_radians(), push_off: 20f64.to_radians() }
     }
 }
 

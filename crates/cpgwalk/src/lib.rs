@@ -70,6 +70,7 @@ pub mod style_target;
 mod swing;
 pub mod terrain;
 pub mod terrain_random;
+mod trail;
 pub mod vec2;
 pub mod walker;
 pub mod walker_compile;

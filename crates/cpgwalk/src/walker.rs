@@ -108,6 +108,9 @@ pub struct WalkerState {
     pub on_toe: bool,
     /// With feet: each sole's pitch, rad (+ = toe up; 0 for point feet).
     pub pitch: [f64; 2],
+    /// With feet, in double support: where the trailing (swing) foot's toe is pinned until toe
+    /// off, m.
+    pub trail: Option<Vec2>,
     /// Hip position, m.
     pub hip: Vec2,
     /// Joint angles.
@@ -142,6 +145,7 @@ impl WalkerState {
             stance_toe: Vec2::default(),
             on_toe: false,
             pitch: [0.0; 2],
+            trail: None,
             hip: Vec2::default(),
             angles: Angles::default(),
             knee_vel: [0.0; 2],
@@ -180,12 +184,16 @@ impl WalkerState {
         set_arms(m, self);
         let st = self.stance;
         self.on_toe = false;
+        self.trail = None;
         let ankle = match m.foot {
             Some(f) => start_stance_foot(m, self, &f),
             None => self.stance_toe,
         };
         self.hip = ankle - m.body.leg(self.angles.hip[st], self.angles.knee[st]);
-        set_swing_pitch(m, self);
+        if let Some(f) = m.foot {
+            let sw = self.swing();
+            self.pitch[sw] = f.swing_pitch(self.angles.hip[sw] - self.angles.knee[sw]);
+        }
         self.depth = legs_depth(m, self.hip, &self.angles, &self.pitch);
         if self.depth > 0.0 {
             lift_start_swing_leg(m, self);
@@ -400,12 +408,16 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     drive_knees(m, s, lower);
     let up = step_up_ahead(m.terrain.course(sw), s.stance_toe);
     place_stance_leg(m, s, up.as_ref());
-    let phi_sw = drive_swing_leg(m, s, up.as_ref());
-    let horizon = up.map_or(f64::INFINITY, |u| u.x + 1e-9);
-    if let Some(toe) = settle_swing_leg(m, s, phi_sw, before.toe, horizon) {
-        touch_down(m, s, toe);
+    if !trail_swing_leg(m, s) {
+        let phi_sw = drive_swing_leg(m, s, up.as_ref());
+        let horizon = up.map_or(f64::INFINITY, |u| u.x + 1e-9);
+        if let Some(toe) = settle_swing_leg(m, s, phi_sw, before.toe, horizon) {
+            touch_down(m, s, toe);
+        }
+        if s.trail.is_none() {
+            set_swing_pitch(m, s);
+        }
     }
-    set_swing_pitch(m, s);
     stop_at_ground(m, s, &before);
     set_arms(m, s);
     let finite = s.hip.x.is_finite() && s.hip.y.is_finite() && s.angles.knee.iter().chain(&s.angles.hip).all(|a| a.is_finite());
@@ -525,21 +537,63 @@ fn start_stance_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams) -> Ve
     foot.points.ankle
 }
 
-/// With feet, the swing sole's pitch from its shank ([`FootParams::swing_pitch`]).
+/// Time constant with which the swing sole turns to its pitch ([`FootParams::swing_pitch`])
+/// from where it was (at toe off, plantarflexed), s.
+const SWING_PITCH_TAU: f64 = 0.06;
+
+/// The swing sole's pitch this step at hip angle `phi`: from its last pitch toward
+/// [`FootParams::swing_pitch`] of its shank.
+fn next_swing_pitch(m: &WalkerModel, s: &WalkerState, f: &FootParams, phi: f64) -> f64 {
+    let sw = s.swing();
+    let target = f.swing_pitch(phi - s.angles.knee[sw]);
+    s.pitch[sw] + (target - s.pitch[sw]) * (m.net.dt / SWING_PITCH_TAU).min(1.0)
+}
+
+/// With feet, the swing sole's pitch this step ([`next_swing_pitch`]).
 fn set_swing_pitch(m: &WalkerModel, s: &mut WalkerState) {
     if let Some(f) = m.foot {
         let sw = s.swing();
-        s.pitch[sw] = f.swing_pitch(s.angles.hip[sw] - s.angles.knee[sw]);
+        s.pitch[sw] = next_swing_pitch(m, s, &f, s.angles.hip[sw]);
     }
 }
 
 /// With feet, where the swing foot's heel and toe are from its ankle (zero for point feet).
 fn swing_sole(m: &WalkerModel, s: &WalkerState, phi: f64) -> Sole {
-    let sw = s.swing();
     m.foot.map_or(Sole::default(), |f| {
-        let p = f.points(Vec2::default(), f.swing_pitch(phi - s.angles.knee[sw]));
+        let p = f.points(Vec2::default(), next_swing_pitch(m, s, &f, phi));
         Sole { heel: p.heel, toe: p.toe }
     })
+}
+
+/// Double support: the trailing foot's toe stays pinned, its thigh following its PG, the knee
+/// and ankle closing the chain ([`trail::trail`]), until toe off. Whether it is still down.
+fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
+    let (Some(f), Some(toe)) = (m.foot, s.trail) else { return false };
+    let sw = s.swing();
+    let phi = hip_angle(s, sw);
+    let slope = f.slope_at(m.terrain.course(sw), toe, true);
+    match crate::trail::trail(&m.body, &f, s.hip, phi, toe, slope, s.pitch[sw]) {
+        Some(t) => {
+            s.angles.hip[sw] = t.phi;
+            if t.imposed {
+                impose_hip(s, sw, t.phi);
+            }
+            s.angles.knee[sw] = t.kappa;
+            s.knee_vel[sw] = 0.0;
+            s.pitch[sw] = t.pitch;
+            true
+        }
+        None => {
+            toe_off(s);
+            false
+        }
+    }
+}
+
+/// Toe off: the trailing foot leaves the ground, and its swing (timed from here) begins.
+fn toe_off(s: &mut WalkerState) {
+    s.trail = None;
+    s.swing_time = 0.0;
 }
 
 /// Swing leg: follows its PG. On stairs (`stairs.rs`) the toe lands on the next tread: going
@@ -572,7 +626,10 @@ fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64, prev_toe:
     let sole = swing_sole(m, s, phi_sw);
     let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon, sole);
     s.angles.hip[sw] = phi_sw;
-    let land = touching && !hit && in_front(m, s, toe) && s.swing_time >= gait.min_swing;
+    // With feet a swing foot lands heel first (a toe pointing down is lifted clear instead),
+    // unless the swing has lasted twice its minimum (then it lands as it can).
+    let heel_first = sole.heel.y <= sole.toe.y || s.swing_time >= 2.0 * gait.min_swing;
+    let land = touching && !hit && heel_first && in_front(m, s, toe) && s.swing_time >= gait.min_swing;
     if clear || land {
         return land.then_some(toe);
     }
@@ -627,10 +684,11 @@ fn apply_lift(s: &mut WalkerState, lift: Lift) {
 /// penetration).
 fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     let sw = s.swing();
+    s.trail = m.foot.and_then(|f| trailing_toe(m, s, &f));
     let (toe, on_toe) = match m.foot {
         // With feet the foot's lowest point lands: the heel (heel strike), or a toe first.
         Some(f) => {
-            s.pitch[sw] = f.swing_pitch(s.angles.hip[sw] - s.angles.knee[sw]);
+            s.pitch[sw] = next_swing_pitch(m, s, &f, s.angles.hip[sw]);
             let fp = f.points(toe, s.pitch[sw]);
             let c = m.terrain.course(sw);
             let below = |p: Vec2| c.height(p.x) - p.y;
@@ -646,6 +704,24 @@ fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     s.stance = sw;
     s.stance_toe = at;
     s.swing_time = 0.0;
+    // The trailing leg reaches its pinned toe already in this step (the body moved by the
+    // landing's sliver).
+    trail_swing_leg(m, s);
+}
+
+/// How close to the ground the stance toe must be at touchdown to stay down as the trailing
+/// toe, m.
+const TRAIL_ON_GROUND: f64 = 0.001;
+
+/// At touchdown, where the (old) stance foot's toe is if it is on the ground: it stays there
+/// as the trailing toe.
+fn trailing_toe(m: &WalkerModel, s: &WalkerState, f: &FootParams) -> Option<Vec2> {
+    let st = s.stance;
+    let ankle = s.hip + m.body.leg(s.angles.hip[st], s.angles.knee[st]);
+    let toe = f.points(ankle, s.pitch[st]).toe;
+    let c = m.terrain.course(st);
+    let pin = if s.on_toe { s.stance_toe } else { Vec2::new(toe.x, c.height(toe.x)) };
+    (toe.y - c.height(toe.x) < TRAIL_ON_GROUND).then_some(pin)
 }
 
 /// Last resort: a body that was clear of the ground and would now go into it (beyond a

@@ -24,7 +24,9 @@ pub fn push_row(m: &WalkerModel, s: &WalkerState, out: &mut Vec<f64>) {
     }
     out.extend_from_slice(&s.angles.values());
     out.push(s.stance as f64);
-    out.extend_from_slice(&[(s.stance == 0) as u8 as f64, (s.stance == 1) as u8 as f64]);
+    // A foot is in contact while it carries the body or, in double support, trails.
+    let down = |f: usize| (s.stance == f || (s.trail.is_some() && s.swing() == f)) as u8 as f64;
+    out.extend_from_slice(&[down(0), down(1)]);
     out.push(m.terrain.course(0).height(p.toe[0].x));
     out.push(m.terrain.course(1).height(p.toe[1].x));
     push_pg_columns(&m.net, &s.net, out);

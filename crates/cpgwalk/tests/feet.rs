@@ -126,3 +126,45 @@ fn with_feet_slopes_and_rough_ground_stay_clean() {
         assert!(r.metrics.max_stance_slip_m < 1e-9, "{path}: slip {}", r.metrics.max_stance_slip_m);
     }
 }
+
+/// Double support with feet on flat ground, from the points. A foot is down while its heel or
+/// toe is on the ground (within 1 µm: the 2 mm of `ON_GROUND` would count a swing toe that
+/// skims the ground just after toe off, which gives 24.6 %). People (issue 10): both feet
+/// down 16–28 % of the time, each foot 58–64 %. Reached: about 11 % and 55–56 % — far above
+/// the point feet's 0.7 % and 50 %, but NOT the human range; the bounds below are what is
+/// reached, so a regression fails. While the trailing foot is down its toe does not move.
+#[test]
+fn with_feet_the_trailing_foot_stays_down_into_double_support() {
+    let r = flat_with_feet();
+    let col = |n: &str| r.column(n).unwrap();
+    let (t, stance) = (col("t"), col("stance"));
+    let heel_y = [col("heel_l_y"), col("heel_r_y")];
+    let toe = [[col("toe_l_x"), col("toe_l_y")], [col("toe_r_x"), col("toe_r_y")]];
+    let flag = [col("contact_l"), col("contact_r")];
+    let steady: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= 2.0).collect();
+    let down = |tol: f64| -> Vec<[bool; 2]> { steady.iter().map(|&i| [0, 1].map(|f| on_ground(heel_y[f][i].min(toe[f][1][i]), 0.0, tol))).collect() };
+    let m = timing(down(1e-6)).unwrap();
+    let loose = timing(down(ON_GROUND)).unwrap();
+    eprintln!("flat, feet: double support {:.3} (within 2 mm: {:.3}), stance l {:.3} r {:.3}, flight {:.3}", m.double_support, loose.double_support, m.stance[0], m.stance[1], m.flight);
+    assert_eq!(m.flight, 0.0);
+    assert!(m.double_support >= 0.09, "double support {}", m.double_support);
+    for f in 0..2 {
+        assert!(m.stance[f] >= 0.54, "foot {f} down {}", m.stance[f]);
+    }
+    // The model's contact flags say the same as the points.
+    let points = down(1e-6);
+    let agree = steady.iter().zip(&points).filter(|(&i, p)| (0..2).all(|f| p[f] == (flag[f][i] == 1.0))).count();
+    assert!(agree as f64 >= 0.97 * steady.len() as f64, "{agree} of {}", steady.len());
+    // The trailing (non-stance) foot down on its toe: the toe stays where it is.
+    let mut trailing = 0;
+    for w in steady.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let f = 1 - stance[b] as usize;
+        if stance[a] == stance[b] && flag[f][a] == 1.0 && flag[f][b] == 1.0 {
+            trailing += 1;
+            let d = ((toe[f][0][b] - toe[f][0][a]).powi(2) + (toe[f][1][b] - toe[f][1][a]).powi(2)).sqrt();
+            assert!(d < 1e-9, "t = {}: the trailing toe slid {d}", t[b]);
+        }
+    }
+    assert!(trailing > 100, "{trailing} trailing samples");
+}
