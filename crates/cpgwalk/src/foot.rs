@@ -164,19 +164,6 @@ impl FootParams {
         let (h, t) = self.offsets(pitch);
         -h.y.min(t.y)
     }
-
-    /// The pitch at which a foot with one end at `pivot` (on the ground) has its other end
-    /// on the ground too: the toe ahead of a heel pivot, or (`on_toe`) the heel behind a toe
-    /// pivot (rad, + = rising; the ground's slope on a plane, the foot's chord across a bend).
-    pub fn slope_at(&self, course: &crate::terrain::Course, pivot: Vec2, on_toe: bool) -> f64 {
-        let (l, dir) = (self.length, if on_toe { -1.0 } else { 1.0 });
-        let mut pitch = 0.0;
-        for _ in 0..3 {
-            let x = pivot.x + dir * l * libm::cos(pitch);
-            pitch = libm::asin((dir * (course.height(x) - pivot.y) / l).clamp(-0.9, 0.9));
-        }
-        pitch
-    }
 }
 
 /// Ankle dorsiflexion (+) or plantarflexion (−) of a foot in `roll` under a shank at `shank`,

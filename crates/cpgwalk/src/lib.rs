@@ -39,6 +39,7 @@ mod compile_pg;
 mod disturbance_index;
 pub mod error;
 pub mod foot;
+mod foot_stance;
 pub mod gait;
 pub mod hopf;
 pub mod gait_timing;

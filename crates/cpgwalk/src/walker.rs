@@ -14,7 +14,8 @@
 
 use crate::auto::{self, AutoParams, AutoState, Setting};
 use crate::body::{Angles, BodyParams, Pose};
-use crate::foot::{FootParams, FootPoints, Roll};
+use crate::foot::{FootParams, Roll};
+use crate::foot_stance::{self, slope_at, StanceFoot};
 use crate::gait::{GaitParams, WindowMax};
 use crate::model::Model;
 use crate::oscillator::{OMEGA, THETA};
@@ -501,28 +502,9 @@ fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     s.hip = out.hip;
 }
 
-/// The stance foot this step (with feet).
-struct StanceFoot {
-    points: FootPoints,
-    roll: Roll,
-    /// The point that carries the body, m.
-    pivot: Vec2,
-    on_toe: bool,
-}
-
-/// The stance foot under a shank at `shank`: its roll by [`FootParams::stance_roll`] on the
-/// slope under its pivot; at heel off the pivot moves to where the flat foot's toe is (the
-/// foot does not move); once on the toe it stays on the toe.
+/// The stance foot under a shank at `shank` ([`foot_stance::stance_foot`]).
 fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> StanceFoot {
-    let slope = f.slope_at(m.terrain.course(s.stance), s.stance_toe, s.on_toe);
-    let roll = f.stance_roll(shank, slope);
-    let (roll, on_toe, pivot) = match (roll, s.on_toe) {
-        (Roll::Toe(_), false) => (roll, true, f.stance(Roll::Flat(slope), s.stance_toe).toe),
-        (Roll::Toe(_), true) => (roll, true, s.stance_toe),
-        (_, true) => (Roll::Toe(roll.pitch().min(slope)), true, s.stance_toe),
-        (_, false) => (roll, false, s.stance_toe),
-    };
-    StanceFoot { points: f.stance(roll, pivot), roll, pivot, on_toe }
+    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, shank)
 }
 
 /// The first stance foot at the start: its pivot at the start's pinned point, its roll from
@@ -571,7 +553,7 @@ fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
     let (Some(f), Some(toe)) = (m.foot, s.trail) else { return false };
     let sw = s.swing();
     let phi = hip_angle(s, sw);
-    let slope = f.slope_at(m.terrain.course(sw), toe, true);
+    let slope = slope_at(&f, m.terrain.course(sw), toe, true);
     match crate::trail::trail(&m.body, &f, s.hip, phi, toe, slope, s.pitch[sw]) {
         Some(t) => {
             s.angles.hip[sw] = t.phi;
