@@ -199,6 +199,7 @@ impl WalkerState {
         if self.depth > 0.0 {
             lift_start_swing_leg(m, self);
         }
+        self.angles.ankle = self.ankle_angles(m);
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
         self.events = StepEvents::default();
@@ -421,6 +422,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     }
     stop_at_ground(m, s, &before);
     set_arms(m, s);
+    s.angles.ankle = s.ankle_angles(m);
     let finite = s.hip.x.is_finite() && s.hip.y.is_finite() && s.angles.knee.iter().chain(&s.angles.hip).all(|a| a.is_finite());
     if !finite {
         s.body_fault = true;
