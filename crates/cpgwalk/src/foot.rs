@@ -50,13 +50,23 @@ pub struct FootParams {
     /// ground when its ankle has plantarflexed this far. Default 20° (0.349 rad; Perry 1992:
     /// about 20° of plantarflexion at toe off).
     pub push_off: f64,
+    /// Stance knee flexion after heel strike (the loading response), rad: the stance knee's
+    /// target is at least a half sine of this height over `load_time`, so the knee bends as
+    /// the foot takes the body's weight and straightens by mid-stance. Default 25° (0.436 rad):
+    /// through the knee's PD the measured peak is about 21° (people: 15–20°, Perry 1992;
+    /// issue 10 asks 8–25°), and it lowers the hip in double support, which brings the hip's
+    /// vertical excursion from 1.6 cm to 3.1 cm (people 3–6 cm). 15° gave 13° and 1.9 cm.
+    pub load_flexion: f64,
+    /// How long after heel strike the loading flexion lasts, s. Default 0.30 (it peaks at
+    /// 0.15 s, about 15 % of a 1 s cycle).
+    pub load_time: f64,
 }
 
 impl FootParams {
     /// The foot of a person `height` m tall (Winter's proportions).
     pub fn winter(height: f64) -> FootParams {
         let length = winter::FOOT_LENGTH * height;
-        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians(), swing_dorsiflexion: 10f64.to_radians(), push_off: 20f64.to_radians() }
+        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians(), swing_dorsiflexion: 10f64.to_radians(), push_off: 20f64.to_radians(), load_flexion: 25f64.to_radians(), load_time: 0.30 }
     }
 }
 
@@ -166,6 +176,17 @@ impl FootParams {
     }
 }
 
+impl FootParams {
+    /// The stance knee's loading flexion `t` s after heel strike, rad: a half sine of height
+    /// `load_flexion` over `load_time`, zero outside it.
+    pub fn load_at(&self, t: f64) -> f64 {
+        if t <= 0.0 || t >= self.load_time {
+            return 0.0;
+        }
+        self.load_flexion * libm::sin(std::f64::consts::PI * t / self.load_time)
+    }
+}
+
 /// Ankle dorsiflexion (+) or plantarflexion (−) of a foot in `roll` under a shank at `shank`,
 /// rad: the sole's pitch less the neutral pitch (the sole perpendicular to the shank).
 pub fn dorsiflexion(roll: Roll, shank: f64) -> f64 {
@@ -252,6 +273,20 @@ mod tests {
             }
             // The lowest point is the heel or the toe, at least the ankle height down.
             prop_assert!(f.sole_depth(s0) >= f.ankle_height * libm::cos(s0) - 1e-12);
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn the_loading_flexion_is_a_bounded_pulse_that_ends(t in -1.0..2.0f64) {
+            let f = FootParams::default();
+            let k = f.load_at(t);
+            prop_assert!((0.0..=f.load_flexion).contains(&k), "{k}");
+            if t <= 0.0 || t >= f.load_time {
+                prop_assert_eq!(k, 0.0);
+            }
+            // Its peak is at half the load time.
+            prop_assert!(k <= f.load_at(0.5 * f.load_time) + 1e-15);
         }
     }
 

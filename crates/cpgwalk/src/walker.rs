@@ -120,6 +120,8 @@ pub struct WalkerState {
     pub knee_vel: [f64; 2],
     /// Time since the last touchdown, s.
     pub swing_time: f64,
+    /// Time since the stance foot landed (its heel strike), s.
+    pub stance_time: f64,
     /// Events of the last step.
     pub events: StepEvents,
     /// Whether the body became non-finite (the network's own fault is in `net.fault`).
@@ -151,6 +153,7 @@ impl WalkerState {
             angles: Angles::default(),
             knee_vel: [0.0; 2],
             swing_time: 0.0,
+            stance_time: 0.0,
             events: StepEvents::default(),
             body_fault: false,
             offset_max: [WindowMax::new(m.gait.offset_window, dt), WindowMax::new(m.gait.offset_window, dt)],
@@ -202,6 +205,8 @@ impl WalkerState {
         self.angles.ankle = self.ankle_angles(m);
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
+        // The walk starts at mid-stance, past the loading response.
+        self.stance_time = m.foot.map_or(0.0, |f| f.load_time);
         self.events = StepEvents::default();
         self.body_fault = false;
     }
@@ -404,6 +409,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         return;
     }
     s.swing_time += m.net.dt;
+    s.stance_time += m.net.dt;
     update_offsets(m, s);
     enforce_hip_limits(m, s);
     let lower = step_down_yield(m, s, before.toe);
@@ -450,8 +456,11 @@ fn step_down_yield(m: &WalkerModel, s: &WalkerState, toe: Vec2) -> f64 {
 fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
     let (dt, gait) = (m.net.dt, &m.gait);
     for leg in 0..2 {
-        let extra = if leg == s.stance { lower } else { 0.0 };
-        let target = knee_rule(m, s, leg, extra);
+        // With feet the stance knee bends at least by the loading response after heel strike
+        // (the rule alone keeps a stance knee straight: its hip swings back).
+        let load = m.foot.map_or(0.0, |f| f.load_at(s.stance_time));
+        let (extra, load) = if leg == s.stance { (lower, load) } else { (0.0, 0.0) };
+        let target = knee_rule(m, s, leg, extra).max(load);
         let k = &mut s.angles.knee[leg];
         let v = &mut s.knee_vel[leg];
         *v += dt * (gait.knee_kp * (target - *k) - gait.knee_kd * *v);
@@ -688,6 +697,7 @@ fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     s.stance = sw;
     s.stance_toe = at;
     s.swing_time = 0.0;
+    s.stance_time = 0.0;
     // The trailing leg reaches its pinned toe already in this step (the body moved by the
     // landing's sliver).
     trail_swing_leg(m, s);

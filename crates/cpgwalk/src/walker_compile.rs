@@ -55,13 +55,26 @@ fn deg(key: &str, v: Option<f64>, default_rad: f64, range_deg: (f64, f64)) -> R<
     Ok(opt(key, v, default_rad.to_degrees(), range_deg, "degrees")?.to_radians())
 }
 
-/// The feet, if `[walker.body] feet = true` (default false: the paper's point-footed body).
-fn foot(w: &WalkerSpec) -> Option<FootParams> {
-    w.body.and_then(|b| b.feet).unwrap_or(false).then(FootParams::default)
+/// The feet, if `[walker.body] feet = true` (default false: the paper's point-footed body),
+/// with their roll angles.
+fn foot(w: &WalkerSpec) -> R<Option<FootParams>> {
+    let b = w.body.unwrap_or_default();
+    if !b.feet.unwrap_or(false) {
+        return Ok(None);
+    }
+    let d = FootParams::default();
+    Ok(Some(FootParams {
+        heel_off: deg("walker.body.heel_off_deg", b.heel_off_deg, d.heel_off, (0.0, 30.0))?,
+        push_off: deg("walker.body.push_off_deg", b.push_off_deg, d.push_off, (0.0, 45.0))?,
+        swing_dorsiflexion: deg("walker.body.swing_dorsiflexion_deg", b.swing_dorsiflexion_deg, d.swing_dorsiflexion, (0.0, 30.0))?,
+        load_flexion: deg("walker.body.load_flexion_deg", b.load_flexion_deg, d.load_flexion, (0.0, 45.0))?,
+        load_time: opt("walker.body.load_time", b.load_time, d.load_time, (0.01, 2.0), "s")?,
+        ..d
+    }))
 }
 
 fn body(w: &WalkerSpec) -> R<BodyParams> {
-    let d = if foot(w).is_some() { BodyParams::with_feet() } else { BodyParams::default() };
+    let d = if foot(w)?.is_some() { BodyParams::with_feet() } else { BodyParams::default() };
     let b = w.body.unwrap_or_default();
     let len = (0.05, 3.0);
     let body = BodyParams {
@@ -269,7 +282,7 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
     if let Control::Auto(a) = control {
         check_auto(spec, &a, &net)?;
     }
-    Ok(WalkerModel { net, body: body(w)?, foot: foot(w), gait, terrain: terrain(spec)?, control, first_stance })
+    Ok(WalkerModel { net, body: body(w)?, foot: foot(w)?, gait, terrain: terrain(spec)?, control, first_stance })
 }
 
 /// The `[walker]` table, in a scenario without `[[oscillator]]` or `[[coupling]]` and with

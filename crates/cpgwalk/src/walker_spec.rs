@@ -104,6 +104,18 @@ pub struct BodySpec {
     /// Feet (issue 10): an ankle and a foot per leg rolling heel -> flat -> toe in stance.
     /// Default false (the paper's point-footed body).
     pub feet: Option<bool>,
+    /// With feet: ankle dorsiflexion at heel off, degrees (default 10).
+    pub heel_off_deg: Option<f64>,
+    /// With feet: trailing ankle plantarflexion at toe off, degrees (default 20).
+    pub push_off_deg: Option<f64>,
+    /// With feet: swing ankle dorsiflexion while the shank is behind the vertical, degrees
+    /// (default 10).
+    pub swing_dorsiflexion_deg: Option<f64>,
+    /// With feet: stance knee flexion in the loading response after heel strike, degrees
+    /// (default 25).
+    pub load_flexion_deg: Option<f64>,
+    /// With feet: how long the loading response lasts after heel strike, s (default 0.30).
+    pub load_time: Option<f64>,
 }
 
 /// `[walker.gait]`.
