@@ -122,6 +122,8 @@ pub struct WalkerState {
     pub swing_time: f64,
     /// Time since the stance foot landed (its heel strike), s.
     pub stance_time: f64,
+    /// A step up is ahead of the stance foot (this step).
+    step_up: bool,
     /// Events of the last step.
     pub events: StepEvents,
     /// Whether the body became non-finite (the network's own fault is in `net.fault`).
@@ -154,6 +156,7 @@ impl WalkerState {
             knee_vel: [0.0; 2],
             swing_time: 0.0,
             stance_time: 0.0,
+            step_up: false,
             events: StepEvents::default(),
             body_fault: false,
             offset_max: [WindowMax::new(m.gait.offset_window, dt), WindowMax::new(m.gait.offset_window, dt)],
@@ -415,6 +418,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     let lower = step_down_yield(m, s, before.toe);
     drive_knees(m, s, lower);
     let up = step_up_ahead(m.terrain.course(sw), s.stance_toe);
+    s.step_up = up.is_some();
     place_stance_leg(m, s, up.as_ref());
     if !trail_swing_leg(m, s) {
         let phi_sw = drive_swing_leg(m, s, up.as_ref());
@@ -534,11 +538,18 @@ fn start_stance_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams) -> Ve
 /// from where it was (at toe off, plantarflexed), s.
 const SWING_PITCH_TAU: f64 = 0.06;
 
+/// Swing ankle dorsiflexion before a step up, rad: 20°, about the ankle's full dorsiflexion
+/// (Perry 1992).
+const STAIR_DORSIFLEXION: f64 = 0.349;
+
 /// The swing sole's pitch this step at hip angle `phi`: from its last pitch toward
 /// [`FootParams::swing_pitch`] of its shank.
 fn next_swing_pitch(m: &WalkerModel, s: &WalkerState, f: &FootParams, phi: f64) -> f64 {
     let sw = s.swing();
-    let target = f.swing_pitch(phi - s.angles.knee[sw]);
+    let shank = phi - s.angles.knee[sw];
+    // Before a step up the swing foot is held at the ankle's full dorsiflexion, so its toe
+    // clears the nosing under a flexed knee.
+    let target = if s.step_up { shank + STAIR_DORSIFLEXION } else { f.swing_pitch(shank) };
     s.pitch[sw] + (target - s.pitch[sw]) * (m.net.dt / SWING_PITCH_TAU).min(1.0)
 }
 
@@ -601,7 +612,13 @@ fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) ->
         phi_sw = phi;
         impose_hip(s, sw, phi);
     }
-    if let Some((phi, kappa)) = up.and_then(|up| swing_onto(body, course, up, s.hip, phi_sw, s.angles.knee[sw])) {
+    // With feet the path over the riser is the foot's: the point at its toe's x and its
+    // lowest point's height (the hip shifted by that offset from the ankle) follows it.
+    let reach = m.foot.map_or(Vec2::default(), |f| {
+        let p = f.points(Vec2::default(), s.pitch[sw]);
+        Vec2::new(p.toe.x, p.toe.y.min(p.heel.y))
+    });
+    if let Some((phi, kappa)) = up.and_then(|up| swing_onto(body, course, up, s.hip + reach, phi_sw, s.angles.knee[sw])) {
         phi_sw = phi;
         s.angles.knee[sw] = kappa;
         s.knee_vel[sw] = 0.0;
