@@ -476,34 +476,22 @@ fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
     }
 }
 
-/// Fixed-point passes of the stance solve with feet (the ankle moves with the shank as the
-/// foot rolls, so the hip angle the constraints want is solved again from the moved ankle).
-const FOOT_PASSES: usize = 4;
+/// Most fixed-point passes of the stance solve with feet (the ankle moves with the shank as the
+/// foot rolls, so the hip angle the constraints want is solved again from the moved ankle),
+/// and the ankle's move below which the solve has converged, m. A fixed 4 passes left up to
+/// 7.5 mm of backward travel in a step where the hip was held with the knee deeply bent.
+const FOOT_PASSES: usize = 12;
+const FOOT_CONVERGED: f64 = 1e-9;
 
 /// Stance leg: toe pinned (with feet: the heel, then after heel off the toe — the ankle where
 /// the foot's roll puts it), the hip where [`stance::place`] puts it; a constrained hip angle
 /// is fed back to the stance hip's PG.
 fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     let st = s.stance;
-    let (phi, kappa) = (hip_angle(s, st), s.angles.knee[st]);
-    let mut leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi, kappa, prev_phi: s.angles.hip[st] };
+    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st] };
     let out = match m.foot {
         None => stance::place(&m.body, m.gait.stair_lean, &leg, up),
-        Some(f) => {
-            let mut foot = stance_foot(m, s, &f, phi - kappa);
-            leg.toe = foot.points.ankle;
-            let mut out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
-            for _ in 1..FOOT_PASSES {
-                foot = stance_foot(m, s, &f, out.phi - out.kappa);
-                leg.toe = foot.points.ankle;
-                out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
-            }
-            foot = stance_foot(m, s, &f, out.phi - out.kappa);
-            out.hip = foot.points.ankle - m.body.leg(out.phi, out.kappa);
-            s.pitch[st] = foot.roll.pitch();
-            (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
-            out
-        }
+        Some(f) => place_on_foot(m, s, &f, leg, up),
     };
     if out.straightened {
         s.angles.knee[st] = out.kappa;
@@ -537,6 +525,30 @@ fn start_stance_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams) -> Ve
 /// Time constant with which the swing sole turns to its pitch ([`FootParams::swing_pitch`])
 /// from where it was (at toe off, plantarflexed), s.
 const SWING_PITCH_TAU: f64 = 0.06;
+
+/// With feet: the stance solve through the rolling foot, passes of [`stance::place`] from the
+/// ankle the last pass's shank puts the foot's ankle at, until the ankle stops moving; the
+/// foot's pitch and pivot are set.
+fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: StanceLeg, up: Option<&StepUp>) -> stance::Stance {
+    let st = s.stance;
+    let mut foot = stance_foot(m, s, f, leg.phi - leg.kappa);
+    leg.toe = foot.points.ankle;
+    let mut out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+    for _ in 1..FOOT_PASSES {
+        foot = stance_foot(m, s, f, out.phi - out.kappa);
+        let moved = (foot.points.ankle - leg.toe).length();
+        leg.toe = foot.points.ankle;
+        out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+        if moved < FOOT_CONVERGED {
+            break;
+        }
+    }
+    foot = stance_foot(m, s, f, out.phi - out.kappa);
+    out.hip = foot.points.ankle - m.body.leg(out.phi, out.kappa);
+    s.pitch[st] = foot.roll.pitch();
+    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    out
+}
 
 /// Swing ankle dorsiflexion before a step up, rad: 20°, about the ankle's full dorsiflexion
 /// (Perry 1992).

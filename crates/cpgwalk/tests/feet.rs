@@ -101,12 +101,12 @@ fn with_feet_the_stance_foot_rolls_heel_flat_toe_and_its_carrying_point_never_sl
     assert!(rolls_in_order >= 10, "{rolls_in_order}");
 }
 
-/// Slopes (Fig. 11 uphill at c = 1.5, 5° downhill) and rough ground with feet: walked through
-/// without a stall, no heel, toe or ankle more than 1 mm in the ground (read off the points
+/// Slopes (Fig. 11 uphill at c = 1.5, 5° downhill), rough ground, stairs down and the random
+/// course with feet: walked through without a stall, no backward travel (10 µm a step), no heel, toe or ankle more than 1 mm in the ground (read off the points
 /// against the scenario's own terrain), and the stance foot's carrying point never slides.
 #[test]
 fn with_feet_slopes_and_rough_ground_stay_clean() {
-    for path in ["scenarios/paper/fig11_slope_c15.toml", "scenarios/terrain/downhill_5deg.toml", "scenarios/terrain/rough.toml"] {
+    for path in ["scenarios/paper/fig11_slope_c15.toml", "scenarios/terrain/downhill_5deg.toml", "scenarios/terrain/rough.toml", "scenarios/terrain/stairs_down.toml", "scenarios/terrain/random_course.toml"] {
         let base = std::fs::read_to_string(format!("{}/../../{path}", env!("CARGO_MANIFEST_DIR"))).unwrap();
         let (_s, c) = cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\n")).unwrap();
         let Compiled::Walker(m) = c else { panic!("not a walker") };
@@ -124,6 +124,8 @@ fn with_feet_slopes_and_rough_ground_stay_clean() {
         assert!(deepest <= 1e-3, "{path}: a foot point {deepest} m in the ground");
         assert!(!r.metrics.stalled && r.metrics.distance_m > 3.0, "{path}: stalled");
         assert!(r.metrics.max_stance_slip_m < 1e-9, "{path}: slip {}", r.metrics.max_stance_slip_m);
+        // Regression: 4 fixed stance passes let the hip slide back up to 7.5 mm in a step.
+        assert!(r.metrics.max_backward_travel_m_per_step < 1e-5, "{path}: backward {}", r.metrics.max_backward_travel_m_per_step);
     }
 }
 
@@ -262,4 +264,16 @@ fn with_feet_flat_ground_meets_the_human_ranges_measured_from_the_points() {
     // Not reached (people 16–28 %): what is reached.
     assert!(g.double_support >= 0.15, "double support {}", g.double_support);
     assert!(strict.double_support >= 0.085, "double support within 1 µm {}", strict.double_support);
+}
+
+/// A feet key out of its range is refused with its dotted path, the value and the range; the
+/// feet keys apply only with feet.
+#[test]
+fn a_bad_feet_key_names_its_path_and_range() {
+    let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    for (key, value) in [("push_off_deg", "60"), ("heel_off_deg", "-1"), ("load_flexion_deg", "90"), ("load_time", "0"), ("swing_dorsiflexion_deg", "31")] {
+        let err = cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\n{key} = {value}\n")).err().unwrap_or_else(|| panic!("{key} = {value} accepted")).to_string();
+        assert!(err.contains(&format!("walker.body.{key}")) && err.contains(value), "{key}: {err}");
+    }
+    assert!(cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\npush_off_deg = 25\n")).is_ok());
 }
