@@ -47,8 +47,11 @@ pub struct FootParams {
     /// the heel strike (see [`FootParams::swing_pitch`]). Default 10° (0.175 rad).
     pub swing_dorsiflexion: f64,
     /// Ankle plantarflexion at toe off, rad: in double support the trailing foot leaves the
-    /// ground when its ankle has plantarflexed this far. Default 20° (0.349 rad; Perry 1992:
-    /// about 20° of plantarflexion at toe off).
+    /// ground when its ankle has plantarflexed this far. Default 28° (0.489 rad). Perry 1992
+    /// gives about 20° at toe off; with 20° the trailing foot left too early (double support
+    /// 15 %, each foot 57 % on flat ground, stairs up stalled at the second tread); 28° gives
+    /// 17 % and 58–59 % and climbs `terrain/stairs_up`, the ankle range staying 37° (people
+    /// 22–40°).
     pub push_off: f64,
     /// Stance knee flexion after heel strike (the loading response), rad: the stance knee's
     /// target is at least a half sine of this height over `load_time`, so the knee bends as
@@ -66,7 +69,7 @@ impl FootParams {
     /// The foot of a person `height` m tall (Winter's proportions).
     pub fn winter(height: f64) -> FootParams {
         let length = winter::FOOT_LENGTH * height;
-        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians(), swing_dorsiflexion: 10f64.to_radians(), push_off: 20f64.to_radians(), load_flexion: 25f64.to_radians(), load_time: 0.30 }
+        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians(), swing_dorsiflexion: 10f64.to_radians(), push_off: 28f64.to_radians(), load_flexion: 25f64.to_radians(), load_time: 0.30 }
     }
 }
 

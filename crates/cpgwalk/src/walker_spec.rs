@@ -106,7 +106,7 @@ pub struct BodySpec {
     pub feet: Option<bool>,
     /// With feet: ankle dorsiflexion at heel off, degrees (default 10).
     pub heel_off_deg: Option<f64>,
-    /// With feet: trailing ankle plantarflexion at toe off, degrees (default 20).
+    /// With feet: trailing ankle plantarflexion at toe off, degrees (default 28).
     pub push_off_deg: Option<f64>,
     /// With feet: swing ankle dorsiflexion while the shank is behind the vertical, degrees
     /// (default 10).

@@ -149,7 +149,7 @@ fn with_feet_the_trailing_foot_stays_down_into_double_support() {
     let loose = timing(down(ON_GROUND)).unwrap();
     eprintln!("flat, feet: double support {:.3} (within 2 mm: {:.3}), stance l {:.3} r {:.3}, flight {:.3}", m.double_support, loose.double_support, m.stance[0], m.stance[1], m.flight);
     assert_eq!(m.flight, 0.0);
-    assert!(m.double_support >= 0.085, "double support {}", m.double_support);
+    assert!(m.double_support >= 0.09, "double support {}", m.double_support);
     for f in 0..2 {
         assert!(m.stance[f] >= 0.54, "foot {f} down {}", m.stance[f]);
     }
@@ -232,12 +232,12 @@ fn flat_gait(r: &cpgwalk::walker_run::WalkerRun, down_tol: f64) -> FlatGait {
     g
 }
 
-/// Issue 10's flat-ground acceptance with feet (Fig. 8 values), measured from the points.
-/// Reached: cadence 100–130 /min, speed 1.0–1.6 m/s, knee peak swing flexion 55–70°, knee
+/// Issue 10's flat-ground acceptance with feet (Fig. 8 values), measured from the points,
+/// a heel or toe within 1 mm of the ground counting as down: both feet down 16–28 %, each foot
+/// 58–64 %, cadence 100–130 /min, speed 1.0–1.6 m/s, knee peak swing flexion 55–70°, knee
 /// flexion after heel strike 8–25°, thigh from vertical reaching −25…−5° and +15…+40°, ankle
-/// range 22–40°, hip vertical excursion 3–6 cm. NOT reached: both feet down 16–28 % (15.4 %
-/// with a point counted down within 1 mm, 9.1 % within 1 µm: the toe skims the ground just
-/// after toe off) and each foot down 58–64 % (57.4 / 58.0 %); their bounds below are what is
+/// range 22–40°, hip vertical excursion 3–6 cm. Within 1 µm double support is lower (10.3 %:
+/// the plantarflexed toe skims the ground for a few samples after toe off); bounded at what is
 /// reached, so a regression fails.
 #[test]
 fn with_feet_flat_ground_meets_the_human_ranges_measured_from_the_points() {
@@ -258,12 +258,10 @@ fn with_feet_flat_ground_meets_the_human_ranges_measured_from_the_points() {
         within(g.thigh[f].0, -25.0, -5.0, "thigh extension, deg");
         within(g.thigh[f].1, 15.0, 40.0, "thigh flexion, deg");
         within(g.ankle[f].1 - g.ankle[f].0, 22.0, 40.0, "ankle range, deg");
-        // Not reached (people 58–64 %): what is reached.
-        assert!(g.stance[f] >= 0.57, "foot {f} down {}", g.stance[f]);
+        within(g.stance[f], 0.58, 0.64, "foot down, fraction");
     }
-    // Not reached (people 16–28 %): what is reached.
-    assert!(g.double_support >= 0.15, "double support {}", g.double_support);
-    assert!(strict.double_support >= 0.085, "double support within 1 µm {}", strict.double_support);
+    within(g.double_support, 0.16, 0.28, "both feet down, fraction");
+    assert!(strict.double_support >= 0.095, "double support within 1 µm {}", strict.double_support);
 }
 
 /// A feet key out of its range is refused with its dotted path, the value and the range; the
@@ -276,4 +274,19 @@ fn a_bad_feet_key_names_its_path_and_range() {
         assert!(err.contains(&format!("walker.body.{key}")) && err.contains(value), "{key}: {err}");
     }
     assert!(cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\npush_off_deg = 25\n")).is_ok());
+}
+
+/// Stairs up with feet (`terrain/stairs_up`, 20 steps of 0.15 × 0.30 m): climbed without a
+/// stall or a riser hit, the carrying point never sliding, no point of a leg or foot more than
+/// 1 mm in the ground, no backward travel. (Fig. 12's values and the mixed course still stall
+/// with feet: docs/feet.md.)
+#[test]
+fn with_feet_stairs_up_are_climbed_clean() {
+    let base = std::fs::read_to_string(format!("{}/../../scenarios/terrain/stairs_up.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let r = run_text(&format!("{base}\n[walker.body]\nfeet = true\n"));
+    let m = &r.metrics;
+    eprintln!("stairs up with feet: {} steps, distance {:.2} m, height {:.2} m, slip {:.1e}, depth {:.1e}, backward {:.1e}", m.steps.len(), m.distance_m, m.height_gain_m, m.max_stance_slip_m, m.max_penetration_m, m.max_backward_travel_m_per_step);
+    assert!(!m.stalled && m.riser_hits == 0, "stalled {} riser hits {}", m.stalled, m.riser_hits);
+    assert!(m.height_gain_m > 2.0, "height gained {}", m.height_gain_m);
+    assert!(m.max_stance_slip_m < 1e-9 && m.max_penetration_m <= 1e-3 && m.max_backward_travel_m_per_step < 1e-5);
 }
