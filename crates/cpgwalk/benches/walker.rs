@@ -3,9 +3,13 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 
-fn walker(rel: &str) -> cpgwalk::walker::WalkerModel {
+/// The walker of a scenario, with `[walker.body] feet = true` appended if `feet`.
+fn walker(rel: &str, feet: bool) -> cpgwalk::walker::WalkerModel {
     let path = format!("{}/../../scenarios/{rel}", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(path).expect("scenario file");
+    let mut text = std::fs::read_to_string(path).expect("scenario file");
+    if feet {
+        text.push_str("\n[walker.body]\nfeet = true\n");
+    }
     match cpgwalk::compile_scenario_toml(&text).expect("valid scenario").1 {
         cpgwalk::Compiled::Walker(m) => *m,
         cpgwalk::Compiled::Network(_) => panic!("not a walker scenario"),
@@ -14,8 +18,9 @@ fn walker(rel: &str) -> cpgwalk::walker::WalkerModel {
 
 fn bench_walker(c: &mut Criterion) {
     let mut g = c.benchmark_group("walker_step");
-    for (label, rel) in [("flat", "paper/fig08_flat_arms.toml"), ("slope", "paper/fig11_slope_c10.toml")] {
-        let m = walker(rel);
+    let cases = [("flat", "paper/fig08_flat_arms.toml", false), ("slope", "paper/fig11_slope_c10.toml", false), ("flat_feet", "paper/fig08_flat_arms.toml", true), ("slope_feet", "paper/fig11_slope_c10.toml", true)];
+    for (label, rel, feet) in cases {
+        let m = walker(rel, feet);
         let mut s = cpgwalk::walker::WalkerState::new(&m);
         g.bench_function(label, |b| {
             b.iter(|| {
