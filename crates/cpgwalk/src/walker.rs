@@ -14,6 +14,8 @@
 
 use crate::auto::{self, AutoParams, AutoState, Setting};
 use crate::body::{Angles, BodyParams, Pose};
+use crate::foot::{FootParams, Roll};
+use crate::foot_stance::{self, slope_at, StanceFoot};
 use crate::gait::{GaitParams, WindowMax};
 use crate::model::Model;
 use crate::oscillator::{OMEGA, THETA};
@@ -21,7 +23,7 @@ use crate::params::Param;
 use crate::stairs::{step_up_ahead, stop_over_lower_tread, swing_onto, StepUp};
 use crate::stance::{self, StanceLeg};
 use crate::state::State;
-use crate::swing::{self, check_swing, Lift, Swing, SwingLeg, LANDING_TOLERANCE, STEP_DOWN_MIN};
+use crate::swing::{self, check_swing, Lift, Sole, Swing, SwingLeg, LANDING_TOLERANCE, STEP_DOWN_MIN};
 use crate::terrain::Terrain;
 use crate::vec2::Vec2;
 
@@ -54,6 +56,9 @@ pub struct WalkerModel {
     pub net: Model,
     /// Body dimensions and joint ranges.
     pub body: BodyParams,
+    /// The feet (`None`: the paper's point feet, the shank's end being the toe). With feet the
+    /// shank ends at the ankle.
+    pub foot: Option<FootParams>,
     /// Gait rules.
     pub gait: GaitParams,
     /// Ground under each foot.
@@ -97,8 +102,16 @@ pub struct WalkerState {
     pub net: State,
     /// Stance foot (0 = left, 1 = right).
     pub stance: usize,
-    /// Where the stance toe is pinned, m.
+    /// Where the stance foot is pinned, m: the toe for point feet; with feet the point that
+    /// carries the body (the heel, or after heel off the toe: see `on_toe`).
     pub stance_toe: Vec2,
+    /// With feet: the stance foot carries the body on its toe (after heel off).
+    pub on_toe: bool,
+    /// With feet: each sole's pitch, rad (+ = toe up; 0 for point feet).
+    pub pitch: [f64; 2],
+    /// With feet, in double support: where the trailing (swing) foot's toe is pinned until toe
+    /// off, m.
+    pub trail: Option<Vec2>,
     /// Hip position, m.
     pub hip: Vec2,
     /// Joint angles.
@@ -107,6 +120,10 @@ pub struct WalkerState {
     pub knee_vel: [f64; 2],
     /// Time since the last touchdown, s.
     pub swing_time: f64,
+    /// Time since the stance foot landed (its heel strike), s.
+    pub stance_time: f64,
+    /// A step up is ahead of the stance foot (this step).
+    step_up: bool,
     /// Events of the last step.
     pub events: StepEvents,
     /// Whether the body became non-finite (the network's own fault is in `net.fault`).
@@ -131,10 +148,15 @@ impl WalkerState {
             net,
             stance: m.first_stance,
             stance_toe: Vec2::default(),
+            on_toe: false,
+            pitch: [0.0; 2],
+            trail: None,
             hip: Vec2::default(),
             angles: Angles::default(),
             knee_vel: [0.0; 2],
             swing_time: 0.0,
+            stance_time: 0.0,
+            step_up: false,
             events: StepEvents::default(),
             body_fault: false,
             offset_max: [WindowMax::new(m.gait.offset_window, dt), WindowMax::new(m.gait.offset_window, dt)],
@@ -168,13 +190,26 @@ impl WalkerState {
         }
         set_arms(m, self);
         let st = self.stance;
-        self.hip = self.stance_toe - m.body.leg(self.angles.hip[st], self.angles.knee[st]);
-        self.depth = legs_depth(m, self.hip, &self.angles);
+        self.on_toe = false;
+        self.trail = None;
+        let ankle = match m.foot {
+            Some(f) => start_stance_foot(m, self, &f),
+            None => self.stance_toe,
+        };
+        self.hip = ankle - m.body.leg(self.angles.hip[st], self.angles.knee[st]);
+        if let Some(f) = m.foot {
+            let sw = self.swing();
+            self.pitch[sw] = f.swing_pitch(self.angles.hip[sw] - self.angles.knee[sw]);
+        }
+        self.depth = legs_depth(m, self.hip, &self.angles, &self.pitch);
         if self.depth > 0.0 {
             lift_start_swing_leg(m, self);
         }
+        self.angles.ankle = self.ankle_angles(m);
         self.knee_vel = [0.0; 2];
         self.swing_time = 0.0;
+        // The walk starts at mid-stance, past the loading response.
+        self.stance_time = m.foot.map_or(0.0, |f| f.load_time);
         self.events = StepEvents::default();
         self.body_fault = false;
     }
@@ -191,7 +226,23 @@ impl WalkerState {
 
     /// Every point of the body now.
     pub fn pose(&self, m: &WalkerModel) -> Pose {
-        Pose::from_angles(&m.body, self.hip, &self.angles)
+        let mut p = Pose::from_angles(&m.body, self.hip, &self.angles);
+        if let Some(f) = m.foot {
+            for leg in 0..2 {
+                let fp = f.points(p.ankle[leg], self.pitch[leg]);
+                (p.heel[leg], p.toe[leg]) = (fp.heel, fp.toe);
+            }
+        }
+        p
+    }
+
+    /// Ankle dorsiflexion (+) of each foot, rad (0 for point feet): the sole's pitch less the
+    /// neutral pitch (the sole perpendicular to the shank).
+    pub fn ankle_angles(&self, m: &WalkerModel) -> [f64; 2] {
+        match m.foot {
+            Some(_) => [0, 1].map(|leg| crate::foot::dorsiflexion(Roll::Flat(self.pitch[leg]), self.angles.hip[leg] - self.angles.knee[leg])),
+            None => [0.0; 2],
+        }
     }
 
     /// How deep any point of either leg (knee, toe, shank) is in its ground now, m (≤ 0 when
@@ -258,13 +309,18 @@ const START_TRIES: usize = 24;
 /// How far a leg may be in the ground before the body is stopped, m.
 const DEPTH_TOLERANCE: f64 = 0.001;
 
-/// How deep any point of either leg (knee, toe, shank) is in its ground, m (≤ 0 when clear).
-fn legs_depth(m: &WalkerModel, hip: Vec2, a: &Angles) -> f64 {
+/// How deep any point of either leg (knee, toe, shank; with feet also heel and toe at the
+/// soles' `pitch`) is in its ground, m (≤ 0 when clear).
+fn legs_depth(m: &WalkerModel, hip: Vec2, a: &Angles, pitch: &[f64; 2]) -> f64 {
     let mut depth = f64::NEG_INFINITY;
-    for leg in 0..2 {
+    for (leg, &pitch) in pitch.iter().enumerate() {
         let c = m.terrain.course(leg);
         let (knee, toe) = m.body.knee_toe(hip, a.hip[leg], a.knee[leg]);
         depth = depth.max(c.height(toe.x) - toe.y).max(c.height(knee.x) - knee.y).max(c.depth_under_segment(knee, toe));
+        if let Some(f) = m.foot {
+            let fp = f.points(toe, pitch);
+            depth = depth.max(c.height(fp.heel.x) - fp.heel.y).max(c.height(fp.toe.x) - fp.toe.y);
+        }
     }
     depth
 }
@@ -299,7 +355,8 @@ fn lift_start_swing_leg(m: &WalkerModel, s: &mut WalkerState) {
         let u = i as f64 / START_TRIES as f64;
         s.angles.hip[sw] = phi0 + u * (phi1 - phi0);
         s.angles.knee[sw] = k0 + u * (k1 - k0);
-        s.depth = legs_depth(m, s.hip, &s.angles);
+        set_swing_pitch(m, s);
+        s.depth = legs_depth(m, s.hip, &s.angles, &s.pitch);
         if s.depth <= 0.0 {
             break;
         }
@@ -329,6 +386,7 @@ struct Before {
     toe: Vec2,
     hip: Vec2,
     angles: Angles,
+    pitch: [f64; 2],
     depth: f64,
 }
 
@@ -348,25 +406,33 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
         follow_auto(m, s, &p, auto::rate(&p, m.net.dt));
     }
     let sw = s.swing();
-    let before = Before { toe: s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]), hip: s.hip, angles: s.angles, depth: s.depth };
+    let before = Before { toe: s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]), hip: s.hip, angles: s.angles, pitch: s.pitch, depth: s.depth };
     crate::integrator::step(&m.net, &mut s.net);
     if s.net.fault.is_some() {
         return;
     }
     s.swing_time += m.net.dt;
+    s.stance_time += m.net.dt;
     update_offsets(m, s);
     enforce_hip_limits(m, s);
     let lower = step_down_yield(m, s, before.toe);
     drive_knees(m, s, lower);
     let up = step_up_ahead(m.terrain.course(sw), s.stance_toe);
+    s.step_up = up.is_some();
     place_stance_leg(m, s, up.as_ref());
-    let phi_sw = drive_swing_leg(m, s, up.as_ref());
-    let horizon = up.map_or(f64::INFINITY, |u| u.x + 1e-9);
-    if let Some(toe) = settle_swing_leg(m, s, phi_sw, before.toe, horizon) {
-        touch_down(m, s, toe);
+    if !trail_swing_leg(m, s) {
+        let phi_sw = drive_swing_leg(m, s, up.as_ref());
+        let horizon = up.map_or(f64::INFINITY, |u| u.x + 1e-9);
+        if let Some(toe) = settle_swing_leg(m, s, phi_sw, before.toe, horizon) {
+            touch_down(m, s, toe);
+        }
+        if s.trail.is_none() {
+            set_swing_pitch(m, s);
+        }
     }
     stop_at_ground(m, s, &before);
     set_arms(m, s);
+    s.angles.ankle = s.ankle_angles(m);
     let finite = s.hip.x.is_finite() && s.hip.y.is_finite() && s.angles.knee.iter().chain(&s.angles.hip).all(|a| a.is_finite());
     if !finite {
         s.body_fault = true;
@@ -394,8 +460,11 @@ fn step_down_yield(m: &WalkerModel, s: &WalkerState, toe: Vec2) -> f64 {
 fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
     let (dt, gait) = (m.net.dt, &m.gait);
     for leg in 0..2 {
-        let extra = if leg == s.stance { lower } else { 0.0 };
-        let target = knee_rule(m, s, leg, extra);
+        // With feet the stance knee bends at least by the loading response after heel strike
+        // (the rule alone keeps a stance knee straight: its hip swings back).
+        let load = m.foot.map_or(0.0, |f| f.load_at(s.stance_time));
+        let (extra, load) = if leg == s.stance { (lower, load) } else { (0.0, 0.0) };
+        let target = knee_rule(m, s, leg, extra).max(load);
         let k = &mut s.angles.knee[leg];
         let v = &mut s.knee_vel[leg];
         *v += dt * (gait.knee_kp * (target - *k) - gait.knee_kd * *v);
@@ -407,12 +476,23 @@ fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
     }
 }
 
-/// Stance leg: toe pinned, the hip where [`stance::place`] puts it; a constrained hip angle
+/// Most fixed-point passes of the stance solve with feet (the ankle moves with the shank as the
+/// foot rolls, so the hip angle the constraints want is solved again from the moved ankle),
+/// and the ankle's move below which the solve has converged, m. A fixed 4 passes left up to
+/// 7.5 mm of backward travel in a step where the hip was held with the knee deeply bent.
+const FOOT_PASSES: usize = 12;
+const FOOT_CONVERGED: f64 = 1e-9;
+
+/// Stance leg: toe pinned (with feet: the heel, then after heel off the toe — the ankle where
+/// the foot's roll puts it), the hip where [`stance::place`] puts it; a constrained hip angle
 /// is fed back to the stance hip's PG.
 fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     let st = s.stance;
     let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st] };
-    let out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+    let out = match m.foot {
+        None => stance::place(&m.body, m.gait.stair_lean, &leg, up),
+        Some(f) => place_on_foot(m, s, &f, leg, up),
+    };
     if out.straightened {
         s.angles.knee[st] = out.kappa;
         s.knee_vel[st] = 0.0;
@@ -423,6 +503,113 @@ fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     s.events.held |= out.held;
     s.angles.hip[st] = out.phi;
     s.hip = out.hip;
+}
+
+/// The stance foot under a shank at `shank` ([`foot_stance::stance_foot`]).
+fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> StanceFoot {
+    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, shank)
+}
+
+/// The first stance foot at the start: its pivot at the start's pinned point, its roll from
+/// the stance shank. Returns the ankle.
+fn start_stance_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams) -> Vec2 {
+    let st = s.stance;
+    let foot = stance_foot(m, s, f, s.angles.hip[st] - s.angles.knee[st]);
+    // A foot starting on its toe has that toe at the start point.
+    let foot = if foot.on_toe { StanceFoot { points: f.stance(foot.roll, s.stance_toe), pivot: s.stance_toe, ..foot } } else { foot };
+    s.pitch[st] = foot.roll.pitch();
+    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    foot.points.ankle
+}
+
+/// Time constant with which the swing sole turns to its pitch ([`FootParams::swing_pitch`])
+/// from where it was (at toe off, plantarflexed), s.
+const SWING_PITCH_TAU: f64 = 0.06;
+
+/// With feet: the stance solve through the rolling foot, passes of [`stance::place`] from the
+/// ankle the last pass's shank puts the foot's ankle at, until the ankle stops moving; the
+/// foot's pitch and pivot are set.
+fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: StanceLeg, up: Option<&StepUp>) -> stance::Stance {
+    let st = s.stance;
+    let mut foot = stance_foot(m, s, f, leg.phi - leg.kappa);
+    leg.toe = foot.points.ankle;
+    let mut out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+    for _ in 1..FOOT_PASSES {
+        foot = stance_foot(m, s, f, out.phi - out.kappa);
+        let moved = (foot.points.ankle - leg.toe).length();
+        leg.toe = foot.points.ankle;
+        out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+        if moved < FOOT_CONVERGED {
+            break;
+        }
+    }
+    foot = stance_foot(m, s, f, out.phi - out.kappa);
+    out.hip = foot.points.ankle - m.body.leg(out.phi, out.kappa);
+    s.pitch[st] = foot.roll.pitch();
+    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    out
+}
+
+/// Swing ankle dorsiflexion before a step up, rad: 20°, about the ankle's full dorsiflexion
+/// (Perry 1992).
+const STAIR_DORSIFLEXION: f64 = 0.349;
+
+/// The swing sole's pitch this step at hip angle `phi`: from its last pitch toward
+/// [`FootParams::swing_pitch`] of its shank.
+fn next_swing_pitch(m: &WalkerModel, s: &WalkerState, f: &FootParams, phi: f64) -> f64 {
+    let sw = s.swing();
+    let shank = phi - s.angles.knee[sw];
+    // Before a step up the swing foot is held at the ankle's full dorsiflexion, so its toe
+    // clears the nosing under a flexed knee.
+    let target = if s.step_up { shank + STAIR_DORSIFLEXION } else { f.swing_pitch(shank) };
+    s.pitch[sw] + (target - s.pitch[sw]) * (m.net.dt / SWING_PITCH_TAU).min(1.0)
+}
+
+/// With feet, the swing sole's pitch this step ([`next_swing_pitch`]).
+fn set_swing_pitch(m: &WalkerModel, s: &mut WalkerState) {
+    if let Some(f) = m.foot {
+        let sw = s.swing();
+        s.pitch[sw] = next_swing_pitch(m, s, &f, s.angles.hip[sw]);
+    }
+}
+
+/// With feet, where the swing foot's heel and toe are from its ankle (zero for point feet).
+fn swing_sole(m: &WalkerModel, s: &WalkerState, phi: f64) -> Sole {
+    m.foot.map_or(Sole::default(), |f| {
+        let p = f.points(Vec2::default(), next_swing_pitch(m, s, &f, phi));
+        Sole { heel: p.heel, toe: p.toe }
+    })
+}
+
+/// Double support: the trailing foot's toe stays pinned, its thigh following its PG, the knee
+/// and ankle closing the chain ([`trail::trail`]), until toe off. Whether it is still down.
+fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
+    let (Some(f), Some(toe)) = (m.foot, s.trail) else { return false };
+    let sw = s.swing();
+    let phi = hip_angle(s, sw);
+    let slope = slope_at(&f, m.terrain.course(sw), toe, true);
+    match crate::trail::trail(&m.body, &f, s.hip, phi, toe, slope, s.pitch[sw]) {
+        Some(t) => {
+            s.angles.hip[sw] = t.phi;
+            if t.imposed {
+                impose_hip(s, sw, t.phi);
+            }
+            s.angles.knee[sw] = t.kappa;
+            s.knee_vel[sw] = 0.0;
+            s.pitch[sw] = t.pitch;
+            true
+        }
+        None => {
+            toe_off(s);
+            false
+        }
+    }
+}
+
+/// Toe off: the trailing foot leaves the ground, and its swing (timed from here) begins.
+fn toe_off(s: &mut WalkerState) {
+    s.trail = None;
+    s.swing_time = 0.0;
 }
 
 /// Swing leg: follows its PG. On stairs (`stairs.rs`) the toe lands on the next tread: going
@@ -437,7 +624,13 @@ fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) ->
         phi_sw = phi;
         impose_hip(s, sw, phi);
     }
-    if let Some((phi, kappa)) = up.and_then(|up| swing_onto(body, course, up, s.hip, phi_sw, s.angles.knee[sw])) {
+    // With feet the path over the riser is the foot's: the point at its toe's x and its
+    // lowest point's height (the hip shifted by that offset from the ankle) follows it.
+    let reach = m.foot.map_or(Vec2::default(), |f| {
+        let p = f.points(Vec2::default(), s.pitch[sw]);
+        Vec2::new(p.toe.x, p.toe.y.min(p.heel.y))
+    });
+    if let Some((phi, kappa)) = up.and_then(|up| swing_onto(body, course, up, s.hip + reach, phi_sw, s.angles.knee[sw])) {
         phi_sw = phi;
         s.angles.knee[sw] = kappa;
         s.knee_vel[sw] = 0.0;
@@ -452,9 +645,13 @@ fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64, prev_toe:
     let (body, gait, sw) = (&m.body, &m.gait, s.swing());
     let course = m.terrain.course(sw);
     let prev_phi = s.angles.hip[sw];
-    let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon);
+    let sole = swing_sole(m, s, phi_sw);
+    let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon, sole);
     s.angles.hip[sw] = phi_sw;
-    let land = touching && !hit && in_front(m, s, toe) && s.swing_time >= gait.min_swing;
+    // With feet a swing foot lands heel first (a toe pointing down is lifted clear instead),
+    // unless the swing has lasted twice its minimum (then it lands as it can).
+    let heel_first = sole.heel.y <= sole.toe.y || s.swing_time >= 2.0 * gait.min_swing;
+    let land = touching && !hit && heel_first && in_front(m, s, toe) && s.swing_time >= gait.min_swing;
     if clear || land {
         return land.then_some(toe);
     }
@@ -463,14 +660,14 @@ fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64, prev_toe:
     // then does keeps it out; it is never drawn through).
     s.events.riser_contact = hit;
     let descending = toe.y < prev_toe.y;
-    let leg = SwingLeg { hip: s.hip, phi: phi_sw, kappa: s.angles.knee[sw], prev_phi, prev_toe, horizon };
+    let leg = SwingLeg { hip: s.hip, phi: phi_sw, kappa: s.angles.knee[sw], prev_phi, prev_toe, horizon, sole };
     let lift = swing::lift(body, course, gait.clearance, &leg);
     apply_lift(s, lift);
     // A descending foot pressed into the ground ahead that no knee flexion can lift lands
     // (after half the minimum swing time): the ground decides. Only a foot that is really
     // on the ground lands (a blocked foot may be held in the air, against a riser).
     let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
-    let on_ground = (held_toe.y - course.height(held_toe.x)).abs() < LANDING_TOLERANCE;
+    let on_ground = sole.depth(course, held_toe).abs() < LANDING_TOLERANCE;
     let land = !lift.cleared() && !hit && in_front(m, s, held_toe) && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
     land.then_some(held_toe)
 }
@@ -509,6 +706,19 @@ fn apply_lift(s: &mut WalkerState, lift: Lift) {
 /// penetration).
 fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     let sw = s.swing();
+    s.trail = m.foot.and_then(|f| trailing_toe(m, s, &f));
+    let (toe, on_toe) = match m.foot {
+        // With feet the foot's lowest point lands: the heel (heel strike), or a toe first.
+        Some(f) => {
+            s.pitch[sw] = next_swing_pitch(m, s, &f, s.angles.hip[sw]);
+            let fp = f.points(toe, s.pitch[sw]);
+            let c = m.terrain.course(sw);
+            let below = |p: Vec2| c.height(p.x) - p.y;
+            if below(fp.heel) >= below(fp.toe) { (fp.heel, false) } else { (fp.toe, true) }
+        }
+        None => (toe, false),
+    };
+    s.on_toe = on_toe;
     let at = Vec2::new(toe.x, m.terrain.course(sw).height(toe.x));
     s.events.penetration = s.events.penetration.max(at.y - toe.y);
     s.hip = s.hip + (at - toe);
@@ -516,6 +726,25 @@ fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     s.stance = sw;
     s.stance_toe = at;
     s.swing_time = 0.0;
+    s.stance_time = 0.0;
+    // The trailing leg reaches its pinned toe already in this step (the body moved by the
+    // landing's sliver).
+    trail_swing_leg(m, s);
+}
+
+/// How close to the ground the stance toe must be at touchdown to stay down as the trailing
+/// toe, m.
+const TRAIL_ON_GROUND: f64 = 0.001;
+
+/// At touchdown, where the (old) stance foot's toe is if it is on the ground: it stays there
+/// as the trailing toe.
+fn trailing_toe(m: &WalkerModel, s: &WalkerState, f: &FootParams) -> Option<Vec2> {
+    let st = s.stance;
+    let ankle = s.hip + m.body.leg(s.angles.hip[st], s.angles.knee[st]);
+    let toe = f.points(ankle, s.pitch[st]).toe;
+    let c = m.terrain.course(st);
+    let pin = if s.on_toe { s.stance_toe } else { Vec2::new(toe.x, c.height(toe.x)) };
+    (toe.y - c.height(toe.x) < TRAIL_ON_GROUND).then_some(pin)
 }
 
 /// Last resort: a body that was clear of the ground and would now go into it (beyond a
@@ -523,10 +752,11 @@ fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
 /// hip PGs, and the rhythm goes on against them. A stall is reported; a leg drawn through a
 /// step is not allowed.
 fn stop_at_ground(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
-    s.depth = legs_depth(m, s.hip, &s.angles);
+    s.depth = legs_depth(m, s.hip, &s.angles, &s.pitch);
     if s.events.touchdown.is_none() && s.depth > DEPTH_TOLERANCE && before.depth <= DEPTH_TOLERANCE {
         s.hip = before.hip;
         s.angles = before.angles;
+        s.pitch = before.pitch;
         s.knee_vel = [0.0; 2];
         for leg in 0..2 {
             impose_hip(s, leg, s.angles.hip[leg]);

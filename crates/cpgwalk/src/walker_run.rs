@@ -25,7 +25,9 @@ pub fn push_row(m: &WalkerModel, s: &WalkerState, out: &mut Vec<f64>) {
     }
     out.extend_from_slice(&s.angles.values());
     out.push(s.stance as f64);
-    out.extend_from_slice(&[(s.stance == 0) as u8 as f64, (s.stance == 1) as u8 as f64]);
+    // A foot is in contact while it carries the body or, in double support, trails.
+    let down = |f: usize| (s.stance == f || (s.trail.is_some() && s.swing() == f)) as u8 as f64;
+    out.extend_from_slice(&[down(0), down(1)]);
     out.push(m.terrain.course(0).height(p.toe[0].x));
     out.push(m.terrain.course(1).height(p.toe[1].x));
     push_pg_columns(&m.net, &s.net, out);
@@ -236,7 +238,10 @@ impl Tally {
         self.back_run_max = self.back_run_max.max(s.hip.x);
         self.back = self.back.max(self.back_run_max - s.hip.x);
         let p = s.pose(m);
-        self.slip = self.slip.max((p.toe[s.stance] - s.stance_toe).length());
+        // The point that carries the body: the toe (point feet: heel = toe), or with feet the
+        // heel before heel off.
+        let carry = if s.on_toe { p.toe[s.stance] } else { p.heel[s.stance] };
+        self.slip = self.slip.max((carry - s.stance_toe).length());
         self.pen = self.pen.max(s.depth());
         if self.steady_hip.is_none() && s.t(m) >= m.net.steady_from {
             self.steady_hip = Some((s.t(m), s.hip.x));
