@@ -55,6 +55,31 @@ fn advance(model: &Model, state: &mut State, events: bool) {
     }
     let n = state.step;
     inputs(model, state, n, events);
+    integrate(model, state);
+    state.step = n + 1;
+    check_finite(model, state, n);
+}
+
+/// The first part of [`step`] for the batch ([`crate::batch`]): the inputs of the step
+/// (schedule, disturbances). Returns whether the state is to be integrated (not faulted).
+pub(crate) fn step_inputs(model: &Model, state: &mut State) -> bool {
+    if state.fault.is_some() {
+        return false;
+    }
+    inputs(model, state, state.step, true);
+    true
+}
+
+/// The last part of [`step`] for the batch: the step counted and the finiteness check, after
+/// [`step_inputs`] and the integration (by [`integrate`] or the batch's lanes).
+pub(crate) fn step_count(model: &Model, state: &mut State) {
+    let n = state.step;
+    state.step = n + 1;
+    check_finite(model, state, n);
+}
+
+/// The integration of one step with the inputs held (the middle part of [`step`]).
+pub(crate) fn integrate(model: &Model, state: &mut State) {
     // A network of Matsuoka PGs only (every shipped one but hopf_pair) runs code without the
     // dispatch on the kind.
     match (model.integrator, state.mixed) {
@@ -63,8 +88,6 @@ fn advance(model: &Model, state: &mut State, events: bool) {
         (Integrator::Euler, false) => euler::<false>(model, state),
         (Integrator::Euler, true) => euler::<true>(model, state),
     }
-    state.step = n + 1;
-    check_finite(model, state, n);
 }
 
 /// The inputs held for the step: scheduled parameter values, then the disturbances plus the

@@ -27,10 +27,14 @@
 //! ```
 
 #![warn(missing_docs)]
-#![forbid(unsafe_code)]
+// Unsafe code only in `simd.rs` (the call of the AVX2 build of the batch kernel after the
+// CPU was checked for it).
+#![deny(unsafe_code)]
 
 pub mod analysis;
 pub mod auto;
+pub mod batch;
+mod batch_rk4;
 pub mod body;
 pub mod compile;
 mod compile_links;
@@ -56,6 +60,7 @@ pub mod phase;
 pub mod run;
 pub mod scenario;
 pub mod session;
+mod simd;
 mod schedule;
 pub mod spec;
 pub mod state;

@@ -28,6 +28,11 @@ impl Coeffs {
     pub fn new(p: &PgParams) -> Self {
         Coeffs { inv_t1: 1.0 / p.t1, inv_t2: 1.0 / p.t2, b_adapt: p.b_adapt, w_mutual: p.w_mutual, c: p.c }
     }
+
+    /// `[1/T1, 1/T2, B, W, c]`, for the batch's lanes ([`crate::batch_rk4`]).
+    pub(crate) fn values(&self) -> [f64; 5] {
+        [self.inv_t1, self.inv_t2, self.b_adapt, self.w_mutual, self.c]
+    }
 }
 
 /// θ_out = max(x1, 0) − max(x2, 0).

@@ -104,6 +104,13 @@ impl Coeffs {
     pub fn is_other_kind(&self) -> bool {
         self.hopf
     }
+
+    /// A Matsuoka PG's coefficients as the batch's lanes read them ([`crate::batch_rk4`]):
+    /// `[1/T1, 1/T2, B, W, c, k/M, b/M, fb]`.
+    pub(crate) fn lane_values(&self) -> [f64; 8] {
+        let [it1, it2, b, w, c] = self.m.values();
+        [it1, it2, b, w, c, self.k_over_m, self.b_over_m, self.fb]
+    }
 }
 
 

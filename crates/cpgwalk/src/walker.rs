@@ -323,8 +323,9 @@ fn follow_auto(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams, a: f64) {
     }
 }
 
-/// The body at the end of the last step, before this one moves it.
-struct Before {
+/// The body at the end of the last step, before this one moves it (kept by
+/// [`step_begin`] for [`step_end`]).
+pub(crate) struct Before {
     /// Where the swing toe was (for the face-crossing test), m.
     toe: Vec2,
     hip: Vec2,
@@ -340,19 +341,34 @@ struct Before {
 /// (toe pinned, no backward travel, the wait on stairs up); the swing leg (stairs, knee
 /// reflex, touchdown); the last-resort ground stop; the arms; the finiteness check.
 pub fn step(m: &WalkerModel, s: &mut WalkerState) {
+    if let Some(before) = step_begin(m, s) {
+        crate::integrator::step(&m.net, &mut s.net);
+        step_end(m, s, &before);
+    }
+}
+
+/// The phases of [`step`] before the PG network: the automatic controller, and the body as
+/// it is now. `None` when faulted (nothing to do). The batch ([`crate::batch`]) calls this,
+/// the network step of many walkers at once, then [`step_end`], so that each of its walkers
+/// runs exactly the code of [`step`].
+pub(crate) fn step_begin(m: &WalkerModel, s: &mut WalkerState) -> Option<Before> {
     if s.faulted() {
-        return;
+        return None;
     }
     s.events = StepEvents::default();
     if let Control::Auto(p) = m.control {
         follow_auto(m, s, &p, auto::rate(&p, m.net.dt));
     }
     let sw = s.swing();
-    let before = Before { toe: s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]), hip: s.hip, angles: s.angles, depth: s.depth };
-    crate::integrator::step(&m.net, &mut s.net);
+    Some(Before { toe: s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]), hip: s.hip, angles: s.angles, depth: s.depth })
+}
+
+/// The phases of [`step`] after the PG network (see [`step_begin`]).
+pub(crate) fn step_end(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
     if s.net.fault.is_some() {
         return;
     }
+    let sw = s.swing();
     s.swing_time += m.net.dt;
     update_offsets(m, s);
     enforce_hip_limits(m, s);
@@ -365,7 +381,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     if let Some(toe) = settle_swing_leg(m, s, phi_sw, before.toe, horizon) {
         touch_down(m, s, toe);
     }
-    stop_at_ground(m, s, &before);
+    stop_at_ground(m, s, before);
     set_arms(m, s);
     let finite = s.hip.x.is_finite() && s.hip.y.is_finite() && s.angles.knee.iter().chain(&s.angles.hip).all(|a| a.is_finite());
     if !finite {

@@ -1,0 +1,44 @@
+//! Which build of the batch kernel ([`crate::batch_rk4`]) runs: the only module with unsafe
+//! code, one call behind a safe wrapper.
+//!
+//! The kernel is written once, over fixed-size lane arrays. On x86-64 it is also compiled
+//! with AVX2 enabled (no FMA: the results must equal the scalar walker's bit for bit), and
+//! that build is called when the CPU reports AVX2 at run time; otherwise the baseline build
+//! (SSE2 on x86-64, SIMD128 in a wasm build with `+simd128`) runs the same operations.
+
+use crate::batch_rk4::{self, Lanes};
+
+/// Whether the AVX2 build can run on this CPU.
+pub(crate) fn avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// One RK4 step of every lane; `avx2` (from [`avx2`]) picks the AVX2 build.
+#[inline]
+pub(crate) fn rk4(l: &mut Lanes, avx2: bool) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 && self::avx2() {
+        // SAFETY: the CPU supports AVX2 (checked just above; the check is a cached load).
+        #[allow(unsafe_code)]
+        unsafe {
+            rk4_avx2(l)
+        };
+        return;
+    }
+    let _ = avx2;
+    batch_rk4::rk4(l);
+}
+
+/// [`batch_rk4::rk4`] compiled with AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn rk4_avx2(l: &mut Lanes) {
+    batch_rk4::rk4(l);
+}
