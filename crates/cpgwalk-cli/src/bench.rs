@@ -3,6 +3,7 @@
 //! the machine and on what else it is doing.
 
 use crate::{load, Failure};
+use cpgwalk::batch::Batch;
 use rayon::prelude::*;
 use std::path::Path;
 use std::time::Instant;
@@ -33,6 +34,21 @@ fn walk(m: &cpgwalk::walker::WalkerModel, steps: u64) -> f64 {
     s.hip.x
 }
 
+/// Steps `states` together through `steps` steps of the batch ([`cpgwalk::batch`]: their
+/// networks lane-parallel), each walker restarting at the end of the scenario.
+fn walk_batch(mut batch: Batch, m: &cpgwalk::walker::WalkerModel, states: &mut [cpgwalk::walker::WalkerState], steps: u64) -> f64 {
+    let models = std::slice::from_ref(m);
+    for _ in 0..steps {
+        batch.step(models, states);
+        for s in states.iter_mut() {
+            if s.net.step >= m.net.n_steps {
+                s.reset(m);
+            }
+        }
+    }
+    states.iter().map(|s| s.hip.x).sum()
+}
+
 pub fn bench(scenario: Option<&Path>, walkers: usize, steps: u64) -> Result<(), Failure> {
     if !(1..=100_000).contains(&walkers) {
         return Err(Failure::input(format!("--walkers = {walkers}: must be from 1 to 100000")));
@@ -46,20 +62,25 @@ pub fn bench(scenario: Option<&Path>, walkers: usize, steps: u64) -> Result<(), 
     let t0 = Instant::now();
     std::hint::black_box(walk(&m, steps));
     let single = t0.elapsed().as_secs_f64();
-    // A batch on one thread, then on all of them.
+    // A batch on one thread, then on all of them (each thread a share of the walkers, a
+    // multiple of the lanes, stepped as one batch).
     let per = (steps / walkers as u64).max(1000);
-    let pool1 = rayon::ThreadPoolBuilder::new().num_threads(1).build().map_err(|e| Failure::internal(e.to_string()))?;
+    let batch = Batch::new();
+    let fresh = || vec![cpgwalk::walker::WalkerState::new(&m); walkers];
+    let mut states = fresh();
     let t1 = Instant::now();
-    pool1.install(|| (0..walkers).into_par_iter().map(|_| walk(&m, per)).sum::<f64>());
+    std::hint::black_box(walk_batch(batch.clone(), &m, &mut states, per));
     let batch1 = t1.elapsed().as_secs_f64();
+    let mut states = fresh();
+    let share = walkers.div_ceil(threads).div_ceil(4) * 4;
     let t2 = Instant::now();
-    std::hint::black_box((0..walkers).into_par_iter().map(|_| walk(&m, per)).sum::<f64>());
+    std::hint::black_box(states.par_chunks_mut(share).map(|c| walk_batch(batch.clone(), &m, c, per)).sum::<f64>());
     let batch_n = t2.elapsed().as_secs_f64();
     let total = per as f64 * walkers as f64;
     outln!("{:<34} {:>16} {:>14}", "run", "walker-steps/s", "ns/step");
     outln!("{:<34} {:>16.0} {:>14.1}", "1 walker, 1 thread", steps as f64 / single, single * 1e9 / steps as f64);
     outln!("{:<34} {:>16.0} {:>14.1}", format!("{walkers} walkers, 1 thread"), total / batch1, batch1 * 1e9 / total);
     outln!("{:<34} {:>16.0} {:>14.1}", format!("{walkers} walkers, {threads} threads"), total / batch_n, batch_n * 1e9 / total);
-    outln!("batch speed-up on {threads} threads: {:.2}x", batch1 / batch_n);
+    outln!("batch speed-up on {threads} threads: {:.2}x; lanes: {}", batch1 / batch_n, batch.isa());
     Ok(())
 }

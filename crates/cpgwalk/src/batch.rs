@@ -26,13 +26,18 @@ pub enum Simd {
     Off,
     /// Groups of [`LANES`] networks at once (the AVX2 build when the CPU has it).
     Lanes,
+    /// Groups of [`LANES`] networks at once in the baseline build only (what a CPU without
+    /// AVX2 runs: SSE2 on x86-64).
+    Baseline,
 }
 
-/// The stepper of a batch of walkers. Holds no walker state: the caller owns its walkers.
-#[derive(Clone, Copy, Debug)]
+/// The stepper of a batch of walkers. Holds no walker state (the caller owns its walkers),
+/// only the lanes' buffers.
+#[derive(Clone, Debug)]
 pub struct Batch {
     simd: Simd,
     avx2: bool,
+    lanes: Box<Lanes>,
 }
 
 impl Default for Batch {
@@ -50,7 +55,7 @@ impl Batch {
 
     /// A batch that steps as told.
     pub fn with(simd: Simd) -> Batch {
-        Batch { simd, avx2: crate::simd::avx2() }
+        Batch { simd, avx2: simd == Simd::Lanes && crate::simd::avx2(), lanes: Box::default() }
     }
 
     /// How this batch steps.
@@ -62,8 +67,8 @@ impl Batch {
     pub fn isa(&self) -> &'static str {
         match (self.simd, self.avx2) {
             (Simd::Off, _) => "off",
-            (Simd::Lanes, true) => "avx2",
-            (Simd::Lanes, false) => "baseline",
+            (_, true) => "avx2",
+            (_, false) => "baseline",
         }
     }
 
@@ -72,7 +77,7 @@ impl Batch {
     /// their networks stepped in lanes. Never allocates, never fails (like
     /// [`walker::step`]); a `models` of another length than 1 or `states.len()` is a
     /// programming error (panics).
-    pub fn step(&self, models: &[WalkerModel], states: &mut [WalkerState]) -> usize {
+    pub fn step(&mut self, models: &[WalkerModel], states: &mut [WalkerState]) -> usize {
         assert!(models.len() == 1 || models.len() == states.len(), "one model, or one per walker");
         let model = |i: usize| if models.len() == 1 { &models[0] } else { &models[i] };
         let mut in_lanes = 0;
@@ -90,7 +95,7 @@ impl Batch {
     }
 
     /// One step of [`LANES`] walkers; returns [`LANES`] when their networks shared lanes.
-    fn step_group(&self, ms: &[&WalkerModel; LANES], ss: &mut [WalkerState]) -> usize {
+    fn step_group(&mut self, ms: &[&WalkerModel; LANES], ss: &mut [WalkerState]) -> usize {
         if self.simd == Simd::Off {
             ss.iter_mut().zip(ms).for_each(|(s, m)| walker::step(m, s));
             return 0;
@@ -104,9 +109,9 @@ impl Batch {
         }
         let shared = before.iter().all(Option::is_some) && (0..LANES).all(|l| fits(&ms[0].net, &ms[l].net, ss[l].net.mixed));
         if shared {
-            let mut lanes = gather(ms, ss);
-            crate::simd::rk4(&mut lanes, self.avx2);
-            scatter(&lanes, ss);
+            gather(&mut self.lanes, ms, ss);
+            crate::simd::rk4(&mut self.lanes, self.avx2);
+            scatter(&self.lanes, ss);
         }
         for l in 0..LANES {
             if let Some(b) = &before[l] {
@@ -137,36 +142,36 @@ fn fits(first: &Model, m: &Model, mixed: bool) -> bool {
         && m.in_from == first.in_from
 }
 
-/// The group's networks in structure-of-arrays layout.
-fn gather(ms: &[&WalkerModel; LANES], ss: &[WalkerState]) -> Lanes {
+/// The group's networks into the lanes (structure-of-arrays).
+fn gather(l: &mut Lanes, ms: &[&WalkerModel; LANES], ss: &[WalkerState]) {
     let net0 = &ms[0].net;
-    let mut l = Lanes { n_pg: net0.pgs.len(), ..Lanes::default() };
-    l.start[..net0.in_start.len()].copy_from_slice(&net0.in_start);
-    l.from[..net0.in_from.len()].copy_from_slice(&net0.in_from);
+    let n = &mut l.net;
+    n.n_pg = net0.pgs.len();
+    n.start[..net0.in_start.len()].copy_from_slice(&net0.in_start);
+    n.from[..net0.in_from.len()].copy_from_slice(&net0.in_from);
     for lane in 0..LANES {
         let (m, s) = (&ms[lane].net, &ss[lane].net);
-        l.dt.0[lane] = m.dt;
+        n.dt.0[lane] = m.dt;
         for (j, w) in m.in_w.iter().enumerate() {
-            l.w[j].0[lane] = *w;
+            n.w[j].0[lane] = *w;
         }
-        for i in 0..l.n_pg {
+        for i in 0..n.n_pg {
             let k = s.coeffs[i].lane_values();
-            for (c, v) in l.k[i].iter_mut().zip(k) {
+            for (c, v) in n.k[i].iter_mut().zip(k) {
                 c.0[lane] = v;
             }
             for (y, v) in l.y[i].iter_mut().zip(s.y[i]) {
                 y.0[lane] = v;
             }
-            l.dist[i].0[lane] = s.dist[i];
+            n.dist[i].0[lane] = s.dist[i];
         }
     }
-    l
 }
 
 /// The stepped networks back into each walker.
 fn scatter(l: &Lanes, ss: &mut [WalkerState]) {
     for (lane, s) in ss.iter_mut().enumerate() {
-        for i in 0..l.n_pg {
+        for i in 0..l.net.n_pg {
             for (v, y) in s.net.y[i].iter_mut().zip(&l.y[i]) {
                 *v = y.0[lane];
             }

@@ -101,12 +101,25 @@ const FB: usize = 7;
 /// A network state per lane.
 pub(crate) type Point = [[V; STATE_LEN]; MAX_PG];
 
-/// The networks of [`LANES`] walkers, gathered for one RK4 step. Every lane's network has
-/// the same links (`start`, `from`); weights, coefficients, inputs and `dt` are per lane.
+/// The networks of [`LANES`] walkers, gathered for one RK4 step: their states and what
+/// drives them.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Lanes {
     /// PG states.
     pub y: Point,
+    /// Everything but the states.
+    pub net: Net,
+    /// RK4 scratch: the weighted sum of the stage derivatives and two stage points (kept
+    /// here so that a step does not clear them).
+    acc: Point,
+    a: Point,
+    b: Point,
+}
+
+/// Every lane's network has the same links (`start`, `from`); weights, coefficients, inputs
+/// and `dt` are per lane.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Net {
     /// Coefficients of each PG ([`crate::oscillator::Coeffs::lane_values`]).
     pub k: [[V; 8]; MAX_PG],
     /// Disturbance plus external input of each PG during the step.
@@ -125,7 +138,7 @@ pub(crate) struct Lanes {
 
 /// Derivative of PG `i` at the point `p` (see `pg_derivative` in [`crate::integrator`]).
 #[inline(always)]
-fn derivative(l: &Lanes, p: &Point, i: usize) -> [V; STATE_LEN] {
+fn derivative(l: &Net, p: &Point, i: usize) -> [V; STATE_LEN] {
     let k = &l.k[i];
     let (mut s1, mut s2) = (V::splat(0.0), V::splat(0.0));
     for j in l.start[i]..l.start[i + 1] {
@@ -150,36 +163,36 @@ fn derivative(l: &Lanes, p: &Point, i: usize) -> [V; STATE_LEN] {
 /// One RK4 step of every lane (see `rk4` in [`crate::integrator`]: the same four stages).
 #[inline(always)]
 pub(crate) fn rk4(l: &mut Lanes) {
-    let n = l.n_pg.min(MAX_PG);
-    let dt = l.dt;
+    let Lanes { y, net, acc, a, b } = l;
+    let n = net.n_pg.min(MAX_PG);
+    let dt = net.dt;
     let (hh, h6) = (V::splat(0.5) * dt, dt.map2(dt, |d, _| d / 6.0));
     let two = V::splat(2.0);
-    let (mut acc, mut a, mut b) = (Point::default(), Point::default(), Point::default());
     for i in 0..n {
-        let d = derivative(l, &l.y, i);
+        let d = derivative(net, y, i);
         for v in 0..STATE_LEN {
             acc[i][v] = d[v];
-            a[i][v] = l.y[i][v] + hh * d[v];
+            a[i][v] = y[i][v] + hh * d[v];
         }
     }
     for i in 0..n {
-        let d = derivative(l, &a, i);
+        let d = derivative(net, a, i);
         for v in 0..STATE_LEN {
             acc[i][v] = acc[i][v] + two * d[v];
-            b[i][v] = l.y[i][v] + hh * d[v];
+            b[i][v] = y[i][v] + hh * d[v];
         }
     }
     for i in 0..n {
-        let d = derivative(l, &b, i);
+        let d = derivative(net, b, i);
         for v in 0..STATE_LEN {
             acc[i][v] = acc[i][v] + two * d[v];
-            a[i][v] = l.y[i][v] + dt * d[v];
+            a[i][v] = y[i][v] + dt * d[v];
         }
     }
     for i in 0..n {
-        let d = derivative(l, &a, i);
+        let d = derivative(net, a, i);
         for v in 0..STATE_LEN {
-            l.y[i][v] = l.y[i][v] + h6 * (acc[i][v] + d[v]);
+            y[i][v] = y[i][v] + h6 * (acc[i][v] + d[v]);
         }
     }
 }

@@ -49,7 +49,7 @@ fn bits(s: &WalkerState) -> Vec<u64> {
 /// Walkers of `models` (one each, or `models[0]` for all) started at different phases of the
 /// walk, stepped `steps` times in a batch and alone; panics at the first difference. Returns
 /// the number of walker-steps whose networks went through the lanes.
-fn compare(batch: &Batch, models: &[WalkerModel], label: &str, steps: u64) -> usize {
+fn compare(batch: &mut Batch, models: &[WalkerModel], label: &str, steps: u64) -> usize {
     let model = |i: usize| if models.len() == 1 { &models[0] } else { &models[i] };
     let n = if models.len() == 1 { WALKERS } else { models.len() };
     let mut alone: Vec<WalkerState> = (0..n).map(|i| WalkerState::new(model(i))).collect();
@@ -74,10 +74,10 @@ fn every_walker_in_lanes_equals_the_walker_alone_on_every_terrain_and_control() 
     assert!(scenarios.len() >= 20, "{} walker scenarios found", scenarios.len());
     let auto = scenarios.iter().filter(|(_, m)| matches!(m.control, cpgwalk::walker::Control::Auto(_))).count();
     assert!(auto >= 2, "automatic control in {auto} scenarios");
-    let batch = Batch::with(Simd::Lanes);
+    let mut batch = Batch::with(Simd::Lanes);
     for (name, m) in &scenarios {
         let steps = STEPS.min(m.net.n_steps);
-        let in_lanes = compare(&batch, std::slice::from_ref(m), name, steps);
+        let in_lanes = compare(&mut batch, std::slice::from_ref(m), name, steps);
         // Two full groups of the nine walkers go through the lanes at every step.
         assert_eq!(in_lanes as u64, 8 * steps, "{name}: walker-steps in lanes ({})", batch.isa());
     }
@@ -86,17 +86,27 @@ fn every_walker_in_lanes_equals_the_walker_alone_on_every_terrain_and_control() 
 #[test]
 fn a_batch_of_different_scenarios_equals_each_walker_alone() {
     let models: Vec<WalkerModel> = walker_scenarios().into_iter().map(|(_, m)| m).collect();
-    let in_lanes = compare(&Batch::with(Simd::Lanes), &models, "mixed batch", 3000);
+    let in_lanes = compare(&mut Batch::with(Simd::Lanes), &models, "mixed batch", 3000);
     assert!(in_lanes > 0, "no group of the shipped walkers shared lanes");
+}
+
+#[test]
+fn the_baseline_build_of_the_lanes_equals_the_walker_alone() {
+    // What a CPU without AVX2 runs (on this one too, when asked).
+    let mut batch = Batch::with(Simd::Baseline);
+    assert_eq!(batch.isa(), "baseline");
+    for (name, m) in walker_scenarios().iter().step_by(3) {
+        assert_eq!(compare(&mut batch, std::slice::from_ref(m), name, 3000), 8 * 3000, "{name}");
+    }
 }
 
 #[test]
 fn with_the_lanes_off_every_walker_equals_the_walker_alone_and_none_is_in_lanes() {
     let scenarios = walker_scenarios();
-    let batch = Batch::with(Simd::Off);
+    let mut batch = Batch::with(Simd::Off);
     assert_eq!(batch.isa(), "off");
     for (name, m) in scenarios.iter().take(6) {
-        assert_eq!(compare(&batch, std::slice::from_ref(m), name, 2000), 0, "{name}");
+        assert_eq!(compare(&mut batch, std::slice::from_ref(m), name, 2000), 0, "{name}");
     }
 }
 
@@ -106,7 +116,7 @@ fn a_faulted_walker_leaves_its_group_out_of_the_lanes_and_stays_frozen() {
     let mut ss: Vec<WalkerState> = (0..4).map(|_| WalkerState::new(&m)).collect();
     ss[2].net.y[0][0] = f64::NAN;
     let mut alone = ss[2].clone();
-    let batch = Batch::with(Simd::Lanes);
+    let mut batch = Batch::with(Simd::Lanes);
     // The step in lanes finds the NaN and sets the fault, as the walker alone does.
     assert_eq!(batch.step(std::slice::from_ref(&m), &mut ss), 4);
     step(&m, &mut alone);
