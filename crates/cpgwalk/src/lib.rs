@@ -34,6 +34,7 @@
 pub mod analysis;
 pub mod auto;
 pub mod batch;
+pub mod batch_run;
 mod batch_rk4;
 pub mod body;
 pub mod compile;

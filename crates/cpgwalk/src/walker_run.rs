@@ -282,31 +282,56 @@ impl Tally {
 
 /// Runs a walker from its cold start to the end of its duration.
 pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result<WalkerRun, RunError> {
-    let net: &Model = &m.net;
     let mut s = WalkerState::new(m);
-    let columns = columns();
-    let mut data = Vec::with_capacity((net.n_steps / net.sample_every + 1) as usize * columns.len());
-    let mut trace = Vec::with_capacity((net.n_steps as usize + 1) * 4);
-    push_row(m, &s, &mut data);
-    trace.extend((0..4).map(|i| s.net.theta_out(i)));
-    let mut tally = Tally::new(&s);
-    for k in 1..=net.n_steps {
+    let mut r = Recorder::new(m, &s);
+    for k in 1..=m.net.n_steps {
         step(m, &mut s);
-        if let Some(e) = fault_of(m, &s) {
-            return Err(e);
-        }
-        tally.observe(m, &s);
-        trace.extend((0..4).map(|i| s.net.theta_out(i)));
-        if k % net.sample_every == 0 {
-            push_row(m, &s, &mut data);
-        }
+        r.observe(m, &s, k)?;
         if k % 4096 == 0 {
-            progress(k, net.n_steps);
+            progress(k, m.net.n_steps);
         }
     }
-    progress(net.n_steps, net.n_steps);
-    let net_run = Run { columns: Vec::new(), data: Vec::new(), trace, n_pgs: 4 };
-    let pg = metrics::compute(net, &net_run);
-    let metrics = tally.metrics(m, &s, pg);
-    Ok(WalkerRun { columns, data, steps: tally.steps, metrics })
+    progress(m.net.n_steps, m.net.n_steps);
+    Ok(r.finish(m, &s))
+}
+
+/// What is recorded of a walker run in progress. [`run_walker`] steps its walker alone;
+/// [`crate::batch_run`] steps many in a batch.
+pub(crate) struct Recorder {
+    data: Vec<f64>,
+    trace: Vec<f64>,
+    tally: Tally,
+}
+
+impl Recorder {
+    /// The record of a walker at its cold start `s`: its first row and θ_out.
+    pub fn new(m: &WalkerModel, s: &WalkerState) -> Recorder {
+        let net: &Model = &m.net;
+        let mut data = Vec::with_capacity((net.n_steps / net.sample_every + 1) as usize * Layout::walker().len());
+        let mut trace = Vec::with_capacity((net.n_steps as usize + 1) * 4);
+        push_row(m, s, &mut data);
+        trace.extend((0..4).map(|i| s.net.theta_out(i)));
+        Recorder { data, trace, tally: Tally::new(s) }
+    }
+
+    /// Takes in the walker `s` after its step `k` (1-based); a fault ends the run.
+    pub fn observe(&mut self, m: &WalkerModel, s: &WalkerState, k: u64) -> Result<(), RunError> {
+        if let Some(e) = fault_of(m, s) {
+            return Err(e);
+        }
+        self.tally.observe(m, s);
+        self.trace.extend((0..4).map(|i| s.net.theta_out(i)));
+        if k % m.net.sample_every == 0 {
+            push_row(m, s, &mut self.data);
+        }
+        Ok(())
+    }
+
+    /// The finished run (`s` the walker at its end).
+    pub fn finish(self, m: &WalkerModel, s: &WalkerState) -> WalkerRun {
+        let net_run = Run { columns: Vec::new(), data: Vec::new(), trace: self.trace, n_pgs: 4 };
+        let pg = metrics::compute(&m.net, &net_run);
+        let metrics = self.tally.metrics(m, s, pg);
+        WalkerRun { columns: columns(), data: self.data, steps: self.tally.steps, metrics }
+    }
 }

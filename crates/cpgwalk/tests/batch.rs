@@ -135,3 +135,18 @@ fn the_environment_switch_turns_the_lanes_off() {
     let expect = if std::env::var("CPGWALK_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("off")) { Simd::Off } else { Simd::Lanes };
     assert_eq!(Batch::new().simd(), expect);
 }
+
+#[test]
+fn batched_runs_equal_the_runs_alone() {
+    // Every shipped walker scenario in one batch of runs (different durations, terrains,
+    // controls): rows, touchdowns and metrics bit for bit those of run_walker alone.
+    let models: Vec<WalkerModel> = walker_scenarios().into_iter().map(|(_, m)| m).collect();
+    let runs = cpgwalk::batch_run::run_walkers(&models, &mut Batch::with(Simd::Lanes), |_, _| {});
+    assert_eq!(runs.len(), models.len());
+    for (m, r) in models.iter().zip(runs) {
+        let (b, a) = (r.unwrap(), cpgwalk::walker_run::run_walker(m, |_, _| {}).unwrap());
+        let bits = |d: &[f64]| d.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert!(bits(&b.data) == bits(&a.data), "{}: rows differ", m.net.name);
+        assert_eq!(format!("{:?} {:?}", b.steps, b.metrics), format!("{:?} {:?}", a.steps, a.metrics), "{}", m.net.name);
+    }
+}
