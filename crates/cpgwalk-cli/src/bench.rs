@@ -66,7 +66,16 @@ pub fn bench(scenario: Option<&Path>, walkers: usize, steps: u64) -> Result<(), 
     // multiple of the lanes, stepped as one batch).
     let per = (steps / walkers as u64).max(1000);
     let batch = Batch::new();
-    let fresh = || vec![cpgwalk::walker::WalkerState::new(&m); walkers];
+    // Walkers at different phases of the walk (walker i started i·37 mod 1000 steps ahead,
+    // outside the timing): identical walkers would share every branch and cache line.
+    let start = cpgwalk::walker::WalkerState::new(&m);
+    let fresh = || {
+        let mut v = vec![start.clone(); walkers];
+        for (i, s) in v.iter_mut().enumerate() {
+            (0..(i * 37) % 1000).for_each(|_| cpgwalk::walker::step(&m, s));
+        }
+        v
+    };
     let mut states = fresh();
     let t1 = Instant::now();
     std::hint::black_box(walk_batch(batch.clone(), &m, &mut states, per));
