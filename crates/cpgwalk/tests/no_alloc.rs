@@ -112,6 +112,27 @@ fn walker_step_does_not_allocate() {
 }
 
 #[test]
+fn batch_step_does_not_allocate() {
+    // Nine walkers (two groups of lanes and one alone), manual and automatic control.
+    let text = "duration = 4.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{ flat = 1.0 }, { stairs = 4, rise = 0.15, run = 0.3 }]\n";
+    let (_s, c) = cpgwalk::compile_scenario_toml(text).unwrap();
+    let cpgwalk::Compiled::Walker(auto) = c else { unreachable!() };
+    let (_s, c) = cpgwalk::compile_scenario_toml("duration = 4.0\n[walker]\n").unwrap();
+    let cpgwalk::Compiled::Walker(manual) = c else { unreachable!() };
+    let models: Vec<_> = (0..9).map(|i| if i % 2 == 0 { (*auto).clone() } else { (*manual).clone() }).collect();
+    let mut states: Vec<_> = models.iter().map(cpgwalk::walker::WalkerState::new).collect();
+    let mut batch = cpgwalk::batch::Batch::with(cpgwalk::batch::Simd::Lanes);
+    let before = allocs();
+    let mut in_lanes = 0;
+    for _ in 0..3000 {
+        in_lanes += batch.step(&models, &mut states);
+    }
+    let after = allocs();
+    assert_eq!(in_lanes, 8 * 3000);
+    assert_eq!(after - before, 0, "the batch's step allocated {} times", after - before);
+}
+
+#[test]
 fn live_sim_step_and_row_do_not_allocate() {
     let mut sim = cpgwalk::Sim::from_toml("duration = 6.0\n[walker]\n").unwrap();
     let mut row = Vec::with_capacity(sim.columns().len());
