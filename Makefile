@@ -135,6 +135,12 @@ test: test-deps
 test-counts:
 	@bash tests/check_suites.sh --list target/test.log
 
+## test-nosimd: the core's tests with the batch's SIMD lanes off (CPGWALK_SIMD=off; the
+## lane-equality tests still ask for the lanes explicitly)
+.PHONY: test-nosimd
+test-nosimd:
+	CPGWALK_SIMD=off $(CARGO) test -p cpgwalk
+
 ## bench: criterion benchmarks (ns per PG-step)
 bench:
 	$(CARGO) bench -p cpgwalk --bench step
