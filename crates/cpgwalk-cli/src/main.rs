@@ -29,6 +29,7 @@ pub(crate) fn emit(text: &str) {
 mod anim;
 mod bench;
 mod check;
+mod fault_hook;
 mod progress;
 mod run;
 mod tune;

@@ -18,7 +18,8 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
         return Err(Failure::input(format!("--strobe-interval = {}: must be from 0.001 to 60 s", opt.strobe.interval)));
     }
     opt.anim.validate()?;
-    let (_spec, compiled) = load(scenario)?;
+    let (_spec, mut compiled) = load(scenario)?;
+    crate::fault_hook::apply(&mut compiled);
     if opt.anim.any() && matches!(compiled, cpgwalk::Compiled::Network(_)) {
         return Err(Failure::input(format!("{}: {} need a walker scenario (a [walker] table); this is a network of oscillators", scenario.display(), opt.anim.names())));
     }

@@ -564,3 +564,35 @@ fn strobe_interval_and_arms_in_the_svg() {
         assert!(a[6].1 .1 > neck.1 && a[8].1 .1 > neck.1, "hands above the neck: {a:?}");
     }
 }
+
+/// Exit code 1 for a run that diverges (`RunError`), end to end through the binary, for a
+/// network and a walker: the message says where and when, the `--out` directory keeps the old
+/// files untouched, and nothing new appears. No valid scenario diverges, so the test binary's
+/// hook `CPGWALK_TEST_DIVERGE` (debug builds only, `src/fault_hook.rs`) corrupts the drive of
+/// one PG after validation; without the variable the same scenario succeeds.
+#[test]
+fn a_diverged_run_is_exit_code_1_and_writes_nothing() {
+    let two = "duration = 1.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\n[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = -1.0\nsymmetric = true\n";
+    for (label, text, pg, flags) in [("network", two, "b", &[][..]), ("walker", "duration = 2.0\n[walker]\n", "RH", &["--bvh", "clip.bvh"][..])] {
+        let dir = scratch(&format!("diverge-{label}"));
+        let p = dir.join("s.toml");
+        std::fs::write(&p, text).unwrap();
+        let out = dir.join("out");
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::write(out.join("trajectory.csv"), "old\n").unwrap();
+        let o = bin().current_dir(&dir).env("CPGWALK_TEST_DIVERGE", pg).arg("run").arg(&p).arg("--out").arg(&out).args(flags).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{label}: {err}");
+        assert!(err.contains("diverged") && err.contains("at t = ") && err.contains("nothing was written"), "{label}: {err}");
+        assert!(err.contains(&format!("'{pg}'")) || err.contains("'body'"), "{label}: {err}");
+        assert!(!err.contains("panicked"), "{label}: {err}");
+        let mut left: Vec<_> = std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+        left.sort();
+        assert_eq!(left, ["trajectory.csv"], "{label}: only the old file, no temporary files");
+        assert_eq!(std::fs::read_to_string(out.join("trajectory.csv")).unwrap(), "old\n", "{label}");
+        assert!(!dir.join("clip.bvh").exists(), "{label}");
+        // The hook is what made it fail: the same scenario without it runs.
+        let o = bin().current_dir(&dir).arg("run").arg(&p).arg("--out").arg(&out).args(flags).output().unwrap();
+        assert_eq!(o.status.code(), Some(0), "{label}: {}", String::from_utf8_lossy(&o.stderr));
+    }
+}
