@@ -5,13 +5,14 @@
 use crate::compile::compile;
 use crate::error::ScenarioError;
 use crate::model::Model;
+use crate::scenario_split::Split;
 use crate::spec::Spec;
 
-/// The largest scenario text accepted, bytes (8 MiB). Checked before parsing: the TOML
-/// parser needs up to about 70 times the text's size in memory (see docs/reliability.md), so
-/// the cap bounds that to about 600 MB. No real scenario comes near it: the largest shipped
-/// one is a few kB, and 100 000 disturbances take about 6 MB.
-pub const MAX_SCENARIO_BYTES: usize = 8 << 20;
+/// The largest scenario text accepted, bytes (64 MiB). Checked before parsing. A text over
+/// 256 KiB is parsed in pieces ([`crate::scenario_split`]), within about 4 times its size;
+/// the cap then bounds memory to a few hundred MB. The largest network the format allows,
+/// 1000 PGs linked all-to-all by 999 000 `[[coupling]]` tables, is about 50 MB.
+pub const MAX_SCENARIO_BYTES: usize = 64 << 20;
 
 /// Checks raw scenario bytes before parsing: at most [`MAX_SCENARIO_BYTES`], and valid UTF-8
 /// (an error names the line and the byte offset of the first invalid byte).
@@ -37,9 +38,37 @@ fn check_size(len: usize) -> Result<(), ScenarioError> {
 /// Parses scenario TOML into a [`Spec`] (syntax, unknown keys, types, required keys). Errors
 /// name the dotted path of the key (`oscillator[1].joint.M`) and its line.
 pub fn parse_toml(text: &str) -> Result<Spec, ScenarioError> {
+    parse_located(text).map(|(spec, _)| spec)
+}
+
+/// [`parse_toml`], and where the pieces of a text parsed in pieces are (`None`: parsed whole).
+fn parse_located(text: &str) -> Result<(Spec, Option<Split>), ScenarioError> {
     check_size(text.len())?;
+    if text.len() > crate::scenario_split::WHOLE_UP_TO {
+        if let Some((spec, split)) = crate::scenario_split::parse_split(text)? {
+            return Ok((spec, Some(split)));
+        }
+    }
+    parse_whole(text).map(|spec| (spec, None))
+}
+
+/// Parses `text` in pieces whatever its size (tests compare it with the whole parse); `None`
+/// when the pieces cannot be read apart.
+#[doc(hidden)]
+pub fn parse_toml_in_pieces(text: &str) -> Result<Option<Spec>, ScenarioError> {
+    crate::scenario_split::parse_split(text).map(|r| r.map(|(spec, _)| spec))
+}
+
+/// Parses `text` as one TOML document whatever its size (tests compare it with the pieces).
+#[doc(hidden)]
+pub fn parse_toml_whole(text: &str) -> Result<Spec, ScenarioError> {
+    parse_whole(text)
+}
+
+/// Parses `text` as one TOML document into `T`.
+pub(crate) fn parse_whole<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, ScenarioError> {
     let de = toml::Deserializer::parse(text).map_err(|e| syntax_error(text, &e))?;
-    serde_path_to_error::deserialize::<_, Spec>(de).map_err(|e| data_error(text, e))
+    serde_path_to_error::deserialize::<_, T>(de).map_err(|e| data_error(text, e))
 }
 
 /// An error of the TOML syntax itself (before any key is matched to the format).
@@ -113,10 +142,10 @@ fn join(path: &str, key: &str) -> String {
 
 /// Parses and compiles scenario TOML. Validation errors get the line of the offending key.
 pub fn compile_toml(text: &str) -> Result<(Spec, Model), ScenarioError> {
-    let spec = parse_toml(text)?;
+    let (spec, split) = parse_located(text)?;
     match compile(&spec) {
         Ok(model) => Ok((spec, model)),
-        Err(e) => Err(with_line(text, e)),
+        Err(e) => Err(with_line(text, split.as_ref(), e)),
     }
 }
 
@@ -157,21 +186,37 @@ pub fn compile_scenario(spec: &Spec) -> Result<Compiled, ScenarioError> {
 
 /// Parses and compiles scenario TOML of either kind, with line numbers in errors.
 pub fn compile_scenario_toml(text: &str) -> Result<(Spec, Compiled), ScenarioError> {
-    let spec = parse_toml(text)?;
+    let (spec, split) = parse_located(text)?;
     match compile_scenario(&spec) {
         Ok(c) => Ok((spec, c)),
-        Err(e) => Err(with_line(text, e)),
+        Err(e) => Err(with_line(text, split.as_ref(), e)),
     }
 }
 
-fn with_line(text: &str, e: ScenarioError) -> ScenarioError {
+fn with_line(text: &str, split: Option<&Split>, e: ScenarioError) -> ScenarioError {
     match e {
         ScenarioError::Invalid { key, value, allowed, .. } => {
-            let line = locate(text, &key);
+            let line = match split {
+                None => locate(text, &key),
+                Some(s) => locate_split(text, s, &key),
+            };
             ScenarioError::Invalid { key, value, allowed, line }
         }
         e => e,
     }
+}
+
+/// [`locate`] in a text parsed in pieces: `X[i]…` in element `i`'s own text, anything else in
+/// the rest; the line is the whole text's.
+fn locate_split(text: &str, split: &Split, key: &str) -> Option<usize> {
+    for (k, name) in crate::scenario_split::ARRAYS.iter().enumerate() {
+        let Some(rest) = key.strip_prefix(&format!("{name}[")) else { continue };
+        let (index, tail) = rest.split_once(']')?;
+        let &(start, end) = split.elements[k].get(index.parse::<usize>().ok()?)?;
+        let first_line = line_of(text, start);
+        return locate(&text[start..end], &format!("{name}[0]{tail}")).map(|l| l + first_line - 1);
+    }
+    locate(&split.rest, key).map(|l| split.rest_line(l))
 }
 
 /// 1-based line of byte offset `pos`.
