@@ -62,11 +62,11 @@ def test_invalid_utf8_file_names_line_and_byte(tmp_path: pathlib.Path) -> None:
 
 def test_too_big_file_and_text_are_refused(tmp_path: pathlib.Path) -> None:
     p = tmp_path / "big.toml"
-    p.write_bytes(b"duration = 2.0\n[walker]\n" + b" " * (8 << 20))
-    with pytest.raises(cpgwalk.ScenarioError, match="at most 8388608 bytes"):
+    p.write_bytes(b"duration = 2.0\n[walker]\n" + b" " * (64 << 20))
+    with pytest.raises(cpgwalk.ScenarioError, match="at most 67108864 bytes"):
         cpgwalk.Scenario.from_file(p)
-    with pytest.raises(cpgwalk.ScenarioError, match="at most 8388608 bytes"):
-        cpgwalk.Scenario.from_toml("duration = 2.0\n[walker]\n" + " " * (8 << 20))
+    with pytest.raises(cpgwalk.ScenarioError, match="at most 67108864 bytes"):
+        cpgwalk.Scenario.from_toml("duration = 2.0\n[walker]\n" + " " * (64 << 20))
 
 
 def test_dotted_paths_in_toml_type_errors() -> None:

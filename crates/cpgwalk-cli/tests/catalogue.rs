@@ -1,8 +1,7 @@
 //! The bad-input catalogue (issue 16): malformed scenario files and command lines, each with
 //! the exit code it must give and the key, line or flag its message must name. Every case is
 //! also checked to leave no output behind. The Python values are in
-//! `bindings/python/tests/test_catalogue.py`; the C ABI's cases go in [`C_ABI`] once
-//! `bindings/c` exists.
+//! `bindings/python/tests/test_catalogue.py`; the C ABI's cases in `bindings/c/src/catalogue.rs`.
 //!
 //! After the table come the regression tests of the issue's items, named after them.
 
@@ -103,13 +102,13 @@ const CATALOGUE: &[Case] = &[
     args("bvh-for-network", &["run", "@net", "--out", "@out", "--bvh", "@out/n.bvh"], 2, &["--bvh", "walker"]),
     args("missing-scenario", &["check", "/nonexistent/s.toml"], 2, &["cannot read scenario", "/nonexistent/s.toml"]),
     args("scenario-is-a-directory", &["check", "@dir"], 2, &["directory"]),
-    args("scenario-is-dev-zero", &["check", "/dev/zero"], 2, &["/dev/zero", "8 MiB"]),
+    args("scenario-is-dev-zero", &["check", "/dev/zero"], 2, &["/dev/zero", "64 MiB"]),
     args("bench-walkers-nan", &["bench", "--walkers", "x"], 2, &["--walkers"]),
 ];
 
-/// The C ABI's malformed calls (null pointers, bad lengths, invalid UTF-8 names), once
-/// `bindings/c` exists: another helper is building it. Empty until then, and not counted.
-const C_ABI: &[Case] = &[];
+// The C ABI's malformed calls (NULL pointers, small buffers, invalid UTF-8, unknown names,
+// out-of-range values) are a table of their own, `bindings/c/src/catalogue.rs` (43 cases),
+// which calls the C library's functions in-process; this one is the binary's.
 
 /// Runs one case and returns (exit code, stderr, whether `@out` was created).
 fn run_case(case: &Case) -> (Option<i32>, String, bool) {
@@ -139,10 +138,10 @@ fn run_case(case: &Case) -> (Option<i32>, String, bool) {
 
 #[test]
 fn catalogue_of_bad_inputs() {
-    assert!(CATALOGUE.len() + C_ABI.len() >= 40, "the catalogue has {} cases", CATALOGUE.len());
+    assert!(CATALOGUE.len() >= 40, "the catalogue has {} cases", CATALOGUE.len());
     let mut names = std::collections::BTreeSet::new();
     let mut failures = Vec::new();
-    for case in CATALOGUE.iter().chain(C_ABI) {
+    for case in CATALOGUE {
         assert!(names.insert(case.name), "two cases named {}", case.name);
         let (code, err, wrote) = run_case(case);
         let missing: Vec<_> = case.needles.iter().filter(|n| !err.contains(*n)).collect();
@@ -225,7 +224,7 @@ fn input_too_big_is_refused_before_parsing() {
     text.resize(cpgwalk::MAX_SCENARIO_BYTES + 1, b' ');
     let o = check_bytes("too-big", &text);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains(&format!("the scenario is {} bytes; at most {} bytes (8 MiB)", text.len(), cpgwalk::MAX_SCENARIO_BYTES)), "{}", stderr(&o));
+    assert!(stderr(&o).contains(&format!("the scenario is {} bytes; at most {} bytes (64 MiB)", text.len(), cpgwalk::MAX_SCENARIO_BYTES)), "{}", stderr(&o));
     // At the cap it is read (and here parsed: trailing spaces are valid TOML).
     text.truncate(cpgwalk::MAX_SCENARIO_BYTES);
     assert!(check_bytes("at-cap", &text).status.success());
@@ -235,7 +234,7 @@ fn input_too_big_is_refused_before_parsing() {
 fn dev_zero_and_endless_pipes_are_refused() {
     let o = bin().args(["check", "/dev/zero"]).output().unwrap();
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("more than 8388608 bytes"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("more than 67108864 bytes"), "{}", stderr(&o));
     // An endless pipe on stdin: `check` stops reading at the cap and exits (does not hang).
     let mut child = bin().args(["check", "/dev/stdin"]).stdin(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
     let mut stdin = child.stdin.take().unwrap();
@@ -247,7 +246,7 @@ fn dev_zero_and_endless_pipes_are_refused() {
     let o = child.wait_with_output().unwrap();
     writer.join().unwrap();
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("more than 8388608 bytes"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("more than 67108864 bytes"), "{}", stderr(&o));
 }
 
 #[test]

@@ -59,6 +59,7 @@ pub mod scenario_split;
 pub mod session;
 mod schedule;
 pub mod spec;
+mod toml_errors;
 pub mod state;
 mod stairs;
 mod stance;

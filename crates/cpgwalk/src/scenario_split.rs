@@ -176,7 +176,7 @@ struct Located {
 /// the whole text and the element's index.
 fn element<T: DeserializeOwned>(text: &str, k: usize, index: usize, at: Located) -> Result<T, ScenarioError> {
     let name = ARRAYS[k];
-    let mut map: std::collections::BTreeMap<String, Vec<T>> = crate::scenario::parse_whole(text).map_err(|e| relocate(e, at.first_line, name, index))?;
+    let mut map: std::collections::BTreeMap<String, Vec<T>> = crate::toml_errors::parse_whole(text).map_err(|e| relocate(e, at.first_line, name, index))?;
     match map.remove(name).and_then(|v| v.into_iter().next()) {
         Some(t) => Ok(t),
         None => Err(ScenarioError::Parse { line: Some(at.first_line), key: Some(format!("{name}[{index}]")), message: "an empty element".into() }),
@@ -267,7 +267,7 @@ pub fn parse_split(text: &str) -> Result<Option<(Spec, Split)>, ScenarioError> {
     if !separable {
         return fallback("a subtable of an array of tables is not right after that array's element");
     }
-    let mut spec: Spec = crate::scenario::parse_whole(&split.rest).map_err(|e| match e {
+    let mut spec: Spec = crate::toml_errors::parse_whole(&split.rest).map_err(|e| match e {
         ScenarioError::Parse { line, key, message } => ScenarioError::Parse { line: line.map(|l| split.rest_line(l)), key, message },
         e => e,
     })?;
