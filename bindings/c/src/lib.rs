@@ -52,3 +52,5 @@ pub const CPGWALK_ERR_PANIC: c_int = 7;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod catalogue;
