@@ -225,9 +225,16 @@ fn input_too_big_is_refused_before_parsing() {
     let o = check_bytes("too-big", &text);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains(&format!("the scenario is {} bytes; at most {} bytes (64 MiB)", text.len(), cpgwalk::MAX_SCENARIO_BYTES)), "{}", stderr(&o));
-    // At the cap it is read (and here parsed: trailing spaces are valid TOML).
-    text.truncate(cpgwalk::MAX_SCENARIO_BYTES);
-    assert!(check_bytes("at-cap", &text).status.success());
+    // At the cap it is read and parsed (in pieces): disturbances up to the cap, the last one
+    // padded with spaces to exactly the cap.
+    let mut text = b"duration = 2.0\n[[oscillator]]\nname = \"a\"\n".to_vec();
+    let table = b"[[disturbance]]\ntarget = \"a\"\nstart = 0.5\nend = 0.6\nvalue = 0.1\n";
+    while text.len() + table.len() < cpgwalk::MAX_SCENARIO_BYTES {
+        text.extend_from_slice(table);
+    }
+    text.resize(cpgwalk::MAX_SCENARIO_BYTES, b' ');
+    let o = check_bytes("at-cap", &text);
+    assert!(o.status.success(), "{}", stderr(&o));
 }
 
 #[test]

@@ -579,7 +579,13 @@ fn whole_run_contacts_match_the_trajectory_and_loops_that_do_not_close_are_exit_
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("--loop: no gait cycle closes"), "{err}");
+    assert!(err.contains("the gait does not repeat: the ground has stairs"), "{err}");
     assert!(!out.exists() && !glb.exists());
+    // A schedule still changing the gait: the message names the change times.
+    let o = cpgwalk(&["run", s(&root().join("scenarios/paper/fig10_k_change.toml")), "--out", s(&out), "--bvh", s(&dir.join("k.bvh")), "--loop"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("[[schedule]] changes the parameters after steady_from") && err.contains("at 3 s, 6 s"), "{err}");
     let o = cpgwalk(&["run", s(&sc), "--out", s(&out), "--loop"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--loop: applies to --bvh, --glb and --contacts"));

@@ -88,7 +88,7 @@ pub fn walk(m: &WalkerModel, options: ClipOptions) -> Result<Walk, AnimError> {
     let left: Vec<f64> = steps.iter().filter(|s| s.foot == 0).map(|s| s.t).collect();
     let (clip, cycle) = if options.looped {
         let frames = left.iter().map(|&t| frame_at(t)).collect::<Result<Vec<_>, _>>()?;
-        let cycle = crate::cycle::choose(&m.body, &frames, m.net.steady_from)?;
+        let cycle = crate::cycle::choose(&m.body, &frames, m.net.steady_from).map_err(|e| explain(m, e))?;
         (cycle_clip(m, &cycle, options.fps, ground)?, Some(cycle))
     } else {
         let (columns, data) = rows_around_frames(m, 1.0 / options.fps as f64)?;
@@ -103,6 +103,32 @@ pub fn walk(m: &WalkerModel, options: ClipOptions) -> Result<Walk, AnimError> {
     };
     let contacts = Contacts { intervals: contacts::intervals(&changes, t0, t1), phase };
     Ok(Walk { clip, contacts, cycle })
+}
+
+/// A loop that does not close, with what in the scenario keeps the gait from repeating after
+/// `steady_from`: scheduled parameter changes still under way, stairs (each step lands at a
+/// different place on its tread), or ground whose slope changes under the walk.
+fn explain(m: &WalkerModel, e: CycleError) -> CycleError {
+    let CycleError::NotClosed { start, end, angle_deg, position_m, .. } = e else { return e };
+    let dt = m.net.dt;
+    let mut late: Vec<f64> = m.net.schedule.iter().filter(|s| (s.at_step + s.ramp_steps) as f64 * dt > m.net.steady_from).map(|s| s.at_step as f64 * dt).collect();
+    late.dedup();
+    let mut causes = Vec::new();
+    if !late.is_empty() {
+        let at: Vec<String> = late.iter().map(|t| format!("{} s", (t * 1e3).round() / 1e3)).collect();
+        causes.push(format!("[[schedule]] changes the parameters after steady_from = {} s (at {}), so the gait is still settling", m.net.steady_from, at.join(", ")));
+    }
+    let points = |foot: usize| m.terrain.course(foot).points().to_vec();
+    let (left, right) = (points(0), points(1));
+    let vertical = left.windows(2).chain(right.windows(2)).any(|w| w[0].x == w[1].x);
+    let slopes = |p: &[cpgwalk::vec2::Vec2]| p.windows(2).filter(|w| w[1].x > w[0].x).map(|w| ((w[1].y - w[0].y) / (w[1].x - w[0].x) * 1e9).round() as i64).collect::<std::collections::BTreeSet<_>>().len();
+    if vertical {
+        causes.push("the ground has stairs: each step lands at a different place on its tread, so no two steps are alike".to_string());
+    } else if slopes(&left) > 1 || slopes(&right) > 1 || left != right {
+        causes.push("the ground changes slope under the walk, so the steps differ".to_string());
+    }
+    let why = if causes.is_empty() { crate::cycle::UNKNOWN_CAUSE.to_string() } else { causes.join("; ") };
+    CycleError::NotClosed { start, end, angle_deg, position_m, why }
 }
 
 /// The frames of one gait cycle, the `Root` starting at Z = 0.

@@ -57,7 +57,7 @@ pub enum CycleError {
         steady_from: f64,
     },
     /// No cycle's last pose is within the limits of its first.
-    #[error("--loop: no gait cycle closes: the best ({start:.3} s to {end:.3} s) ends {angle_deg:.3}° and {position_m:.4} m from its first pose (at most {MAX_ANGLE_DEG}° and {MAX_POSITION_M} m allowed); the gait is not periodic enough (terrain, commands or a short run)")]
+    #[error("--loop: no gait cycle closes: the best ({start:.3} s to {end:.3} s) ends {angle_deg:.3}° and {position_m:.4} m from its first pose (at most {MAX_ANGLE_DEG}° and {MAX_POSITION_M} m allowed); the gait does not repeat: {why}")]
     NotClosed {
         /// Start of the best cycle, s.
         start: f64,
@@ -67,8 +67,13 @@ pub enum CycleError {
         angle_deg: f64,
         /// Its position error, m.
         position_m: f64,
+        /// What in the scenario keeps the gait from repeating, as far as is known.
+        why: String,
     },
 }
+
+/// The reason given when nothing more is known.
+pub const UNKNOWN_CAUSE: &str = "no scheduled change or uneven ground explains it; try a longer run or a later steady_from";
 
 /// The closure error between two frames of a walk on `body`.
 pub fn closure(body: &BodyParams, a: &Frame, b: &Frame) -> Closure {
@@ -99,7 +104,7 @@ pub fn choose(body: &BodyParams, left_touchdowns: &[Frame], steady_from: f64) ->
     if best.closure.relative() < 1.0 {
         Ok(best)
     } else {
-        Err(CycleError::NotClosed { start: best.start, end: best.end, angle_deg: best.closure.angle_deg, position_m: best.closure.position_m })
+        Err(CycleError::NotClosed { start: best.start, end: best.end, angle_deg: best.closure.angle_deg, position_m: best.closure.position_m, why: UNKNOWN_CAUSE.into() })
     }
 }
 
