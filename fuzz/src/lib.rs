@@ -9,6 +9,14 @@ use cpgwalk::{Compiled, Sim};
 /// and every error must name a line or a key.
 pub fn parse_compile(data: &[u8]) {
     let Ok(text) = cpgwalk::scenario_text(data) else { return };
+    // A text over 256 KiB is parsed in pieces: on any text the pieces give the whole parse's
+    // spec, or an error where it errs, or give up (None). Debug text: NaN != NaN.
+    match (cpgwalk::parse_toml_whole(text), cpgwalk::parse_toml_in_pieces(text)) {
+        (Ok(w), Ok(Some(p))) => assert_eq!(format!("{w:?}"), format!("{p:?}"), "pieces differ from the whole parse"),
+        (Err(w), Ok(Some(_))) => panic!("the pieces accept a text the whole parse refuses: {w}"),
+        (Ok(_), Err(p)) => panic!("the pieces refuse a text the whole parse accepts: {p}"),
+        _ => {}
+    }
     if let Err(e) = cpgwalk::compile_scenario_toml(text) {
         let msg = e.to_string();
         assert!(!msg.is_empty());

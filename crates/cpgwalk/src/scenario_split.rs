@@ -267,14 +267,17 @@ pub fn parse_split(text: &str) -> Result<Option<(Spec, Split)>, ScenarioError> {
     if !separable {
         return fallback("a subtable of an array of tables is not right after that array's element");
     }
-    let mut spec: Spec = crate::toml_errors::parse_whole(&split.rest).map_err(|e| match e {
+    let in_rest = |e: ScenarioError| match e {
         ScenarioError::Parse { line, key, message } => ScenarioError::Parse { line: line.map(|l| split.rest_line(l)), key, message },
         e => e,
-    })?;
-    let given = [!spec.oscillators.is_empty(), !spec.couplings.is_empty(), !spec.disturbances.is_empty(), !spec.schedule.is_empty()];
-    if (0..4).any(|k| given[k] && arrays.len(k) > 0) {
+    };
+    // The rest's top-level keys first: an array also named there (even `coupling = []`) is
+    // given in two forms, which TOML refuses; the whole parse says how.
+    let top: std::collections::BTreeMap<String, serde::de::IgnoredAny> = crate::toml_errors::parse_whole(&split.rest).map_err(in_rest)?;
+    if (0..4).any(|k| top.contains_key(ARRAYS[k]) && arrays.len(k) > 0) {
         return fallback("an array is given both as [[…]] tables and in another form");
     }
+    let mut spec: Spec = crate::toml_errors::parse_whole(&split.rest).map_err(in_rest)?;
     move_arrays(&mut spec, arrays);
     Ok(Some((spec, split)))
 }

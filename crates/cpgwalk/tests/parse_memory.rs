@@ -235,6 +235,10 @@ fn texts_that_cannot_be_read_apart_are_parsed_whole() {
     assert_eq!(cpgwalk::parse_toml_in_pieces(&mixed).unwrap(), None);
     let (w, p) = (cpgwalk::parse_toml_whole(&mixed).unwrap_err(), cpgwalk::parse_toml(&mixed).unwrap_err());
     assert_eq!(w.to_string(), p.to_string());
+    // Even an empty inline array: TOML refuses the two forms, so the pieces must not accept it.
+    let empty = base.replacen("duration = 1000.0\n", "duration = 1000.0\ndisturbance = []\n", 1);
+    assert_eq!(cpgwalk::parse_toml_in_pieces(&empty).unwrap(), None);
+    assert!(cpgwalk::parse_toml(&empty).is_err() && cpgwalk::parse_toml_whole(&empty).is_err());
     let away = base.replacen("[[disturbance]]", "[metrics]\nsteady_from = 1.0\n[oscillator.joint]\nM = 0.5\n[[disturbance]]", 1);
     assert_eq!(cpgwalk::parse_toml_in_pieces(&away).unwrap(), None);
     assert_eq!(format!("{:?}", cpgwalk::parse_toml(&away)), format!("{:?}", cpgwalk::parse_toml_whole(&away)));
