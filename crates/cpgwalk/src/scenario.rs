@@ -5,13 +5,16 @@
 use crate::compile::compile;
 use crate::error::ScenarioError;
 use crate::model::Model;
+use crate::scenario_split::Split;
+pub use crate::toml_errors::locate;
+use crate::toml_errors::{line_of, parse_whole};
 use crate::spec::Spec;
 
-/// The largest scenario text accepted, bytes (8 MiB). Checked before parsing: the TOML
-/// parser needs up to about 70 times the text's size in memory (see docs/reliability.md), so
-/// the cap bounds that to about 600 MB. No real scenario comes near it: the largest shipped
-/// one is a few kB, and 100 000 disturbances take about 6 MB.
-pub const MAX_SCENARIO_BYTES: usize = 8 << 20;
+/// The largest scenario text accepted, bytes (64 MiB). Checked before parsing. A text over
+/// 256 KiB is parsed in pieces ([`crate::scenario_split`]), within about 4 times its size;
+/// the cap then bounds memory to a few hundred MB. The largest network the format allows,
+/// 1000 PGs linked all-to-all by 999 000 `[[coupling]]` tables, is about 50 MB.
+pub const MAX_SCENARIO_BYTES: usize = 64 << 20;
 
 /// Checks raw scenario bytes before parsing: at most [`MAX_SCENARIO_BYTES`], and valid UTF-8
 /// (an error names the line and the byte offset of the first invalid byte).
@@ -37,86 +40,39 @@ fn check_size(len: usize) -> Result<(), ScenarioError> {
 /// Parses scenario TOML into a [`Spec`] (syntax, unknown keys, types, required keys). Errors
 /// name the dotted path of the key (`oscillator[1].joint.M`) and its line.
 pub fn parse_toml(text: &str) -> Result<Spec, ScenarioError> {
+    parse_located(text).map(|(spec, _)| spec)
+}
+
+/// [`parse_toml`], and where the pieces of a text parsed in pieces are (`None`: parsed whole).
+fn parse_located(text: &str) -> Result<(Spec, Option<Split>), ScenarioError> {
     check_size(text.len())?;
-    let de = toml::Deserializer::parse(text).map_err(|e| syntax_error(text, &e))?;
-    serde_path_to_error::deserialize::<_, Spec>(de).map_err(|e| data_error(text, e))
-}
-
-/// An error of the TOML syntax itself (before any key is matched to the format).
-fn syntax_error(text: &str, e: &toml::de::Error) -> ScenarioError {
-    let mut message = e.message().trim_end().to_string();
-    let span = e.span();
-    let line = span.as_ref().map(|s| line_of(text, s.start));
-    let mut key = None;
-    if message.starts_with("duplicate key") {
-        if let Some(s) = &span {
-            let k = text.get(s.clone()).unwrap_or("").trim().trim_matches(['"', '\'']).to_string();
-            message = format!("duplicate key `{k}`: each key may be given only once in a table");
-            key = Some(k);
+    if text.len() > crate::scenario_split::WHOLE_UP_TO {
+        if let Some((spec, split)) = crate::scenario_split::parse_split(text)? {
+            return Ok((spec, Some(split)));
         }
     }
-    ScenarioError::Parse { line, key, message }
+    parse_whole(text).map(|spec| (spec, None))
 }
 
-/// A key or value that does not fit the format: unknown, missing, or of the wrong type.
-fn data_error(text: &str, e: serde_path_to_error::Error<toml::de::Error>) -> ScenarioError {
-    let inner = e.inner();
-    let raw = inner.message().trim_end();
-    let path = path_string(e.path());
-    let span = inner.span().filter(|s| s.start > 0 || s.end < text.len());
-    let value = span.as_ref().and_then(|s| text.get(s.clone())).unwrap_or("").trim();
-    let mut message = raw.to_string();
-    if raw.contains("__toml_private_datetime") || (raw.starts_with("invalid type: map") && value.parse::<toml::value::Datetime>().is_ok()) {
-        let expected = raw.rsplit_once("expected ").map_or("another type", |(_, x)| x);
-        message = format!("{value} is a TOML date/time; expected {expected}");
-    }
-    let key = match quoted_field(raw) {
-        // `missing field` is reported on the table, the path is that table's.
-        Some(f) if raw.starts_with("missing field") => Some(join(&path, &f)),
-        Some(f) if raw.starts_with("unknown field") && !path.ends_with(&f) => Some(join(&path, &f)),
-        _ if !path.is_empty() => Some(path.clone()),
-        _ => None,
-    };
-    let line = match &key {
-        Some(k) if raw.starts_with("missing field") => locate(text, k),
-        _ => span.as_ref().map(|s| line_of(text, s.start)).or_else(|| key.as_deref().and_then(|k| locate(text, k))),
-    };
-    ScenarioError::Parse { line, key, message }
+/// Parses `text` in pieces whatever its size (tests compare it with the whole parse); `None`
+/// when the pieces cannot be read apart.
+#[doc(hidden)]
+pub fn parse_toml_in_pieces(text: &str) -> Result<Option<Spec>, ScenarioError> {
+    crate::scenario_split::parse_split(text).map(|r| r.map(|(spec, _)| spec))
 }
 
-/// `serde_path_to_error`'s path as the docs write keys: `oscillator[1].joint.M`.
-fn path_string(path: &serde_path_to_error::Path) -> String {
-    use serde_path_to_error::Segment;
-    let mut s = String::new();
-    for seg in path.iter() {
-        match seg {
-            Segment::Seq { index } => s += &format!("[{index}]"),
-            Segment::Map { key } | Segment::Enum { variant: key } => {
-                if !s.is_empty() {
-                    s.push('.');
-                }
-                s += key;
-            }
-            Segment::Unknown => {}
-        }
-    }
-    s
-}
-
-fn join(path: &str, key: &str) -> String {
-    if path.is_empty() {
-        key.to_string()
-    } else {
-        format!("{path}.{key}")
-    }
+/// Parses `text` as one TOML document whatever its size (tests compare it with the pieces).
+#[doc(hidden)]
+pub fn parse_toml_whole(text: &str) -> Result<Spec, ScenarioError> {
+    parse_whole(text)
 }
 
 /// Parses and compiles scenario TOML. Validation errors get the line of the offending key.
 pub fn compile_toml(text: &str) -> Result<(Spec, Model), ScenarioError> {
-    let spec = parse_toml(text)?;
+    let (spec, split) = parse_located(text)?;
     match compile(&spec) {
         Ok(model) => Ok((spec, model)),
-        Err(e) => Err(with_line(text, e)),
+        Err(e) => Err(with_line(text, split.as_ref(), e)),
     }
 }
 
@@ -157,64 +113,37 @@ pub fn compile_scenario(spec: &Spec) -> Result<Compiled, ScenarioError> {
 
 /// Parses and compiles scenario TOML of either kind, with line numbers in errors.
 pub fn compile_scenario_toml(text: &str) -> Result<(Spec, Compiled), ScenarioError> {
-    let spec = parse_toml(text)?;
+    let (spec, split) = parse_located(text)?;
     match compile_scenario(&spec) {
         Ok(c) => Ok((spec, c)),
-        Err(e) => Err(with_line(text, e)),
+        Err(e) => Err(with_line(text, split.as_ref(), e)),
     }
 }
 
-fn with_line(text: &str, e: ScenarioError) -> ScenarioError {
+fn with_line(text: &str, split: Option<&Split>, e: ScenarioError) -> ScenarioError {
     match e {
         ScenarioError::Invalid { key, value, allowed, .. } => {
-            let line = locate(text, &key);
+            let line = match split {
+                None => locate(text, &key),
+                Some(s) => locate_split(text, s, &key),
+            };
             ScenarioError::Invalid { key, value, allowed, line }
         }
         e => e,
     }
 }
 
-/// 1-based line of byte offset `pos`.
-fn line_of(text: &str, pos: usize) -> usize {
-    text[..pos.min(text.len())].bytes().filter(|&b| b == b'\n').count() + 1
-}
-
-/// The field named in serde messages such as "unknown field `x`" or "missing field `x`".
-fn quoted_field(msg: &str) -> Option<String> {
-    for pat in ["unknown field `", "missing field `", "duplicate field `", "unknown variant `"] {
-        if let Some(i) = msg.find(pat) {
-            let rest = &msg[i + pat.len()..];
-            return rest.find('`').map(|j| rest[..j].to_string());
-        }
+/// [`locate`] in a text parsed in pieces: `X[i]…` in element `i`'s own text, anything else in
+/// the rest; the line is the whole text's.
+fn locate_split(text: &str, split: &Split, key: &str) -> Option<usize> {
+    for (k, name) in crate::scenario_split::ARRAYS.iter().enumerate() {
+        let Some(rest) = key.strip_prefix(&format!("{name}[")) else { continue };
+        let (index, tail) = rest.split_once(']')?;
+        let &(start, end) = split.elements[k].get(index.parse::<usize>().ok()?)?;
+        let first_line = line_of(text, start);
+        return locate(&text[start..end], &format!("{name}[0]{tail}")).map(|l| l + first_line - 1);
     }
-    None
-}
-
-/// Line of the key at dotted path `path` (e.g. `oscillator[1].joint.M`) in `text`, or of the
-/// deepest table on that path that exists (for keys left to their defaults).
-pub fn locate(text: &str, path: &str) -> Option<usize> {
-    let doc = toml_edit::Document::parse(text).ok()?;
-    let mut item = doc.as_item();
-    let mut best = None;
-    for seg in path.split('.') {
-        let (name, idx) = match seg.find('[') {
-            Some(b) => (&seg[..b], seg[b + 1..].trim_end_matches(']').parse::<usize>().ok()),
-            None => (seg, None),
-        };
-        let Some(next) = item.get(name) else { break };
-        item = next;
-        if let Some(sp) = item.span() {
-            best = Some(sp.start);
-        }
-        if let Some(i) = idx {
-            let Some(next) = item.get(i) else { break };
-            item = next;
-            if let Some(sp) = item.span() {
-                best = Some(sp.start);
-            }
-        }
-    }
-    best.map(|p| line_of(text, p))
+    locate(&split.rest, key).map(|l| split.rest_line(l))
 }
 
 #[cfg(test)]
