@@ -30,6 +30,15 @@ pub struct BodyParams {
     pub hip_range: (f64, f64),
     /// Largest elbow flexion, rad. Default 100° (1.745 rad).
     pub elbow_max: f64,
+    /// Largest arm swing (most forward minus most backward shoulder angle), rad. Default 60°
+    /// (1.047 rad): people swing 20–45° on flat ground; the shoulder PGs at the paper's stair
+    /// values (k = 13, c = 1.7) would swing 139° (`arms.rs`).
+    pub arm_swing_max: f64,
+    /// How far the hands stay below the neck (the shoulders) at least, m. Default 0.05.
+    pub hand_below_neck: f64,
+    /// Highest the swing toe may be above the highest ground within 0.15 m of it, m. Default
+    /// 0.25 (the knee rule alone lifted it 0.57 m at the paper's stair values; `toe_lift.rs`).
+    pub toe_lift_max: f64,
 }
 
 impl Default for BodyParams {
@@ -45,6 +54,9 @@ impl Default for BodyParams {
             knee_max: 90f64.to_radians(),
             hip_range: (-40f64.to_radians(), 70f64.to_radians()),
             elbow_max: 100f64.to_radians(),
+            arm_swing_max: 60f64.to_radians(),
+            hand_below_neck: 0.05,
+            toe_lift_max: 0.25,
         }
     }
 }

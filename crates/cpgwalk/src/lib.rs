@@ -30,6 +30,7 @@
 #![forbid(unsafe_code)]
 
 pub mod analysis;
+pub mod arms;
 pub mod auto;
 pub mod body;
 pub mod compile;
@@ -68,6 +69,7 @@ pub mod style_target;
 mod swing;
 pub mod terrain;
 pub mod terrain_random;
+pub mod toe_lift;
 pub mod vec2;
 pub mod walker;
 pub mod walker_compile;

@@ -243,12 +243,11 @@ fn impose_hip(s: &mut WalkerState, leg: usize, phi: f64) {
     s.net.y[leg][THETA] = phi - s.offset[leg];
 }
 
-/// Arms: shoulders follow their PGs' joint angles, elbows a multiple of them.
+/// Arms: shoulders follow their PGs' joint angles within the arm bounds, elbows the elbow
+/// rule with the hands below the neck (`arms.rs`).
 fn set_arms(m: &WalkerModel, s: &mut WalkerState) {
     for side in 0..2 {
-        let psi = s.net.pg(LS + side)[THETA];
-        s.angles.shoulder[side] = psi;
-        s.angles.elbow[side] = (m.gait.elbow_base + m.gait.elbow_gain * psi).clamp(0.0, m.body.elbow_max);
+        (s.angles.shoulder[side], s.angles.elbow[side]) = crate::arms::arm(&m.body, &m.gait, s.net.pg(LS + side)[THETA]);
     }
 }
 
@@ -442,6 +441,10 @@ fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) ->
         s.angles.knee[sw] = kappa;
         s.knee_vel[sw] = 0.0;
         impose_hip(s, sw, phi);
+    }
+    if let Some(k) = crate::toe_lift::lowered_knee(body, course, s.hip, phi_sw, s.angles.knee[sw], body.toe_lift_max) {
+        s.angles.knee[sw] = k;
+        s.knee_vel[sw] = s.knee_vel[sw].min(0.0);
     }
     phi_sw
 }

@@ -69,6 +69,9 @@ fn body(w: &WalkerSpec) -> R<BodyParams> {
         knee_max: deg("walker.body.knee_max_deg", b.knee_max_deg, d.knee_max, (10.0, 150.0))?,
         hip_range: (deg("walker.body.hip_min_deg", b.hip_min_deg, d.hip_range.0, (-90.0, 0.0))?, deg("walker.body.hip_max_deg", b.hip_max_deg, d.hip_range.1, (0.0, 120.0))?),
         elbow_max: deg("walker.body.elbow_max_deg", b.elbow_max_deg, d.elbow_max, (0.0, 160.0))?,
+        arm_swing_max: deg("walker.body.arm_swing_max_deg", b.arm_swing_max_deg, d.arm_swing_max, (0.0, 180.0))?,
+        hand_below_neck: opt("walker.body.hand_below_neck", b.hand_below_neck, d.hand_below_neck, (0.0, 0.5), "m")?,
+        toe_lift_max: opt("walker.body.toe_lift_max", b.toe_lift_max, d.toe_lift_max, (0.02, 3.0), "m")?,
     };
     Ok(body)
 }

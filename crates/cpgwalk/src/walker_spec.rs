@@ -101,6 +101,12 @@ pub struct BodySpec {
     pub hip_max_deg: Option<f64>,
     /// Largest elbow flexion, degrees.
     pub elbow_max_deg: Option<f64>,
+    /// Largest arm swing, degrees.
+    pub arm_swing_max_deg: Option<f64>,
+    /// Hands at least this far below the neck, m.
+    pub hand_below_neck: Option<f64>,
+    /// Swing toe at most this far above the ground near it, m.
+    pub toe_lift_max: Option<f64>,
 }
 
 /// `[walker.gait]`.
