@@ -39,6 +39,10 @@ pub struct BodyParams {
     /// Highest the swing toe may be above the highest ground within 0.15 m of it, m. Default
     /// 0.25 (the knee rule alone lifted it 0.57 m at the paper's stair values; `toe_lift.rs`).
     pub toe_lift_max: f64,
+    /// Largest knee flexion of a swing leg in front of the stance leg (terminal swing), rad.
+    /// Default 180° (π: off). 20° lands straighter (`landing.rs`, where its measured gains and
+    /// what it breaks are listed), so it is not the default yet.
+    pub landing_knee_max: f64,
 }
 
 impl Default for BodyParams {
@@ -57,6 +61,7 @@ impl Default for BodyParams {
             arm_swing_max: 60f64.to_radians(),
             hand_below_neck: 0.05,
             toe_lift_max: 0.25,
+            landing_knee_max: std::f64::consts::PI,
         }
     }
 }

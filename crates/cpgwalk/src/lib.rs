@@ -43,6 +43,7 @@ pub mod gait;
 pub mod hopf;
 mod init_spec;
 pub mod integrator;
+pub mod landing;
 pub mod layout;
 pub mod live;
 mod live_session;

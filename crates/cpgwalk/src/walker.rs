@@ -441,6 +441,9 @@ fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) ->
         s.angles.knee[sw] = kappa;
         s.knee_vel[sw] = 0.0;
         impose_hip(s, sw, phi);
+    } else if let Some(k) = crate::landing::landing_knee(course, (s.hip + body.leg(phi_sw, s.angles.knee[sw])).x, s.angles.knee[sw], phi_sw, s.angles.hip[s.stance], s.swing_time, m.gait.min_swing, body.landing_knee_max) {
+        s.angles.knee[sw] = k;
+        s.knee_vel[sw] = s.knee_vel[sw].min(0.0);
     }
     if let Some(k) = crate::toe_lift::lowered_knee(body, course, s.hip, phi_sw, s.angles.knee[sw], body.toe_lift_max) {
         s.angles.knee[sw] = k;

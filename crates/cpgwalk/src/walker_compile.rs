@@ -71,6 +71,7 @@ fn body(w: &WalkerSpec) -> R<BodyParams> {
         elbow_max: deg("walker.body.elbow_max_deg", b.elbow_max_deg, d.elbow_max, (0.0, 160.0))?,
         arm_swing_max: deg("walker.body.arm_swing_max_deg", b.arm_swing_max_deg, d.arm_swing_max, (0.0, 180.0))?,
         hand_below_neck: opt("walker.body.hand_below_neck", b.hand_below_neck, d.hand_below_neck, (0.0, 0.5), "m")?,
+        landing_knee_max: deg("walker.body.landing_knee_max_deg", b.landing_knee_max_deg, d.landing_knee_max, (0.0, 180.0))?,
         toe_lift_max: opt("walker.body.toe_lift_max", b.toe_lift_max, d.toe_lift_max, (0.02, 3.0), "m")?,
     };
     Ok(body)

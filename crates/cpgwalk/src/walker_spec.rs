@@ -107,6 +107,8 @@ pub struct BodySpec {
     pub hand_below_neck: Option<f64>,
     /// Swing toe at most this far above the ground near it, m.
     pub toe_lift_max: Option<f64>,
+    /// Largest swing knee flexion in front of the stance leg, degrees.
+    pub landing_knee_max_deg: Option<f64>,
 }
 
 /// `[walker.gait]`.
