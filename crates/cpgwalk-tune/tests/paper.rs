@@ -30,13 +30,16 @@ fn tune_finds_stair_values_from_the_flat_ones() {
     assert!(one.base.cost > 1.0, "the flat values do not climb: {:?}", one.base.penalties);
     assert_eq!(one.best.cost, 0.0, "{:?} at {:?}", one.best.penalties, one.best.values);
     assert!(one.evals <= 150);
-    // Judged again from the tuned file: no riser hit, past the top tread (x = 7.5 m), 3 m up.
+    // Judged again from the tuned file: no riser hit, a touchdown on the top, 3 m up, past the
+    // last riser (x = 7.2 m). (It asked for one past x = 7.5 m before the swing toe lift limit of
+    // issue 10: the values this search finds, c = 1.72, k = 9.46, now land on the top at
+    // x = 7.28 m, t = 7.48 s, and the 8 s run ends before the next touchdown.)
     let (_, c) = cpgwalk::compile_scenario_toml(&one.toml).unwrap();
     let cpgwalk::Compiled::Walker(m) = c else { panic!("not a walker") };
     let run = cpgwalk::walker_run::run_walker(&m, |_, _| {}).unwrap();
     assert_eq!(run.metrics.riser_hits, 0);
     assert!(!run.metrics.stalled);
-    assert!(run.metrics.steps.iter().any(|s| s.x >= 7.5 && (s.y - 3.0).abs() < 1e-9), "no touchdown on the top tread");
+    assert!(run.metrics.steps.iter().any(|s| s.x >= 7.2 && (s.y - 3.0).abs() < 1e-9), "no touchdown on the top: {:?} at {:?}", run.metrics.steps.last(), one.best.values);
 }
 
 /// Fig. 13: per-hip damping that walks the uneven footing faster and more regularly than equal
