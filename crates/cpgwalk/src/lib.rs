@@ -32,6 +32,7 @@
 #![deny(unsafe_code)]
 
 pub mod analysis;
+pub mod arms;
 pub mod auto;
 pub mod batch;
 pub mod batch_run;
@@ -52,6 +53,7 @@ pub mod hopf;
 pub mod gait_timing;
 mod init_spec;
 pub mod integrator;
+pub mod landing;
 pub mod layout;
 pub mod live;
 mod live_session;
@@ -82,6 +84,7 @@ mod swing;
 pub mod terrain;
 pub mod terrain_random;
 mod trail;
+pub mod toe_lift;
 pub mod vec2;
 pub mod walker;
 pub mod walker_compile;

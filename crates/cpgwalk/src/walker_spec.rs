@@ -116,6 +116,14 @@ pub struct BodySpec {
     pub load_flexion_deg: Option<f64>,
     /// With feet: how long the loading response lasts after heel strike, s (default 0.30).
     pub load_time: Option<f64>,
+    /// Largest arm swing, degrees.
+    pub arm_swing_max_deg: Option<f64>,
+    /// Hands at least this far below the neck, m.
+    pub hand_below_neck: Option<f64>,
+    /// Swing toe at most this far above the ground near it, m.
+    pub toe_lift_max: Option<f64>,
+    /// Largest swing knee flexion in front of the stance leg, degrees.
+    pub landing_knee_max_deg: Option<f64>,
 }
 
 /// `[walker.gait]`.
