@@ -124,6 +124,9 @@ fn compile_disturbances(spec: &Spec, t: &Timing, names: &Names) -> R<(Vec<Distur
     Ok((disturbances, quiet_from))
 }
 
+/// Longest `[[schedule]]` ramp in a run shorter than it, s.
+pub const MAX_RAMP_S: f64 = 3600.0;
+
 /// The `[[schedule]]` tables, one slot per target PG and parameter, sorted by start step
 /// (stable), and the time the last change is complete. A parameter the target's kind does
 /// not have is refused.
@@ -134,7 +137,8 @@ fn compile_schedule(spec: &Spec, t: &Timing, names: &Names, pgs: &[PgModel]) -> 
     for (j, s) in spec.schedule.iter().enumerate() {
         let key = |k: &str| format!("schedule[{j}].{k}");
         let at = in_range(&key("at"), s.at, (0.0, duration), "s")?;
-        let ramp = in_range(&key("ramp"), s.ramp.unwrap_or(0.0), (0.0, duration), "s")?;
+        // A ramp may outlast the run (a saved live session can end mid-blend): up to an hour.
+        let ramp = in_range(&key("ramp"), s.ramp.unwrap_or(0.0), (0.0, MAX_RAMP_S.max(duration)), "s")?;
         let targets = resolve_in(&key("target"), &s.target, names)?;
         if s.set.is_empty() {
             return Err(ScenarioError::invalid(key("set"), "{}", "must set at least one parameter"));

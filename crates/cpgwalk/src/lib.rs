@@ -45,6 +45,7 @@ pub mod integrator;
 pub mod layout;
 pub mod live;
 mod live_session;
+pub mod live_style;
 pub mod matsuoka;
 pub mod metrics;
 pub mod model;

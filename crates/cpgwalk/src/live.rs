@@ -250,6 +250,8 @@ impl Sim {
     /// Back to the documented start of the scenario (live parameter changes and pushes are
     /// dropped; live gait, control and terrain changes are kept).
     pub fn reset(&mut self) {
+        // The live blends go with the session: back to the scenario's own schedule.
+        self.drop_blends();
         match self {
             Sim::Network { model, state, pushes, log, phase, .. } => {
                 state.reset(model);
@@ -303,6 +305,9 @@ impl Sim {
         }
         for &i in &pgs {
             state.write_param(i, p, value);
+            // As a `[[schedule]]` step change would, the value takes over from a scheduled
+            // ramp of this parameter that is still running (else the ramp would overwrite it).
+            crate::schedule::take_over(model, state, i, p);
         }
         let step = self.steps_taken();
         self.log_mut().sets.push(LiveSet { step, target: target.to_string(), param: p, value });
@@ -371,7 +376,9 @@ impl Sim {
     pub fn set_style(&mut self, style: crate::style_spec::StyleSpec) -> R<()> {
         let mut spec = self.walker_spec()?.clone();
         spec.walker.as_mut().expect("a walker").style = Some(style);
-        self.restyle(spec)
+        self.restyle(spec)?;
+        self.record_whole("walker.style".to_string());
+        Ok(())
     }
 
     /// Sets speed (m/s) and/or cadence (steps/min) targets (`None` clears one) from the next
@@ -381,13 +388,21 @@ impl Sim {
         let mut spec = self.walker_spec()?.clone();
         let w = spec.walker.as_mut().expect("a walker");
         (w.speed, w.cadence) = (speed, cadence);
-        self.restyle(spec)
+        self.restyle(spec)?;
+        self.record_whole("walker.speed".to_string());
+        Ok(())
     }
 
     /// Compiles a walker spec whose style or targets changed and takes over its PG values,
     /// gait rules, controller and network model, keeping the body's state.
     fn restyle(&mut self, spec: Spec) -> R<()> {
         let m = compile_walker(&spec)?;
+        if self.steps_taken() == 0 {
+            // Before the first step: the walk starts afresh from the styled scenario, exactly
+            // as a scenario file with this style would (the session stays exact).
+            self.replace_walker(spec, |model| *model = m);
+            return self.restart_styled();
+        }
         if let Sim::Walker { state, .. } = self {
             for (i, pg) in m.net.pgs.iter().enumerate() {
                 for p in [Param::C, Param::Damping, Param::T1, Param::T2, Param::M] {
@@ -406,6 +421,9 @@ impl Sim {
     /// Switches the walker between `"manual"` and `"auto"` control, from the next step on.
     /// Manual control keeps the values auto control had reached.
     pub fn set_control(&mut self, control: &str) -> R<()> {
+        if control == "auto" && !self.session().styles.is_empty() {
+            return Err(ScenarioError::invalid("walker.control", "\"auto\"", "this session has a live style blend, which needs manual control (auto sets c and b itself): reset the walk first"));
+        }
         let mut spec = self.walker_spec()?.clone();
         spec.walker.as_mut().expect("a walker").control = Some(control.to_string());
         let m = compile_walker(&spec)?;
@@ -456,14 +474,14 @@ impl Sim {
         model.gait.get(key).ok_or_else(|| ScenarioError::invalid(format!("walker.gait.{key}"), "?", "unknown gait rule: see docs/scenario.md, [walker.gait]"))
     }
 
-    fn walker_spec(&self) -> R<&Spec> {
+    pub(crate) fn walker_spec(&self) -> R<&Spec> {
         match self {
             Sim::Walker { spec, .. } => Ok(spec),
             Sim::Network { .. } => Err(ScenarioError::invalid("walker", "missing", "this is a network scenario: gait, control and terrain belong to a walker")),
         }
     }
 
-    fn replace_walker(&mut self, new_spec: Spec, f: impl FnOnce(&mut WalkerModel)) {
+    pub(crate) fn replace_walker(&mut self, new_spec: Spec, f: impl FnOnce(&mut WalkerModel)) {
         if let Sim::Walker { spec, model, .. } = self {
             **spec = new_spec;
             f(model);
@@ -474,7 +492,7 @@ impl Sim {
 /// Sets each PG's external input to the sum of the pushes acting on the coming step (kept
 /// current after every step, so the `f` reported between steps includes them, as it does a
 /// scenario's disturbances).
-fn apply_pushes(pushes: &[Push], state: &mut State) {
+pub(crate) fn apply_pushes(pushes: &[Push], state: &mut State) {
     let n = state.step;
     state.external.iter_mut().for_each(|e| *e = 0.0);
     for p in pushes {

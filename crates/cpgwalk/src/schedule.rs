@@ -51,3 +51,14 @@ fn advance(model: &Model, state: &mut State, s: usize, n: u64) {
     };
     state.write_param(slot.pg, slot.param, v);
 }
+
+/// A live change of `param` of PG `pg` takes over from a running slot of the same PG and
+/// parameter (that slot stops), as a step-change slot starting now would.
+pub(crate) fn take_over(model: &Model, state: &mut State, pg: usize, param: crate::params::Param) {
+    for s in state.active_lo..state.next_slot {
+        let slot = model.schedule[s];
+        if state.slot_status[s] == ACTIVE && slot.pg == pg && slot.param == param {
+            state.slot_status[s] = DONE;
+        }
+    }
+}

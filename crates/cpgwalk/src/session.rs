@@ -10,6 +10,7 @@
 
 use crate::params::Param;
 use crate::spec::{DisturbanceSpec, ScheduleSpec, Spec, Target};
+use crate::style_toml::StyleSpec;
 use std::collections::BTreeMap;
 
 /// A live parameter change, after `step` steps.
@@ -38,6 +39,28 @@ pub struct LivePush {
     pub duration: f64,
 }
 
+/// A live style blend, after `step` steps: a `[[schedule]]` style entry at `t = step·dt`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LiveStyle {
+    /// Steps taken when it was made.
+    pub step: u64,
+    /// The style to blend to (`None`: the walker's own, with the targets below).
+    pub style: Option<StyleSpec>,
+    /// Speed target, m/s.
+    pub speed: Option<f64>,
+    /// Cadence target, steps/min.
+    pub cadence: Option<f64>,
+    /// Blend time, s (0: at once).
+    pub ramp: f64,
+}
+
+impl LiveStyle {
+    /// The blend as a `[[schedule]]` entry of a walk of time step `dt`.
+    pub fn entry(&self, dt: f64) -> ScheduleSpec {
+        ScheduleSpec { at: self.step as f64 * dt, target: Target::all(), set: BTreeMap::new(), ramp: Some(self.ramp), style: self.style.clone(), speed: self.speed, cadence: self.cadence }
+    }
+}
+
 /// A live change saved as a whole-walk setting (a gait rule, the control mode, the terrain).
 #[derive(Clone, Debug, PartialEq)]
 pub struct WholeWalkChange {
@@ -56,6 +79,8 @@ pub struct SessionLog {
     pub pushes: Vec<LivePush>,
     /// Gait, control and terrain changes.
     pub whole: Vec<WholeWalkChange>,
+    /// Style blends.
+    pub styles: Vec<LiveStyle>,
 }
 
 /// A target string as a scenario target: several names separated by commas become a list.
@@ -74,6 +99,7 @@ impl SessionLog {
         self.sets.clear();
         self.pushes.clear();
         self.whole.clear();
+        self.styles.clear();
     }
 
     /// Whether the session scenario replays the whole session: no gait, control or terrain
@@ -96,10 +122,17 @@ impl SessionLog {
         for d in &mut s.disturbances {
             d.end = d.end.min(duration);
         }
+        // Live changes by the step they were made after; at one step the parameter changes
+        // come before the style blends, as the live walk applies them (a blend starts from the
+        // values set at its step).
+        let mut live: Vec<(u64, u8, ScheduleSpec)> = Vec::with_capacity(self.sets.len() + self.styles.len());
         for e in self.sets.iter().filter(|e| e.step < steps) {
             let set = BTreeMap::from([(e.param.key().to_string(), e.value)]);
-            s.schedule.push(ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None, style: None, speed: None, cadence: None });
+            live.push((e.step, 0, ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None, style: None, speed: None, cadence: None }));
         }
+        live.extend(self.styles.iter().filter(|e| e.step < steps).map(|e| (e.step, 1, e.entry(dt))));
+        live.sort_by_key(|e| (e.0, e.1));
+        s.schedule.extend(live.into_iter().map(|e| e.2));
         for p in self.pushes.iter().filter(|p| p.step < steps) {
             let start = p.step as f64 * dt;
             s.disturbances.push(DisturbanceSpec { target: target_of(&p.target), start, end: (start + p.duration).min(duration), value: p.value });

@@ -90,3 +90,10 @@ pub fn resolve(style: &Style, speed: Option<f64>, cadence: Option<f64>) -> Resul
         _ => Err(Unreachable { key: "speed", range }),
     }
 }
+
+/// The widest speed (m/s) and cadence (steps/min) targets can ask for on flat ground, over
+/// every style: bounds for an input field (whether one style reaches a speed is for
+/// [`resolve`] to say).
+pub fn target_bounds() -> ((f64, f64), (f64, f64)) {
+    ((SPEED_TABLE[0] * TEMPO.0, SPEED_TABLE[16] * TEMPO.1), (TEMPO.0 * CADENCE_REF, TEMPO.1 * CADENCE_REF))
+}

@@ -1,0 +1,151 @@
+//! Live style blends: a change of walking style or of the speed and cadence targets while the
+//! walker walks, blended over a ramp time (the viewer's Style panel).
+//!
+//! A blend made after `n` steps is exactly a `[[schedule]]` entry at `t = n·dt` with that
+//! `style` (and `speed`, `cadence`) and `ramp` (tested bit for bit in `tests/live_style.rs`):
+//! the [`Sim`] records it in its session log ([`crate::session::LiveStyle`]) and runs the
+//! scenario's schedule with its blends appended, so the session scenario replays it. Like a
+//! scheduled style, a blend moves the PGs' values (`c`, `b`, `T1`, `T2`, `M`) linearly over the
+//! ramp; the gait rules stay those of the start (`docs/styles.md`).
+
+use crate::error::ScenarioError;
+use crate::live::Sim;
+use crate::model::ScheduleSlot;
+use crate::session::LiveStyle;
+use crate::spec::Spec;
+use crate::state::PENDING;
+use crate::style_toml::StyleSpec;
+use crate::walker::{WalkerModel, WalkerState};
+use crate::walker_compile::compile_walker;
+
+type R<T> = Result<T, ScenarioError>;
+
+/// Longest blend, s.
+pub const MAX_RAMP: f64 = 60.0;
+
+impl Sim {
+    /// Blends from the current values to `style` (a preset name or a `[walker.style]` table;
+    /// `None`: the walker's own style) with the speed and cadence targets, over `ramp` seconds
+    /// from the next step on. Validated like a scheduled style (keys under `style`); on error
+    /// nothing changes. Needs manual control.
+    pub fn blend_style(&mut self, style: Option<StyleSpec>, speed: Option<f64>, cadence: Option<f64>, ramp: f64) -> R<()> {
+        let spec = self.walker_spec()?.clone();
+        crate::compile::in_range("ramp", ramp, (0.0, MAX_RAMP), "s")?;
+        if style.is_none() && speed.is_none() && cadence.is_none() {
+            return Err(ScenarioError::invalid("style", "{}", "give a style, a speed or a cadence to blend to"));
+        }
+        let blend = LiveStyle { step: self.steps_taken(), style, speed, cadence, ramp };
+        let mut styles = self.session().styles.clone();
+        styles.push(blend.clone());
+        let m = compile_running(&spec, &styles, self.net_model().dt)?;
+        if let Sim::Walker { model, state, .. } = self {
+            install(model, state, m.net.schedule);
+        }
+        self.log_mut().styles.push(blend);
+        Ok(())
+    }
+
+    /// Back to the scenario's own schedule, without the session's blends (before a reset).
+    pub(crate) fn drop_blends(&mut self) {
+        if self.session().styles.is_empty() {
+            return;
+        }
+        let Ok(m) = self.walker_spec().and_then(compile_walker) else { return };
+        if let Sim::Walker { model, state, .. } = self {
+            install(model, state, m.net.schedule);
+        }
+    }
+
+    /// After a restyle before the first step: the walk starts again from the (new) model, with
+    /// the session's blends in its schedule and its step-0 parameter changes and pushes kept.
+    pub(crate) fn restart_styled(&mut self) -> R<()> {
+        let spec = self.walker_spec()?.clone();
+        let m = compile_running(&spec, &self.session().styles, self.net_model().dt)?;
+        let sets: Vec<(Vec<usize>, crate::params::Param, f64)> =
+            self.session().sets.iter().map(|e| Ok((self.resolve(&e.target)?, e.param, e.value))).collect::<R<_>>()?;
+        if let Sim::Walker { model, state, pushes, .. } = self {
+            model.net.schedule = m.net.schedule;
+            // A fresh state, not a reset: its buffers are sized by the model (the gait
+            // rules' windows scale with the style's tempo).
+            **state = WalkerState::new(model);
+            for (pgs, p, v) in sets {
+                pgs.into_iter().for_each(|i| state.net.write_param(i, p, v));
+            }
+            crate::live::apply_pushes(pushes, &mut state.net);
+        }
+        Ok(())
+    }
+}
+
+/// The walker of `spec` with the blends appended to its schedule (the duration stretched to
+/// hold them): its schedule is what the live walk runs. An error in a blend is reported
+/// under `style` (its own keys follow: `style.stride`, `style.speed`, …).
+fn compile_running(spec: &Spec, styles: &[LiveStyle], dt: f64) -> R<WalkerModel> {
+    let mut running = spec.clone();
+    let first = running.schedule.len();
+    for b in styles {
+        let e = b.entry(dt);
+        running.duration = running.duration.max(e.at + b.ramp);
+        running.schedule.push(e);
+    }
+    compile_walker(&running).map_err(|e| match e {
+        ScenarioError::Invalid { key, value, allowed, line } => {
+            let key = (first..running.schedule.len()).find_map(|j| key.strip_prefix(&format!("schedule[{j}]")).map(|rest| format!("style{rest}"))).unwrap_or(key);
+            let key = key.replace("style.style", "style");
+            ScenarioError::Invalid { key, value, allowed, line }
+        }
+        e => e,
+    })
+}
+
+/// Puts a new schedule into a running walker: the slots started so far are the same slots (a
+/// blend starts now or later, so its slots sort after them), the rest are pending.
+pub(crate) fn install(model: &mut WalkerModel, state: &mut WalkerState, schedule: Vec<ScheduleSlot>) {
+    let (n, done) = (schedule.len(), state.net.next_slot.min(schedule.len()));
+    model.net.schedule = schedule;
+    state.net.slot_start.resize(n, 0.0);
+    state.net.slot_status.resize(n, PENDING);
+    state.net.slot_status[done..].iter_mut().for_each(|s| *s = PENDING);
+}
+
+/// What [`Sim::blend_style_toml`] reads: `style = "tired"` or `style = { preset = …, knob = … }`,
+/// and `speed`, `cadence`.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BlendSpec {
+    style: Option<StyleSpec>,
+    speed: Option<f64>,
+    cadence: Option<f64>,
+}
+
+impl Sim {
+    /// [`Sim::blend_style`] with the style and targets given as TOML text, e.g.
+    /// `style = { preset = "tired", stride = 1.1 }` and `speed = 1.4` (what the viewer sends).
+    pub fn blend_style_toml(&mut self, text: &str, ramp: f64) -> R<()> {
+        let b: BlendSpec = toml::from_str(text).map_err(|e| ScenarioError::invalid("style", format!("{text:?}"), format!("not a style table: {}", e.message())))?;
+        self.blend_style(b.style, b.speed, b.cadence, ramp)
+    }
+}
+
+impl Sim {
+    /// The style and targets of the TOML [`Sim::blend_style_toml`] takes, set at once
+    /// ([`Sim::set_style`], then [`Sim::set_target`]): before the first step, the walk starts
+    /// as a scenario with them in `[walker]` would.
+    pub fn start_style_toml(&mut self, text: &str) -> R<()> {
+        let b: BlendSpec = toml::from_str(text).map_err(|e| ScenarioError::invalid("style", format!("{text:?}"), format!("not a style table: {}", e.message())))?;
+        let before = self.clone();
+        let res = (|| {
+            if let Some(s) = b.style {
+                self.set_style(s)?;
+            }
+            if b.speed.is_some() || b.cadence.is_some() {
+                self.set_target(b.speed, b.cadence)?;
+            }
+            Ok(())
+        })();
+        if res.is_err() {
+            *self = before;
+        }
+        res
+    }
+}
