@@ -2,6 +2,7 @@
 // them; main.ts hands each module only the one it needs. Types only.
 
 import type { Look } from './render';
+import type { StyleActions } from './style-panel';
 import type { TerrainChoice } from './terrain';
 
 /** What the top bar and the keys can do. */
@@ -22,7 +23,7 @@ export interface ViewActions {
 }
 
 /** What the side panel can do. */
-export interface ControlActions {
+export interface ControlActions extends StyleActions {
   set(target: string, param: string, value: number): boolean;
   setGait(key: string, value: number): boolean;
   setControl(c: 'manual' | 'auto'): boolean;

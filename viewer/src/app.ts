@@ -19,6 +19,7 @@ import { STROBE_DT_MAX, STROBE_DT_MIN, type ViewStore } from './store';
 import { replaceTerrain, START, terrainToml, type TerrainChoice } from './terrain';
 import { Trail, type TrailColumns } from './trail';
 import { sessionToml, type SaveSource } from './save';
+import type { StyleChoice } from './style';
 import { decodeHash, ignoredKeys, type ViewState } from './urlstate';
 
 export interface AppParts {
@@ -197,9 +198,24 @@ export class App implements KeyActions, ControlActions, Messages, SaveSource {
     } else if (ch.kind === 'preset') {
       // Back to the preset's own ground: restart the preset.
       ok = this.load(this.session.presetId);
-    } else ok = this.attempt(() => this.session.layTerrain(ch, this.bundled()), 'terrain: ');
+    } else {
+      ok = this.attempt(() => this.session.layTerrain(ch, this.bundled()), 'terrain: ');
+      // A random course is a whole course: the walk started again on it.
+      if (ok && ch.kind === 'random') this.afterRestart();
+    }
     if (ok) this.store.update({ terrain: { ...ch } });
     this.changed();
+    return ok;
+  }
+
+  /** Blends to a walking style (the Style panel, a shared link); only an accepted one reaches the hash. */
+  blendStyle(ch: StyleChoice): boolean {
+    if (this.crowd) {
+      this.showError('style: styles act on the single walker; press "Single walker" first');
+      return false;
+    }
+    const ok = this.attempt(() => this.session.blendStyle(ch), 'style: ');
+    if (!ok) this.changed();
     return ok;
   }
 

@@ -13,7 +13,7 @@ import type { View } from './store';
  * the walk at every press.
  */
 export function presetSelect(load: (id: string) => void, current: () => string): HTMLSelectElement {
-  const sel = el('select', { id: 'preset', 'aria-label': 'Preset', title: 'Preset: every scenario of scenarios/paper and scenarios/terrain, the same files the command line runs (keys: ↑/↓ choose, Enter loads)' });
+  const sel = el('select', { id: 'preset', 'aria-label': 'Preset', title: 'Preset: every scenario of scenarios/paper, scenarios/terrain and scenarios/styles, the same files the command line runs (keys: ↑/↓ choose, Enter loads)' });
   for (const p of PRESETS) sel.append(el('option', { value: p.id, text: `${p.id} — ${p.name}` }));
   let byKey = false;
   const commit = () => {

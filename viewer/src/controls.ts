@@ -8,6 +8,8 @@ import { button, el, fmt } from './dom';
 import type { Session } from './sim-session';
 import { GAIT_DEFAULTS, GAIT_SLIDERS, HIP_SLIDERS, PG_SLIDERS, type Slider } from './sliders';
 import type { View } from './store';
+import { neutralChoice, type StyleInfo } from './style';
+import { StylePanel } from './style-panel';
 import { TERRAIN_KINDS, type TerrainChoice, type TerrainKind } from './terrain';
 
 type SliderRow = { input: HTMLInputElement; out: HTMLOutputElement; s: Slider };
@@ -32,8 +34,9 @@ export class Controls {
   private terrainKind!: HTMLSelectElement;
   private terrainFields!: Record<string, HTMLInputElement>;
   private pushButtons: HTMLButtonElement[] = [];
+  private style!: StylePanel;
 
-  constructor(private readonly act: ControlActions, private readonly box: HTMLElement, crowd: View['crowd']) {
+  constructor(private readonly act: ControlActions, private readonly box: HTMLElement, crowd: View['crowd'], private readonly styles: StyleInfo) {
     this.build(crowd);
   }
 
@@ -62,6 +65,7 @@ export class Controls {
     this.section('Per hip (uneven ground)', 'The hip PGs one at a time: e.g. lower b on the higher footing (paper Fig. 13)', ...HIP_SLIDERS.map((s) => this.slider(s)));
     this.section('Gait rules', 'The walker\'s knee rule and hip offset (walker.gait in the scenario format)', ...GAIT_SLIDERS.map((s) => this.slider(s)));
     this.buildControl();
+    this.style = new StylePanel(this.act, this.styles, this.box);
     this.buildPush();
     this.buildTerrain();
     this.buildCrowd(crowd);
@@ -99,6 +103,7 @@ export class Controls {
       count: num('count', 'stairs', 'count', 15, 1, 'Number of stairs'),
       left: num('left', 'left height', 'm', 0.3, 0.05, 'Footing height under the left foot (uneven)'),
       right: num('right', 'right height', 'm', 0, 0.05, 'Footing height under the right foot (uneven)'),
+      seed: num('seed', 'random seed', 'whole number', 1, 1, 'Seed of the random course (random): the same seed, the same course; picking it starts the walk again on it'),
     };
     this.terrainKind = kind;
     this.terrainFields = Object.fromEntries(Object.entries(fields).map(([k, f]) => [k, f.i]));
@@ -163,6 +168,8 @@ export class Controls {
     }
     this.terrainKind.value = view.terrain.kind;
     this.terrainKind.disabled = !walker;
+    const why = !walker ? 'Off: a network scenario has no walker' : crowd ? 'Off in crowd mode (the crowd has its c and k spread)' : auto ? 'Off under auto control (it sets c and b itself): switch to manual' : '';
+    this.style.sync({ choice: session.live.style ?? neutralChoice(), disabled: why });
   }
 
   /** The push the panel's fields describe, forward (+1) or backward (−1). */

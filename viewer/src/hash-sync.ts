@@ -15,6 +15,7 @@ export function hashStateOf(presetId: string, live: LiveValues, v: Readonly<View
     params: { ...live.params },
     gait: { ...live.gait },
     control: live.control,
+    style: live.style ? { ...live.style, knobs: { ...live.style.knobs } } : undefined,
     terrain: v.terrain.kind === 'preset' ? undefined : { ...v.terrain },
     speed: v.speed === 1 ? undefined : v.speed,
     look: v.look === 'wire' ? undefined : v.look,
@@ -65,17 +66,20 @@ export interface RestoreTarget {
   loadPreset(id: string): void;
   setTerrain(ch: NonNullable<ViewState['terrain']>): boolean;
   setControl(c: 'manual' | 'auto'): boolean;
+  blendStyle(ch: NonNullable<ViewState['style']>): boolean;
   set(target: string, param: string, value: number): boolean;
   setGait(key: string, value: number): boolean;
   showError(msg: string): void;
 }
 
-/** Applies a shared state: preset, terrain, control, parameters, gait (the view part is the caller's). */
+/** Applies a shared state: preset, terrain, control, style, parameters, gait (the view part is the caller's). */
 export function restoreLive(t: RestoreTarget, s: ViewState, known: (id: string) => boolean, fallback: string): void {
-  if (s.preset && !known(s.preset)) t.showError(`#preset=${s.preset}: no such preset; showing ${fallback} (the presets are the files of scenarios/paper and scenarios/terrain)`);
+  if (s.preset && !known(s.preset)) t.showError(`#preset=${s.preset}: no such preset; showing ${fallback} (the presets are the files of scenarios/paper, scenarios/terrain and scenarios/styles)`);
   t.loadPreset(s.preset && known(s.preset) ? s.preset : fallback);
   if (s.terrain) t.setTerrain(s.terrain);
   if (s.control) t.setControl(s.control);
+  // Before the first step: the walk's start style (the parameters after it are set on top).
+  if (s.style) t.blendStyle(s.style);
   for (const [k, v] of Object.entries(s.params)) {
     const dot = k.lastIndexOf('.');
     t.set(k.slice(0, dot), k.slice(dot + 1), v);

@@ -18,6 +18,8 @@ export function hudLines(p: {
   phase: { label: string; deg: number } | null;
   fps: number;
   notes: string[];
+  /** contact_l, contact_r of the row (walkers). */
+  contacts?: [number, number];
 }): string[] {
   const lines = [`t = ${fmt(p.t, 2)} s   ${p.paused ? 'paused' : `${p.speed}×`}   ${p.mode}`];
   const g = p.gait;
@@ -28,6 +30,7 @@ export function hudLines(p: {
       lines.push(`speed ${fmt(g.speed, 2)} m/s   cadence ${fmt(g.cadence, 0)} steps/min`);
       lines.push(`last step ${fmt(g.stepLength, 3)} m   (speed, cadence: mean of the last ${steps} step${steps === 1 ? '' : 's'})`);
     }
+    if (p.contacts) lines.push(supportLine(p.contacts));
     if (g.stalledFor > 0) {
       lines.push(`STALLED: no step for ${fmt(g.stalledFor, 1)} s (speed and cadence fade).`);
       lines.push(p.mode === 'auto' ? '  Try a larger c or a smaller k; lower the ground.' : '  Try auto control, or a larger c (→ key).');
@@ -37,6 +40,14 @@ export function hudLines(p: {
   lines.push(...p.notes);
   lines.push(`${p.phase ? `phase ${p.phase.label} ${fmt(p.phase.deg, 1)}°   ` : ''}${fmt(p.fps, 0)} fps`);
   return lines;
+}
+
+/** Which feet are on the ground: `DOUBLE SUPPORT` when both contacts are 1 (a foot model gives it; point feet never do). Pure. */
+export function supportLine([l, r]: [number, number]): string {
+  if (l === 1 && r === 1) return 'support: DOUBLE SUPPORT (both feet down)';
+  if (l === 1) return 'support: left foot';
+  if (r === 1) return 'support: right foot';
+  return 'support: none (both feet off the ground)';
 }
 
 export class Hud {
@@ -53,7 +64,7 @@ export class Hud {
     const get = (pg: string, k: string) => (c[`${pg}.${k}`] !== undefined ? row[c[`${pg}.${k}`]] : sim.get(pg, k));
     const pgs = sim.walker ? names.map((name) => ({ name, c: get(name, 'c'), k: get(name, 'k'), b: get(name, 'b') })) : [];
     const phase = names.length >= 2 ? { label: sim.walker ? 'RH behind LH' : `${names[1]} behind ${names[0]}`, deg: sim.phase() } : null;
-    const lines = hudLines({ t: row[c.t], paused: this.view?.paused ?? false, speed: this.view?.speed ?? 1, mode: sim.walker ? (sim.auto ? 'auto' : 'manual') : 'network', gait, pgs, phase, fps, notes });
+    const lines = hudLines({ t: row[c.t], paused: this.view?.paused ?? false, speed: this.view?.speed ?? 1, mode: sim.walker ? (sim.auto ? 'auto' : 'manual') : 'network', gait, pgs, phase, fps, notes, contacts: sim.walker ? [row[c.contact_l], row[c.contact_r]] : undefined });
     this.el.textContent = lines.join('\n');
   }
 

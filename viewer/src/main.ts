@@ -36,7 +36,7 @@ function build(core: Core): App {
   const hud = new Hud(byId('hud'));
   const app = new App({ core, session, store, errors: new ErrorBar(byId('error')), r: new Renderer(byId('view') as HTMLCanvasElement, poseOffsets(core.walkerLayout.pose)), plots, plotsEl: byId('plots'), hud });
   const bar = new Bar(app, byId('bar'), () => session.presetId, saveButtons(app));
-  const controls = new Controls(app, byId('controls'), store.view.crowd);
+  const controls = new Controls(app, byId('controls'), store.view.crowd, core.styleInfo());
   app.controls = controls;
   // Subscriptions: the bar, the panel, the HUD and the hash follow the store; the panel and the hash follow the session.
   store.subscribe((v) => {
@@ -80,6 +80,8 @@ function hook(app: App): unknown {
     crowdLayout: () => app.crowdLayout,
     pause: (p: boolean) => app.pause(p),
     set: (t: string, p: string, v: number) => app.set(t, p, v),
+    style: () => app.session.live.style,
+    pose: () => Array.from(app.sim.pose()),
     push: (t: string, v: number, d: number) => app.push(t, v, d),
     sessionToml: () => app.sessionToml(),
     sessionCsv: () => sessionCsv(app),

@@ -1,7 +1,7 @@
-// Every scenario of scenarios/paper and scenarios/terrain, bundled at build time from the same
+// Every scenario of scenarios/paper, scenarios/terrain and scenarios/styles, bundled at build time from the same
 // TOML files the command line runs.
 
-const files = import.meta.glob('../../scenarios/{paper,terrain}/*.toml', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+const files = import.meta.glob('../../scenarios/{paper,terrain,styles}/*.toml', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 
 export interface Preset {
   /** `paper/fig08_flat_arms` */

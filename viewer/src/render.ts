@@ -18,6 +18,29 @@ export interface PoseOffsets {
   handR: number;
   contactL: number;
   contactR: number;
+  heelL: number;
+  heelR: number;
+  ankleL: number;
+  ankleR: number;
+}
+
+/**
+ * Whether a pose has a foot to draw on one side: its heel and toe are apart (with point feet
+ * the core gives heel = ankle = toe, and only the shank is drawn). Pure.
+ */
+export function hasFoot(p: ArrayLike<number>, o: number, heel: number, toe: number): boolean {
+  return Math.hypot(p[o + heel] - p[o + toe], p[o + heel + 1] - p[o + toe + 1]) > 1e-6;
+}
+
+/**
+ * The segments of one leg as pairs of point offsets: hip–knee, knee–ankle, and with a foot
+ * the triangle ankle–heel–toe. Pure.
+ */
+export function legSegments(p: ArrayLike<number>, o: number, q: PoseOffsets, side: 'l' | 'r'): [number, number][] {
+  const [knee, ankle, heel, toe] = side === 'l' ? [q.kneeL, q.ankleL, q.heelL, q.toeL] : [q.kneeR, q.ankleR, q.heelR, q.toeR];
+  const segs: [number, number][] = [[q.hip, knee], [knee, ankle]];
+  if (hasFoot(p, o, heel, toe)) segs.push([ankle, heel], [heel, toe], [toe, ankle]);
+  return segs;
 }
 
 /** The offsets of the core's pose (`Layout.pose`: its value names, from the wasm at startup). */
@@ -35,6 +58,7 @@ export function poseOffsets(names: readonly string[]): PoseOffsets {
   return {
     hip: pt('hip'), kneeL: pt('knee_l'), kneeR: pt('knee_r'), toeL: pt('toe_l'), toeR: pt('toe_r'), neck: pt('neck'), head: pt('head'),
     elbL: pt('elbow_l'), elbR: pt('elbow_r'), handL: pt('hand_l'), handR: pt('hand_r'), contactL: at('contact_l'), contactR: at('contact_r'),
+    heelL: pt('heel_l'), heelR: pt('heel_r'), ankleL: pt('ankle_l'), ankleR: pt('ankle_r'),
   };
 }
 
@@ -174,15 +198,14 @@ export class Renderer {
    */
   figure(p: ArrayLike<number>, o: number, look: Look, headR: number, color: string, arms: boolean, alpha = 1): void {
     const c = this.ctx, s = this.cam.scale;
-    const { hip: HIP, kneeL: KNEE_L, kneeR: KNEE_R, toeL: TOE_L, toeR: TOE_R, neck: NECK, head: HEAD, elbL: ELB_L, elbR: ELB_R, handL: HAND_L, handR: HAND_R } = this.pose;
+    const { hip: HIP, neck: NECK, head: HEAD, elbL: ELB_L, elbR: ELB_R, handL: HAND_L, handR: HAND_R } = this.pose;
     c.globalAlpha = alpha;
     c.lineCap = 'round';
     c.lineJoin = 'round';
     const filled = look === 'filled';
-    const side = (knee: number, toe: number, elb: number, hand: number, col: string, width: number) => {
+    const side = (leg: 'l' | 'r', elb: number, hand: number, col: string, width: number) => {
       c.beginPath();
-      this.seg(p, o, HIP, knee);
-      this.seg(p, o, knee, toe);
+      for (const [a, b] of legSegments(p, o, this.pose, leg)) this.seg(p, o, a, b);
       if (arms) {
         this.seg(p, o, NECK, elb);
         this.seg(p, o, elb, hand);
@@ -192,13 +215,13 @@ export class Renderer {
       c.stroke();
     };
     const wide = filled ? Math.max(2, 0.09 * s) : 2;
-    side(KNEE_R, TOE_R, ELB_R, HAND_R, filled ? '#9db4c8' : lighten(color), wide);
+    side('r', ELB_R, HAND_R, filled ? '#9db4c8' : lighten(color), wide);
     c.beginPath();
     this.seg(p, o, HIP, NECK);
     c.strokeStyle = filled ? '#4a6f8f' : color;
     c.lineWidth = filled ? Math.max(3, 0.14 * s) : 2;
     c.stroke();
-    side(KNEE_L, TOE_L, ELB_L, HAND_L, filled ? '#2f5577' : color, wide);
+    side('l', ELB_L, HAND_L, filled ? '#2f5577' : color, wide);
     c.beginPath();
     c.arc(this.sx(p[o + HEAD]), this.sy(p[o + HEAD + 1]), headR * s, 0, Math.PI * 2);
     if (filled) {
@@ -249,7 +272,7 @@ export class Renderer {
    */
   crowd(poses: Float32Array, n: number, len: number, laneY: (i: number) => number, bucketOf: (i: number) => number, colors: string[]): void {
     const c = this.ctx, s = this.cam.scale;
-    const { hip: HIP, kneeL: KNEE_L, kneeR: KNEE_R, toeL: TOE_L, toeR: TOE_R, neck: NECK, head: HEAD, elbL: ELB_L, handL: HAND_L } = this.pose;
+    const { hip: HIP, neck: NECK, head: HEAD, elbL: ELB_L, handL: HAND_L } = this.pose;
     const simple = n > 150 || s < 60;
     const left = this.cam.x - this.w / 2 / s - 1.5, right = this.cam.x + this.w / 2 / s + 1.5;
     c.lineCap = 'round';
@@ -262,10 +285,7 @@ export class Renderer {
         const hx = poses[o + HIP];
         if (hx < left || hx > right) continue;
         const dy = laneY(i) * s;
-        this.seg(poses, o, HIP, KNEE_L, dy);
-        this.seg(poses, o, KNEE_L, TOE_L, dy);
-        this.seg(poses, o, HIP, KNEE_R, dy);
-        this.seg(poses, o, KNEE_R, TOE_R, dy);
+        for (const [a, b] of [...legSegments(poses, o, this.pose, 'l'), ...legSegments(poses, o, this.pose, 'r')]) this.seg(poses, o, a, b, dy);
         this.seg(poses, o, HIP, HEAD, dy);
         if (!simple) {
           this.seg(poses, o, NECK, ELB_L, dy);

@@ -8,7 +8,8 @@ import type { Core } from './wasm';
 import { Sim } from './wasm';
 import { preset } from './presets';
 import { SessionRecorder } from './session';
-import { START, terrainToml, type Here, type TerrainChoice } from './terrain';
+import { styleToml, type StyleChoice } from './style';
+import { randomTerrainToml, START, terrainToml, type Here, type TerrainChoice } from './terrain';
 
 /** What changed in a session, for its listeners. */
 export type SessionEvent = 'load' | 'reset' | 'change';
@@ -19,7 +20,12 @@ export interface LiveValues {
   params: Record<string, number>;
   gait: Record<string, number>;
   control?: 'manual' | 'auto';
+  /** The last walking style the core accepted (blended to, or the start style). */
+  style?: StyleChoice;
 }
+
+/** The PG parameters a style sets (the core's style map): a style supersedes live values of these. */
+export const STYLED_PARAMS = ['c', 'b', 'T1', 'T2', 'M'];
 
 export const emptyLive = (): LiveValues => ({ params: {}, gait: {} });
 
@@ -73,6 +79,8 @@ export class Session {
 
   reset(): void {
     this.sim.reset();
+    // The core drops the session's style blends with it.
+    delete this.live.style;
     this.restarted();
     this.emit('reset');
   }
@@ -131,12 +139,51 @@ export class Session {
     this.emit('change');
   }
 
-  /** Lays a terrain choice (not 'preset') ahead of the walker. Throws the core's message if refused. */
+  /**
+   * Blends the walk to a style over `ch.ramp` s (before the first step: sets it as the walk's
+   * start style, knee and gait rules included). Throws the core's message if refused.
+   */
+  blendStyle(ch: StyleChoice): void {
+    if (!this.sim.walker) throw new Error(`style: this is a network scenario (${this.presetId}); styles belong to a walker`);
+    if (this.sim.steps === 0) this.sim.startStyle(styleToml(ch));
+    else this.sim.blendStyle(styleToml(ch), ch.ramp);
+    for (const k of Object.keys(this.live.params)) if (STYLED_PARAMS.includes(k.slice(k.lastIndexOf('.') + 1))) delete this.live.params[k];
+    this.live.style = { ...ch, knobs: { ...ch.knobs } };
+    this.emit('change');
+  }
+
+  /**
+   * Starts the walk again on a random course (a whole course from x = 0): the walk restarts,
+   * keeping the accepted live values (style, parameters; gait rules and control stay in the
+   * core), and the course is laid before the first step, so the session stays exact.
+   */
+  private layRandom(seed: number): void {
+    const keep = { ...this.live, params: { ...this.live.params } };
+    this.sim.reset();
+    this.sim.setTerrain(randomTerrainToml(seed));
+    if (keep.style) this.sim.startStyle(styleToml(keep.style));
+    for (const [k, v] of Object.entries(keep.params)) {
+      const dot = k.lastIndexOf('.');
+      this.sim.set(k.slice(0, dot), k.slice(dot + 1), v);
+    }
+    this.live = keep;
+    this.restarted();
+  }
+
+  /** Lays a terrain choice (not 'preset') ahead of the walker (a random course: from the start). Throws the core's message if refused. */
   layTerrain(ch: TerrainChoice, bundled: { rough: string; mixed: string }): void {
     if (!this.sim.walker) throw new Error(`terrain: this is a network scenario (${this.presetId}); terrain belongs to a walker`);
-    this.sim.setTerrain(terrainToml(ch, this.here(), bundled));
+    if (ch.kind === 'random') this.checkSeed(ch.seed);
+    if (ch.kind === 'random') this.layRandom(ch.seed);
+    else this.sim.setTerrain(terrainToml(ch, this.here(), bundled));
     this.readTerrain();
     this.emit('change');
+  }
+
+  /** A random course's seed is tried on a scratch walker first, so a refused seed restarts nothing. */
+  private checkSeed(seed: number): void {
+    const probe = new Sim(this.core, `duration = 1.0\n[walker]\n${randomTerrainToml(seed)}`);
+    probe.free();
   }
 
   /**

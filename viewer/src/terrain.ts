@@ -1,9 +1,9 @@
 // Terrain picker: the choices of the viewer written as the core's `[terrain]` TOML (the same
 // keys as a scenario file). Geometry, heights and contact all stay in Rust; this only writes text.
 
-export type TerrainKind = 'preset' | 'flat' | 'slope' | 'stairs_up' | 'stairs_down' | 'uneven' | 'rough' | 'mixed';
+export type TerrainKind = 'preset' | 'flat' | 'slope' | 'stairs_up' | 'stairs_down' | 'uneven' | 'rough' | 'mixed' | 'random';
 
-export const TERRAIN_KINDS: TerrainKind[] = ['preset', 'flat', 'slope', 'stairs_up', 'stairs_down', 'uneven', 'rough', 'mixed'];
+export const TERRAIN_KINDS: TerrainKind[] = ['preset', 'flat', 'slope', 'stairs_up', 'stairs_down', 'uneven', 'rough', 'mixed', 'random'];
 
 export interface TerrainChoice {
   kind: TerrainKind;
@@ -18,9 +18,20 @@ export interface TerrainChoice {
   /** Left and right footing heights for 'uneven', m. */
   left: number;
   right: number;
+  /** Seed of a 'random' course (the core's `[terrain] random = { seed }`). */
+  seed: number;
 }
 
-export const DEFAULT_TERRAIN: TerrainChoice = { kind: 'preset', slope: 5, rise: 0.15, run: 0.3, count: 15, left: 0.3, right: 0 };
+export const DEFAULT_TERRAIN: TerrainChoice = { kind: 'preset', slope: 5, rise: 0.15, run: 0.3, count: 15, left: 0.3, right: 0, seed: 1 };
+
+/**
+ * The `[terrain]` table of a 'random' course: the core's seeded generator (docs/scenario.md),
+ * a whole course from x = 0, so the walk starts again on it. A seed that is not a whole
+ * number >= 0 is written as it is, for the core to refuse.
+ */
+export function randomTerrainToml(seed: number): string {
+  return `[terrain]\nrandom = { seed = ${seed} }\n`;
+}
 
 /** Where the walker is when the terrain changes: the new ground begins ahead of it. */
 export interface Here {
@@ -93,15 +104,19 @@ export function featureSegments(ch: TerrainChoice, bundled: { rough: string; mix
       return coursesOf(bundled.rough) ?? one('{ flat = 1.0 }');
     case 'mixed':
       return coursesOf(bundled.mixed) ?? one('{ flat = 1.0 }');
+    case 'random':
+      throw new Error('a random course is a whole course (randomTerrainToml), not a feature');
   }
 }
 
 /**
- * The `[terrain.left]`/`[terrain.right]` TOML for a choice, placed ahead of the walker: each
+ * The `[terrain.left]`/`[terrain.right]` TOML for a choice, placed ahead of the walker (a
+ * 'random' course: its `[terrain]` table, from x = 0): each
  * foot's ground stays at its current height up to 0.2 m past the front toe, joins the stance
  * foot's level over 1 m, then the feature follows, then level ground.
  */
 export function terrainToml(ch: TerrainChoice, here: Here, bundled: { rough: string; mixed: string }): string {
+  if (ch.kind === 'random') return randomTerrainToml(ch.seed);
   const feat = featureSegments(ch, bundled);
   const x0 = Math.max(0.5, here.x + 0.2);
   const level = here.stance === 0 ? here.groundL : here.groundR;

@@ -1,7 +1,8 @@
 // The URL hash holds the current preset, parameters, terrain and view, so a link restores them.
-// Format: `#preset=paper/fig08_flat_arms&c=1.2&LH.b=0.4&gait.k_f=0.4&control=manual&terrain=slope&slope=5…`
+// Format: `#preset=paper/fig08_flat_arms&c=1.2&LH.b=0.4&gait.k_f=0.4&control=manual&style=tired&style.stride=1.1&terrain=slope&slope=5…`
 // Unknown keys and values that are not finite numbers are ignored on reading.
 
+import { styleFromHash, styleHash, type StyleChoice } from './style';
 import { DEFAULT_TERRAIN, TERRAIN_KINDS, type TerrainChoice, type TerrainKind } from './terrain';
 
 /** PG parameters the viewer sets, and the targets it sets them on. */
@@ -16,6 +17,8 @@ export interface ViewState {
   params: Record<string, number>;
   gait: Record<string, number>;
   control?: 'manual' | 'auto';
+  /** The walking style the core accepted (the Style panel). */
+  style?: StyleChoice;
   terrain?: TerrainChoice;
   speed?: number;
   look?: Look;
@@ -46,6 +49,7 @@ export function encodeHash(s: ViewState): string {
   }
   for (const [k, v] of Object.entries(s.gait)) q.set(`gait.${k}`, String(v));
   if (s.control) q.set('control', s.control);
+  if (s.style) styleHash(s.style, q);
   if (s.terrain && s.terrain.kind !== 'preset') {
     const t = s.terrain;
     q.set('terrain', t.kind);
@@ -59,6 +63,7 @@ export function encodeHash(s: ViewState): string {
       q.set('left', String(t.left));
       q.set('right', String(t.right));
     }
+    if (t.kind === 'random') q.set('seed', String(t.seed));
   }
   if (s.speed !== undefined) q.set('speed', String(s.speed));
   if (s.look) q.set('look', s.look);
@@ -86,10 +91,12 @@ export function decodeHash(hash: string): ViewState {
   }
   const c = q.get('control');
   if (c === 'manual' || c === 'auto') s.control = c;
+  const style = styleFromHash(q);
+  if (style) s.style = style;
   const kind = q.get('terrain') as TerrainKind | null;
   if (kind && TERRAIN_KINDS.includes(kind)) {
     const t: TerrainChoice = { ...DEFAULT_TERRAIN, kind };
-    for (const k of ['slope', 'rise', 'run', 'count', 'left', 'right'] as const) {
+    for (const k of ['slope', 'rise', 'run', 'count', 'left', 'right', 'seed'] as const) {
       const v = num(q.get(k));
       if (v !== undefined) t[k] = v;
     }
@@ -117,7 +124,7 @@ export function ignoredKeys(hash: string): string[] {
   for (const [key, raw] of q) {
     const pair = new URLSearchParams([[key, raw]]).toString();
     const alone = decodeHash(`#${pair}`);
-    const taken = ['slope', 'rise', 'run', 'count', 'left', 'right', 'workers'].includes(key) ? num(raw) !== undefined : JSON.stringify(alone) !== JSON.stringify(emptyState());
+    const taken = ['slope', 'rise', 'run', 'count', 'left', 'right', 'seed', 'workers'].includes(key) || (key.startsWith('style.') && q.has('style')) ? num(raw) !== undefined : JSON.stringify(alone) !== JSON.stringify(emptyState());
     if (!taken) out.push(`${key}=${raw}`);
   }
   return out;

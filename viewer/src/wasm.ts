@@ -1,6 +1,8 @@
 // The cpgwalk core (bindings/wasm) loaded as plain WebAssembly: typed wrappers over its
 // `extern "C"` exports. No simulation logic here — every number comes from Rust.
 
+import type { StyleInfo } from './style';
+
 interface Exports {
   memory: WebAssembly.Memory;
   cw_alloc(len: number): number;
@@ -32,6 +34,9 @@ interface Exports {
   cw_sim_set_control(h: number, cp: number, cl: number): number;
   cw_sim_is_auto(h: number): number;
   cw_sim_set_terrain(h: number, tp: number, tl: number): number;
+  cw_sim_blend_style(h: number, tp: number, tl: number, ramp: number): number;
+  cw_sim_start_style(h: number, tp: number, tl: number): number;
+  cw_style_info(): number;
   cw_sim_fault(h: number): number;
   cw_sim_session_toml(h: number): number;
   cw_sim_session_exact(h: number): number;
@@ -85,6 +90,11 @@ export class Core {
     this.x = instance.exports as unknown as Exports;
     this.module = module;
     this.walkerLayout = JSON.parse(this.out(this.x.cw_walker_layout())) as Layout;
+  }
+
+  /** The core's walking styles: presets, knobs (ranges, units), target bounds (`cw_style_info`). */
+  styleInfo(): StyleInfo {
+    return JSON.parse(this.out(this.x.cw_style_info())) as StyleInfo;
   }
 
   /** Values per walker in a crowd's pose buffer (the walker layout's pose). */
@@ -292,6 +302,18 @@ export class Sim {
   setTerrain(toml: string): void {
     const c = this.core;
     c.check(c.str(toml, (p, l) => c.x.cw_sim_set_terrain(this.h, p, l)));
+  }
+
+  /** Blends to a style (the TOML of `styleToml`) over `ramp` s from the next step (the core's `Sim::blend_style_toml`). Throws the core's message. */
+  blendStyle(toml: string, ramp: number): void {
+    const c = this.core;
+    c.check(c.str(toml, (p, l) => c.x.cw_sim_blend_style(this.h, p, l, ramp)));
+  }
+
+  /** Sets a style at once; before the first step the walk starts as with `[walker] style` (the core's `Sim::start_style_toml`). Throws the core's message. */
+  startStyle(toml: string): void {
+    const c = this.core;
+    c.check(c.str(toml, (p, l) => c.x.cw_sim_start_style(this.h, p, l)));
   }
 
   /** Why it stopped, or '' if it did not. */

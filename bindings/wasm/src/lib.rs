@@ -21,7 +21,7 @@
 //! The exports are ordinary Rust functions too: natively they are tested by `tests/abi.rs`.
 //!
 //! Modules: `registry` (handles), [`strings`] (strings in and out), [`sim`] (one simulation and
-//! its buffers), [`layout`] (the row layout as JSON), [`live`] (live control and the session scenario), [`crowd`] (crowd mode), [`export`] (BVH and glTF through `cpgwalk-export`).
+//! its buffers), [`layout`] (the row layout as JSON), [`live`] (live control and the session scenario), [`style`] (styles and live blends), [`crowd`] (crowd mode), [`export`] (BVH and glTF through `cpgwalk-export`).
 
 pub mod crowd;
 pub mod export;
@@ -30,6 +30,7 @@ pub mod live;
 mod registry;
 pub mod sim;
 pub mod strings;
+pub mod style;
 
 pub use crowd::*;
 pub use export::{cw_export_bvh, cw_export_glb};
@@ -37,3 +38,4 @@ pub use layout::*;
 pub use live::*;
 pub use sim::*;
 pub use strings::*;
+pub use style::*;

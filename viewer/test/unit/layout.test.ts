@@ -3,13 +3,13 @@ import { poseOffsets } from '../../src/render';
 import { crowdSpan } from '../../src/scene';
 
 describe('poseOffsets', () => {
-  const names = ['hip_x', 'hip_y', 'knee_l_x', 'knee_l_y', 'knee_r_x', 'knee_r_y', 'toe_l_x', 'toe_l_y', 'toe_r_x', 'toe_r_y', 'neck_x', 'neck_y', 'head_x', 'head_y', 'elbow_l_x', 'elbow_l_y', 'elbow_r_x', 'elbow_r_y', 'hand_l_x', 'hand_l_y', 'hand_r_x', 'hand_r_y', 'contact_l', 'contact_r'];
+  const names = ['hip_x', 'hip_y', 'knee_l_x', 'knee_l_y', 'knee_r_x', 'knee_r_y', 'toe_l_x', 'toe_l_y', 'toe_r_x', 'toe_r_y', 'neck_x', 'neck_y', 'head_x', 'head_y', 'elbow_l_x', 'elbow_l_y', 'elbow_r_x', 'elbow_r_y', 'hand_l_x', 'hand_l_y', 'hand_r_x', 'hand_r_y', 'heel_l_x', 'heel_l_y', 'heel_r_x', 'heel_r_y', 'ankle_l_x', 'ankle_l_y', 'ankle_r_x', 'ankle_r_y', 'contact_l', 'contact_r'];
 
   test('finds every body point and contact by name, wherever the core puts it', () => {
     const o = poseOffsets(names);
-    expect([o.hip, o.kneeL, o.toeR, o.head, o.handR, o.contactL, o.contactR]).toEqual([0, 2, 8, 12, 20, 22, 23]);
+    expect([o.hip, o.kneeL, o.toeR, o.head, o.handR, o.heelL, o.ankleR, o.contactL, o.contactR]).toEqual([0, 2, 8, 12, 20, 22, 28, 30, 31]);
     // Another order (a future body may add points): the offsets follow the names.
-    const moved = [...names.slice(22), ...names.slice(0, 22)];
+    const moved = [...names.slice(30), ...names.slice(0, 30)];
     const m = poseOffsets(moved);
     expect([m.contactL, m.contactR, m.hip, m.handR]).toEqual([0, 1, 2, 22]);
   });
