@@ -26,6 +26,7 @@ export class StylePanel {
   private cadence: HTMLInputElement;
   private ramp: HTMLInputElement;
   private choice: StyleChoice = { preset: 'neutral', knobs: {}, ramp: DEFAULT_RAMP };
+  private shown = '';
 
   constructor(private readonly act: StyleActions, private readonly info: StyleInfo, box: HTMLElement) {
     this.preset = el('select', { id: 'style-preset', title: 'Walking style preset (the core\'s presets): blends the walk to it' }, ...info.presets.map((p) => el('option', { value: p.name, text: p.name.replace('_', ' ') })));
@@ -78,6 +79,15 @@ export class StylePanel {
   sync(v: StyleView): void {
     this.choice = v.choice;
     if (document.activeElement !== this.preset) this.preset.value = v.choice.preset;
+    // The fields show a newly accepted (or restored) choice; in between they keep what is typed.
+    const shown = JSON.stringify(v.choice);
+    if (shown !== this.shown) {
+      this.shown = shown;
+      const field = (i: HTMLInputElement, x: number | undefined) => (i.value = x === undefined ? '' : String(x));
+      field(this.speed, v.choice.speed);
+      field(this.cadence, v.choice.cadence);
+      field(this.ramp, v.choice.ramp);
+    }
     const values = knobValues(this.info, v.choice);
     for (const [name, { input, out }] of this.knobs) {
       if (document.activeElement !== input) input.value = String(values[name]);
@@ -93,8 +103,7 @@ export class StylePanel {
 
   /** Puts the fields back to a choice (after the core refused a change). */
   private show(ch: StyleChoice): void {
-    this.speed.value = ch.speed === undefined ? '' : String(ch.speed);
-    this.cadence.value = ch.cadence === undefined ? '' : String(ch.cadence);
+    this.shown = '';
     this.sync({ choice: ch, disabled: '' });
   }
 }

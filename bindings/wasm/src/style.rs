@@ -52,7 +52,15 @@ pub unsafe extern "C" fn cw_sim_start_style(h: u32, tp: *const u8, tl: usize) ->
     // SAFETY: forwarded from the caller.
     let t = unsafe { text(tp, tl) };
     fallible(h, |e| {
-        e.flush();
-        e.sim.start_style_toml(t?).map_err(|e| e.to_string())
+        let t = t?;
+        if e.sim.steps_taken() > 0 {
+            e.flush();
+            return e.sim.start_style_toml(t).map_err(|e| e.to_string());
+        }
+        // Before the first step the walk starts afresh: its row at t = 0 is the new one.
+        e.sim.start_style_toml(t).map_err(|e| e.to_string())?;
+        e.rows.clear();
+        e.pending = true;
+        Ok(())
     })
 }

@@ -272,3 +272,30 @@ fn export_writes_bvh_and_glb_of_a_walker_or_says_why_not() {
         out(cw_out_len())
     );
 }
+
+#[test]
+fn styles_through_the_exports() {
+    let info: serde_json::Value = serde_json::from_str(&out(cw_style_info())).unwrap();
+    let names: Vec<&str> = info["presets"].as_array().unwrap().iter().map(|p| p["name"].as_str().unwrap()).collect();
+    let core: Vec<&str> = cpgwalk::style::PRESETS.iter().map(|p| p.0).collect();
+    assert_eq!(names, core);
+    assert_eq!(info["knobs"].as_array().unwrap().len(), cpgwalk::style::KNOBS.len());
+    assert_eq!(info["knobs"][0]["name"], "stride");
+    assert_eq!(info["knobs"][0]["min"], 0.4);
+    let h = new("duration = 12.0\n[walker]\n");
+    cw_sim_step(h, 1000);
+    let s = S::new("style = \"tired\"\nspeed = 1.0");
+    assert_eq!(unsafe { cw_sim_blend_style(h, s.0, s.1, 1.0) }, 0);
+    let bad = S::new("style = \"jog\"");
+    assert_eq!(unsafe { cw_sim_blend_style(h, bad.0, bad.1, 1.0) }, 1);
+    let e = out(cw_out_len());
+    assert!(e.contains("style") && e.contains("jog"), "{e}");
+    let toml = out(cw_sim_session_toml(h));
+    assert!(toml.contains("style = \"tired\"") && toml.contains("ramp = 1.0"), "{toml}");
+    let h2 = new("duration = 12.0\n[walker]\n");
+    let st = S::new("style = \"march\"");
+    assert_eq!(unsafe { cw_sim_start_style(h2, st.0, st.1) }, 0);
+    assert!(out(cw_sim_session_toml(h2)).contains("style = \"march\""));
+    cw_sim_free(h);
+    cw_sim_free(h2);
+}

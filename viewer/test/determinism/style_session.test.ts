@@ -58,7 +58,7 @@ describe('styles in the viewer session', () => {
     s.advance(500);
     const toml = s.sim.sessionToml();
     expect(s.sim.sessionExact).toBe(true);
-    expect(toml).toContain('style = "tired"');
+    expect(toml).toMatch(/\[schedule\.style\]\npreset = "tired"/);
     expect(toml).toMatch(/ramp = 2\.0/);
     expect(s.live.style?.preset).toBe('neutral');
     expect(s.live.params).toEqual({});
@@ -81,7 +81,7 @@ describe('styles in the viewer session', () => {
     expect(s.live.style?.preset).toBe('brisk');
     s.advance(4000);
     const toml = s.sim.sessionToml();
-    expect(toml).toMatch(/random = \{ seed = 11/);
+    expect(toml).toMatch(/\[terrain\.random\]\nseed = 11/);
     expect(s.sim.sessionExact).toBe(true);
     expect(s.sim.sessionCsv() === replay(toml)).toBe(true);
     // A seed the core refuses changes nothing.

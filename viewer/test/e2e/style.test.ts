@@ -92,7 +92,7 @@ describe('Style panel, random terrain, support HUD', () => {
       await tomlDl.saveAs(join(dir, 'session.toml'));
       await csvDl.saveAs(join(dir, 'session.csv'));
       const text = readFileSync(join(dir, 'session.toml'), 'utf8');
-      expect(text).toContain('style = "tired"');
+      expect(text).toMatch(/\[schedule\.style\]\npreset = "tired"/);
       expect(text).toMatch(/cadence = 110/);
       execFileSync(join(ROOT, 'target/release/cpgwalk'), ['run', join(dir, 'session.toml'), '--out', join(dir, 'out'), '--quiet'], { stdio: 'inherit' });
       expect(readFileSync(join(dir, 'session.csv'), 'utf8') === readFileSync(join(dir, 'out', 'trajectory.csv'), 'utf8')).toBe(true);
@@ -142,7 +142,7 @@ describe('Style panel, random terrain, support HUD', () => {
     await page.waitForFunction(() => location.hash.includes('terrain=random') && location.hash.includes('seed=11'), null, POLL);
     await advance(page, 3000);
     const toml = await page.evaluate(() => (window as any).cpgwalk.sessionToml());
-    expect(toml).toMatch(/random = \{ seed = 11/);
+    expect(toml).toMatch(/\[terrain\.random\]\nseed = 11/);
     expect((await state(page)).exact).toBe(true);
     // The ground drawn is the generated course: not level everywhere.
     const ground = await page.evaluate(() => Array.from((window as any).cpgwalk.app.session.terrainPts[0] as Float64Array).filter((_, i) => i % 2 === 1));
@@ -150,7 +150,7 @@ describe('Style panel, random terrain, support HUD', () => {
     const h = await hash(page);
     const again = await P.open(h);
     expect((await state(again)).terrain).toBe('random');
-    expect(await again.evaluate(() => (window as any).cpgwalk.sessionToml())).toMatch(/random = \{ seed = 11/);
+    expect(await again.evaluate(() => (window as any).cpgwalk.sessionToml())).toMatch(/\[terrain\.random\]\nseed = 11/);
     await again.close();
     await page.fill('#terrain-seed', '-2');
     await page.click('#terrain-apply');
