@@ -290,6 +290,7 @@ fn styles_through_the_exports() {
     assert_eq!(unsafe { cw_sim_blend_style(h, bad.0, bad.1, 1.0) }, 1);
     let e = out(cw_out_len());
     assert!(e.contains("style") && e.contains("jog"), "{e}");
+    cw_sim_step(h, 10); // the session holds what acted within it
     let toml = out(cw_sim_session_toml(h));
     assert!(toml.contains("style = \"tired\"") && toml.contains("ramp = 1.0"), "{toml}");
     let h2 = new("duration = 12.0\n[walker]\n");

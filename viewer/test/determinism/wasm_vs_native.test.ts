@@ -110,7 +110,8 @@ describe('terrain choices', () => {
       rough: readFileSync(join(ROOT, 'scenarios/terrain/rough.toml'), 'utf8'),
       mixed: readFileSync(join(ROOT, 'scenarios/terrain/mixed_course.toml'), 'utf8'),
     };
-    for (const kind of TERRAIN_KINDS.filter((k) => k !== 'preset')) {
+    // 'random' is a whole course from x = 0, laid from the start (style_session.test.ts).
+    for (const kind of TERRAIN_KINDS.filter((k) => k !== 'preset' && k !== 'random')) {
       for (const control of ['manual', 'auto'] as const) {
         const sim = new Sim(core, text);
         sim.step(2500);

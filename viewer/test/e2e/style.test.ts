@@ -168,6 +168,8 @@ describe('Style panel, random terrain, support HUD', () => {
       const hud = (await state(page)).hud;
       expect(hud).toMatch(/support: (left|right) foot|DOUBLE SUPPORT/);
       await page.screenshot({ path: join(SHOTS, `${name}.png`), fullPage: true });
+      await page.locator('#style-preset').scrollIntoViewIfNeeded();
+      await page.screenshot({ path: join(SHOTS, `${name}-panel.png`) });
       const wide = await page.evaluate(() => document.documentElement.scrollWidth);
       expect(wide).toBeLessThanOrEqual(vp.width);
       await page.close();
