@@ -145,3 +145,33 @@ fn reset_drops_the_blends_and_walks_the_scenario_again() {
     let b = rows(&mut plain, n, |_, _| {});
     assert_eq!(first_difference(&a, &b), None);
 }
+
+/// Regression: a live change of a parameter that a scheduled ramp is moving was overwritten
+/// by the ramp on the next step, while its `[[schedule]]` entry in Save TOML takes over from
+/// the ramp, so the replay differed. Now the live change takes over too.
+#[test]
+fn a_live_change_takes_over_from_a_running_ramp() {
+    let n = 6000;
+    let text = format!("{FLAT}[[schedule]]\nat = 2.0\ntarget = \"*\"\nset = {{ c = 1.4 }}\nramp = 3.0\n");
+    let mut live = Sim::from_toml(&text).unwrap();
+    let a = rows(&mut live, n, |s, i| {
+        if i == 3000 {
+            s.set("LH", "c", 0.9).unwrap();
+        }
+    });
+    let c = Layout::walker().index("LH.c").unwrap();
+    assert_eq!(a[n as usize - 1][c], 0.9, "the live value holds after the ramp's end");
+    assert!(a[n as usize - 1][Layout::walker().index("RH.c").unwrap()] == 1.4, "the other PGs' ramps run on");
+    assert_eq!(first_difference(&a, &replay(&live, n)), None);
+}
+
+/// Regression: `set_style` after the first step was not recorded, so Save TOML claimed to be
+/// exact while holding the style from the start.
+#[test]
+fn a_style_set_at_once_mid_walk_is_not_exact() {
+    let mut s = Sim::from_toml(FLAT).unwrap();
+    s.step(1000);
+    s.start_style_toml("style = \"tired\"").unwrap();
+    assert!(!s.session().exact());
+    assert!(s.session_toml().contains("# Not exact: walker.style"));
+}
