@@ -396,6 +396,14 @@ export class App implements KeyActions, ControlActions, Messages, SaveSource {
     }
     // Scheduled changes and auto control move c, k, b by themselves: keep the sliders current.
     if (this.frames % 10 === 0) this.controls.sync(this.session, this.store.view);
+    if (this.frames % 60 === 0) this.updateCycle();
+  }
+
+  /** The gait-cycle plot from the session's rows so far (about once a second). */
+  updateCycle(): void {
+    if (this.crowd || !this.plots.cycle) return;
+    const d = this.session.sim.gaitCycle();
+    if (d) this.plots.cycle.set(d);
   }
 
   drawFrame(frameDt: number): void {

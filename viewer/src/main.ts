@@ -81,6 +81,10 @@ function hook(app: App): unknown {
     pause: (p: boolean) => app.pause(p),
     set: (t: string, p: string, v: number) => app.set(t, p, v),
     style: () => app.session.live.style,
+    gaitCycle: () => {
+      app.updateCycle();
+      return app.plots.cycle?.data ?? null;
+    },
     pose: () => Array.from(app.sim.pose()),
     push: (t: string, v: number, d: number) => app.push(t, v, d),
     sessionToml: () => app.sessionToml(),

@@ -3,6 +3,7 @@
 
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
+import { GaitCyclePlot } from './gait-cycle-plot';
 
 export interface PlotSpec {
   title: string;
@@ -75,6 +76,8 @@ export const PG_COLORS = ['#1c7ed6', '#e8590c', '#37b24d', '#ae3ec9'];
 export class PlotPanel {
   plots: LivePlot[] = [];
   phasePlot: LivePlot | null = null;
+  /** The gait-cycle plot (walkers only). */
+  cycle: GaitCyclePlot | null = null;
   private host: HTMLElement;
 
   constructor(host: HTMLElement) {
@@ -87,6 +90,7 @@ export class PlotPanel {
     host.replaceChildren();
     for (const p of this.plots) p.plot.destroy();
     this.phasePlot?.plot.destroy();
+    this.cycle?.plot.destroy();
     const cols = columns;
     const w = PlotPanel.width();
     const outs = cols.filter((c) => c.endsWith('.out')).slice(0, 4);
@@ -98,6 +102,7 @@ export class PlotPanel {
     };
     this.plots = [mk('θ_out of the PGs', 'rad', outs, cols), mk(walker ? 'joint angles' : 'joint angles θ', 'rad', angles, cols)];
     this.phasePlot = cols.filter((c) => c.endsWith('.out')).length >= 2 ? mk(walker ? 'phase RH behind LH' : 'phase 2nd behind 1st PG', '°', ['phase'], ['phase'], [0, 360]) : null;
+    this.cycle = walker ? new GaitCyclePlot(host, w) : null;
   }
 
   static width(): number {
@@ -121,6 +126,7 @@ export class PlotPanel {
     const w = PlotPanel.width();
     for (const p of this.plots) p.resize(w);
     this.phasePlot?.resize(w);
+    this.cycle?.resize(w);
   }
 
   redraw(): void {

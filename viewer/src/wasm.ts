@@ -1,6 +1,7 @@
 // The cpgwalk core (bindings/wasm) loaded as plain WebAssembly: typed wrappers over its
 // `extern "C"` exports. No simulation logic here — every number comes from Rust.
 
+import type { GaitCycleData } from './gait-cycle-plot';
 import type { StyleInfo } from './style';
 
 interface Exports {
@@ -37,6 +38,7 @@ interface Exports {
   cw_sim_blend_style(h: number, tp: number, tl: number, ramp: number): number;
   cw_sim_start_style(h: number, tp: number, tl: number): number;
   cw_style_info(): number;
+  cw_sim_gait_cycle(h: number): number;
   cw_sim_fault(h: number): number;
   cw_sim_session_toml(h: number): number;
   cw_sim_session_exact(h: number): number;
@@ -314,6 +316,12 @@ export class Sim {
   startStyle(toml: string): void {
     const c = this.core;
     c.check(c.str(toml, (p, l) => c.x.cw_sim_start_style(this.h, p, l)));
+  }
+
+  /** The session's gait cycle (the core's `gait_cycle` over the rows so far) and the normative band; null for a network. */
+  gaitCycle(): GaitCycleData | null {
+    const text = this.core.out(this.core.x.cw_sim_gait_cycle(this.h));
+    return text ? (JSON.parse(text) as GaitCycleData) : null;
   }
 
   /** Why it stopped, or '' if it did not. */

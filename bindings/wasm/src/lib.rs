@@ -21,10 +21,11 @@
 //! The exports are ordinary Rust functions too: natively they are tested by `tests/abi.rs`.
 //!
 //! Modules: `registry` (handles), [`strings`] (strings in and out), [`sim`] (one simulation and
-//! its buffers), [`layout`] (the row layout as JSON), [`live`] (live control and the session scenario), [`style`] (styles and live blends), [`crowd`] (crowd mode), [`export`] (BVH and glTF through `cpgwalk-export`).
+//! its buffers), [`layout`] (the row layout as JSON), [`live`] (live control and the session scenario), [`style`] (styles and live blends), [`gait_cycle`] (the session's gait cycle and its normative band), [`crowd`] (crowd mode), [`export`] (BVH and glTF through `cpgwalk-export`).
 
 pub mod crowd;
 pub mod export;
+pub mod gait_cycle;
 pub mod layout;
 pub mod live;
 mod registry;
@@ -34,6 +35,7 @@ pub mod style;
 
 pub use crowd::*;
 pub use export::{cw_export_bvh, cw_export_glb};
+pub use gait_cycle::cw_sim_gait_cycle;
 pub use layout::*;
 pub use live::*;
 pub use sim::*;

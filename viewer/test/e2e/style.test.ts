@@ -2,7 +2,7 @@
 // chromium: the panel lists the core's presets and knobs; a preset picked and a knob let go
 // while walking blend without a joint jump (measured from the pose's points); the URL hash
 // round-trips the style and the random course; Save TOML runs in the CLI to the same
-// trajectory; screenshots at desktop and phone size.
+// trajectory; the gait-cycle plot; screenshots at desktop and phone size.
 
 import { beforeAll, describe, expect, test } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -156,6 +156,27 @@ describe('Style panel, random terrain, support HUD', () => {
     await page.click('#terrain-apply');
     await page.waitForFunction(() => (window as any).cpgwalk.state().error.includes('seed'), null, POLL);
     expect((await state(page)).steps).toBe(3000);
+    await page.close();
+  });
+
+  test('the gait-cycle plot shows the core\'s cycle of the session against the normative band', async () => {
+    const page = await P.open('#preset=styles%2Fneutral');
+    await pause(page);
+    const before = await page.evaluate(() => (window as any).cpgwalk.gaitCycle());
+    expect(before.cycle).toBeNull();
+    await advance(page, 8000);
+    const d = await page.evaluate(() => (window as any).cpgwalk.gaitCycle());
+    expect(d.cycle.strides).toBeGreaterThanOrEqual(3);
+    expect(d.cycle.hip.mean).toHaveLength(101);
+    // The thigh swings both ways over a cycle, the knee flexes; point feet have no ankle curve.
+    expect(Math.max(...d.cycle.hip.mean) - Math.min(...d.cycle.hip.mean)).toBeGreaterThan(20);
+    expect(Math.max(...d.cycle.knee.mean)).toBeGreaterThan(30);
+    expect(d.cycle.ankle).toBeNull();
+    expect(d.band.knee.length).toBeGreaterThan(20);
+    expect(d.source).toMatch(/Schwartz/);
+    expect(await page.locator('#gait-cycle canvas').count()).toBeGreaterThan(0);
+    await drawFrames(page, 2);
+    await page.locator('#gait-cycle').screenshot({ path: join(SHOTS, 'gait-cycle.png') });
     await page.close();
   });
 

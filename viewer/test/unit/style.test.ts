@@ -102,3 +102,19 @@ describe('HUD support', () => {
     expect(hudLines({ ...base, gait, contacts: [0, 1] }).join('\n')).not.toContain('DOUBLE');
   });
 });
+
+describe('gait-cycle plot', () => {
+  test('series: percent, then per joint the band low, high and the walk\'s mean (NaN without a cycle)', async () => {
+    const { cycleSeries } = await import('../../src/gait-cycle-plot');
+    const band = { hip: [[0, 20, 5], [50, -10, 4], [100, 20, 5]] as [number, number, number][], knee: [[0, 5, 3], [50, 10, 3], [100, 5, 3]] as [number, number, number][], ankle: [[0, 0, 2], [50, 10, 2], [100, 0, 2]] as [number, number, number][] };
+    const mean = Array.from({ length: 101 }, (_, i) => i);
+    const d = { cycle: { strides: 3, hip: { mean, sd: mean }, knee: { mean, sd: mean }, ankle: null }, band, source: 'x' };
+    const s = cycleSeries(d);
+    expect(s[0]).toEqual([0, 50, 100]);
+    expect(s[1]).toEqual([15, -14, 15]);
+    expect(s[2]).toEqual([25, -6, 25]);
+    expect(s[3]).toEqual([0, 50, 100]);
+    expect(s[9].every(Number.isNaN)).toBe(true);
+    expect(cycleSeries({ ...d, cycle: null })[3].every(Number.isNaN)).toBe(true);
+  });
+});
