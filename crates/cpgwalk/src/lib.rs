@@ -57,6 +57,7 @@ pub mod landing;
 pub mod layout;
 pub mod live;
 mod live_session;
+pub mod live_style;
 pub mod matsuoka;
 pub mod metrics;
 pub mod model;
