@@ -13,6 +13,9 @@ pub enum Goal {
     /// The walker gets past the last change of ground height (the top of the stairs, the end of
     /// a slope). Penalty: how far short the last touchdown is, m.
     ReachEnd,
+    /// Both `clean` and `reach_end`, as a pass/fail count for training over many courses.
+    /// Penalty: 0 when met, else 1 + the fraction of the way to the end that is missing.
+    Finish,
     /// A scalar metric close to a value (`speed_mps=1.4`, `cadence_spm=110`,
     /// `step_length_m=0.7`, or any metric key). Penalty: the relative error |got − want| / |want|
     /// (1 when the metric is missing, e.g. no steady steps).
@@ -29,7 +32,7 @@ pub enum Goal {
 }
 
 /// What `--goal` accepts, for messages.
-pub const GOALS: &str = "clean, reach_end, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
+pub const GOALS: &str = "clean, reach_end, finish, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
 
 /// The penalty of a run that failed (could not compile or became non-finite).
 pub const FAILED: f64 = 1e6;
@@ -42,6 +45,7 @@ impl Goal {
         match s {
             "clean" => return Ok(Goal::Clean),
             "reach_end" => return Ok(Goal::ReachEnd),
+            "finish" => return Ok(Goal::Finish),
             "human" => return Err(TuneError::Input("--goal human: the human-likeness corridors come with the foot model of the human-like walker, which has not landed yet".into())),
             _ => {}
         }
@@ -66,6 +70,7 @@ impl Goal {
         match self {
             Goal::Clean => "clean".into(),
             Goal::ReachEnd => "reach_end".into(),
+            Goal::Finish => "finish".into(),
             Goal::Target { key, value } => format!("{key}={value}"),
             Goal::Min(k) => format!("min:{k}"),
             Goal::Max(k) => format!("max:{k}"),
@@ -86,6 +91,14 @@ impl Goal {
                 let last = metrics.get("steps").and_then(Value::as_array).and_then(|s| s.iter().filter_map(|t| t.get("x")?.as_f64()).reduce(f64::max)).unwrap_or(0.0);
                 (feature_end - last).max(0.0)
             }
+            Goal::Finish => {
+                let (dirty, short) = (Goal::Clean.penalty(metrics, feature_end), Goal::ReachEnd.penalty(metrics, feature_end));
+                if dirty == 0.0 && short == 0.0 {
+                    0.0
+                } else {
+                    1.0 + (short / feature_end.max(1.0)).min(1.0)
+                }
+            }
             Goal::Target { key, value } => num(key).map_or(1.0, |g| ((g - value) / value).abs()),
             Goal::Min(k) => num(k).unwrap_or(1e3),
             Goal::Max(k) => num(k).map_or(1e3, |g| -g),
@@ -96,8 +109,8 @@ impl Goal {
     /// a metric that is only missing while the walk has no steady steps).
     pub fn check(&self, metrics: &Value, walker: bool) -> Result<(), TuneError> {
         let key = match self {
-            Goal::Clean | Goal::ReachEnd if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
-            Goal::Clean | Goal::ReachEnd => return Ok(()),
+            Goal::Clean | Goal::ReachEnd | Goal::Finish if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
+            Goal::Clean | Goal::ReachEnd | Goal::Finish => return Ok(()),
             Goal::Target { key, .. } | Goal::Min(key) | Goal::Max(key) => key,
         };
         if lookup(metrics, key).is_some_and(|v| v.is_number() || v.is_null() || v.is_boolean()) {
@@ -150,6 +163,9 @@ mod tests {
         assert!((Goal::Clean.penalty(&dirty, 0.0) - 6.0).abs() < 1e-9);
         assert_eq!(Goal::ReachEnd.penalty(&clean, 7.5), 0.0);
         assert!((Goal::ReachEnd.penalty(&dirty, 7.5) - 4.5).abs() < 1e-12);
+        assert_eq!(Goal::Finish.penalty(&clean, 7.5), 0.0);
+        assert!((Goal::Finish.penalty(&dirty, 7.5) - 1.6).abs() < 1e-12);
+        assert_eq!(Goal::Finish.penalty(&clean, 9.0), 1.0 + 1.2 / 9.0);
         let speed = Goal::parse("speed_mps=1.4").unwrap();
         assert!(speed.penalty(&clean, 0.0) < speed.penalty(&dirty, 0.0));
         assert!((Goal::Max("speed_mps".into()).penalty(&clean, 0.0) + 1.3).abs() < 1e-12);

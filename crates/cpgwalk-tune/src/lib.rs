@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
 
+pub mod courses;
 pub mod goal;
 pub mod keys;
 mod problem;

@@ -12,6 +12,9 @@ use toml_edit::DocumentMut;
 #[derive(Clone, Debug)]
 pub struct Problem {
     base: DocumentMut,
+    /// More scenarios the same keys are set in (training over many courses); each one's
+    /// penalties add to the base's.
+    more: Vec<DocumentMut>,
     /// The varied keys, in the order of every value vector.
     pub vary: Vec<Vary>,
     /// The goals; the cost is the sum of their penalties.
@@ -40,7 +43,7 @@ fn feature_end(t: &Terrain) -> f64 {
 }
 
 /// Runs a scenario text: its metrics as JSON, where its ground ends, and whether it is a walker.
-fn run_text(text: &str) -> Result<(Value, f64, bool), String> {
+pub(crate) fn run_text(text: &str) -> Result<(Value, f64, bool), String> {
     let (_, compiled) = cpgwalk::compile_scenario_toml(text).map_err(|e| e.to_string())?;
     match &compiled {
         Compiled::Walker(m) => {
@@ -69,7 +72,7 @@ impl Problem {
                 return Err(TuneError::Input(format!("--vary {}: the key is given twice", v.key)));
             }
         }
-        let p = Problem { base: keys::parse_base(base_text)?, vary, goals };
+        let p = Problem { base: keys::parse_base(base_text)?, more: Vec::new(), vary, goals };
         let (metrics, _, walker) = run_text(base_text).map_err(|e| TuneError::Input(format!("the base scenario: {e}")))?;
         for g in &p.goals {
             g.check(&metrics, walker)?;
@@ -84,6 +87,16 @@ impl Problem {
         Ok(p)
     }
 
+    /// A problem over several scenarios (the first is the base, checked as in [`new`](Self::new);
+    /// the others must parse): every point is run in each, the penalties of each goal summed.
+    /// The metrics reported are the first scenario's.
+    pub fn over(texts: &[String], vary: Vec<Vary>, goals: Vec<Goal>) -> Result<Problem, TuneError> {
+        let first = texts.first().ok_or_else(|| TuneError::Input("no scenario to tune over".into()))?;
+        let mut p = Problem::new(first, vary, goals)?;
+        p.more = texts[1..].iter().map(|t| keys::parse_base(t)).collect::<Result<_, _>>()?;
+        Ok(p)
+    }
+
     /// The base's own value of each key (None where the base does not set it).
     pub fn base_values(&self) -> Vec<Option<f64>> {
         self.vary.iter().map(|v| keys::get(&self.base, &v.key)).collect()
@@ -94,17 +107,29 @@ impl Problem {
         keys::apply(&self.base, &self.vary, values)
     }
 
-    /// Runs the scenario at `values` and scores it. Never fails: a scenario that does not
-    /// compile or run costs [`FAILED`].
+    /// Runs the scenario (every scenario of [`over`](Self::over)) at `values` and scores it.
+    /// Never fails: a scenario that does not compile or run costs [`FAILED`].
     pub fn evaluate(&self, values: &[f64]) -> Evaluation {
-        let ran = self.scenario(values).map_err(|e| e.to_string()).and_then(|t| run_text(&t));
-        match ran {
-            Ok((metrics, end, _)) => {
-                let penalties: Vec<f64> = self.goals.iter().map(|g| g.penalty(&metrics, end)).collect();
-                let cost = penalties.iter().sum::<f64>();
-                Evaluation { values: values.to_vec(), cost: if cost.is_finite() { cost } else { FAILED }, penalties, metrics: Some(metrics), error: None }
+        use rayon::prelude::*;
+        let docs: Vec<&DocumentMut> = std::iter::once(&self.base).chain(&self.more).collect();
+        let runs: Vec<Result<(Value, f64, bool), String>> = docs.par_iter().map(|d| keys::apply(d, &self.vary, values).map_err(|e| e.to_string()).and_then(|t| run_text(&t))).collect();
+        let (mut penalties, mut first) = (Vec::new(), None);
+        for ran in runs {
+            match ran {
+                Ok((metrics, end, _)) => {
+                    let own = self.goals.iter().map(|g| g.penalty(&metrics, end));
+                    if first.is_none() {
+                        // The first run's penalties as they are (a lone scenario scores as before).
+                        penalties = own.collect();
+                        first = Some(metrics);
+                    } else {
+                        penalties.iter_mut().zip(own).for_each(|(p, q)| *p += q);
+                    }
+                }
+                Err(e) => return Evaluation { values: values.to_vec(), cost: FAILED, penalties: Vec::new(), metrics: None, error: Some(e) },
             }
-            Err(e) => Evaluation { values: values.to_vec(), cost: FAILED, penalties: Vec::new(), metrics: None, error: Some(e) },
         }
+        let cost = penalties.iter().sum::<f64>();
+        Evaluation { values: values.to_vec(), cost: if cost.is_finite() { cost } else { FAILED }, penalties, metrics: first, error: None }
     }
 }

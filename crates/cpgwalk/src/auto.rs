@@ -12,11 +12,16 @@
 //! - it looks at the ground over the next step (`lookahead` metres ahead of the stance toe)
 //!   and measures the grade (rise over run) and the largest vertical face there;
 //! - uphill, `c` rises linearly with the grade from `c_flat` to `c_uphill5` at 5° (capped at
-//!   twice that grade), downhill and level it is `c_flat`; stairs (a face of at least
-//!   `face_min` ahead) use the stair values, up or down;
+//!   twice that grade), downhill likewise toward `c_downhill5` (equal to `c_flat` in the hand
+//!   rules); stairs (a face of at least `face_min` ahead) use the stair values, up or down,
+//!   the `c` up changed by `c_stairs_rise` per metre of riser above 0.15 m (0 in the rules);
 //! - `b` of each hip is lowered toward `b_high` for the foot whose footing is higher than the
 //!   other's by more than `side_min`;
 //! - every value moves toward its target with time constant `tau`, so changes are smooth.
+//!
+//! Two sets of constants: the hand rules ([`AutoParams::default`], `preset = "rules"`) and
+//! the learned ones (`preset = "learned"`, the default; trained by `make train-auto` on random
+//! courses, see `auto_learned.rs`).
 //!
 //! Pure: [`targets`] reads the ground, [`toward`] returns the next [`Setting`]; the walker
 //! writes it into its PGs.
@@ -55,6 +60,12 @@ pub struct AutoParams {
     pub b_low: f64,
     /// Left/right height difference that counts as uneven footing, m. Default 0.05.
     pub side_min: f64,
+    /// Change of the stairs-up `c` per metre of riser height above 0.15 m (the paper's riser),
+    /// 1/m. Default 0 (the hand rules use one `c` for every riser).
+    pub c_stairs_rise: f64,
+    /// `c` on a 5° downhill grade (scaled linearly with the grade up to 10°). Default 1.0
+    /// (= `c_flat`: the hand rules do not change `c` downhill).
+    pub c_downhill5: f64,
 }
 
 impl Default for AutoParams {
@@ -73,6 +84,8 @@ impl Default for AutoParams {
             b_high: 0.4,
             b_low: 1.0,
             side_min: 0.05,
+            c_stairs_rise: 0.0,
+            c_downhill5: 1.0,
         }
     }
 }
@@ -93,24 +106,25 @@ pub(crate) fn targets(terrain: &Terrain, stance_toe: Vec2, p: &AutoParams) -> Au
     let x0 = stance_toe.x;
     let x1 = x0 + p.lookahead;
     let mut grade_sum = 0.0;
-    let mut stairs = false;
+    let mut face = 0.0f64;
     let mut side = [0.0; 2];
     for foot in 0..2 {
         let c = terrain.course(foot);
         grade_sum += (c.height(x1) - c.height(x0)) / p.lookahead;
-        stairs |= c.faces_in(x0 - 0.2, x1).any(|(_, lo, hi, _)| hi - lo >= p.face_min);
+        face = c.faces_in(x0 - 0.2, x1).map(|(_, lo, hi, _)| hi - lo).fold(face, f64::max);
         side[foot] = c.height(0.5 * (x0 + x1));
     }
+    let stairs = face >= p.face_min;
     let grade = 0.5 * grade_sum;
     let up5 = libm::tan(5f64.to_radians());
     let (c, k) = if stairs && grade > 0.0 {
-        (p.c_stairs, p.k_stairs)
+        (p.c_stairs + p.c_stairs_rise * (face - 0.15), p.k_stairs)
     } else if stairs {
         (p.c_stairs_down, p.k_stairs_down)
     } else if grade > 0.0 {
         (p.c_flat + (p.c_uphill5 - p.c_flat) * (grade / up5).min(2.0), p.k_flat)
     } else {
-        (p.c_flat, p.k_flat)
+        (p.c_flat + (p.c_downhill5 - p.c_flat) * (-grade / up5).min(2.0), p.k_flat)
     };
     let mut b = [p.b_low; 2];
     if (side[0] - side[1]).abs() >= p.side_min {

@@ -31,6 +31,7 @@
 
 pub mod analysis;
 pub mod auto;
+pub mod auto_learned;
 pub mod body;
 pub mod compile;
 mod compile_links;

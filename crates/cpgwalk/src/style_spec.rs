@@ -3,7 +3,6 @@
 //! before the walker is compiled. A scenario without them is left untouched.
 
 
-use crate::auto::AutoParams;
 use crate::limits::in_range;
 use crate::error::ScenarioError;
 use crate::gait::GaitParams;
@@ -130,8 +129,8 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
     (g.k_f, g.a_f, g.knee_min_deg, g.knee_kp, g.knee_kd) = (Some(l.k_f), Some(l.a_f), Some(l.knee_min.to_degrees()), Some(l.knee_kp), Some(l.knee_kd));
     (g.min_swing, g.offset_window, g.preroll) = (Some(l.times[0]), Some(l.times[1]), Some(l.times[2]));
     if w.control.as_deref() == Some("auto") {
-        let d = AutoParams::default();
         let a = w.auto.get_or_insert_with(AutoSpec::default);
+        let d = crate::auto_learned::preset(a.preset.unwrap_or_default()).unwrap_or_default();
         let (c, s) = (style.stride, style.tempo);
         a.c_flat = Some(a.c_flat.unwrap_or(d.c_flat) * c);
         a.c_uphill5 = Some(a.c_uphill5.unwrap_or(d.c_uphill5) * c);

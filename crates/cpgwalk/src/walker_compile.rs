@@ -102,8 +102,8 @@ fn gait(w: &WalkerSpec, dt: f64) -> R<GaitParams> {
 }
 
 fn auto_params(w: &WalkerSpec) -> R<AutoParams> {
-    let d = AutoParams::default();
     let a = w.auto.unwrap_or_default();
+    let d = crate::auto_learned::preset(a.preset.unwrap_or_default())?;
     let (c, k, b) = (Param::C.range(), Param::K.range(), Param::Damping.range());
     Ok(AutoParams {
         lookahead: opt("walker.auto.lookahead", a.lookahead, d.lookahead, (0.1, 5.0), "m")?,
@@ -119,6 +119,8 @@ fn auto_params(w: &WalkerSpec) -> R<AutoParams> {
         b_high: opt("walker.auto.b_high", a.b_high, d.b_high, b, "N·m·s/rad")?,
         b_low: opt("walker.auto.b_low", a.b_low, d.b_low, b, "N·m·s/rad")?,
         side_min: opt("walker.auto.side_min", a.side_min, d.side_min, (0.0, 2.0), "m")?,
+        c_stairs_rise: opt("walker.auto.c_stairs_rise", a.c_stairs_rise, d.c_stairs_rise, (-20.0, 20.0), "1/m")?,
+        c_downhill5: opt("walker.auto.c_downhill5", a.c_downhill5, d.c_downhill5, c, "")?,
     })
 }
 

@@ -143,6 +143,9 @@ pub struct GaitSpec {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AutoSpec {
+    /// Which constants the keys below override: `"learned"` (default; trained on random
+    /// courses, `crates/cpgwalk/data/auto_learned.toml`) or `"rules"` (the hand rules).
+    pub preset: Option<AutoPreset>,
     /// Look-ahead distance, m.
     pub lookahead: Option<f64>,
     /// Time constant of parameter changes, s.
@@ -169,6 +172,21 @@ pub struct AutoSpec {
     pub b_low: Option<f64>,
     /// Height difference that counts as uneven footing, m.
     pub side_min: Option<f64>,
+    /// Change of the stairs-up `c` per metre of riser above 0.15 m.
+    pub c_stairs_rise: Option<f64>,
+    /// `c` on a 5° downhill grade.
+    pub c_downhill5: Option<f64>,
+}
+
+/// `walker.auto.preset`: the constants of the terrain-adaptive controller.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum AutoPreset {
+    /// Trained by `make train-auto` on random courses (the default).
+    #[default]
+    Learned,
+    /// The hand-written rules (the paper's values, generalised).
+    Rules,
 }
 
 /// The `[terrain]` table: one course for both feet, or one per foot.

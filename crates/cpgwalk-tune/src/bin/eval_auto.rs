@@ -1,0 +1,43 @@
+//! `make eval-auto`: the learned and the hand-rules presets of the terrain-adaptive controller
+//! on held-out random courses (seeds never used in training), as a Markdown table.
+//!
+//! `eval_auto [--first SEED] [--count N]` (default: 200 courses from `HELD_OUT_SEEDS`).
+
+use cpgwalk_tune::courses::{self, CourseResult, HELD_OUT_SEEDS};
+use std::process::ExitCode;
+
+fn row(name: &str, r: &[CourseResult]) -> String {
+    let clean = r.iter().filter(|c| c.clean).count();
+    let riser = r.iter().filter(|c| !c.clean && c.riser_hits > 0.0).count();
+    let stall = r.iter().filter(|c| !c.clean && c.riser_hits == 0.0 && c.stalled).count();
+    let other = r.len() - clean - riser - stall;
+    format!("| {name} | {clean} / {} ({:.1} %) | {riser} | {stall} | {other} |", r.len(), 100.0 * clean as f64 / r.len() as f64)
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let get = |flag: &str, d: u64| args.iter().position(|a| a == flag).and_then(|i| args.get(i + 1)).map_or(Ok(d), |v| v.parse::<u64>().map_err(|_| format!("{flag} = {v:?}: must be a whole number")));
+    let (first, count) = match (get("--first", HELD_OUT_SEEDS), get("--count", 200)) {
+        (Ok(f), Ok(c)) if c > 0 => (f, c as usize),
+        (Err(e), _) | (_, Err(e)) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+        _ => {
+            eprintln!("error: --count = 0: must be at least 1");
+            return ExitCode::from(2);
+        }
+    };
+    let mut rows = Vec::new();
+    for (name, auto) in [("hand rules (`preset = \"rules\"`)", "preset = \"rules\""), ("learned (`preset = \"learned\"`, default)", "preset = \"learned\"")] {
+        let r = courses::walk(first, count, auto).expect("courses run");
+        let failed: Vec<String> = r.iter().filter(|c| !c.clean).map(|c| c.seed.to_string()).collect();
+        eprintln!("{name}: not clean: {}", failed.join(" "));
+        rows.push(row(name, &r));
+    }
+    println!("courses: seeds {first}..={}\n\n| controller | clean end to end | riser hit | stalled | other |\n|---|---|---|---|---|", first + count as u64 - 1);
+    for r in rows {
+        println!("{r}");
+    }
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,86 @@
+//! `make train-auto`: trains the terrain-adaptive controller's constants with the tuner over
+//! random courses and writes `crates/cpgwalk/data/auto_learned.toml` (the learned preset the
+//! core embeds) with its provenance.
+//!
+//! `train_auto [--seed S] [--budget N] [--courses N] [--threads N] [--out FILE]
+//! [--git-commit C] [--date D]`
+
+use cpgwalk_tune::courses::{self, TRAINED, TRAIN_SEEDS};
+use cpgwalk_tune::{tune, TuneOptions};
+use std::process::ExitCode;
+
+struct Args {
+    seed: u64,
+    budget: usize,
+    courses: usize,
+    threads: usize,
+    out: String,
+    git_commit: String,
+    date: String,
+}
+
+fn parse() -> Result<Args, String> {
+    let mut a = Args { seed: 1, budget: 600, courses: 60, threads: 0, out: "crates/cpgwalk/data/auto_learned.toml".into(), git_commit: "unknown".into(), date: "unknown".into() };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let v = it.next().ok_or_else(|| format!("{flag}: needs a value"))?;
+        let num = |v: &str| v.parse::<u64>().map_err(|_| format!("{flag} = {v:?}: must be a whole number"));
+        match flag.as_str() {
+            "--seed" => a.seed = num(&v)?,
+            "--budget" => a.budget = num(&v)? as usize,
+            "--courses" => a.courses = num(&v)? as usize,
+            "--threads" => a.threads = num(&v)? as usize,
+            "--out" => a.out = v,
+            "--git-commit" => a.git_commit = v,
+            "--date" => a.date = v,
+            _ => return Err(format!("unknown option {flag}; allowed: --seed --budget --courses --threads --out --git-commit --date")),
+        }
+    }
+    if a.courses == 0 {
+        return Err("--courses = 0: must be at least 1".into());
+    }
+    Ok(a)
+}
+
+fn file(a: &Args, values: &[f64], rules_cost: f64, cost: f64, runs: usize) -> String {
+    let last = TRAIN_SEEDS + a.courses as u64 - 1;
+    let mut s = String::from("# The learned constants of the terrain-adaptive controller (`[walker] control = \"auto\"`,\n# `[walker.auto] preset = \"learned\"`, the default), written by `make train-auto`\n# (crates/cpgwalk-tune/src/bin/train_auto.rs). Retrain rather than edit.\n[provenance]\n");
+    s += &format!("command = \"train_auto --seed {} --budget {} --courses {}\"\n", a.seed, a.budget, a.courses);
+    s += &format!("seed = {}\nbudget = {}\nruns = {runs}\n", a.seed, a.budget);
+    s += &format!("courses = \"seeds {TRAIN_SEEDS}..={last}: [terrain] random = {{ seed, length = {:?} }} with the generator's default ranges, {:?} s each\"\n", courses::LENGTH, courses::DURATION);
+    s += &format!("git_commit = \"{}\"\ndate = \"{}\"\n", a.git_commit, a.date);
+    let n = a.courses as f64;
+    s += &format!("metric = \"goal finish summed over the training courses (failed courses + the fraction missed): rules {rules_cost:.3}, learned {cost:.3} of {n}\"\n\n[params]\n");
+    for (&(key, _, _), v) in TRAINED.iter().zip(values) {
+        s += &format!("{key} = {v:?}\n");
+    }
+    s
+}
+
+fn run(a: &Args) -> Result<(), String> {
+    let p = courses::training(TRAIN_SEEDS, a.courses).map_err(|e| e.to_string())?;
+    let opt = TuneOptions { budget: a.budget, seed: a.seed, ..TuneOptions::default() };
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads).build().map_err(|e| e.to_string())?;
+    let t = std::time::Instant::now();
+    let tuned = pool.install(|| {
+        tune(&p, &opt, |g| {
+            eprintln!("generation {:3}  runs {:4}  best {:.3}  best so far {:.3}  sigma {:.3}  {:.0} s", g.generation, g.evals, g.best_cost, g.overall_best_cost, g.sigma, t.elapsed().as_secs_f64());
+            true
+        })
+    });
+    let tuned = tuned.map_err(|e| e.to_string())?;
+    let text = file(a, &tuned.best.values, tuned.base.cost, tuned.best.cost, tuned.evals);
+    std::fs::write(&a.out, &text).map_err(|e| format!("{}: {e}", a.out))?;
+    eprintln!("rules cost {:.3}, learned cost {:.3} over {} courses; wrote {}", tuned.base.cost, tuned.best.cost, a.courses, a.out);
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match parse().and_then(|a| run(&a)) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
