@@ -5,7 +5,7 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
-.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python test-counts fuzz test-deps wheel test-wheel
+.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python test-counts fuzz test-deps wheel test-wheel train-auto eval-auto
 
 ## demo: build the CLI, the core as wasm and the viewer, then serve the viewer at http://127.0.0.1:8080/
 demo: build viewer-build
@@ -73,7 +73,7 @@ PY_PIP := $(PY_VENV)/bin/python -m pip --disable-pip-version-check
 test-python:
 	@mkdir -p target
 	@[ -x $(PY_VENV)/bin/python ] || $(PYTHON) -m venv $(PY_VENV)
-	@$(PY_PIP) install -q maturin numpy pytest matplotlib mypy pandas
+	@$(PY_PIP) install -q maturin numpy pytest matplotlib mypy pandas dask distributed
 	@$(PY_PIP) install -q --force-reinstall --no-deps ./bindings/python
 	@$(CARGO) build -q -p cpgwalk-cli
 	@rm -f target/pytest.xml; rc=0; \
@@ -139,6 +139,23 @@ test-counts:
 bench:
 	$(CARGO) bench -p cpgwalk --bench step
 	$(CARGO) bench -p cpgwalk --bench walker
+
+## train-auto: train the auto controller's constants on random courses with the tuner and
+## write crates/cpgwalk/data/auto_learned.toml (the learned preset, with its provenance);
+## reproducible from TRAIN_SEED (same seed, same walker -> same file but for commit and date).
+## About 30 min on an idle 2-core machine with the defaults; not part of make test
+TRAIN_SEED ?= 1
+TRAIN_BUDGET ?= 200
+TRAIN_COURSES ?= 30
+train-auto:
+	$(CARGO) build --release -q -p cpgwalk-tune --bin train_auto
+	target/release/train_auto --seed $(TRAIN_SEED) --budget $(TRAIN_BUDGET) --courses $(TRAIN_COURSES) \
+	  --out crates/cpgwalk/data/auto_learned.toml --git-commit $$(git rev-parse --short HEAD) --date $$(date -u +%F)
+
+## eval-auto: the learned and the hand-rules auto on 200 held-out random courses (a table)
+eval-auto:
+	$(CARGO) build --release -q -p cpgwalk-tune --bin eval_auto
+	target/release/eval_auto --count 200
 
 ## check-scenarios: validate every scenario file
 check-scenarios: build

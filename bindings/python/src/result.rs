@@ -99,6 +99,13 @@ impl RunResult {
         pd.getattr("DataFrame")?.call((self.data.bind(py),), Some(&kw))
     }
 
+    /// Pickling (executors such as Dask send results between processes): the columns, the
+    /// array, the metrics text and the scenario, rebuilt bit for bit by `_result`.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (Vec<String>, Py<PyArray2<f64>>, String, Py<Scenario>))> {
+        let f = py.import("cpgwalk._cpgwalk")?.getattr("_result")?;
+        Ok((f, (self.columns.clone(), self.data.clone_ref(py), self.metrics_json.clone(), self.scenario.clone_ref(py))))
+    }
+
     fn __len__(&self, py: Python<'_>) -> usize {
         self.data.bind(py).shape()[0]
     }
@@ -107,4 +114,15 @@ impl RunResult {
         let s = self.data.bind(py).shape().to_vec();
         format!("<cpgwalk.Result {:?}: {} rows × {} columns>", self.scenario.get().spec.name.clone().unwrap_or_default(), s[0], s[1])
     }
+}
+
+/// Rebuilds a pickled `Result` (see `Result.__reduce__`); not for direct use.
+#[pyfunction]
+pub fn _result(py: Python<'_>, columns: Vec<String>, data: numpy::PyReadonlyArray2<'_, f64>, metrics_json: String, scenario: Py<Scenario>) -> PyResult<RunResult> {
+    let shape = data.shape();
+    if shape.len() != 2 || shape[1] != columns.len() {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!("_result: a {shape:?} array for {} columns", columns.len())));
+    }
+    let values: Vec<f64> = data.as_array().iter().copied().collect();
+    RunResult::new(py, Output { columns, data: values, metrics_json }, scenario)
 }

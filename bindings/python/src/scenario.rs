@@ -105,6 +105,12 @@ impl Scenario {
         Scenario::from_value(py, v)
     }
 
+    /// Pickling (executors such as Dask send scenarios between processes): the TOML text,
+    /// read back by `from_toml` to an equal scenario.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        Ok((py.get_type::<Scenario>().getattr("from_toml")?, (self.to_toml()?,)))
+    }
+
     /// Parses and validates scenario TOML text (errors carry the line, as from the CLI).
     #[staticmethod]
     fn from_toml(py: Python<'_>, text: &str) -> PyResult<Scenario> {

@@ -8,7 +8,7 @@ import numpy as np
 import numpy.typing as npt
 from typing_extensions import Self, disjoint_base, final
 
-__all__ = ["Network", "Result", "RunError", "Scenario", "ScenarioError", "Simulation", "Walker", "__version__", "batch", "run", "tune"]
+__all__ = ["Network", "Result", "RunError", "Scenario", "ScenarioError", "Simulation", "Walker", "__version__", "_result", "batch", "run", "tune"]
 
 __version__: str
 
@@ -127,6 +127,7 @@ class Network(Simulation):
     def __new__(cls, scenario: Scenario) -> Self: ...
 
 def run(scenario: Scenario, *, progress: _Progress = None) -> Result: ...
+def _result(columns: List[str], data: npt.NDArray[np.float64], metrics_json: str, scenario: Scenario) -> Result: ...
 @overload
 def batch(scenarios: Iterable[Scenario], threads: Optional[int] = None, *, progress: _Progress = None, errors: Literal["raise"] = "raise") -> List[Result]: ...
 @overload
