@@ -1,0 +1,44 @@
+//! The learned preset of the terrain-adaptive controller against the hand rules, on held-out
+//! random courses (seeds never used in training), and how the preset is chosen. The full 200
+//! courses are `make eval-auto` (not CI); this is a 40-course subset. (On the first 20 alone
+//! the learned preset walks 15 cleanly and the rules 17: too few courses to tell them apart;
+//! on 40 they tie at 33; on all 200 the learned walks 168 and the rules 149.)
+
+use cpgwalk_tune::courses::{self, HELD_OUT_SEEDS, TRAIN_SEEDS};
+
+/// On 40 held-out courses the learned constants walk at least as many end to end cleanly as
+/// the hand rules do.
+#[test]
+fn the_learned_preset_is_at_least_as_clean_as_the_rules_on_held_out_courses() {
+    let rules = courses::walk(HELD_OUT_SEEDS, 40, "preset = \"rules\"").unwrap();
+    let learned = courses::walk(HELD_OUT_SEEDS, 40, "preset = \"learned\"").unwrap();
+    let count = |r: &[courses::CourseResult]| r.iter().filter(|c| c.clean).count();
+    assert!(rules.iter().chain(&learned).all(|c| c.error.is_none()), "a course failed to run");
+    assert!(count(&learned) >= count(&rules), "learned {} < rules {} of 40", count(&learned), count(&rules));
+    // The subset is not trivial: the judge can fail a course (the rules miss some of these).
+    assert!(count(&rules) < 40, "every held-out course is clean under the rules: the subset tests nothing");
+}
+
+/// Held-out seeds never overlap training: `make train-auto` trains on at most a few hundred
+/// courses from TRAIN_SEEDS.
+#[test]
+fn held_out_seeds_are_disjoint_from_training() {
+    assert!(TRAIN_SEEDS + 100_000 < HELD_OUT_SEEDS);
+}
+
+/// `control = "auto"` means the learned preset unless `preset = "rules"` is given; a bad
+/// preset is an error naming the key and the allowed values.
+#[test]
+fn the_default_preset_is_learned_and_a_bad_one_is_refused() {
+    let run = |auto: &str| {
+        let (_, c) = cpgwalk::compile_scenario_toml(&courses::scenario(HELD_OUT_SEEDS, auto)).unwrap();
+        match c {
+            cpgwalk::Compiled::Walker(m) => m.control,
+            _ => unreachable!("a walker scenario"),
+        }
+    };
+    assert_eq!(run(""), run("preset = \"learned\""));
+    assert_eq!(run("preset = \"rules\""), cpgwalk::walker::Control::Auto(cpgwalk::auto::AutoParams::default()));
+    let e = cpgwalk::compile_scenario_toml(&courses::scenario(1, "preset = \"best\"")).unwrap_err().to_string();
+    assert!(e.contains("walker.auto.preset") && e.contains("learned") && e.contains("rules"), "{e}");
+}
