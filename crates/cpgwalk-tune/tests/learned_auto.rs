@@ -26,10 +26,11 @@ fn held_out_seeds_are_disjoint_from_training() {
     assert!(TRAIN_SEEDS + 100_000 < HELD_OUT_SEEDS);
 }
 
-/// `control = "auto"` means the learned preset unless `preset = "rules"` is given; a bad
-/// preset is an error naming the key and the allowed values.
+/// `control = "auto"` means the hand rules unless `preset = "learned"` is given (the learned
+/// preset misses the 98 % target and walks a tired style up 5° too slowly, see docs/tune.md);
+/// a bad preset is an error naming the key and the allowed values.
 #[test]
-fn the_default_preset_is_learned_and_a_bad_one_is_refused() {
+fn the_default_preset_is_the_rules_and_a_bad_one_is_refused() {
     let run = |auto: &str| {
         let (_, c) = cpgwalk::compile_scenario_toml(&courses::scenario(HELD_OUT_SEEDS, auto)).unwrap();
         match c {
@@ -37,7 +38,8 @@ fn the_default_preset_is_learned_and_a_bad_one_is_refused() {
             _ => unreachable!("a walker scenario"),
         }
     };
-    assert_eq!(run(""), run("preset = \"learned\""));
+    assert_eq!(run(""), run("preset = \"rules\""));
+    assert_ne!(run(""), run("preset = \"learned\""));
     assert_eq!(run("preset = \"rules\""), cpgwalk::walker::Control::Auto(cpgwalk::auto::AutoParams::default()));
     let e = cpgwalk::compile_scenario_toml(&courses::scenario(1, "preset = \"best\"")).unwrap_err().to_string();
     assert!(e.contains("walker.auto.preset") && e.contains("learned") && e.contains("rules"), "{e}");

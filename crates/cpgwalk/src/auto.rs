@@ -19,8 +19,8 @@
 //!   other's by more than `side_min`;
 //! - every value moves toward its target with time constant `tau`, so changes are smooth.
 //!
-//! Two sets of constants: the hand rules ([`AutoParams::default`], `preset = "rules"`) and
-//! the learned ones (`preset = "learned"`, the default; trained by `make train-auto` on random
+//! Two sets of constants: the hand rules ([`AutoParams::default`], `preset = "rules"`, the
+//! default) and the learned ones (`preset = "learned"`; trained by `make train-auto` on random
 //! courses, see `auto_learned.rs`).
 //!
 //! Pure: [`targets`] reads the ground, [`toward`] returns the next [`Setting`]; the walker

@@ -143,8 +143,8 @@ pub struct GaitSpec {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AutoSpec {
-    /// Which constants the keys below override: `"learned"` (default; trained on random
-    /// courses, `crates/cpgwalk/data/auto_learned.toml`) or `"rules"` (the hand rules).
+    /// Which constants the keys below override: `"rules"` (default; the hand rules) or
+    /// `"learned"` (trained on random courses, `crates/cpgwalk/data/auto_learned.toml`).
     pub preset: Option<AutoPreset>,
     /// Look-ahead distance, m.
     pub lookahead: Option<f64>,
@@ -182,10 +182,10 @@ pub struct AutoSpec {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum AutoPreset {
-    /// Trained by `make train-auto` on random courses (the default).
-    #[default]
+    /// Trained by `make train-auto` on random courses.
     Learned,
-    /// The hand-written rules (the paper's values, generalised).
+    /// The hand-written rules (the paper's values, generalised; the default).
+    #[default]
     Rules,
 }
 

@@ -29,7 +29,7 @@ fn main() -> ExitCode {
         }
     };
     let mut rows = Vec::new();
-    for (name, auto) in [("hand rules (`preset = \"rules\"`)", "preset = \"rules\""), ("learned (`preset = \"learned\"`, default)", "preset = \"learned\"")] {
+    for (name, auto) in [("hand rules (`preset = \"rules\"`, default)", "preset = \"rules\""), ("learned (`preset = \"learned\"`)", "preset = \"learned\"")] {
         let r = courses::walk(first, count, auto).expect("courses run");
         let failed: Vec<String> = r.iter().filter(|c| !c.clean).map(|c| c.seed.to_string()).collect();
         eprintln!("{name}: not clean: {}", failed.join(" "));

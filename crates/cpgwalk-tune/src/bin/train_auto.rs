@@ -44,7 +44,7 @@ fn parse() -> Result<Args, String> {
 
 fn file(a: &Args, values: &[f64], rules_cost: f64, cost: f64, runs: usize) -> String {
     let last = TRAIN_SEEDS + a.courses as u64 - 1;
-    let mut s = String::from("# The learned constants of the terrain-adaptive controller (`[walker] control = \"auto\"`,\n# `[walker.auto] preset = \"learned\"`, the default), written by `make train-auto`\n# (crates/cpgwalk-tune/src/bin/train_auto.rs). Retrain rather than edit.\n[provenance]\n");
+    let mut s = String::from("# The learned constants of the terrain-adaptive controller (`[walker] control = \"auto\"`,\n# `[walker.auto] preset = \"learned\"`), written by `make train-auto`\n# (crates/cpgwalk-tune/src/bin/train_auto.rs). Retrain rather than edit.\n[provenance]\n");
     s += &format!("command = \"train_auto --seed {} --budget {} --courses {}\"\n", a.seed, a.budget, a.courses);
     s += &format!("seed = {}\nbudget = {}\nruns = {runs}\n", a.seed, a.budget);
     s += &format!("courses = \"seeds {TRAIN_SEEDS}..={last}: [terrain] random = {{ seed, length = {:?} }} with the generator's default ranges, {:?} s each\"\n", courses::LENGTH, courses::DURATION);
