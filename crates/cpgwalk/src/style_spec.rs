@@ -134,6 +134,8 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
         let (c, s) = (style.stride, style.tempo);
         a.c_flat = Some(a.c_flat.unwrap_or(d.c_flat) * c);
         a.c_uphill5 = Some(a.c_uphill5.unwrap_or(d.c_uphill5) * c);
+        a.c_downhill5 = Some(a.c_downhill5.unwrap_or(d.c_downhill5) * c);
+        a.c_stairs_rise = Some(a.c_stairs_rise.unwrap_or(d.c_stairs_rise) * c);
         a.c_stairs = Some(a.c_stairs.unwrap_or(d.c_stairs) * c);
         a.c_stairs_down = Some(a.c_stairs_down.unwrap_or(d.c_stairs_down) * c);
         a.b_high = Some(a.b_high.unwrap_or(d.b_high) / s);
