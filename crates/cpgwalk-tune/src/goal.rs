@@ -17,6 +17,9 @@ pub enum Goal {
     /// ([`crate::corridors::CORRIDORS`]). Penalty: the sum of the distances outside, each in
     /// corridor widths (1 for a missing measure).
     Human,
+    /// Both `clean` and `reach_end`, as a pass/fail count for training over many courses.
+    /// Penalty: 0 when met, else 1 + the fraction of the way to the end that is missing.
+    Finish,
     /// A scalar metric close to a value (`speed_mps=1.4`, `cadence_spm=110`,
     /// `step_length_m=0.7`, or any metric key). Penalty: the relative error |got − want| / |want|
     /// (1 when the metric is missing, e.g. no steady steps).
@@ -33,7 +36,7 @@ pub enum Goal {
 }
 
 /// What `--goal` accepts, for messages.
-pub const GOALS: &str = "clean, reach_end, human, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
+pub const GOALS: &str = "clean, reach_end, finish, human, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
 
 /// The penalty of a run that failed (could not compile or became non-finite).
 pub const FAILED: f64 = 1e6;
@@ -47,6 +50,7 @@ impl Goal {
             "clean" => return Ok(Goal::Clean),
             "reach_end" => return Ok(Goal::ReachEnd),
             "human" => return Ok(Goal::Human),
+            "finish" => return Ok(Goal::Finish),
             _ => {}
         }
         if let Some(k) = s.strip_prefix("min:") {
@@ -71,6 +75,7 @@ impl Goal {
             Goal::Clean => "clean".into(),
             Goal::ReachEnd => "reach_end".into(),
             Goal::Human => "human".into(),
+            Goal::Finish => "finish".into(),
             Goal::Target { key, value } => format!("{key}={value}"),
             Goal::Min(k) => format!("min:{k}"),
             Goal::Max(k) => format!("max:{k}"),
@@ -92,6 +97,14 @@ impl Goal {
                 (feature_end - last).max(0.0)
             }
             Goal::Human => crate::corridors::penalty(metrics),
+            Goal::Finish => {
+                let (dirty, short) = (Goal::Clean.penalty(metrics, feature_end), Goal::ReachEnd.penalty(metrics, feature_end));
+                if dirty == 0.0 && short == 0.0 {
+                    0.0
+                } else {
+                    1.0 + (short / feature_end.max(1.0)).min(1.0)
+                }
+            }
             Goal::Target { key, value } => num(key).map_or(1.0, |g| ((g - value) / value).abs()),
             Goal::Min(k) => num(k).unwrap_or(1e3),
             Goal::Max(k) => num(k).map_or(1e3, |g| -g),
@@ -102,8 +115,8 @@ impl Goal {
     /// a metric that is only missing while the walk has no steady steps).
     pub fn check(&self, metrics: &Value, walker: bool) -> Result<(), TuneError> {
         let key = match self {
-            Goal::Clean | Goal::ReachEnd | Goal::Human if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
-            Goal::Clean | Goal::ReachEnd | Goal::Human => return Ok(()),
+            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
+            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish => return Ok(()),
             Goal::Target { key, .. } | Goal::Min(key) | Goal::Max(key) => key,
         };
         if lookup(metrics, key).is_some_and(|v| v.is_number() || v.is_null() || v.is_boolean()) {
@@ -158,6 +171,9 @@ mod tests {
         assert!((Goal::Clean.penalty(&dirty, 0.0) - 6.0).abs() < 1e-9);
         assert_eq!(Goal::ReachEnd.penalty(&clean, 7.5), 0.0);
         assert!((Goal::ReachEnd.penalty(&dirty, 7.5) - 4.5).abs() < 1e-12);
+        assert_eq!(Goal::Finish.penalty(&clean, 7.5), 0.0);
+        assert!((Goal::Finish.penalty(&dirty, 7.5) - 1.6).abs() < 1e-12);
+        assert_eq!(Goal::Finish.penalty(&clean, 9.0), 1.0 + 1.2 / 9.0);
         let speed = Goal::parse("speed_mps=1.4").unwrap();
         assert!(speed.penalty(&clean, 0.0) < speed.penalty(&dirty, 0.0));
         assert!((Goal::Max("speed_mps".into()).penalty(&clean, 0.0) + 1.3).abs() < 1e-12);

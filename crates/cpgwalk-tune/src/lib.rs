@@ -16,6 +16,7 @@
 #![forbid(unsafe_code)]
 
 pub mod corridors;
+pub mod courses;
 pub mod goal;
 pub mod keys;
 mod problem;

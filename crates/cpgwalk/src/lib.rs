@@ -37,6 +37,7 @@ pub mod auto;
 pub mod batch;
 pub mod batch_run;
 mod batch_rk4;
+pub mod auto_learned;
 pub mod body;
 pub mod compile;
 mod compile_links;
