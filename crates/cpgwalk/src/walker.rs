@@ -533,12 +533,12 @@ fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: 
     let st = s.stance;
     let mut foot = stance_foot(m, s, f, leg.phi - leg.kappa);
     leg.toe = foot.points.ankle;
-    let mut out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+    let mut out = stance::place(&m.body, carried_lean(m, &foot), &leg, up);
     for _ in 1..FOOT_PASSES {
         foot = stance_foot(m, s, f, out.phi - out.kappa);
         let moved = (foot.points.ankle - leg.toe).length();
         leg.toe = foot.points.ankle;
-        out = stance::place(&m.body, m.gait.stair_lean, &leg, up);
+        out = stance::place(&m.body, carried_lean(m, &foot), &leg, up);
         if moved < FOOT_CONVERGED {
             break;
         }
@@ -548,6 +548,15 @@ fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: 
     s.pitch[st] = foot.roll.pitch();
     (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
     out
+}
+
+/// How far ahead of the stance ankle the hip may go while waiting on stairs up, m:
+/// `stair_lean` ahead of the point that carries the body (the toe once the heel is off), as
+/// with point feet, not of the ankle. Measured from the ankle, a foot on its toe held the hip
+/// 0.19 m further back, and the swing foot hovered short of the ground (the mixed course
+/// stalled at 5.0 m).
+fn carried_lean(m: &WalkerModel, foot: &StanceFoot) -> f64 {
+    m.gait.stair_lean + (foot.pivot.x - foot.points.ankle.x).max(0.0)
 }
 
 /// Swing ankle dorsiflexion before a step up, rad: 20°, about the ankle's full dorsiflexion
@@ -674,8 +683,13 @@ fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64, prev_toe:
 
 /// A foot lands only in front: ahead of the stance toe, and with its leg swung past the
 /// stance leg (otherwise a toe grazing rising ground early in the swing would shuffle).
+/// With feet "ahead" is of the stance ankle (the shank's end), not of its pivot: once on its
+/// toe the pivot is 0.19 m ahead of the ankle, and a swing foot onto a higher footing or the
+/// first tread, held short of that, never landed (the mixed course stalled at 6.1 m).
 fn in_front(m: &WalkerModel, s: &WalkerState, toe: Vec2) -> bool {
-    toe.x >= s.stance_toe.x + m.gait.touchdown_ahead && s.angles.hip[s.swing()] > s.angles.hip[s.stance]
+    let st = s.stance;
+    let behind = m.foot.map_or(s.stance_toe.x, |_| (s.hip + m.body.leg(s.angles.hip[st], s.angles.knee[st])).x);
+    toe.x >= behind + m.gait.touchdown_ahead && s.angles.hip[s.swing()] > s.angles.hip[s.stance]
 }
 
 /// Applies the knee reflex's [`Lift`] to the swing leg.

@@ -101,12 +101,13 @@ fn with_feet_the_stance_foot_rolls_heel_flat_toe_and_its_carrying_point_never_sl
     assert!(rolls_in_order >= 10, "{rolls_in_order}");
 }
 
-/// Slopes (Fig. 11 uphill at c = 1.5, 5° downhill), rough ground, stairs down and the random
-/// course with feet: walked through without a stall, no backward travel (10 µm a step), no heel, toe or ankle more than 1 mm in the ground (read off the points
+/// Slopes (Fig. 11 uphill at c = 1.5, 5° downhill), rough ground, stairs down, the random
+/// course (seed 7) and the mixed course with feet (it stalled at 5.0 m, then 6.1 m, before the
+/// stairs wait and the touchdown measured from the stance foot's pivot and ankle): walked through without a stall, no backward travel (10 µm a step), no heel, toe or ankle more than 1 mm in the ground (read off the points
 /// against the scenario's own terrain), and the stance foot's carrying point never slides.
 #[test]
 fn with_feet_slopes_and_rough_ground_stay_clean() {
-    for path in ["scenarios/paper/fig11_slope_c15.toml", "scenarios/terrain/downhill_5deg.toml", "scenarios/terrain/rough.toml", "scenarios/terrain/stairs_down.toml", "scenarios/terrain/random_course.toml"] {
+    for path in ["scenarios/paper/fig11_slope_c15.toml", "scenarios/terrain/downhill_5deg.toml", "scenarios/terrain/rough.toml", "scenarios/terrain/stairs_down.toml", "scenarios/terrain/random_course.toml", "scenarios/terrain/mixed_course.toml"] {
         let base = std::fs::read_to_string(format!("{}/../../{path}", env!("CARGO_MANIFEST_DIR"))).unwrap();
         let (_s, c) = cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\n")).unwrap();
         let Compiled::Walker(m) = c else { panic!("not a walker") };
@@ -276,17 +277,20 @@ fn a_bad_feet_key_names_its_path_and_range() {
     assert!(cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\npush_off_deg = 25\n")).is_ok());
 }
 
-/// Stairs up with feet (`terrain/stairs_up`, 20 steps of 0.15 × 0.30 m): climbed without a
+/// Stairs up with feet (`terrain/stairs_up`, 20 steps of 0.15 × 0.30 m): the whole flight climbed without a
 /// stall or a riser hit, the carrying point never sliding, no point of a leg or foot more than
 /// 1 mm in the ground, no backward travel. (Fig. 12's values and the mixed course still stall
 /// with feet: docs/feet.md.)
 #[test]
 fn with_feet_stairs_up_are_climbed_clean() {
     let base = std::fs::read_to_string(format!("{}/../../scenarios/terrain/stairs_up.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    // 40 s instead of the scenario's 12: with feet the flight is climbed more slowly (1.8 m in
+    // 12 s since the stairs wait is measured from the toe; point feet 2.9 m).
+    let base = base.replace("duration = 12.0", "duration = 40.0");
     let r = run_text(&format!("{base}\n[walker.body]\nfeet = true\n"));
     let m = &r.metrics;
     eprintln!("stairs up with feet: {} steps, distance {:.2} m, height {:.2} m, slip {:.1e}, depth {:.1e}, backward {:.1e}", m.steps.len(), m.distance_m, m.height_gain_m, m.max_stance_slip_m, m.max_penetration_m, m.max_backward_travel_m_per_step);
     assert!(!m.stalled && m.riser_hits == 0, "stalled {} riser hits {}", m.stalled, m.riser_hits);
-    assert!(m.height_gain_m > 2.0, "height gained {}", m.height_gain_m);
+    assert!(m.height_gain_m > 2.85, "the whole flight (3.0 m) climbed: height gained {}", m.height_gain_m);
     assert!(m.max_stance_slip_m < 1e-9 && m.max_penetration_m <= 1e-3 && m.max_backward_travel_m_per_step < 1e-5);
 }
