@@ -49,7 +49,17 @@ fn run_text(text: &str) -> cpgwalk::walker_run::WalkerRun {
 /// The Fig. 8 flat walk with `[walker.body] feet = true`.
 fn flat_with_feet() -> cpgwalk::walker_run::WalkerRun {
     let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    run_text(&format!("{base}\n[walker.body]\nfeet = true\n"))
+    run_text(&with_feet(&base))
+}
+
+/// A scenario's text with feet: a paper scenario's explicit `feet = false` turned on, or (a
+/// scenario without a `[walker.body]` table) the table added.
+fn with_feet(base: &str) -> String {
+    if base.contains("feet = false") {
+        base.replace("feet = false", "feet = true")
+    } else {
+        format!("{base}\n[walker.body]\nfeet = true\n")
+    }
 }
 
 /// Which of a stance foot's points are on the (flat) ground: heel, toe.
@@ -109,7 +119,7 @@ fn with_feet_the_stance_foot_rolls_heel_flat_toe_and_its_carrying_point_never_sl
 fn with_feet_slopes_and_rough_ground_stay_clean() {
     for path in ["scenarios/paper/fig11_slope_c15.toml", "scenarios/terrain/downhill_5deg.toml", "scenarios/terrain/rough.toml", "scenarios/terrain/stairs_down.toml", "scenarios/terrain/random_course.toml", "scenarios/terrain/mixed_course.toml"] {
         let base = std::fs::read_to_string(format!("{}/../../{path}", env!("CARGO_MANIFEST_DIR"))).unwrap();
-        let (_s, c) = cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\n")).unwrap();
+        let (_s, c) = cpgwalk::compile_scenario_toml(&with_feet(&base)).unwrap();
         let Compiled::Walker(m) = c else { panic!("not a walker") };
         let r = run_walker(&m, |_, _| {}).unwrap();
         let col = |n: &str| r.column(n).unwrap();
@@ -271,10 +281,10 @@ fn with_feet_flat_ground_meets_the_human_ranges_measured_from_the_points() {
 fn a_bad_feet_key_names_its_path_and_range() {
     let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
     for (key, value) in [("push_off_deg", "60"), ("heel_off_deg", "-1"), ("load_flexion_deg", "90"), ("load_time", "0"), ("swing_dorsiflexion_deg", "31")] {
-        let err = cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\n{key} = {value}\n")).err().unwrap_or_else(|| panic!("{key} = {value} accepted")).to_string();
+        let err = cpgwalk::compile_scenario_toml(&base.replace("feet = false", &format!("feet = true\n{key} = {value}"))).err().unwrap_or_else(|| panic!("{key} = {value} accepted")).to_string();
         assert!(err.contains(&format!("walker.body.{key}")) && err.contains(value), "{key}: {err}");
     }
-    assert!(cpgwalk::compile_scenario_toml(&format!("{base}\n[walker.body]\nfeet = true\npush_off_deg = 25\n")).is_ok());
+    assert!(cpgwalk::compile_scenario_toml(&base.replace("feet = false", "feet = true\npush_off_deg = 25")).is_ok());
 }
 
 /// Stairs up with feet (`terrain/stairs_up`, 20 steps of 0.15 × 0.30 m): the whole flight climbed without a
@@ -287,7 +297,7 @@ fn with_feet_stairs_up_are_climbed_clean() {
     // 40 s instead of the scenario's 12: with feet the flight is climbed more slowly (1.8 m in
     // 12 s since the stairs wait is measured from the toe; point feet 2.9 m).
     let base = base.replace("duration = 12.0", "duration = 40.0");
-    let r = run_text(&format!("{base}\n[walker.body]\nfeet = true\n"));
+    let r = run_text(&with_feet(&base));
     let m = &r.metrics;
     eprintln!("stairs up with feet: {} steps, distance {:.2} m, height {:.2} m, slip {:.1e}, depth {:.1e}, backward {:.1e}", m.steps.len(), m.distance_m, m.height_gain_m, m.max_stance_slip_m, m.max_penetration_m, m.max_backward_travel_m_per_step);
     assert!(!m.stalled && m.riser_hits == 0, "stalled {} riser hits {}", m.stalled, m.riser_hits);
