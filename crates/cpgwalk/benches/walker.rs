@@ -8,7 +8,8 @@ fn walker(rel: &str, feet: bool) -> cpgwalk::walker::WalkerModel {
     let path = format!("{}/../../scenarios/{rel}", env!("CARGO_MANIFEST_DIR"));
     let mut text = std::fs::read_to_string(path).expect("scenario file");
     if feet {
-        text.push_str("\n[walker.body]\nfeet = true\n");
+        // The paper's scenarios say `feet = false` explicitly; others get a `[walker.body]`.
+        text = if text.contains("feet = false") { text.replace("feet = false", "feet = true") } else { text + "\n[walker.body]\nfeet = true\n" };
     }
     match cpgwalk::compile_scenario_toml(&text).expect("valid scenario").1 {
         cpgwalk::Compiled::Walker(m) => *m,

@@ -663,7 +663,7 @@ fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) ->
         s.angles.knee[sw] = k;
         s.knee_vel[sw] = s.knee_vel[sw].min(0.0);
     }
-    if let Some(k) = crate::toe_lift::lowered_knee(body, course, s.hip, phi_sw, s.angles.knee[sw], body.toe_lift_max) {
+    if let Some(k) = crate::toe_lift::lowered_knee(body, course, s.hip + reach, phi_sw, s.angles.knee[sw], body.toe_lift_max) {
         s.angles.knee[sw] = k;
         s.knee_vel[sw] = s.knee_vel[sw].min(0.0);
     }

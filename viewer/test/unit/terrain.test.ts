@@ -33,7 +33,7 @@ describe('terrain TOML', () => {
 
   test('replaceTerrain swaps the terrain tables of a scenario and keeps the rest', () => {
     const out = replaceTerrain(scen('paper/fig13_uneven'), '[terrain]\ncourse = [{ flat = 5.0 }]\n');
-    expect(out).toContain('[walker.body]\nknee_max_deg = 110.0');
+    expect(out).toContain('[walker.body]\n# The paper\'s point-footed body, said explicitly so it stays when feet become the default (docs/feet.md).\nfeet = false\nknee_max_deg = 110.0');
     expect(out).not.toContain('[terrain.left]');
     expect(out.trimEnd().endsWith('[terrain]\ncourse = [{ flat = 5.0 }]')).toBe(true);
     expect(replaceTerrain('duration = 1.0\n[walker]\n', 'T')).toBe('duration = 1.0\n[walker]\n\nT');
