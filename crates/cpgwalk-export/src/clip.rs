@@ -49,6 +49,9 @@ pub struct Clip {
     pub frames: Vec<Frame>,
 }
 
+/// The trunk lean's column, read when present (0 otherwise).
+pub const TRUNK: &str = "trunk";
+
 /// The trajectory columns a clip reads.
 pub const COLUMNS: [&str; 13] = ["t", "hip_x", "hip_y", "hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "ankle_l", "ankle_r"];
 
@@ -80,6 +83,9 @@ impl Clip {
             let c = columns.iter().position(|c| c == name).ok_or(ClipError::MissingColumn(name))?;
             cols.push(data.chunks_exact(w).map(|row| row[c]).collect());
         }
+        // The trunk lean: 0 (upright) in a trajectory written before it was a column.
+        let trunk = columns.iter().position(|c| c == TRUNK);
+        cols.push(data.chunks_exact(w).map(|row| trunk.map_or(0.0, |c| row[c])).collect());
         let t = &cols[0];
         if t.len() < 2 || t.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
             return Err(ClipError::TooShort);
@@ -92,7 +98,7 @@ impl Clip {
                 let j = t.partition_point(|&x| x <= ti).clamp(1, t.len() - 1) - 1;
                 let u = ((ti - t[j]) / (t[j + 1] - t[j])).clamp(0.0, 1.0);
                 let v = |c: usize| cols[c][j] + (cols[c][j + 1] - cols[c][j]) * u;
-                Frame { t: ti, hip: [v(1), v(2)], ground: 0.0, angles: Angles { hip: [v(3), v(4)], knee: [v(5), v(6)], shoulder: [v(7), v(8)], elbow: [v(9), v(10)], ankle: [v(11), v(12)] } }
+                Frame { t: ti, hip: [v(1), v(2)], ground: 0.0, angles: Angles { hip: [v(3), v(4)], knee: [v(5), v(6)], shoulder: [v(7), v(8)], elbow: [v(9), v(10)], ankle: [v(11), v(12)], trunk: v(13) } }
             })
             .collect();
         Ok(Clip { frame_time, frames })

@@ -176,11 +176,17 @@ impl Skeleton {
 
     /// The pose of one frame. World rotations: legs turn about X by minus the sagittal angle
     /// (so positive = forward, towards +Z); arms first turn down from the T-pose (about Z),
-    /// then swing about X; the feet stay level; torso, neck and head stay upright.
+    /// then swing about X; the feet stay level; the hips, torso, neck and head lean by the
+    /// trunk angle (about X, + = forward; the legs' and arms' world rotations are their own).
     pub fn pose(&self, f: &Frame) -> SkeletonPose {
         use joint::*;
         let a = &f.angles;
         let mut world = [Quat::IDENTITY; COUNT];
+        if a.trunk != 0.0 {
+            for j in [HIPS, SPINE, NECK, HEAD] {
+                world[j] = Quat::x(a.trunk);
+            }
+        }
         for s in 0..2 {
             let (up, arm) = if s == 0 { (LEFT_UP_LEG, LEFT_ARM) } else { (RIGHT_UP_LEG, RIGHT_ARM) };
             let down = Quat::z(if s == 0 { -FRAC_PI_2 } else { FRAC_PI_2 });
@@ -226,8 +232,14 @@ mod tests {
 
     #[test]
     fn forward_kinematics_matches_the_2d_body() {
+        for trunk in [0.0, 0.25, -0.1] {
+            forward_kinematics_with_trunk(trunk);
+        }
+    }
+
+    fn forward_kinematics_with_trunk(trunk: f64) {
         let body = BodyParams::default();
-        let angles = Angles { hip: [0.4, -0.3], knee: [0.2, 0.9], shoulder: [-0.35, 0.3], elbow: [0.5, 0.1] , ..Angles::default() };
+        let angles = Angles { hip: [0.4, -0.3], knee: [0.2, 0.9], shoulder: [-0.35, 0.3], elbow: [0.5, 0.1], trunk, ..Angles::default() };
         let hip = Vec2::new(2.5, 0.87);
         let p2 = Pose::from_angles(&body, hip, &angles);
         for scale in [1.0, 100.0] {

@@ -55,6 +55,11 @@ pub struct AutoParams {
     pub b_low: f64,
     /// Left/right height difference that counts as uneven footing, m. Default 0.05.
     pub side_min: f64,
+    /// The shoulders' `c` as a multiple of the hips' `c` the controller sets (a style's arm
+    /// swing, `docs/styles.md`). Default 1.
+    pub arm_scale: f64,
+    /// Multiplier of each hip's `b` target (left, right): a style's limp. Default (1, 1).
+    pub b_scale: [f64; 2],
 }
 
 impl Default for AutoParams {
@@ -73,6 +78,8 @@ impl Default for AutoParams {
             b_high: 0.4,
             b_low: 1.0,
             side_min: 0.05,
+            arm_scale: 1.0,
+            b_scale: [1.0, 1.0],
         }
     }
 }
@@ -86,6 +93,8 @@ pub struct AutoState {
     pub stairs: bool,
     /// Target `c`, `k` for the hips and `b` per hip.
     pub target: [f64; 4],
+    /// Target `c` of the shoulders (the hips' `c` × `arm_scale`).
+    pub arm_c: f64,
 }
 
 /// Targets for the ground ahead of a stance toe at `stance_toe`.
@@ -118,7 +127,10 @@ pub(crate) fn targets(terrain: &Terrain, stance_toe: Vec2, p: &AutoParams) -> Au
         b[high] = p.b_high;
     }
     let (lo, hi) = Param::C.range();
-    AutoState { grade, stairs, target: [c.clamp(lo, hi), k, b[0], b[1]] }
+    let (b_lo, b_hi) = Param::Damping.range();
+    let b = [0, 1].map(|h| (b[h] * p.b_scale[h]).clamp(b_lo, b_hi));
+    let c = c.clamp(lo, hi);
+    AutoState { grade, stairs, target: [c, k, b[0], b[1]], arm_c: (c * p.arm_scale).clamp(lo, hi) }
 }
 
 /// The parameters the controller sets: `c` of each PG (network order), `k` and `b` of each
@@ -142,5 +154,6 @@ pub(crate) fn rate(p: &AutoParams, dt: f64) -> f64 {
 pub(crate) fn toward(s: &AutoState, now: &Setting, a: f64) -> Setting {
     let [c, k, b_l, b_r] = s.target;
     let mv = |from: f64, to: f64| from + a * (to - from);
-    Setting { c: now.c.map(|v| mv(v, c)), hip_k: now.hip_k.map(|v| mv(v, k)), hip_b: [mv(now.hip_b[0], b_l), mv(now.hip_b[1], b_r)] }
+    let to = [c, c, s.arm_c, s.arm_c];
+    Setting { c: [0, 1, 2, 3].map(|pg| mv(now.c[pg], to[pg])), hip_k: now.hip_k.map(|v| mv(v, k)), hip_b: [mv(now.hip_b[0], b_l), mv(now.hip_b[1], b_r)] }
 }

@@ -112,6 +112,10 @@ pub struct Angles {
     /// Ankle angles (left, right), + = dorsiflexion (the toe raised towards the shank); 0 with
     /// point feet.
     pub ankle: [f64; 2],
+    /// Trunk lean: the torso's angle (hip to neck) from the upward vertical, + = forward;
+    /// the neck and head follow it, the arms hang from the neck with their own (world)
+    /// angles. 0 (upright) unless a style leans it (`walker.gait.trunk_lean_deg`).
+    pub trunk: f64,
 }
 
 /// Every point of the body, m.
@@ -140,8 +144,10 @@ pub struct Pose {
 impl Pose {
     /// Forward kinematics from the hip position and the joint angles.
     pub fn from_angles(body: &BodyParams, hip: Vec2, a: &Angles) -> Pose {
-        let neck = hip + Vec2::new(0.0, body.torso);
-        let mut p = Pose { hip, neck, head: neck + Vec2::new(0.0, body.neck), ..Pose::default() };
+        let (sin, cos) = libm::sincos(a.trunk);
+        let up = Vec2::new(sin, cos);
+        let neck = hip + up * body.torso;
+        let mut p = Pose { hip, neck, head: neck + up * body.neck, ..Pose::default() };
         for s in 0..2 {
             (p.knee[s], p.toe[s]) = body.knee_toe(hip, a.hip[s], a.knee[s]);
             p.elbow[s] = neck + Vec2::down_at(a.shoulder[s]) * body.upper_arm;
@@ -160,9 +166,9 @@ impl Pose {
 
 impl Angles {
     /// The angles in the order of [`crate::layout::ANGLES`].
-    pub fn values(&self) -> [f64; 10] {
+    pub fn values(&self) -> [f64; 11] {
         let a = self;
-        [a.hip[0], a.hip[1], a.knee[0], a.knee[1], a.shoulder[0], a.shoulder[1], a.elbow[0], a.elbow[1], a.ankle[0], a.ankle[1]]
+        [a.hip[0], a.hip[1], a.knee[0], a.knee[1], a.shoulder[0], a.shoulder[1], a.elbow[0], a.elbow[1], a.ankle[0], a.ankle[1], a.trunk]
     }
 }
 

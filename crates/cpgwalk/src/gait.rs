@@ -39,6 +39,13 @@ pub struct GaitParams {
     /// landed on the next tread, m. Default 0.2 (without it risers of 0.18 m on runs of 0.30 m
     /// or less were not climbed: the hip was too low when the swing foot got there).
     pub stair_lean: f64,
+    /// Bounce, 0–1: the fraction of the stiff stance leg's hip rise (above its height at the
+    /// ends of the stance) that is kept; below 1 the stance knee flexes around mid-stance to
+    /// flatten the hip's path (`bounce.rs`, `docs/styles.md`). Default 1 (the knee rule alone).
+    pub bounce: f64,
+    /// Trunk lean, rad: the torso's angle from the upward vertical, + = forward (posture only:
+    /// the neck, head and arms follow it; `docs/styles.md`). Default 0 (upright).
+    pub trunk_lean: f64,
 }
 
 impl Default for GaitParams {
@@ -59,6 +66,8 @@ impl Default for GaitParams {
             preroll: 3.0,
             step_down_gain: 6.0,
             stair_lean: 0.2,
+            bounce: 1.0,
+            trunk_lean: 0.0,
         }
     }
 }
@@ -130,6 +139,7 @@ impl GaitParams {
             "preroll" => self.preroll,
             "step_down_gain" => self.step_down_gain,
             "stair_lean" => self.stair_lean,
+            "bounce" => self.bounce,
             _ => return None,
         })
     }

@@ -26,8 +26,9 @@ pub const PG_UNITS: [&str; 8] = ["rad", "rad", "rad", "rad", "rad", "rad", "rad/
 pub const POINTS: [&str; 15] = ["hip", "knee_l", "knee_r", "toe_l", "toe_r", "neck", "head", "elbow_l", "elbow_r", "hand_l", "hand_r", "heel_l", "heel_r", "ankle_l", "ankle_r"];
 
 /// The walker's joint angles, in row order (rad; hips and shoulders from the downward vertical,
-/// + forward; knees and elbows as flexions; ankles + = dorsiflexion, 0 with point feet).
-pub const ANGLES: [&str; 10] = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "ankle_l", "ankle_r"];
+/// + forward; knees and elbows as flexions; ankles + = dorsiflexion, 0 with point feet; trunk: the torso from the upward
+/// vertical, + = leaning forward).
+pub const ANGLES: [&str; 11] = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "ankle_l", "ankle_r", "trunk"];
 
 /// The walker's live PG parameters written after the PG columns (`PG.c`, `PG.k`, `PG.b`).
 pub const PARAMS: [(&str, &str); 3] = [("c", "rad"), ("k", "N·m/rad"), ("b", "N·m·s/rad")];

@@ -32,6 +32,7 @@
 pub mod analysis;
 pub mod auto;
 pub mod body;
+mod bounce;
 pub mod compile;
 mod compile_links;
 mod limits;

@@ -34,22 +34,36 @@ pub struct Style {
     /// stance): the left hip's damping `b` is multiplied by `1 − 0.5·limp`, the right one's by
     /// `1 + 0.5·limp`; negative mirrors it. Default 0.
     pub limp: f64,
+    /// Trunk lean: the torso's forward lean from the vertical, degrees (negative leans back).
+    /// Posture: the neck, head and arms follow it. Range −15–30, default 0.
+    pub trunk_lean_deg: f64,
+    /// Bounce, 0–1: the fraction of the stiff stance leg's vertical hip excursion kept (the
+    /// stance knee flexes at mid-stance to flatten the rest; it also shortens the step, and
+    /// below 0.5 the lowered hip lands the swing foot early). Range 0.5–1, default 1.
+    pub bounce: f64,
+    /// Vigour, 0–1 (0.5 = the reference): the effort in the movement, as `v = vigour − 0.5`:
+    /// the shoulders' `c` × (1 + 0.8·v), the knee rule's `k_f` × (1 + 0.4·v) (at the same
+    /// constant part), the elbows' bend at a vertical upper arm × (1 + 1.2·v). Default 0.5.
+    pub vigour: f64,
 }
 
 impl Default for Style {
     fn default() -> Self {
-        Style { stride: 1.0, tempo: 1.0, arm_swing: 1.0, knee_bend_deg: 0.0, knee_lift: 1.0, limp: 0.0 }
+        Style { stride: 1.0, tempo: 1.0, arm_swing: 1.0, knee_bend_deg: 0.0, knee_lift: 1.0, limp: 0.0, trunk_lean_deg: 0.0, bounce: 1.0, vigour: 0.5 }
     }
 }
 
 /// The knobs: name, allowed range, unit (for messages and docs).
-pub const KNOBS: [(&str, (f64, f64), &str); 6] = [
+pub const KNOBS: [(&str, (f64, f64), &str); 9] = [
     ("stride", (0.4, 2.0), "(multiplier of the hips' c)"),
     ("tempo", (0.6, 1.5), "(multiplier of the rhythm)"),
     ("arm_swing", (0.2, 2.0), "(multiplier of the shoulders' c)"),
     ("knee_bend_deg", (0.0, 60.0), "degrees"),
     ("knee_lift", (0.5, 2.0), "(multiplier of k_f)"),
     ("limp", (-1.0, 1.0), "(positive: left leg favoured)"),
+    ("trunk_lean_deg", (-15.0, 30.0), "degrees (positive: forward)"),
+    ("bounce", (0.5, 1.0), "(fraction of the hip's vertical excursion kept)"),
+    ("vigour", (0.0, 1.0), "(0.5: the reference effort)"),
 ];
 
 impl Style {
@@ -62,6 +76,9 @@ impl Style {
             "knee_bend_deg" => self.knee_bend_deg,
             "knee_lift" => self.knee_lift,
             "limp" => self.limp,
+            "trunk_lean_deg" => self.trunk_lean_deg,
+            "bounce" => self.bounce,
+            "vigour" => self.vigour,
             _ => return None,
         })
     }
@@ -75,6 +92,9 @@ impl Style {
             "knee_bend_deg" => &mut self.knee_bend_deg,
             "knee_lift" => &mut self.knee_lift,
             "limp" => &mut self.limp,
+            "trunk_lean_deg" => &mut self.trunk_lean_deg,
+            "bounce" => &mut self.bounce,
+            "vigour" => &mut self.vigour,
             _ => return false,
         };
         *slot = v;
@@ -82,22 +102,24 @@ impl Style {
     }
 }
 
-const fn st(stride: f64, tempo: f64, arm_swing: f64, knee_bend_deg: f64, knee_lift: f64, limp: f64) -> Style {
-    Style { stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp }
+/// A preset: the six gait knobs, then (trunk lean, bounce, vigour).
+const fn st(stride: f64, tempo: f64, arm_swing: f64, knee_bend_deg: f64, knee_lift: f64, limp: f64, posture: (f64, f64, f64)) -> Style {
+    let (trunk_lean_deg, bounce, vigour) = posture;
+    Style { stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp, trunk_lean_deg, bounce, vigour }
 }
 
 /// The presets, by name (their intent is in `docs/styles.md`).
 pub const PRESETS: [(&str, Style); 10] = [
-    ("neutral", st(1.0, 1.0, 1.0, 0.0, 1.0, 0.0)),
-    ("brisk", st(1.15, 1.15, 1.1, 0.0, 1.1, 0.0)),
-    ("stroll", st(0.9, 0.85, 0.8, 0.0, 1.0, 0.0)),
-    ("tired", st(0.9, 0.88, 0.6, 10.0, 0.85, 0.0)),
-    ("elderly", st(0.85, 0.9, 0.7, 8.0, 0.9, 0.0)),
-    ("proud", st(1.05, 1.0, 1.35, 0.0, 1.0, 0.0)),
-    ("sneak", st(1.2, 0.8, 0.6, 42.0, 1.4, 0.0)),
-    ("limp_left", st(0.9, 0.9, 0.9, 0.0, 1.0, 0.35)),
-    ("limp_right", st(0.9, 0.9, 0.9, 0.0, 1.0, -0.35)),
-    ("march", st(1.0, 1.0, 1.3, 0.0, 1.4, 0.0)),
+    ("neutral", st(1.0, 1.0, 1.0, 0.0, 1.0, 0.0, (0.0, 1.0, 0.5))),
+    ("brisk", st(1.15, 1.15, 1.1, 0.0, 1.1, 0.0, (4.0, 1.0, 0.7))),
+    ("stroll", st(0.9, 0.85, 0.8, 0.0, 1.0, 0.0, (0.0, 1.0, 0.4))),
+    ("tired", st(0.9, 0.88, 0.6, 10.0, 0.85, 0.0, (12.0, 1.0, 0.2))),
+    ("elderly", st(0.85, 0.9, 0.7, 8.0, 0.9, 0.0, (10.0, 1.0, 0.35))),
+    ("proud", st(1.05, 1.0, 1.35, 0.0, 1.0, 0.0, (-5.0, 1.0, 0.6))),
+    ("sneak", st(1.2, 0.8, 0.6, 42.0, 1.4, 0.0, (15.0, 1.0, 0.5))),
+    ("limp_left", st(0.9, 0.9, 0.9, 0.0, 1.0, 0.35, (2.0, 1.0, 0.5))),
+    ("limp_right", st(0.9, 0.9, 0.9, 0.0, 1.0, -0.35, (2.0, 1.0, 0.5))),
+    ("march", st(1.0, 1.0, 1.3, 0.0, 1.4, 0.0, (-2.0, 1.0, 0.8))),
 ];
 
 /// A preset by name.
@@ -137,6 +159,12 @@ pub struct Levers {
     pub knee_kd: f64,
     /// Gait times (minimum swing, offset window, pre-roll), s.
     pub times: [f64; 3],
+    /// Elbow flexion at a vertical upper arm, rad.
+    pub elbow_base: f64,
+    /// Bounce (fraction of the hip's vertical excursion kept).
+    pub bounce: f64,
+    /// Trunk lean, rad (+ = forward).
+    pub trunk_lean: f64,
 }
 
 /// The style applied to the levers: pure, deterministic, and the identity for
@@ -144,9 +172,10 @@ pub struct Levers {
 pub fn map(style: &Style, l: &Levers) -> Levers {
     let s = style.tempo;
     let mut out = *l;
-    let limp = [1.0 - 0.5 * style.limp, 1.0 + 0.5 * style.limp];
+    let limp = limp_factors(style);
+    let v = style.vigour - 0.5;
     for pg in [LH, RH, LS, RS] {
-        let arm = if pg == LS || pg == RS { style.arm_swing } else { 1.0 };
+        let arm = if pg == LS || pg == RS { arm_factor(style) } else { 1.0 };
         out.c[pg] = l.c[pg] * style.stride * arm;
         let side = if pg == LH || pg == RH { limp[pg] } else { 1.0 };
         out.b[pg] = l.b[pg] / s * side;
@@ -156,13 +185,27 @@ pub fn map(style: &Style, l: &Levers) -> Levers {
     }
     // Knee rule k_f·(ω + a_f): ω scales with s, so k_f/s keeps the swing knee's flexion;
     // knee_lift scales that part only, the constant part k_f·a_f is kept.
-    if style.knee_lift != 1.0 || s != 1.0 {
-        out.k_f = l.k_f * style.knee_lift / s;
+    let lift = style.knee_lift * (1.0 + 0.4 * v);
+    if lift != 1.0 || s != 1.0 {
+        out.k_f = l.k_f * lift / s;
         out.a_f = if out.k_f > 0.0 { l.k_f * l.a_f / out.k_f } else { l.a_f };
     }
     out.knee_min = l.knee_min + style.knee_bend_deg.to_radians();
     out.knee_kp = l.knee_kp * s * s;
     out.knee_kd = l.knee_kd * s;
     out.times = l.times.map(|t| t / s);
+    out.elbow_base = l.elbow_base * (1.0 + 1.2 * v);
+    out.bounce = l.bounce * style.bounce;
+    out.trunk_lean = l.trunk_lean + style.trunk_lean_deg.to_radians();
     out
+}
+
+/// The shoulders' `c` factor relative to the hips': arm swing × (1 + 0.8·(vigour − 0.5)).
+pub fn arm_factor(style: &Style) -> f64 {
+    style.arm_swing * (1.0 + 0.8 * (style.vigour - 0.5))
+}
+
+/// The hips' damping factors (left, right) of a limp.
+pub fn limp_factors(style: &Style) -> [f64; 2] {
+    [1.0 - 0.5 * style.limp, 1.0 + 0.5 * style.limp]
 }

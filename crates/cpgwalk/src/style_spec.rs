@@ -9,7 +9,7 @@ use crate::error::ScenarioError;
 use crate::gait::GaitParams;
 use crate::params::{JointParams, PgParams};
 use crate::spec::{ScheduleSpec, Spec};
-use crate::style::{map, preset, preset_names, Levers, Style, KNOBS};
+use crate::style::{arm_factor, limp_factors, map, preset, preset_names, Levers, Style, KNOBS};
 use crate::style_target::{resolve, CADENCE_REF};
 use crate::walker::PG_NAMES;
 use crate::walker_spec::{AutoSpec, GaitSpec, WalkerSpec};
@@ -107,6 +107,9 @@ fn levers(w: &WalkerSpec) -> Levers {
         knee_kp: gs.knee_kp.unwrap_or(g.knee_kp),
         knee_kd: gs.knee_kd.unwrap_or(g.knee_kd),
         times: [gs.min_swing.unwrap_or(g.min_swing), gs.offset_window.unwrap_or(g.offset_window), gs.preroll.unwrap_or(g.preroll)],
+        elbow_base: gs.elbow_base.unwrap_or(g.elbow_base),
+        bounce: gs.bounce.unwrap_or(g.bounce),
+        trunk_lean: gs.trunk_lean_deg.map(f64::to_radians).unwrap_or(g.trunk_lean),
     };
     for (i, name) in PG_NAMES.iter().enumerate() {
         let o = w.pg.get(*name).cloned().unwrap_or_default();
@@ -129,6 +132,7 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
     let g = w.gait.get_or_insert_with(GaitSpec::default);
     (g.k_f, g.a_f, g.knee_min_deg, g.knee_kp, g.knee_kd) = (Some(l.k_f), Some(l.a_f), Some(l.knee_min.to_degrees()), Some(l.knee_kp), Some(l.knee_kd));
     (g.min_swing, g.offset_window, g.preroll) = (Some(l.times[0]), Some(l.times[1]), Some(l.times[2]));
+    (g.elbow_base, g.bounce, g.trunk_lean_deg) = (Some(l.elbow_base), Some(l.bounce), Some(l.trunk_lean.to_degrees()));
     if w.control.as_deref() == Some("auto") {
         let d = AutoParams::default();
         let a = w.auto.get_or_insert_with(AutoSpec::default);
@@ -140,6 +144,11 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
         a.b_high = Some(a.b_high.unwrap_or(d.b_high) / s);
         a.b_low = Some(a.b_low.unwrap_or(d.b_low) / s);
         a.tau = Some(a.tau.unwrap_or(d.tau) / s);
+        // The controller sets the hips' c and b; the style keeps the arms' share and the limp.
+        let limp = limp_factors(style);
+        a.arm_scale = Some(a.arm_scale.unwrap_or(d.arm_scale) * arm_factor(style));
+        a.b_scale_left = Some(a.b_scale_left.unwrap_or(d.b_scale[0]) * limp[0]);
+        a.b_scale_right = Some(a.b_scale_right.unwrap_or(d.b_scale[1]) * limp[1]);
     }
 }
 

@@ -250,6 +250,7 @@ fn set_arms(m: &WalkerModel, s: &mut WalkerState) {
         s.angles.shoulder[side] = psi;
         s.angles.elbow[side] = (m.gait.elbow_base + m.gait.elbow_gain * psi).clamp(0.0, m.body.elbow_max);
     }
+    s.angles.trunk = m.gait.trunk_lean;
 }
 
 /// Steps from the swing leg's start pose to the stance leg's, for a start in the ground.
@@ -356,7 +357,7 @@ pub fn step(m: &WalkerModel, s: &mut WalkerState) {
     s.swing_time += m.net.dt;
     update_offsets(m, s);
     enforce_hip_limits(m, s);
-    let lower = step_down_yield(m, s, before.toe);
+    let lower = step_down_yield(m, s, before.toe) + bounce_yield(m, s);
     drive_knees(m, s, lower);
     let up = step_up_ahead(m.terrain.course(sw), s.stance_toe);
     place_stance_leg(m, s, up.as_ref());
@@ -387,6 +388,21 @@ fn step_down_yield(m: &WalkerModel, s: &WalkerState, toe: Vec2) -> f64 {
     } else {
         0.0
     }
+}
+
+/// Bounce below 1 (`bounce.rs`): the extra stance knee flexion that flattens the hip's arc,
+/// relative to the knee rule's unclamped value (in stance it is below the knee's range, which
+/// would swallow the extra). The hip angle is taken `knee_kd / knee_kp` ahead, the lag of the
+/// knee PD behind a ramp, so the knee is bent when the hip passes over the toe.
+fn bounce_yield(m: &WalkerModel, s: &WalkerState) -> f64 {
+    if m.gait.bounce >= 1.0 {
+        return 0.0;
+    }
+    let (st, g) = (s.stance, &m.gait);
+    let omega = s.net.pg(st)[OMEGA];
+    let raw = g.k_f * (omega + g.a_f);
+    let ahead = hip_angle(s, st) + omega * g.knee_kd / g.knee_kp;
+    crate::bounce::stance_knee(&m.body, g.bounce, ahead, knee_rule(m, s, st, 0.0)) - raw
 }
 
 /// Knees: the knee rule (plus `lower` on the stance knee) through a stiff PD, clamped to the

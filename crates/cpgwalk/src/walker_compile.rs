@@ -92,6 +92,8 @@ fn gait(w: &WalkerSpec, dt: f64) -> R<GaitParams> {
         preroll: opt("walker.gait.preroll", g.preroll, d.preroll, (0.0, 60.0), "s")?,
         step_down_gain: opt("walker.gait.step_down_gain", g.step_down_gain, d.step_down_gain, (0.0, 100.0), "rad/m")?,
         stair_lean: opt("walker.gait.stair_lean", g.stair_lean, d.stair_lean, (0.0, 2.0), "m")?,
+        bounce: opt("walker.gait.bounce", g.bounce, d.bounce, (0.0, 1.0), "")?,
+        trunk_lean: deg("walker.gait.trunk_lean_deg", g.trunk_lean_deg, d.trunk_lean, (-30.0, 45.0))?,
     };
     // The knee PD is integrated with semi-implicit Euler: Jury's conditions (as for the joints).
     let (a, q) = (dt * gait.knee_kd, dt * dt * gait.knee_kp);
@@ -119,6 +121,11 @@ fn auto_params(w: &WalkerSpec) -> R<AutoParams> {
         b_high: opt("walker.auto.b_high", a.b_high, d.b_high, b, "N·m·s/rad")?,
         b_low: opt("walker.auto.b_low", a.b_low, d.b_low, b, "N·m·s/rad")?,
         side_min: opt("walker.auto.side_min", a.side_min, d.side_min, (0.0, 2.0), "m")?,
+        arm_scale: opt("walker.auto.arm_scale", a.arm_scale, d.arm_scale, (0.0, 10.0), "")?,
+        b_scale: [
+            opt("walker.auto.b_scale_left", a.b_scale_left, d.b_scale[0], (0.01, 10.0), "")?,
+            opt("walker.auto.b_scale_right", a.b_scale_right, d.b_scale[1], (0.01, 10.0), "")?,
+        ],
     })
 }
 

@@ -137,6 +137,10 @@ pub struct GaitSpec {
     pub step_down_gain: Option<f64>,
     /// Stairs up: how far the hip may lead the stance toe before the swing foot lands, m.
     pub stair_lean: Option<f64>,
+    /// Bounce: fraction of the stiff stance leg's hip rise kept, 0–1.
+    pub bounce: Option<f64>,
+    /// Trunk lean, degrees (+ = forward).
+    pub trunk_lean_deg: Option<f64>,
 }
 
 /// `[walker.auto]`.
@@ -169,6 +173,12 @@ pub struct AutoSpec {
     pub b_low: Option<f64>,
     /// Height difference that counts as uneven footing, m.
     pub side_min: Option<f64>,
+    /// The shoulders' `c` as a multiple of the hips' `c` (a style's arm swing).
+    pub arm_scale: Option<f64>,
+    /// Multiplier of the left hip's `b` target (a style's limp).
+    pub b_scale_left: Option<f64>,
+    /// Multiplier of the right hip's `b` target.
+    pub b_scale_right: Option<f64>,
 }
 
 /// The `[terrain]` table: one course for both feet, or one per foot.

@@ -29,6 +29,10 @@ struct Gait {
     arm_swing: f64,
     knee_peak: f64,
     stance: [f64; 2],
+    /// Mean over the strides of the hip's vertical excursion (max − min of hip_y), m.
+    bounce: f64,
+    /// Mean trunk lean from the points (hip → neck from the upward vertical, + forward), rad.
+    lean: f64,
 }
 
 fn mean(v: &[f64]) -> f64 {
@@ -60,7 +64,14 @@ fn measure(r: &WalkerRun) -> Gait {
     for w in steps.windows(2) {
         stance[w[0].foot].push(w[1].t - w[0].t);
     }
-    Gait { speed, cadence, step_length: mean(&lengths), hip_height, arm_swing, knee_peak, stance: [mean(&stance[0]), mean(&stance[1])] }
+    let bounce = mean(&steps.windows(2).map(|w| {
+        let (a, b) = (t.partition_point(|&x| x < w[0].t), t.partition_point(|&x| x < w[1].t));
+        let ys = &hy[a..b];
+        ys.iter().cloned().fold(f64::MIN, f64::max) - ys.iter().cloned().fold(f64::MAX, f64::min)
+    }).collect::<Vec<_>>());
+    let (nx, ny) = (col("neck_x"), col("neck_y"));
+    let lean = mean(&(i0..=n).map(|i| (nx[i] - hx[i]).atan2(ny[i] - hy[i])).collect::<Vec<_>>());
+    Gait { speed, cadence, step_length: mean(&lengths), hip_height, arm_swing, knee_peak, stance: [mean(&stance[0]), mean(&stance[1])], bounce, lean }
 }
 
 /// The walker's usual guarantees on flat ground.
@@ -120,6 +131,7 @@ fn elderly_takes_shorter_steps() {
 fn proud_swings_the_arms_more() {
     let (n, p) = (neutral(), preset("proud"));
     assert!(p.arm_swing >= 1.15 * n.arm_swing, "{p:?} vs {n:?}");
+    assert!(p.lean <= 0.0, "the trunk leans forward: {p:?}");
 }
 
 #[test]
@@ -139,6 +151,52 @@ fn limps_shorten_the_favoured_stance() {
 fn march_lifts_the_knees() {
     let (n, p) = (neutral(), preset("march"));
     assert!(p.knee_peak >= 1.2 * n.knee_peak, "{p:?} vs {n:?}");
+}
+
+/// Bounce 0.5 flattens the hip's path (0.78× measured); the walk stays clean. (Not
+/// monotonic: 0.75 measured 1.03×, see docs/styles.md, so only the end of the range is
+/// asserted.)
+#[test]
+fn bounce_flattens_the_hip_path() {
+    let n = neutral();
+    let half = preset_knobs("bounce = 0.5");
+    eprintln!("bounce: neutral {:.4} m, 0.5 {:.4} m ({:.2}x); speed {:.3} {:.3}", n.bounce, half.bounce, half.bounce / n.bounce, n.speed, half.speed);
+    assert!(half.bounce <= 0.8 * n.bounce, "{half:?} vs {n:?}");
+}
+
+/// The trunk lean, measured from the hip and neck points, is the knob's angle; the head
+/// stays on the torso's line. `proud` does not lean forward, `tired` and `sneak` do.
+#[test]
+fn trunk_lean_tilts_the_torso_and_the_head_follows() {
+    for deg in [-10.0, 0.0, 20.0] {
+        let r = run(&format!("[walker.style]\ntrunk_lean_deg = {deg}"));
+        assert_clean(&r, "lean");
+        let col = |c: &str| r.column(c).unwrap();
+        let (hx, hy, nx, ny, ex, ey) = (col("hip_x"), col("hip_y"), col("neck_x"), col("neck_y"), col("head_x"), col("head_y"));
+        for i in 0..hx.len() {
+            let torso = (nx[i] - hx[i]).atan2(ny[i] - hy[i]);
+            let neck = (ex[i] - nx[i]).atan2(ey[i] - ny[i]);
+            assert!((torso - f64::to_radians(deg)).abs() < 1e-9 && (neck - torso).abs() < 1e-9, "{deg}: {torso} {neck}");
+        }
+    }
+    let (proud, tired, sneak) = (preset("proud"), preset("tired"), preset("sneak"));
+    assert!(proud.lean <= 0.0, "proud leans forward: {proud:?}");
+    assert!(tired.lean >= 5f64.to_radians() && sneak.lean >= 5f64.to_radians(), "{tired:?} {sneak:?}");
+}
+
+/// Vigour: more arm swing and a higher swing knee at 0.9 than at 0.1.
+#[test]
+fn vigour_adds_arm_swing_and_knee_lift() {
+    let (low, high) = (preset_knobs("vigour = 0.1"), preset_knobs("vigour = 0.9"));
+    eprintln!("vigour: arm {:.3} / {:.3}, knee {:.3} / {:.3}, speed {:.3} / {:.3}", low.arm_swing, high.arm_swing, low.knee_peak, high.knee_peak, low.speed, high.speed);
+    assert!(high.arm_swing >= 1.5 * low.arm_swing, "{high:?} vs {low:?}");
+    assert!(high.knee_peak >= 1.1 * low.knee_peak, "{high:?} vs {low:?}");
+}
+
+fn preset_knobs(knobs: &str) -> Gait {
+    let r = run(&format!("[walker.style]\n{knobs}"));
+    assert_clean(&r, knobs);
+    measure(&r)
 }
 
 #[test]
@@ -174,13 +232,24 @@ fn speed_table_matches_the_walker() {
 #[allow(non_snake_case)]
 fn levers() -> impl Strategy<Value = Levers> {
     let arr = |lo: f64, hi: f64| prop::array::uniform4(lo..hi);
-    (arr(0.2, 3.0), arr(0.1, 3.0), arr(0.01, 0.2), arr(0.2, 2.0), arr(0.05, 1.0), 0.1..1.0f64, -1.0..1.0f64, 0.0..0.5f64, 100.0..2000.0f64, 10.0..100.0f64, prop::array::uniform3(0.1..5.0f64))
-        .prop_map(|(c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times)| Levers { c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times })
+    let posture = (0.0..0.5f64, 0.0..1.0f64, -0.2..0.2f64);
+    (arr(0.2, 3.0), arr(0.1, 3.0), arr(0.01, 0.2), arr(0.2, 2.0), arr(0.05, 1.0), 0.1..1.0f64, -1.0..1.0f64, 0.0..0.5f64, 100.0..2000.0f64, 10.0..100.0f64, prop::array::uniform3(0.1..5.0f64), posture)
+        .prop_map(|(c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times, (elbow_base, bounce, trunk_lean))| Levers { c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times, elbow_base, bounce, trunk_lean })
 }
 
 fn style() -> impl Strategy<Value = Style> {
     let r = |i: usize| KNOBS[i].1 .0..KNOBS[i].1 .1;
-    (r(0), r(1), r(2), r(3), r(4), r(5)).prop_map(|(stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp)| Style { stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp })
+    ((r(0), r(1), r(2), r(3), r(4), r(5)), (r(6), r(7), r(8))).prop_map(|((stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp), (trunk_lean_deg, bounce, vigour))| Style {
+        stride,
+        tempo,
+        arm_swing,
+        knee_bend_deg,
+        knee_lift,
+        limp,
+        trunk_lean_deg,
+        bounce,
+        vigour,
+    })
 }
 
 proptest! {
@@ -201,14 +270,16 @@ proptest! {
             prop_assert!(close(o.T1[pg] * s.tempo, l.T1[pg]));
             prop_assert!(close(o.T2[pg] * s.tempo, l.T2[pg]));
             prop_assert!(close(o.M[pg] * s.tempo * s.tempo, l.M[pg]));
-            let arm = if pg >= 2 { s.arm_swing } else { 1.0 };
+            let arm = if pg >= 2 { s.arm_swing * (1.0 + 0.8 * (s.vigour - 0.5)) } else { 1.0 };
             prop_assert!(close(o.c[pg], l.c[pg] * s.stride * arm));
         }
         // The limp lowers the favoured side's damping and raises the other's.
         let (bl, br) = (o.b[0] * s.tempo / l.b[0], o.b[1] * s.tempo / l.b[1]);
         prop_assert!(close(bl, 1.0 - 0.5 * s.limp) && close(br, 1.0 + 0.5 * s.limp));
         prop_assert!(close(o.k_f * o.a_f, l.k_f * l.a_f));
-        prop_assert!(close(o.k_f * s.tempo, l.k_f * s.knee_lift));
+        prop_assert!(close(o.k_f * s.tempo, l.k_f * s.knee_lift * (1.0 + 0.4 * (s.vigour - 0.5))));
+        prop_assert!(close(o.elbow_base, l.elbow_base * (1.0 + 1.2 * (s.vigour - 0.5))));
+        prop_assert!(close(o.bounce, l.bounce * s.bounce) && close(o.trunk_lean, l.trunk_lean + s.trunk_lean_deg.to_radians()));
         prop_assert!(o.knee_min >= l.knee_min);
         for i in 0..3 {
             prop_assert!(close(o.times[i] * s.tempo, l.times[i]));
