@@ -9,11 +9,6 @@
 
 use crate::body::BodyParams;
 
-/// Hip height above the toe of a leg with hip angle `phi` and knee flexion `kappa`, m.
-fn height(body: &BodyParams, phi: f64, kappa: f64) -> f64 {
-    body.thigh * libm::cos(phi) + body.shank * libm::cos(phi - kappa)
-}
-
 /// The hip angle at the start of the stance in the reference walk, rad (the hip goes from
 /// +0.40 to −0.23 rad in stance; the hip is lowest at the touchdown): the arc whose rise a
 /// bounce below 1 takes away is taken as ±this.
@@ -43,6 +38,11 @@ pub(crate) fn stance_knee(body: &BodyParams, bounce: f64, phi: f64, kappa: f64) 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Hip height above the toe of a leg with hip angle `phi` and knee flexion `kappa`, m.
+    fn height(body: &BodyParams, phi: f64, kappa: f64) -> f64 {
+        body.thigh * libm::cos(phi) + body.shank * libm::cos(phi - kappa)
+    }
 
     #[test]
     fn bounce_one_is_the_knee_rule() {

@@ -63,6 +63,7 @@ pub mod state;
 mod stairs;
 mod stance;
 pub mod style;
+pub mod style_ramp;
 pub mod style_spec;
 pub mod style_toml;
 pub mod style_target;

@@ -26,6 +26,7 @@ use crate::spec::{Spec, Target};
 use crate::state::State;
 use crate::walker::{self, Control, WalkerModel, WalkerState};
 use crate::walker_compile::{compile_walker, expand_groups};
+use crate::style_ramp::{self, GaitRamp, LiveRamp, PG_LEVERS};
 use crate::walker_run;
 
 type R<T> = Result<T, ScenarioError>;
@@ -67,6 +68,8 @@ pub enum Sim {
         log: SessionLog,
         /// The live phase of RH behind LH.
         phase: PhaseTracker,
+        /// The latest live style change's blend (`style_ramp.rs`), kept after it ends.
+        ramp: Option<Box<LiveRamp>>,
     },
 }
 
@@ -118,7 +121,7 @@ impl Sim {
             Compiled::Walker(m) => {
                 let state = Box::new(WalkerState::new(&m));
                 let touchdowns = Vec::with_capacity(STATS_STEPS + 1);
-                Sim::Walker { spec: Box::new(spec), model: m, state, pushes: Vec::with_capacity(16), touchdowns, log: SessionLog::default(), phase: PhaseTracker::default() }
+                Sim::Walker { spec: Box::new(spec), model: m, state, pushes: Vec::with_capacity(16), touchdowns, log: SessionLog::default(), phase: PhaseTracker::default(), ramp: None }
             }
         }
     }
@@ -220,7 +223,11 @@ impl Sim {
                     apply_pushes(pushes, state);
                     (&**state, phase)
                 }
-                Sim::Walker { model, state, pushes, touchdowns, phase, .. } => {
+                Sim::Walker { model, state, pushes, touchdowns, phase, ramp, .. } => {
+                    walker_run::apply_gait_ramps(model, state);
+                    if let Some(r) = ramp {
+                        apply_live_ramp(r, model, state);
+                    }
                     walker::step(model, state);
                     apply_pushes(pushes, &mut state.net);
                     if let Some(td) = state.events.touchdown {
@@ -257,7 +264,11 @@ impl Sim {
                 log.clear();
                 *phase = PhaseTracker::default();
             }
-            Sim::Walker { model, state, pushes, touchdowns, log, phase, .. } => {
+            Sim::Walker { model, state, pushes, touchdowns, log, phase, ramp, .. } => {
+                // A live style change stays, at its end: the new style from the start.
+                if let Some(r) = ramp.take() {
+                    model.gait = r.gait.to;
+                }
                 state.reset(model);
                 pushes.clear();
                 touchdowns.clear();
@@ -369,37 +380,53 @@ impl Sim {
     /// own values, not on top of the previous style. Validated like the file (keys under
     /// `walker.style`); on error nothing changes.
     pub fn set_style(&mut self, style: crate::style_spec::StyleSpec) -> R<()> {
+        self.set_style_ramp(style, 0.0)
+    }
+
+    /// [`Sim::set_style`] blended over `ramp` seconds (0: at once): the gait rules, the trunk
+    /// lean and the PGs' `c`, `b`, `T1`, `T2`, `M` move linearly from where they are to the
+    /// new style's (`style_ramp.rs`; under `auto` the controller keeps setting `c` and `b`,
+    /// from the new style's controller values at once). It overrides scheduled styles from
+    /// then on. `ramp` must be finite and from 0 to 60 s (key `ramp`).
+    pub fn set_style_ramp(&mut self, style: crate::style_spec::StyleSpec, ramp: f64) -> R<()> {
         let mut spec = self.walker_spec()?.clone();
         spec.walker.as_mut().expect("a walker").style = Some(style);
-        self.restyle(spec)
+        self.restyle(spec, ramp)
     }
 
     /// Sets speed (m/s) and/or cadence (steps/min) targets (`None` clears one) from the next
     /// step on, at once, as [`Sim::set_style`] does (the `[walker] speed`/`cadence` keys;
     /// `docs/styles.md`). Validated like the file; on error nothing changes.
     pub fn set_target(&mut self, speed: Option<f64>, cadence: Option<f64>) -> R<()> {
+        self.set_target_ramp(speed, cadence, 0.0)
+    }
+
+    /// [`Sim::set_target`] blended over `ramp` seconds, as [`Sim::set_style_ramp`].
+    pub fn set_target_ramp(&mut self, speed: Option<f64>, cadence: Option<f64>, ramp: f64) -> R<()> {
         let mut spec = self.walker_spec()?.clone();
         let w = spec.walker.as_mut().expect("a walker");
         (w.speed, w.cadence) = (speed, cadence);
-        self.restyle(spec)
+        self.restyle(spec, ramp)
     }
 
     /// Compiles a walker spec whose style or targets changed and takes over its PG values,
-    /// gait rules, controller and network model, keeping the body's state.
-    fn restyle(&mut self, spec: Spec) -> R<()> {
-        let m = compile_walker(&spec)?;
-        if let Sim::Walker { state, .. } = self {
-            for (i, pg) in m.net.pgs.iter().enumerate() {
-                for p in [Param::C, Param::Damping, Param::T1, Param::T2, Param::M] {
-                    state.net.write_param(i, p, pg.params.get(p));
-                }
-            }
+    /// gait rules, controller and network model over `ramp` seconds, keeping the body's state.
+    fn restyle(&mut self, spec: Spec, ramp_s: f64) -> R<()> {
+        if !(ramp_s.is_finite() && (0.0..=60.0).contains(&ramp_s)) {
+            return Err(ScenarioError::invalid("ramp", ramp_s, "a ramp from 0 to 60 s"));
         }
-        self.replace_walker(spec, |model| {
-            model.net = m.net;
-            model.gait = m.gait;
+        let m = compile_walker(&spec)?;
+        if let Sim::Walker { state, model, ramp, .. } = self {
+            let (n, steps) = (state.net.step, (ramp_s / model.net.dt).round() as u64);
+            let levers = |get: &dyn Fn(usize, Param) -> f64| [0, 1, 2, 3].map(|pg| PG_LEVERS.map(|p| get(pg, p)));
+            let pg_from = levers(&|pg, p| state.net.params[pg].get(p));
+            let pg_to = levers(&|pg, p| m.net.pgs[pg].params.get(p));
+            let gait = GaitRamp { at_step: n, steps, from: model.gait, to: m.gait };
+            let r = ramp.insert(Box::new(LiveRamp { gait, pg_from, pg_to }));
             model.control = m.control;
-        });
+            apply_live_ramp(r, model, state);
+        }
+        self.replace_walker(spec, |model| model.net = m.net);
         Ok(())
     }
 
@@ -467,6 +494,32 @@ impl Sim {
         if let Sim::Walker { spec, model, .. } = self {
             **spec = new_spec;
             f(model);
+        }
+    }
+}
+
+/// Writes a live style change's blended values for the coming step: the gait rules into the
+/// model, the PGs' values into the state (under `auto`, not the `c` and `b` it sets).
+fn apply_live_ramp(r: &LiveRamp, model: &mut WalkerModel, state: &mut WalkerState) {
+    let n = state.net.step;
+    if n < r.gait.at_step {
+        return;
+    }
+    if n > r.gait.at_step + r.gait.steps {
+        // Ended: its gait rules stay over any scheduled style's.
+        if !model.gait_ramps.is_empty() {
+            model.gait = r.gait.to;
+        }
+        return;
+    }
+    model.gait = style_ramp::gait_at(std::slice::from_ref(&r.gait), n).unwrap_or(r.gait.to);
+    let auto = matches!(model.control, Control::Auto(_));
+    let values = r.pg_at(n);
+    for (pg, v) in values.iter().enumerate() {
+        for (k, p) in PG_LEVERS.iter().enumerate() {
+            if !(auto && matches!(p, Param::C | Param::Damping)) {
+                state.net.write_param(pg, *p, v[k]);
+            }
         }
     }
 }

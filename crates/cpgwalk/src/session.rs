@@ -98,7 +98,7 @@ impl SessionLog {
         }
         for e in self.sets.iter().filter(|e| e.step < steps) {
             let set = BTreeMap::from([(e.param.key().to_string(), e.value)]);
-            s.schedule.push(ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None, style: None, speed: None, cadence: None });
+            s.schedule.push(ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None, style: None, speed: None, cadence: None, gait: None });
         }
         for p in self.pushes.iter().filter(|p| p.step < steps) {
             let start = p.step as f64 * dt;

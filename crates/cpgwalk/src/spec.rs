@@ -176,6 +176,10 @@ pub struct ScheduleSpec {
     /// Walker only: a cadence target to change to, steps/min.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cadence: Option<f64>,
+    /// Walker only, internal: the gait rules a scheduled style blends to over the entry's ramp
+    /// (written by `style_spec.rs` from the entry's `style`; not a scenario key).
+    #[serde(skip)]
+    pub gait: Option<crate::walker_spec::GaitSpec>,
 }
 
 impl Target {

@@ -122,6 +122,15 @@ fn levers(w: &WalkerSpec) -> Levers {
     l
 }
 
+/// The walker's `[walker.gait]` keys (`own`, or none) with the styled levers' gait rules.
+fn gait_spec(own: Option<GaitSpec>, l: &Levers) -> GaitSpec {
+    let mut g = own.unwrap_or_default();
+    (g.k_f, g.a_f, g.knee_min_deg, g.knee_kp, g.knee_kd) = (Some(l.k_f), Some(l.a_f), Some(l.knee_min.to_degrees()), Some(l.knee_kp), Some(l.knee_kd));
+    (g.min_swing, g.offset_window, g.preroll) = (Some(l.times[0]), Some(l.times[1]), Some(l.times[2]));
+    (g.elbow_base, g.bounce, g.trunk_lean_deg) = (Some(l.elbow_base), Some(l.bounce), Some(l.trunk_lean.to_degrees()));
+    g
+}
+
 /// Writes styled levers back into the walker's keys (and, under `control = "auto"`, scales
 /// the controller's `c` by the stride and its damping and time constant by the tempo).
 fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
@@ -129,10 +138,7 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
         let o = w.pg.entry(name.to_string()).or_default();
         (o.c, o.b, o.T1, o.T2, o.M) = (Some(l.c[i]), Some(l.b[i]), Some(l.T1[i]), Some(l.T2[i]), Some(l.M[i]));
     }
-    let g = w.gait.get_or_insert_with(GaitSpec::default);
-    (g.k_f, g.a_f, g.knee_min_deg, g.knee_kp, g.knee_kd) = (Some(l.k_f), Some(l.a_f), Some(l.knee_min.to_degrees()), Some(l.knee_kp), Some(l.knee_kd));
-    (g.min_swing, g.offset_window, g.preroll) = (Some(l.times[0]), Some(l.times[1]), Some(l.times[2]));
-    (g.elbow_base, g.bounce, g.trunk_lean_deg) = (Some(l.elbow_base), Some(l.bounce), Some(l.trunk_lean.to_degrees()));
+    w.gait = Some(gait_spec(w.gait, l));
     if w.control.as_deref() == Some("auto") {
         let d = AutoParams::default();
         let a = w.auto.get_or_insert_with(AutoSpec::default);
@@ -179,8 +185,8 @@ pub fn styled(spec: &Spec, check: impl Fn(&Spec) -> R<()>) -> R<Option<Spec>> {
 
 /// `[[schedule]]` entries with a `style`: each becomes one entry per PG that sets (with the
 /// entry's ramp) the PG values the style maps the scenario's own values to. The first takes
-/// the entry's place, so later entries keep their index in messages. The gait rules stay
-/// those of the start (see `docs/styles.md`).
+/// the entry's place, so later entries keep their index in messages, and carries the style's
+/// gait rules, which blend over the same ramp (`style_ramp.rs`).
 fn expand_schedule(spec: &mut Spec, base: &Levers, w: &WalkerSpec, own: Style) -> R<()> {
     let auto = w.control.as_deref() == Some("auto");
     let n = spec.schedule.len();
@@ -213,7 +219,8 @@ fn expand_schedule(spec: &mut Spec, base: &Levers, w: &WalkerSpec, own: Style) -
             ScheduleSpec { target: crate::spec::Target::One(PG_NAMES[pg].to_string()), set, ..spec.schedule[j].clone() }
         };
         let rest: Vec<ScheduleSpec> = (1..4).map(entry).collect();
-        spec.schedule[j] = entry(0);
+        // The gait rules blend over the same ramp (`style_ramp.rs`), from the scenario's own.
+        spec.schedule[j] = ScheduleSpec { gait: Some(gait_spec(w.gait, &l)), ..entry(0) };
         spec.schedule.extend(rest);
     }
     Ok(())

@@ -62,6 +62,9 @@ pub struct WalkerModel {
     pub control: Control,
     /// Foot that starts as the stance foot (0 = left, 1 = right).
     pub first_stance: usize,
+    /// Blends of the gait rules (scheduled or live style changes), sorted by start; the
+    /// drivers write the blended rules into `gait` before each step (`style_ramp.rs`).
+    pub gait_ramps: Vec<crate::style_ramp::GaitRamp>,
 }
 
 /// A touchdown: the swing foot landed and became the stance foot.

@@ -6,6 +6,7 @@ use crate::body::BodyParams;
 use crate::compile::{compile, in_range, unit_of};
 use crate::error::ScenarioError;
 use crate::gait::GaitParams;
+use crate::style_ramp::{ramp_from, GaitRamp};
 use crate::model::Model;
 use crate::params::Param;
 use crate::spec::{CouplingSpec, OscillatorSpec, Spec, Target};
@@ -270,7 +271,27 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
     if let Control::Auto(a) = control {
         check_auto(spec, &a, &net)?;
     }
-    Ok(WalkerModel { net, body: body(w)?, gait, terrain: terrain(spec)?, control, first_stance })
+    let gait_ramps = gait_ramps(spec, w, &net, &gait)?;
+    Ok(WalkerModel { net, body: body(w)?, gait, terrain: terrain(spec)?, control, first_stance, gait_ramps })
+}
+
+/// The blends of the gait rules of scheduled styles, sorted by start.
+fn gait_ramps(spec: &Spec, w: &WalkerSpec, net: &crate::model::Model, start: &GaitParams) -> R<Vec<GaitRamp>> {
+    let mut entries: Vec<(u64, u64, GaitParams)> = Vec::new();
+    for s in &spec.schedule {
+        if let Some(g) = s.gait {
+            let to = gait(&WalkerSpec { gait: Some(g), ..w.clone() }, net.dt)?;
+            let steps = (s.ramp.unwrap_or(0.0).max(0.0) / net.dt).round() as u64;
+            entries.push((crate::compile::to_step(s.at, net.dt), steps, to));
+        }
+    }
+    entries.sort_by_key(|e| e.0);
+    let mut ramps: Vec<GaitRamp> = Vec::with_capacity(entries.len());
+    for (at, steps, to) in entries {
+        let r = ramp_from(&ramps, start, at, steps, to);
+        ramps.push(r);
+    }
+    Ok(ramps)
 }
 
 /// The `[walker]` table, in a scenario without `[[oscillator]]` or `[[coupling]]` and with

@@ -9,6 +9,14 @@ use crate::oscillator::VAR_NAMES;
 use crate::vec2::Vec2;
 use serde::Serialize;
 
+/// Writes the gait rules of the step about to be taken into the model when it has gait ramps
+/// (`style_ramp.rs`; nothing before the first ramp starts, nor without ramps). Never allocates.
+pub fn apply_gait_ramps(m: &mut WalkerModel, s: &WalkerState) {
+    if let Some(g) = crate::style_ramp::gait_at(&m.gait_ramps, s.net.step) {
+        m.gait = g;
+    }
+}
+
 /// Column names of a walker trajectory ([`Layout::walker`]).
 pub fn columns() -> Vec<String> {
     Layout::walker().names()
@@ -178,8 +186,11 @@ pub fn each_row_around_times(m: &WalkerModel, times: &[f64], mut f: impl FnMut(&
     let mut row = Vec::with_capacity(columns().len());
     let mut s = WalkerState::new(m);
     let mut next = wanted.iter().peekable();
+    let mut own = m.clone();
     for k in 0..=n {
         if k > 0 {
+            apply_gait_ramps(&mut own, &s);
+            let m = &own;
             step(m, &mut s);
             if let Some(e) = fault_of(m, &s) {
                 return Err(e);
@@ -290,7 +301,10 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
     push_row(m, &s, &mut data);
     trace.extend((0..4).map(|i| s.net.theta_out(i)));
     let mut tally = Tally::new(&s);
+    let mut own = m.clone();
     for k in 1..=net.n_steps {
+        apply_gait_ramps(&mut own, &s);
+        let m = &own;
         step(m, &mut s);
         if let Some(e) = fault_of(m, &s) {
             return Err(e);

@@ -310,6 +310,21 @@ fn every_preset_is_named_and_walks() {
     }
 }
 
+/// Under `auto` the controller sets the hips' `c` and `b` for the terrain, and the style keeps
+/// the rest: the arms' share of `c` (arm swing) and the limp's per-side damping.
+#[test]
+fn auto_keeps_the_styles_arm_swing_and_limp() {
+    let auto = |knobs: &str| {
+        let r = run(&format!("control = \"auto\"\n[walker.style]\n{knobs}"));
+        assert_clean(&r, knobs);
+        measure(&r)
+    };
+    let (n, arms, limp) = (auto("stride = 1.0"), auto("arm_swing = 0.5"), auto("limp = 0.35"));
+    assert!(arms.arm_swing <= 0.6 * n.arm_swing, "arm swing under auto {arms:?} vs {n:?}");
+    assert!(limp.stance[0] <= 0.85 * limp.stance[1], "limp under auto {limp:?}");
+    assert!((n.stance[0] / n.stance[1] - 1.0).abs() < 0.02, "{n:?}");
+}
+
 /// Every preset under `control = "auto"` on 5° up and down and on 0.15 × 0.30 stairs up and
 /// down: the walker's guarantees hold, and it gets up and down the course.
 #[test]
@@ -347,12 +362,12 @@ fn live_rows(sim: &mut cpgwalk::Sim, n: u64, mut each: impl FnMut(&mut cpgwalk::
 /// The largest change of any joint angle (hips, knees, shoulders, elbows) in one step over
 /// `range` of the rows.
 fn largest_joint_step(cols: &[String], rows: &[Vec<f64>], range: std::ops::Range<usize>) -> f64 {
-    let idx: Vec<usize> = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"].iter().map(|n| cols.iter().position(|c| c == n).unwrap()).collect();
+    let idx: Vec<usize> = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "trunk"].iter().map(|n| cols.iter().position(|c| c == n).unwrap()).collect();
     range.map(|i| idx.iter().map(|&j| (rows[i + 1][j] - rows[i][j]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max)
 }
 
 #[test]
-fn a_live_style_change_acts_at_once_without_a_joint_jump() {
+fn a_live_style_ramp_acts_without_a_joint_jump() {
     use cpgwalk::style_spec::StyleSpec;
     let text = "duration = 12.0\ndt = 0.001\n[walker]\n";
     let mut sim = cpgwalk::Sim::from_toml(text).unwrap();
@@ -361,7 +376,7 @@ fn a_live_style_change_acts_at_once_without_a_joint_jump() {
     let at = 4000u64;
     let rows = live_rows(&mut sim, 12000, |s, i| {
         if i == at {
-            s.set_style(StyleSpec::Preset("brisk".into())).unwrap();
+            s.set_style_ramp(StyleSpec::Preset("brisk".into()), 1.0).unwrap();
         }
     });
     let speed = |a: usize, b: usize| (rows[b][hx] - rows[a][hx]) / ((b - a) as f64 * 0.001);
@@ -370,7 +385,7 @@ fn a_live_style_change_acts_at_once_without_a_joint_jump() {
     // No jump: around the change no joint moves more in a step than 3× the steady walk's
     // largest per-step change (brisk is 1.15× as fast, so its steps are larger too).
     let steady = largest_joint_step(&cols, &rows, 1000..3990);
-    let around = largest_joint_step(&cols, &rows, 3990..4100);
+    let around = largest_joint_step(&cols, &rows, 3990..5100);
     assert!(around <= 3.0 * steady, "{around} vs steady {steady}");
     // A bad style changes nothing.
     let mut a = cpgwalk::Sim::from_toml(text).unwrap();
@@ -386,6 +401,15 @@ fn a_live_style_change_acts_at_once_without_a_joint_jump() {
 #[test]
 fn a_scheduled_style_blends_without_jumps_or_extra_touchdowns() {
     let blend = "[[schedule]]\nat = 4.0\nstyle = \"tired\"\nramp = 1.0\n[[schedule]]\nat = 8.0\nstyle = \"neutral\"\nramp = 1.0";
+    // The gait rules blend too: sneak's knee floor and lean are reached after the ramp.
+    let sneak = run("\n[[schedule]]\nat = 3.0\nstyle = \"sneak\"\nramp = 1.0");
+    assert_clean(&sneak, "blend to sneak");
+    let (t, trunk, knee) = (sneak.column("t").unwrap(), sneak.column("trunk").unwrap(), sneak.column("knee_l").unwrap());
+    let i = t.iter().position(|&x| x >= 6.0).unwrap();
+    assert!((trunk[i] - 15f64.to_radians()).abs() < 1e-12 && trunk[0] == 0.0, "lean {} → {}", trunk[0], trunk[i]);
+    assert!(knee[i..].iter().all(|&k| k >= 40f64.to_radians()), "the knee floor of 42° is not reached");
+    let j = t.iter().position(|&x| x >= 3.5).unwrap();
+    assert!(trunk[j] > 0.0 && trunk[j] < 15f64.to_radians(), "the lean jumps: {}", trunk[j]);
     let r = run(&format!("\n{blend}"));
     assert_clean(&r, "blend");
     let steady = run("");
@@ -395,7 +419,7 @@ fn a_scheduled_style_blends_without_jumps_or_extra_touchdowns() {
     let n_hx = steady.column("hip_x").unwrap();
     assert!(speed(&hx, 5.5, 8.0) <= 0.9 * speed(&n_hx, 5.5, 8.0), "not slower while tired");
     assert!((speed(&hx, 10.0, 12.0) / speed(&n_hx, 10.0, 12.0) - 1.0).abs() < 0.05, "not back to neutral");
-    let joints = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"];
+    let joints = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "trunk"];
     let largest = |run: &WalkerRun, a: usize, b: usize| {
         joints.iter().map(|j| {
             let c = run.column(j).unwrap();
@@ -409,6 +433,42 @@ fn a_scheduled_style_blends_without_jumps_or_extra_touchdowns() {
     for w in r.steps.windows(2) {
         assert_ne!(w[0].foot, w[1].foot, "same foot twice at {}", w[1].t);
         assert!(w[1].t - w[0].t >= 0.15 - 1e-9, "a touchdown {} s after the last", w[1].t - w[0].t);
+    }
+}
+
+/// A live blend neutral → tired → neutral and → sneak (gait rules, knee floor and lean
+/// change) with `set_style_ramp(…, 1.0)`: no step changes a joint by more than 3× the steady
+/// walk's largest, the stance toe never moves, and the feet alternate with every swing at least
+/// the minimum (no extra touchdown).
+#[test]
+fn a_live_ramp_blends_gait_rules_without_jumps_slides_or_extra_touchdowns() {
+    use cpgwalk::style_spec::StyleSpec;
+    let text = "duration = 14.0\ndt = 0.001\n[walker]\n";
+    let mut sim = cpgwalk::Sim::from_toml(text).unwrap();
+    let cols = sim.columns();
+    let c = |n: &str| cols.iter().position(|x| x == n).unwrap();
+    let changes = [(3000u64, "tired"), (6000, "neutral"), (9000, "sneak")];
+    let rows = live_rows(&mut sim, 14000, |s, i| {
+        if let Some((_, name)) = changes.iter().find(|(at, _)| *at == i) {
+            s.set_style_ramp(StyleSpec::Preset(name.to_string()), 1.0).unwrap();
+        }
+    });
+    let steady = largest_joint_step(&cols, &rows, 1000..2990);
+    let moving = largest_joint_step(&cols, &rows, 2990..13998);
+    assert!(moving <= 3.0 * steady, "largest per-step joint change {moving} vs steady {steady}");
+    let lean = rows[13000][c("trunk")];
+    assert!((lean - 15f64.to_radians()).abs() < 1e-12, "sneak's lean {lean}");
+    let (stance, tx, ty) = (c("stance"), [c("toe_l_x"), c("toe_r_x")], [c("toe_l_y"), c("toe_r_y")]);
+    let mut last_td = 0usize;
+    for i in 1001..rows.len() {
+        let (a, b) = (rows[i - 1][stance] as usize, rows[i][stance] as usize);
+        if a == b {
+            let slide = (rows[i][tx[b]] - rows[i - 1][tx[b]]).abs().max((rows[i][ty[b]] - rows[i - 1][ty[b]]).abs());
+            assert!(slide < 1e-12, "the stance toe moved {slide} m at step {i}");
+        } else {
+            assert!(i - last_td >= 150 || last_td == 0, "a touchdown {} steps after the last at {i}", i - last_td);
+            last_td = i;
+        }
     }
 }
 
