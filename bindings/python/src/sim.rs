@@ -248,23 +248,26 @@ impl Walker {
         Ok(())
     }
 
-    /// Sets the walking style from the next step on, at once: a preset name (`"tired"`) or a
-    /// dict of `[walker.style]` keys (`{"preset": "tired", "arm_swing": 0.4}`); see
-    /// docs/styles.md. Validated like the file; on error nothing changes.
-    fn set_style(mut slf: PyRefMut<'_, Self>, py: Python<'_>, style: &Bound<'_, PyAny>) -> PyResult<()> {
+    /// Sets the walking style from the next step on, blended over `ramp` seconds (default 1;
+    /// 0 = at once): a preset name (`"tired"`) or a dict of `[walker.style]` keys
+    /// (`{"preset": "tired", "arm_swing": 0.4}`); see docs/styles.md. Validated like the file;
+    /// on error nothing changes.
+    #[pyo3(signature = (style, ramp=1.0))]
+    fn set_style(mut slf: PyRefMut<'_, Self>, py: Python<'_>, style: &Bound<'_, PyAny>, ramp: f64) -> PyResult<()> {
         let value = to_value(style, "walker.style").map_err(|e| Simulation::err(py, e))?;
         let Some(value) = value else {
             return Err(Simulation::err(py, parse_error("walker.style", "None is not a style: give a preset name or a dict of knobs")));
         };
         let spec: cpgwalk::style_spec::StyleSpec = value.try_into().map_err(|e: toml::de::Error| Simulation::err(py, parse_error("walker.style", e.message().to_string())))?;
-        slf.as_super().sim.set_style(spec).map_err(|e| Simulation::err(py, e))
+        slf.as_super().sim.set_style_ramp(spec, ramp).map_err(|e| Simulation::err(py, e))
     }
 
-    /// Sets flat-ground targets from the next step on, at once: `speed` in m/s and/or
-    /// `cadence` in steps/min (`None` clears one); see docs/styles.md.
-    #[pyo3(signature = (speed=None, cadence=None))]
-    fn set_target(mut slf: PyRefMut<'_, Self>, py: Python<'_>, speed: Option<f64>, cadence: Option<f64>) -> PyResult<()> {
-        slf.as_super().sim.set_target(speed, cadence).map_err(|e| Simulation::err(py, e))
+    /// Sets flat-ground targets from the next step on, blended over `ramp` seconds (default 1;
+    /// 0 = at once): `speed` in m/s and/or `cadence` in steps/min (`None` clears one); see
+    /// docs/styles.md.
+    #[pyo3(signature = (speed=None, cadence=None, ramp=1.0))]
+    fn set_target(mut slf: PyRefMut<'_, Self>, py: Python<'_>, speed: Option<f64>, cadence: Option<f64>, ramp: f64) -> PyResult<()> {
+        slf.as_super().sim.set_target_ramp(speed, cadence, ramp).map_err(|e| Simulation::err(py, e))
     }
 
     /// Switches between `"manual"` and `"auto"` control from the next step on.

@@ -54,3 +54,23 @@ def test_set_target_reaches_the_speed() -> None:
     assert abs(v / 0.9 - 1.0) < 0.05
     with pytest.raises(cpgwalk.ScenarioError, match="walker.speed"):
         w.set_target(speed=9.0)
+
+
+def test_set_style_ramps_the_lean_over_a_second_by_default() -> None:
+    w = cpgwalk.Walker(cpgwalk.Scenario.walker(duration=4.0))
+    cols = list(w.columns)
+    trunk = cols.index("trunk")
+    leans = []
+    for i in range(3000):
+        if i == 1000:
+            w.set_style("sneak")
+        w.step()
+        leans.append(w.row()[trunk])
+    assert leans[999] == 0.0
+    assert 0.0 < leans[1500] < np.radians(15.0)
+    assert abs(leans[2500] - np.radians(15.0)) < 1e-12
+    w.set_style("neutral", ramp=0.0)
+    w.step()
+    assert w.row()[trunk] == 0.0
+    with pytest.raises(cpgwalk.ScenarioError, match="ramp"):
+        w.set_style("tired", ramp=-1.0)

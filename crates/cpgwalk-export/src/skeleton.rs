@@ -266,6 +266,28 @@ mod tests {
         }
     }
 
+    /// A walker whose style leans the trunk (and blends it in, scheduled): the exported
+    /// skeleton's Spine, Neck and Head follow the trajectory's hip → neck → head points.
+    #[test]
+    fn a_leaning_walk_exports_with_the_spine_on_the_torso() {
+        let text = "duration = 3.0\ndt = 0.001\nsample_rate = 100\n[walker]\nstyle = \"tired\"\n[[schedule]]\nat = 1.0\nstyle = \"proud\"\nramp = 1.0\n";
+        let (_, c) = cpgwalk::compile_scenario_toml(text).unwrap();
+        let cpgwalk::Compiled::Walker(m) = c else { panic!("a walker") };
+        let run = cpgwalk::walker_run::run_walker(&m, |_, _| {}).unwrap();
+        let clip = crate::clip::Clip::every(&run.columns, &run.data, 0.01).unwrap();
+        let sk = Skeleton::new(&m.body, SkeletonOptions { scale: 1.0, in_place: false });
+        let col = |n: &str| run.column(n).unwrap();
+        let (nx, ny, hx, hy, trunk) = (col("neck_x"), col("neck_y"), col("head_x"), col("head_y"), col("trunk"));
+        assert!(trunk[0] > 0.1 && trunk[trunk.len() - 1] < 0.0, "tired leans forward, proud back: {} {}", trunk[0], trunk[trunk.len() - 1]);
+        for (i, f) in clip.frames.iter().enumerate().step_by(7) {
+            let w = sk.world_positions(&sk.pose(f));
+            for (j, x, y) in [(joint::NECK, nx[i], ny[i]), (joint::HEAD, hx[i], hy[i])] {
+                let err = (w[j][2] - x).abs().max((w[j][1] - y).abs());
+                assert!(err < 1e-6, "frame {i}: {} at {:?}, trajectory ({x}, {y})", sk.joints[j].name, w[j]);
+            }
+        }
+    }
+
     #[test]
     fn names_are_the_conventional_ones_and_parents_come_first() {
         let sk = Skeleton::new(&BodyParams::default(), SkeletonOptions::default());
