@@ -5,7 +5,7 @@ OUT ?= out
 CPGWALK := target/release/cpgwalk
 SCENARIOS := $(wildcard scenarios/paper/*.toml scenarios/networks/*.toml scenarios/terrain/*.toml)
 
-.PHONY: demo figures test build bench check-scenarios docs-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python test-counts fuzz test-deps wheel test-wheel
+.PHONY: demo figures test build bench check-scenarios docs-images style-images clean wasm viewer-deps viewer-build test-viewer bench-viewer test-export test-python bench-python test-counts fuzz test-deps wheel test-wheel
 
 ## demo: build the CLI, the core as wasm and the viewer, then serve the viewer at http://127.0.0.1:8080/
 demo: build viewer-build
@@ -154,6 +154,10 @@ docs-images: build
 	  cp $(OUT)/docs-$$n/strobe.svg docs/img/$$n.svg; echo docs/img/$$n.svg; \
 	done
 	@$(CPGWALK) run scenarios/paper/fig04_disturbance.toml --out $(OUT)/docs-fig04 --quiet && cp $(OUT)/docs-fig04/waveforms.svg docs/img/fig04_disturbance.svg && echo docs/img/fig04_disturbance.svg
+
+## style-images: the ten style presets side by side (docs/img/styles.png, shown in the README)
+style-images: build
+	@python3 tools/style_strobes.py $(CPGWALK) docs/img/styles.png
 
 clean:
 	$(CARGO) clean
