@@ -113,9 +113,12 @@ fn walker_step_does_not_allocate() {
 
 #[test]
 fn live_sim_step_and_row_do_not_allocate() {
-    let mut sim = cpgwalk::Sim::from_toml("duration = 6.0\n[walker]\n").unwrap();
+    // With a scheduled style (gait ramps) and a live style ramp under way.
+    let text = "duration = 6.0\n[walker]\n[[schedule]]\nat = 0.5\nstyle = \"tired\"\nramp = 1.0\n";
+    let mut sim = cpgwalk::Sim::from_toml(text).unwrap();
     let mut row = Vec::with_capacity(sim.columns().len());
     sim.push("hips", 0.5, 0.3).unwrap();
+    sim.set_style_ramp(cpgwalk::style_spec::StyleSpec::Preset("sneak".into()), 2.0).unwrap();
     let before = allocs();
     for _ in 0..4000 {
         sim.step(1);
