@@ -210,12 +210,18 @@ impl Skeleton {
     /// The pose of one frame. World rotations: legs turn about X by minus the sagittal angle
     /// (so positive = forward, towards +Z); arms first turn down from the T-pose (about Z),
     /// then swing about X; the feet stay level with point feet and with feet turn with the
-    /// shank and the ankle angle (the toe base rigidly with the foot); torso, neck and head
-    /// stay upright.
+    /// shank and the ankle angle (the toe base rigidly with the foot); the hips, torso, neck and
+    /// head lean by the trunk angle (about X, + = forward; the legs' and arms' world rotations
+    /// are their own).
     pub fn pose(&self, f: &Frame) -> SkeletonPose {
         use joint::*;
         let a = &f.angles;
         let mut world = vec![Quat::IDENTITY; self.joints.len()];
+        if a.trunk != 0.0 {
+            for j in [HIPS, SPINE, NECK, HEAD] {
+                world[j] = Quat::x(a.trunk);
+            }
+        }
         for s in 0..2 {
             let (up, arm) = if s == 0 { (LEFT_UP_LEG, LEFT_ARM) } else { (RIGHT_UP_LEG, RIGHT_ARM) };
             let down = Quat::z(if s == 0 { -FRAC_PI_2 } else { FRAC_PI_2 });
@@ -265,8 +271,14 @@ mod tests {
 
     #[test]
     fn forward_kinematics_matches_the_2d_body() {
+        for trunk in [0.0, 0.25, -0.1] {
+            forward_kinematics_with_trunk(trunk);
+        }
+    }
+
+    fn forward_kinematics_with_trunk(trunk: f64) {
         let body = BodyParams::default();
-        let angles = Angles { hip: [0.4, -0.3], knee: [0.2, 0.9], shoulder: [-0.35, 0.3], elbow: [0.5, 0.1] , ..Angles::default() };
+        let angles = Angles { hip: [0.4, -0.3], knee: [0.2, 0.9], shoulder: [-0.35, 0.3], elbow: [0.5, 0.1], trunk, ..Angles::default() };
         let hip = Vec2::new(2.5, 0.87);
         let p2 = Pose::from_angles(&body, hip, &angles);
         for scale in [1.0, 100.0] {
@@ -337,6 +349,28 @@ mod tests {
         // Point feet: the skeleton is today's.
         let sk = Skeleton::new(&body, SkeletonOptions::default());
         assert_eq!(sk.clone().with_foot(None), sk);
+    }
+
+    /// A walker whose style leans the trunk (and blends it in, scheduled): the exported
+    /// skeleton's Spine, Neck and Head follow the trajectory's hip → neck → head points.
+    #[test]
+    fn a_leaning_walk_exports_with_the_spine_on_the_torso() {
+        let text = "duration = 3.0\ndt = 0.001\nsample_rate = 100\n[walker]\nstyle = \"tired\"\n[[schedule]]\nat = 1.0\nstyle = \"proud\"\nramp = 1.0\n";
+        let (_, c) = cpgwalk::compile_scenario_toml(text).unwrap();
+        let cpgwalk::Compiled::Walker(m) = c else { panic!("a walker") };
+        let run = cpgwalk::walker_run::run_walker(&m, |_, _| {}).unwrap();
+        let clip = crate::clip::Clip::every(&run.columns, &run.data, 0.01).unwrap();
+        let sk = Skeleton::new(&m.body, SkeletonOptions { scale: 1.0, in_place: false });
+        let col = |n: &str| run.column(n).unwrap();
+        let (nx, ny, hx, hy, trunk) = (col("neck_x"), col("neck_y"), col("head_x"), col("head_y"), col("trunk"));
+        assert!(trunk[0] > 0.1 && trunk[trunk.len() - 1] < 0.0, "tired leans forward, proud back: {} {}", trunk[0], trunk[trunk.len() - 1]);
+        for (i, f) in clip.frames.iter().enumerate().step_by(7) {
+            let w = sk.world_positions(&sk.pose(f));
+            for (j, x, y) in [(joint::NECK, nx[i], ny[i]), (joint::HEAD, hx[i], hy[i])] {
+                let err = (w[j][2] - x).abs().max((w[j][1] - y).abs());
+                assert!(err < 1e-6, "frame {i}: {} at {:?}, trajectory ({x}, {y})", sk.joints[j].name, w[j]);
+            }
+        }
     }
 
     #[test]

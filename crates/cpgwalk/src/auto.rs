@@ -66,6 +66,11 @@ pub struct AutoParams {
     /// `c` on a 5° downhill grade (scaled linearly with the grade up to 10°). Default 1.0
     /// (= `c_flat`: the hand rules do not change `c` downhill).
     pub c_downhill5: f64,
+    /// The shoulders' `c` as a multiple of the hips' `c` the controller sets (a style's arm
+    /// swing, `docs/styles.md`). Default 1.
+    pub arm_scale: f64,
+    /// Multiplier of each hip's `b` target (left, right): a style's limp. Default (1, 1).
+    pub b_scale: [f64; 2],
 }
 
 impl Default for AutoParams {
@@ -86,6 +91,8 @@ impl Default for AutoParams {
             side_min: 0.05,
             c_stairs_rise: 0.0,
             c_downhill5: 1.0,
+            arm_scale: 1.0,
+            b_scale: [1.0, 1.0],
         }
     }
 }
@@ -99,6 +106,8 @@ pub struct AutoState {
     pub stairs: bool,
     /// Target `c`, `k` for the hips and `b` per hip.
     pub target: [f64; 4],
+    /// Target `c` of the shoulders (the hips' `c` × `arm_scale`).
+    pub arm_c: f64,
 }
 
 /// Targets for the ground ahead of a stance toe at `stance_toe`.
@@ -132,7 +141,10 @@ pub(crate) fn targets(terrain: &Terrain, stance_toe: Vec2, p: &AutoParams) -> Au
         b[high] = p.b_high;
     }
     let (lo, hi) = Param::C.range();
-    AutoState { grade, stairs, target: [c.clamp(lo, hi), k, b[0], b[1]] }
+    let (b_lo, b_hi) = Param::Damping.range();
+    let b = [0, 1].map(|h| (b[h] * p.b_scale[h]).clamp(b_lo, b_hi));
+    let c = c.clamp(lo, hi);
+    AutoState { grade, stairs, target: [c, k, b[0], b[1]], arm_c: (c * p.arm_scale).clamp(lo, hi) }
 }
 
 /// The parameters the controller sets: `c` of each PG (network order), `k` and `b` of each
@@ -156,5 +168,6 @@ pub(crate) fn rate(p: &AutoParams, dt: f64) -> f64 {
 pub(crate) fn toward(s: &AutoState, now: &Setting, a: f64) -> Setting {
     let [c, k, b_l, b_r] = s.target;
     let mv = |from: f64, to: f64| from + a * (to - from);
-    Setting { c: now.c.map(|v| mv(v, c)), hip_k: now.hip_k.map(|v| mv(v, k)), hip_b: [mv(now.hip_b[0], b_l), mv(now.hip_b[1], b_r)] }
+    let to = [c, c, s.arm_c, s.arm_c];
+    Setting { c: [0, 1, 2, 3].map(|pg| mv(now.c[pg], to[pg])), hip_k: now.hip_k.map(|v| mv(v, k)), hip_b: [mv(now.hip_b[0], b_l), mv(now.hip_b[1], b_r)] }
 }

@@ -7,7 +7,7 @@ use crate::run::RunError;
 #[cfg(doc)]
 use crate::walker_run::run_walker;
 use crate::walker::{WalkerModel, WalkerState};
-use crate::walker_run::{Recorder, WalkerRun};
+use crate::walker_run::{apply_gait_ramps, Recorder, WalkerRun};
 
 /// Runs every walker of `models` from its cold start to the end of its duration, all of
 /// them stepped together by `batch`. A walker whose run has ended (its duration, or a fault:
@@ -19,15 +19,20 @@ pub fn run_walkers(models: &[WalkerModel], batch: &mut Batch, mut progress: impl
     let mut rec: Vec<Option<Recorder>> = models.iter().zip(&states).map(|(m, s)| Some(Recorder::new(m, s))).collect();
     let mut out: Vec<Option<Result<WalkerRun, RunError>>> = models.iter().map(|_| None).collect();
     let longest = models.iter().map(|m| m.net.n_steps).max().unwrap_or(0);
+    // Each walker's own model, its gait rules blended by scheduled styles as run_walker does.
+    let mut own: Vec<WalkerModel> = models.to_vec();
     for k in 1..=longest {
-        batch.step(models, &mut states);
-        for (i, m) in models.iter().enumerate() {
+        for (m, s) in own.iter_mut().zip(&states) {
+            apply_gait_ramps(m, s);
+        }
+        batch.step(&own, &mut states);
+        for (i, m) in own.iter().enumerate() {
             let Some(r) = rec[i].as_mut() else { continue };
             if let Err(e) = r.observe(m, &states[i], k) {
                 out[i] = Some(Err(e));
                 rec[i] = None;
             } else if k == m.net.n_steps {
-                out[i] = rec[i].take().map(|r| Ok(r.finish(m, &states[i])));
+                out[i] = rec[i].take().map(|r| Ok(r.finish(&models[i], &states[i])));
             }
         }
         if k % 4096 == 0 {

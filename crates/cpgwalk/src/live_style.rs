@@ -40,6 +40,8 @@ impl Sim {
         let m = compile_running(&spec, &styles, self.net_model().dt)?;
         if let Sim::Walker { model, state, .. } = self {
             install(model, state, m.net.schedule);
+            // The blend's gait rules ramp as a scheduled style's do.
+            model.gait_ramps = m.gait_ramps;
         }
         self.log_mut().styles.push(blend);
         Ok(())
@@ -53,6 +55,8 @@ impl Sim {
         let Ok(m) = self.walker_spec().and_then(compile_walker) else { return };
         if let Sim::Walker { model, state, .. } = self {
             install(model, state, m.net.schedule);
+            // The gait rules too: a blend's ramp may have moved them.
+            (model.gait, model.gait_ramps) = (m.gait, m.gait_ramps);
         }
     }
 
@@ -65,6 +69,7 @@ impl Sim {
             self.session().sets.iter().map(|e| Ok((self.resolve(&e.target)?, e.param, e.value))).collect::<R<_>>()?;
         if let Sim::Walker { model, state, pushes, .. } = self {
             model.net.schedule = m.net.schedule;
+            model.gait_ramps = m.gait_ramps;
             // A fresh state, not a reset: its buffers are sized by the model (the gait
             // rules' windows scale with the style's tempo).
             **state = WalkerState::new(model);

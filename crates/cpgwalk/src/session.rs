@@ -57,7 +57,7 @@ pub struct LiveStyle {
 impl LiveStyle {
     /// The blend as a `[[schedule]]` entry of a walk of time step `dt`.
     pub fn entry(&self, dt: f64) -> ScheduleSpec {
-        ScheduleSpec { at: self.step as f64 * dt, target: Target::all(), set: BTreeMap::new(), ramp: Some(self.ramp), style: self.style.clone(), speed: self.speed, cadence: self.cadence }
+        ScheduleSpec { at: self.step as f64 * dt, target: Target::all(), set: BTreeMap::new(), ramp: Some(self.ramp), style: self.style.clone(), speed: self.speed, cadence: self.cadence, gait: None }
     }
 }
 
@@ -128,7 +128,7 @@ impl SessionLog {
         let mut live: Vec<(u64, u8, ScheduleSpec)> = Vec::with_capacity(self.sets.len() + self.styles.len());
         for e in self.sets.iter().filter(|e| e.step < steps) {
             let set = BTreeMap::from([(e.param.key().to_string(), e.value)]);
-            live.push((e.step, 0, ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None, style: None, speed: None, cadence: None }));
+            live.push((e.step, 0, ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None, style: None, speed: None, cadence: None, gait: None }));
         }
         live.extend(self.styles.iter().filter(|e| e.step < steps).map(|e| (e.step, 1, e.entry(dt))));
         live.sort_by_key(|e| (e.0, e.1));

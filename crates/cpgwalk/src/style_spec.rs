@@ -8,7 +8,7 @@ use crate::error::ScenarioError;
 use crate::gait::GaitParams;
 use crate::params::{JointParams, PgParams};
 use crate::spec::{ScheduleSpec, Spec};
-use crate::style::{map, preset, preset_names, Levers, Style, KNOBS};
+use crate::style::{arm_factor, limp_factors, map, preset, preset_names, Levers, Style, KNOBS};
 use crate::style_target::{resolve, CADENCE_REF};
 use crate::walker::PG_NAMES;
 use crate::walker_spec::{AutoSpec, GaitSpec, WalkerSpec};
@@ -106,6 +106,9 @@ fn levers(w: &WalkerSpec) -> Levers {
         knee_kp: gs.knee_kp.unwrap_or(g.knee_kp),
         knee_kd: gs.knee_kd.unwrap_or(g.knee_kd),
         times: [gs.min_swing.unwrap_or(g.min_swing), gs.offset_window.unwrap_or(g.offset_window), gs.preroll.unwrap_or(g.preroll)],
+        elbow_base: gs.elbow_base.unwrap_or(g.elbow_base),
+        bounce: gs.bounce.unwrap_or(g.bounce),
+        trunk_lean: gs.trunk_lean_deg.map(f64::to_radians).unwrap_or(g.trunk_lean),
     };
     for (i, name) in PG_NAMES.iter().enumerate() {
         let o = w.pg.get(*name).cloned().unwrap_or_default();
@@ -118,6 +121,15 @@ fn levers(w: &WalkerSpec) -> Levers {
     l
 }
 
+/// The walker's `[walker.gait]` keys (`own`, or none) with the styled levers' gait rules.
+fn gait_spec(own: Option<GaitSpec>, l: &Levers) -> GaitSpec {
+    let mut g = own.unwrap_or_default();
+    (g.k_f, g.a_f, g.knee_min_deg, g.knee_kp, g.knee_kd) = (Some(l.k_f), Some(l.a_f), Some(l.knee_min.to_degrees()), Some(l.knee_kp), Some(l.knee_kd));
+    (g.min_swing, g.offset_window, g.preroll) = (Some(l.times[0]), Some(l.times[1]), Some(l.times[2]));
+    (g.elbow_base, g.bounce, g.trunk_lean_deg) = (Some(l.elbow_base), Some(l.bounce), Some(l.trunk_lean.to_degrees()));
+    g
+}
+
 /// Writes styled levers back into the walker's keys (and, under `control = "auto"`, scales
 /// the controller's `c` by the stride and its damping and time constant by the tempo).
 fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
@@ -125,9 +137,7 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
         let o = w.pg.entry(name.to_string()).or_default();
         (o.c, o.b, o.T1, o.T2, o.M) = (Some(l.c[i]), Some(l.b[i]), Some(l.T1[i]), Some(l.T2[i]), Some(l.M[i]));
     }
-    let g = w.gait.get_or_insert_with(GaitSpec::default);
-    (g.k_f, g.a_f, g.knee_min_deg, g.knee_kp, g.knee_kd) = (Some(l.k_f), Some(l.a_f), Some(l.knee_min.to_degrees()), Some(l.knee_kp), Some(l.knee_kd));
-    (g.min_swing, g.offset_window, g.preroll) = (Some(l.times[0]), Some(l.times[1]), Some(l.times[2]));
+    w.gait = Some(gait_spec(w.gait, l));
     if w.control.as_deref() == Some("auto") {
         let a = w.auto.get_or_insert_with(AutoSpec::default);
         let d = crate::auto_learned::preset(a.preset.unwrap_or_default()).unwrap_or_default();
@@ -141,6 +151,11 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
         a.b_high = Some(a.b_high.unwrap_or(d.b_high) / s);
         a.b_low = Some(a.b_low.unwrap_or(d.b_low) / s);
         a.tau = Some(a.tau.unwrap_or(d.tau) / s);
+        // The controller sets the hips' c and b; the style keeps the arms' share and the limp.
+        let limp = limp_factors(style);
+        a.arm_scale = Some(a.arm_scale.unwrap_or(d.arm_scale) * arm_factor(style));
+        a.b_scale_left = Some(a.b_scale_left.unwrap_or(d.b_scale[0]) * limp[0]);
+        a.b_scale_right = Some(a.b_scale_right.unwrap_or(d.b_scale[1]) * limp[1]);
     }
 }
 
@@ -171,8 +186,8 @@ pub fn styled(spec: &Spec, check: impl Fn(&Spec) -> R<()>) -> R<Option<Spec>> {
 
 /// `[[schedule]]` entries with a `style`: each becomes one entry per PG that sets (with the
 /// entry's ramp) the PG values the style maps the scenario's own values to. The first takes
-/// the entry's place, so later entries keep their index in messages. The gait rules stay
-/// those of the start (see `docs/styles.md`).
+/// the entry's place, so later entries keep their index in messages, and carries the style's
+/// gait rules, which blend over the same ramp (`style_ramp.rs`).
 fn expand_schedule(spec: &mut Spec, base: &Levers, w: &WalkerSpec, own: Style) -> R<()> {
     let auto = w.control.as_deref() == Some("auto");
     let n = spec.schedule.len();
@@ -205,7 +220,8 @@ fn expand_schedule(spec: &mut Spec, base: &Levers, w: &WalkerSpec, own: Style) -
             ScheduleSpec { target: crate::spec::Target::One(PG_NAMES[pg].to_string()), set, ..spec.schedule[j].clone() }
         };
         let rest: Vec<ScheduleSpec> = (1..4).map(entry).collect();
-        spec.schedule[j] = entry(0);
+        // The gait rules blend over the same ramp (`style_ramp.rs`), from the scenario's own.
+        spec.schedule[j] = ScheduleSpec { gait: Some(gait_spec(w.gait, &l)), ..entry(0) };
         spec.schedule.extend(rest);
     }
     Ok(())

@@ -7,6 +7,7 @@ use crate::compile::{compile, in_range, unit_of};
 use crate::error::ScenarioError;
 use crate::foot::FootParams;
 use crate::gait::GaitParams;
+use crate::style_ramp::{ramp_from, GaitRamp};
 use crate::model::Model;
 use crate::params::Param;
 use crate::spec::{CouplingSpec, OscillatorSpec, Spec, Target};
@@ -115,6 +116,8 @@ fn gait(w: &WalkerSpec, dt: f64) -> R<GaitParams> {
         preroll: opt("walker.gait.preroll", g.preroll, d.preroll, (0.0, 60.0), "s")?,
         step_down_gain: opt("walker.gait.step_down_gain", g.step_down_gain, d.step_down_gain, (0.0, 100.0), "rad/m")?,
         stair_lean: opt("walker.gait.stair_lean", g.stair_lean, d.stair_lean, (0.0, 2.0), "m")?,
+        bounce: opt("walker.gait.bounce", g.bounce, d.bounce, (0.0, 1.0), "")?,
+        trunk_lean: deg("walker.gait.trunk_lean_deg", g.trunk_lean_deg, d.trunk_lean, (-30.0, 45.0))?,
     };
     // The knee PD is integrated with semi-implicit Euler: Jury's conditions (as for the joints).
     let (a, q) = (dt * gait.knee_kd, dt * dt * gait.knee_kp);
@@ -144,6 +147,11 @@ fn auto_params(w: &WalkerSpec) -> R<AutoParams> {
         side_min: opt("walker.auto.side_min", a.side_min, d.side_min, (0.0, 2.0), "m")?,
         c_stairs_rise: opt("walker.auto.c_stairs_rise", a.c_stairs_rise, d.c_stairs_rise, (-20.0, 20.0), "1/m")?,
         c_downhill5: opt("walker.auto.c_downhill5", a.c_downhill5, d.c_downhill5, c, "")?,
+        arm_scale: opt("walker.auto.arm_scale", a.arm_scale, d.arm_scale, (0.0, 10.0), "")?,
+        b_scale: [
+            opt("walker.auto.b_scale_left", a.b_scale_left, d.b_scale[0], (0.01, 10.0), "")?,
+            opt("walker.auto.b_scale_right", a.b_scale_right, d.b_scale[1], (0.01, 10.0), "")?,
+        ],
     })
 }
 
@@ -288,7 +296,27 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
     if let Control::Auto(a) = control {
         check_auto(spec, &a, &net)?;
     }
-    Ok(WalkerModel { net, body: body(w)?, foot: foot(w)?, gait, terrain: terrain(spec)?, control, first_stance })
+    let gait_ramps = gait_ramps(spec, w, &net, &gait)?;
+    Ok(WalkerModel { net, body: body(w)?, foot: foot(w)?, gait, terrain: terrain(spec)?, control, first_stance, gait_ramps })
+}
+
+/// The blends of the gait rules of scheduled styles, sorted by start.
+fn gait_ramps(spec: &Spec, w: &WalkerSpec, net: &crate::model::Model, start: &GaitParams) -> R<Vec<GaitRamp>> {
+    let mut entries: Vec<(u64, u64, GaitParams)> = Vec::new();
+    for s in &spec.schedule {
+        if let Some(g) = s.gait {
+            let to = gait(&WalkerSpec { gait: Some(g), ..w.clone() }, net.dt)?;
+            let steps = (s.ramp.unwrap_or(0.0).max(0.0) / net.dt).round() as u64;
+            entries.push((crate::compile::to_step(s.at, net.dt), steps, to));
+        }
+    }
+    entries.sort_by_key(|e| e.0);
+    let mut ramps: Vec<GaitRamp> = Vec::with_capacity(entries.len());
+    for (at, steps, to) in entries {
+        let r = ramp_from(&ramps, start, at, steps, to);
+        ramps.push(r);
+    }
+    Ok(ramps)
 }
 
 /// The `[walker]` table, in a scenario without `[[oscillator]]` or `[[coupling]]` and with

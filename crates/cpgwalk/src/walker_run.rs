@@ -10,6 +10,14 @@ use crate::vec2::Vec2;
 use crate::human::{self, Measures};
 use serde::Serialize;
 
+/// Writes the gait rules of the step about to be taken into the model when it has gait ramps
+/// (`style_ramp.rs`; nothing before the first ramp starts, nor without ramps). Never allocates.
+pub fn apply_gait_ramps(m: &mut WalkerModel, s: &WalkerState) {
+    if let Some(g) = crate::style_ramp::gait_at(&m.gait_ramps, s.net.step) {
+        m.gait = g;
+    }
+}
+
 /// Column names of a walker trajectory ([`Layout::walker`]).
 pub fn columns() -> Vec<String> {
     Layout::walker().names()
@@ -185,8 +193,11 @@ pub fn each_row_around_times(m: &WalkerModel, times: &[f64], mut f: impl FnMut(&
     let mut row = Vec::with_capacity(columns().len());
     let mut s = WalkerState::new(m);
     let mut next = wanted.iter().peekable();
+    let mut own = m.clone();
     for k in 0..=n {
         if k > 0 {
+            apply_gait_ramps(&mut own, &s);
+            let m = &own;
             step(m, &mut s);
             if let Some(e) = fault_of(m, &s) {
                 return Err(e);
@@ -295,7 +306,10 @@ impl Tally {
 pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result<WalkerRun, RunError> {
     let mut s = WalkerState::new(m);
     let mut r = Recorder::new(m, &s);
+    let mut own = m.clone();
     for k in 1..=m.net.n_steps {
+        apply_gait_ramps(&mut own, &s);
+        let m = &own;
         step(m, &mut s);
         r.observe(m, &s, k)?;
         if k % 4096 == 0 {

@@ -160,6 +160,10 @@ pub struct GaitSpec {
     pub step_down_gain: Option<f64>,
     /// Stairs up: how far the hip may lead the stance toe before the swing foot lands, m.
     pub stair_lean: Option<f64>,
+    /// Bounce: fraction of the stiff stance leg's hip rise kept, 0–1.
+    pub bounce: Option<f64>,
+    /// Trunk lean, degrees (+ = forward).
+    pub trunk_lean_deg: Option<f64>,
 }
 
 /// `[walker.auto]`.
@@ -199,6 +203,12 @@ pub struct AutoSpec {
     pub c_stairs_rise: Option<f64>,
     /// `c` on a 5° downhill grade.
     pub c_downhill5: Option<f64>,
+    /// The shoulders' `c` as a multiple of the hips' `c` (a style's arm swing).
+    pub arm_scale: Option<f64>,
+    /// Multiplier of the left hip's `b` target (a style's limp).
+    pub b_scale_left: Option<f64>,
+    /// Multiplier of the right hip's `b` target.
+    pub b_scale_right: Option<f64>,
 }
 
 /// `walker.auto.preset`: the constants of the terrain-adaptive controller.

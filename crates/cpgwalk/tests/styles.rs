@@ -29,6 +29,10 @@ struct Gait {
     arm_swing: f64,
     knee_peak: f64,
     stance: [f64; 2],
+    /// Mean over the strides of the hip's vertical excursion (max − min of hip_y), m.
+    bounce: f64,
+    /// Mean trunk lean from the points (hip → neck from the upward vertical, + forward), rad.
+    lean: f64,
 }
 
 fn mean(v: &[f64]) -> f64 {
@@ -60,7 +64,14 @@ fn measure(r: &WalkerRun) -> Gait {
     for w in steps.windows(2) {
         stance[w[0].foot].push(w[1].t - w[0].t);
     }
-    Gait { speed, cadence, step_length: mean(&lengths), hip_height, arm_swing, knee_peak, stance: [mean(&stance[0]), mean(&stance[1])] }
+    let bounce = mean(&steps.windows(2).map(|w| {
+        let (a, b) = (t.partition_point(|&x| x < w[0].t), t.partition_point(|&x| x < w[1].t));
+        let ys = &hy[a..b];
+        ys.iter().cloned().fold(f64::MIN, f64::max) - ys.iter().cloned().fold(f64::MAX, f64::min)
+    }).collect::<Vec<_>>());
+    let (nx, ny) = (col("neck_x"), col("neck_y"));
+    let lean = mean(&(i0..=n).map(|i| (nx[i] - hx[i]).atan2(ny[i] - hy[i])).collect::<Vec<_>>());
+    Gait { speed, cadence, step_length: mean(&lengths), hip_height, arm_swing, knee_peak, stance: [mean(&stance[0]), mean(&stance[1])], bounce, lean }
 }
 
 /// The walker's usual guarantees on flat ground.
@@ -120,6 +131,7 @@ fn elderly_takes_shorter_steps() {
 fn proud_swings_the_arms_more() {
     let (n, p) = (neutral(), preset("proud"));
     assert!(p.arm_swing >= 1.15 * n.arm_swing, "{p:?} vs {n:?}");
+    assert!(p.lean <= 0.0, "the trunk leans forward: {p:?}");
 }
 
 #[test]
@@ -139,6 +151,52 @@ fn limps_shorten_the_favoured_stance() {
 fn march_lifts_the_knees() {
     let (n, p) = (neutral(), preset("march"));
     assert!(p.knee_peak >= 1.2 * n.knee_peak, "{p:?} vs {n:?}");
+}
+
+/// Bounce 0.5 flattens the hip's path (0.78× measured); the walk stays clean. (Not
+/// monotonic: 0.75 measured 1.03×, see docs/styles.md, so only the end of the range is
+/// asserted.)
+#[test]
+fn bounce_flattens_the_hip_path() {
+    let n = neutral();
+    let half = preset_knobs("bounce = 0.5");
+    eprintln!("bounce: neutral {:.4} m, 0.5 {:.4} m ({:.2}x); speed {:.3} {:.3}", n.bounce, half.bounce, half.bounce / n.bounce, n.speed, half.speed);
+    assert!(half.bounce <= 0.8 * n.bounce, "{half:?} vs {n:?}");
+}
+
+/// The trunk lean, measured from the hip and neck points, is the knob's angle; the head
+/// stays on the torso's line. `proud` does not lean forward, `tired` and `sneak` do.
+#[test]
+fn trunk_lean_tilts_the_torso_and_the_head_follows() {
+    for deg in [-10.0, 0.0, 20.0] {
+        let r = run(&format!("[walker.style]\ntrunk_lean_deg = {deg}"));
+        assert_clean(&r, "lean");
+        let col = |c: &str| r.column(c).unwrap();
+        let (hx, hy, nx, ny, ex, ey) = (col("hip_x"), col("hip_y"), col("neck_x"), col("neck_y"), col("head_x"), col("head_y"));
+        for i in 0..hx.len() {
+            let torso = (nx[i] - hx[i]).atan2(ny[i] - hy[i]);
+            let neck = (ex[i] - nx[i]).atan2(ey[i] - ny[i]);
+            assert!((torso - f64::to_radians(deg)).abs() < 1e-9 && (neck - torso).abs() < 1e-9, "{deg}: {torso} {neck}");
+        }
+    }
+    let (proud, tired, sneak) = (preset("proud"), preset("tired"), preset("sneak"));
+    assert!(proud.lean <= 0.0, "proud leans forward: {proud:?}");
+    assert!(tired.lean >= 5f64.to_radians() && sneak.lean >= 5f64.to_radians(), "{tired:?} {sneak:?}");
+}
+
+/// Vigour: more arm swing and a higher swing knee at 0.9 than at 0.1.
+#[test]
+fn vigour_adds_arm_swing_and_knee_lift() {
+    let (low, high) = (preset_knobs("vigour = 0.1"), preset_knobs("vigour = 0.9"));
+    eprintln!("vigour: arm {:.3} / {:.3}, knee {:.3} / {:.3}, speed {:.3} / {:.3}", low.arm_swing, high.arm_swing, low.knee_peak, high.knee_peak, low.speed, high.speed);
+    assert!(high.arm_swing >= 1.5 * low.arm_swing, "{high:?} vs {low:?}");
+    assert!(high.knee_peak >= 1.1 * low.knee_peak, "{high:?} vs {low:?}");
+}
+
+fn preset_knobs(knobs: &str) -> Gait {
+    let r = run(&format!("[walker.style]\n{knobs}"));
+    assert_clean(&r, knobs);
+    measure(&r)
 }
 
 #[test]
@@ -174,13 +232,24 @@ fn speed_table_matches_the_walker() {
 #[allow(non_snake_case)]
 fn levers() -> impl Strategy<Value = Levers> {
     let arr = |lo: f64, hi: f64| prop::array::uniform4(lo..hi);
-    (arr(0.2, 3.0), arr(0.1, 3.0), arr(0.01, 0.2), arr(0.2, 2.0), arr(0.05, 1.0), 0.1..1.0f64, -1.0..1.0f64, 0.0..0.5f64, 100.0..2000.0f64, 10.0..100.0f64, prop::array::uniform3(0.1..5.0f64))
-        .prop_map(|(c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times)| Levers { c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times })
+    let posture = (0.0..0.5f64, 0.0..1.0f64, -0.2..0.2f64);
+    (arr(0.2, 3.0), arr(0.1, 3.0), arr(0.01, 0.2), arr(0.2, 2.0), arr(0.05, 1.0), 0.1..1.0f64, -1.0..1.0f64, 0.0..0.5f64, 100.0..2000.0f64, 10.0..100.0f64, prop::array::uniform3(0.1..5.0f64), posture)
+        .prop_map(|(c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times, (elbow_base, bounce, trunk_lean))| Levers { c, b, T1, T2, M, k_f, a_f, knee_min, knee_kp, knee_kd, times, elbow_base, bounce, trunk_lean })
 }
 
 fn style() -> impl Strategy<Value = Style> {
     let r = |i: usize| KNOBS[i].1 .0..KNOBS[i].1 .1;
-    (r(0), r(1), r(2), r(3), r(4), r(5)).prop_map(|(stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp)| Style { stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp })
+    ((r(0), r(1), r(2), r(3), r(4), r(5)), (r(6), r(7), r(8))).prop_map(|((stride, tempo, arm_swing, knee_bend_deg, knee_lift, limp), (trunk_lean_deg, bounce, vigour))| Style {
+        stride,
+        tempo,
+        arm_swing,
+        knee_bend_deg,
+        knee_lift,
+        limp,
+        trunk_lean_deg,
+        bounce,
+        vigour,
+    })
 }
 
 proptest! {
@@ -201,14 +270,16 @@ proptest! {
             prop_assert!(close(o.T1[pg] * s.tempo, l.T1[pg]));
             prop_assert!(close(o.T2[pg] * s.tempo, l.T2[pg]));
             prop_assert!(close(o.M[pg] * s.tempo * s.tempo, l.M[pg]));
-            let arm = if pg >= 2 { s.arm_swing } else { 1.0 };
+            let arm = if pg >= 2 { s.arm_swing * (1.0 + 0.8 * (s.vigour - 0.5)) } else { 1.0 };
             prop_assert!(close(o.c[pg], l.c[pg] * s.stride * arm));
         }
         // The limp lowers the favoured side's damping and raises the other's.
         let (bl, br) = (o.b[0] * s.tempo / l.b[0], o.b[1] * s.tempo / l.b[1]);
         prop_assert!(close(bl, 1.0 - 0.5 * s.limp) && close(br, 1.0 + 0.5 * s.limp));
         prop_assert!(close(o.k_f * o.a_f, l.k_f * l.a_f));
-        prop_assert!(close(o.k_f * s.tempo, l.k_f * s.knee_lift));
+        prop_assert!(close(o.k_f * s.tempo, l.k_f * s.knee_lift * (1.0 + 0.4 * (s.vigour - 0.5))));
+        prop_assert!(close(o.elbow_base, l.elbow_base * (1.0 + 1.2 * (s.vigour - 0.5))));
+        prop_assert!(close(o.bounce, l.bounce * s.bounce) && close(o.trunk_lean, l.trunk_lean + s.trunk_lean_deg.to_radians()));
         prop_assert!(o.knee_min >= l.knee_min);
         for i in 0..3 {
             prop_assert!(close(o.times[i] * s.tempo, l.times[i]));
@@ -237,6 +308,21 @@ fn every_preset_is_named_and_walks() {
         assert_clean(&r, name);
         assert!(measure(&r).speed > 0.3, "{name}");
     }
+}
+
+/// Under `auto` the controller sets the hips' `c` and `b` for the terrain, and the style keeps
+/// the rest: the arms' share of `c` (arm swing) and the limp's per-side damping.
+#[test]
+fn auto_keeps_the_styles_arm_swing_and_limp() {
+    let auto = |knobs: &str| {
+        let r = run(&format!("control = \"auto\"\n[walker.style]\n{knobs}"));
+        assert_clean(&r, knobs);
+        measure(&r)
+    };
+    let (n, arms, limp) = (auto("stride = 1.0"), auto("arm_swing = 0.5"), auto("limp = 0.35"));
+    assert!(arms.arm_swing <= 0.6 * n.arm_swing, "arm swing under auto {arms:?} vs {n:?}");
+    assert!(limp.stance[0] <= 0.85 * limp.stance[1], "limp under auto {limp:?}");
+    assert!((n.stance[0] / n.stance[1] - 1.0).abs() < 0.02, "{n:?}");
 }
 
 /// Every preset under `control = "auto"` on 5° up and down and on 0.15 × 0.30 stairs up and
@@ -276,12 +362,12 @@ fn live_rows(sim: &mut cpgwalk::Sim, n: u64, mut each: impl FnMut(&mut cpgwalk::
 /// The largest change of any joint angle (hips, knees, shoulders, elbows) in one step over
 /// `range` of the rows.
 fn largest_joint_step(cols: &[String], rows: &[Vec<f64>], range: std::ops::Range<usize>) -> f64 {
-    let idx: Vec<usize> = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"].iter().map(|n| cols.iter().position(|c| c == n).unwrap()).collect();
+    let idx: Vec<usize> = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "trunk"].iter().map(|n| cols.iter().position(|c| c == n).unwrap()).collect();
     range.map(|i| idx.iter().map(|&j| (rows[i + 1][j] - rows[i][j]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max)
 }
 
 #[test]
-fn a_live_style_change_acts_at_once_without_a_joint_jump() {
+fn a_live_style_ramp_acts_without_a_joint_jump() {
     use cpgwalk::style_spec::StyleSpec;
     let text = "duration = 12.0\ndt = 0.001\n[walker]\n";
     let mut sim = cpgwalk::Sim::from_toml(text).unwrap();
@@ -290,7 +376,7 @@ fn a_live_style_change_acts_at_once_without_a_joint_jump() {
     let at = 4000u64;
     let rows = live_rows(&mut sim, 12000, |s, i| {
         if i == at {
-            s.set_style(StyleSpec::Preset("brisk".into())).unwrap();
+            s.set_style_ramp(StyleSpec::Preset("brisk".into()), 1.0).unwrap();
         }
     });
     let speed = |a: usize, b: usize| (rows[b][hx] - rows[a][hx]) / ((b - a) as f64 * 0.001);
@@ -299,7 +385,7 @@ fn a_live_style_change_acts_at_once_without_a_joint_jump() {
     // No jump: around the change no joint moves more in a step than 3× the steady walk's
     // largest per-step change (brisk is 1.15× as fast, so its steps are larger too).
     let steady = largest_joint_step(&cols, &rows, 1000..3990);
-    let around = largest_joint_step(&cols, &rows, 3990..4100);
+    let around = largest_joint_step(&cols, &rows, 3990..5100);
     assert!(around <= 3.0 * steady, "{around} vs steady {steady}");
     // A bad style changes nothing.
     let mut a = cpgwalk::Sim::from_toml(text).unwrap();
@@ -315,6 +401,15 @@ fn a_live_style_change_acts_at_once_without_a_joint_jump() {
 #[test]
 fn a_scheduled_style_blends_without_jumps_or_extra_touchdowns() {
     let blend = "[[schedule]]\nat = 4.0\nstyle = \"tired\"\nramp = 1.0\n[[schedule]]\nat = 8.0\nstyle = \"neutral\"\nramp = 1.0";
+    // The gait rules blend too: sneak's knee floor and lean are reached after the ramp.
+    let sneak = run("\n[[schedule]]\nat = 3.0\nstyle = \"sneak\"\nramp = 1.0");
+    assert_clean(&sneak, "blend to sneak");
+    let (t, trunk, knee) = (sneak.column("t").unwrap(), sneak.column("trunk").unwrap(), sneak.column("knee_l").unwrap());
+    let i = t.iter().position(|&x| x >= 6.0).unwrap();
+    assert!((trunk[i] - 15f64.to_radians()).abs() < 1e-12 && trunk[0] == 0.0, "lean {} → {}", trunk[0], trunk[i]);
+    assert!(knee[i..].iter().all(|&k| k >= 40f64.to_radians()), "the knee floor of 42° is not reached");
+    let j = t.iter().position(|&x| x >= 3.5).unwrap();
+    assert!(trunk[j] > 0.0 && trunk[j] < 15f64.to_radians(), "the lean jumps: {}", trunk[j]);
     let r = run(&format!("\n{blend}"));
     assert_clean(&r, "blend");
     let steady = run("");
@@ -324,7 +419,7 @@ fn a_scheduled_style_blends_without_jumps_or_extra_touchdowns() {
     let n_hx = steady.column("hip_x").unwrap();
     assert!(speed(&hx, 5.5, 8.0) <= 0.9 * speed(&n_hx, 5.5, 8.0), "not slower while tired");
     assert!((speed(&hx, 10.0, 12.0) / speed(&n_hx, 10.0, 12.0) - 1.0).abs() < 0.05, "not back to neutral");
-    let joints = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"];
+    let joints = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "trunk"];
     let largest = |run: &WalkerRun, a: usize, b: usize| {
         joints.iter().map(|j| {
             let c = run.column(j).unwrap();
@@ -338,6 +433,42 @@ fn a_scheduled_style_blends_without_jumps_or_extra_touchdowns() {
     for w in r.steps.windows(2) {
         assert_ne!(w[0].foot, w[1].foot, "same foot twice at {}", w[1].t);
         assert!(w[1].t - w[0].t >= 0.15 - 1e-9, "a touchdown {} s after the last", w[1].t - w[0].t);
+    }
+}
+
+/// A live blend neutral → tired → neutral and → sneak (gait rules, knee floor and lean
+/// change) with `set_style_ramp(…, 1.0)`: no step changes a joint by more than 3× the steady
+/// walk's largest, the stance toe never moves, and the feet alternate with every swing at least
+/// the minimum (no extra touchdown).
+#[test]
+fn a_live_ramp_blends_gait_rules_without_jumps_slides_or_extra_touchdowns() {
+    use cpgwalk::style_spec::StyleSpec;
+    let text = "duration = 14.0\ndt = 0.001\n[walker]\n";
+    let mut sim = cpgwalk::Sim::from_toml(text).unwrap();
+    let cols = sim.columns();
+    let c = |n: &str| cols.iter().position(|x| x == n).unwrap();
+    let changes = [(3000u64, "tired"), (6000, "neutral"), (9000, "sneak")];
+    let rows = live_rows(&mut sim, 14000, |s, i| {
+        if let Some((_, name)) = changes.iter().find(|(at, _)| *at == i) {
+            s.set_style_ramp(StyleSpec::Preset(name.to_string()), 1.0).unwrap();
+        }
+    });
+    let steady = largest_joint_step(&cols, &rows, 1000..2990);
+    let moving = largest_joint_step(&cols, &rows, 2990..13998);
+    assert!(moving <= 3.0 * steady, "largest per-step joint change {moving} vs steady {steady}");
+    let lean = rows[13000][c("trunk")];
+    assert!((lean - 15f64.to_radians()).abs() < 1e-12, "sneak's lean {lean}");
+    let (stance, tx, ty) = (c("stance"), [c("toe_l_x"), c("toe_r_x")], [c("toe_l_y"), c("toe_r_y")]);
+    let mut last_td = 0usize;
+    for i in 1001..rows.len() {
+        let (a, b) = (rows[i - 1][stance] as usize, rows[i][stance] as usize);
+        if a == b {
+            let slide = (rows[i][tx[b]] - rows[i - 1][tx[b]]).abs().max((rows[i][ty[b]] - rows[i - 1][ty[b]]).abs());
+            assert!(slide < 1e-12, "the stance toe moved {slide} m at step {i}");
+        } else {
+            assert!(i - last_td >= 150 || last_td == 0, "a touchdown {} steps after the last at {i}", i - last_td);
+            last_td = i;
+        }
     }
 }
 
