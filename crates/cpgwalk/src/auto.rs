@@ -27,6 +27,7 @@
 //! writes it into its PGs.
 
 use crate::params::Param;
+use crate::speed_control::SpeedParams;
 use crate::terrain::Terrain;
 use crate::vec2::Vec2;
 
@@ -66,6 +67,9 @@ pub struct AutoParams {
     /// `c` on a 5° downhill grade (scaled linearly with the grade up to 10°). Default 1.0
     /// (= `c_flat`: the hand rules do not change `c` downhill).
     pub c_downhill5: f64,
+    /// The online speed controller (`speed_control.rs`), on when the walker has a speed
+    /// target (`[walker] speed`); it scales every `c` target. Default `None` (off).
+    pub speed: Option<SpeedParams>,
 }
 
 impl Default for AutoParams {
@@ -86,6 +90,7 @@ impl Default for AutoParams {
             side_min: 0.05,
             c_stairs_rise: 0.0,
             c_downhill5: 1.0,
+            speed: None,
         }
     }
 }

@@ -41,6 +41,7 @@ pub fn overlay(s: &AutoSpec, base: AutoParams) -> AutoParams {
         side_min: v(s.side_min, base.side_min),
         c_stairs_rise: v(s.c_stairs_rise, base.c_stairs_rise),
         c_downhill5: v(s.c_downhill5, base.c_downhill5),
+        speed: base.speed,
     }
 }
 

@@ -34,6 +34,7 @@
 pub mod analysis;
 pub mod arms;
 pub mod auto;
+pub mod speed_control;
 pub mod batch;
 pub mod batch_run;
 mod batch_rk4;

@@ -119,8 +119,9 @@ fn levers(w: &WalkerSpec) -> Levers {
 }
 
 /// Writes styled levers back into the walker's keys (and, under `control = "auto"`, scales
-/// the controller's `c` by the stride and its damping and time constant by the tempo).
-fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
+/// the controller's `c` by the stride and its damping and time constant by the tempo, and
+/// hands it the speed target to hold online).
+fn write(w: &mut WalkerSpec, l: &Levers, style: &Style, speed: Option<f64>) {
     for (i, name) in PG_NAMES.iter().enumerate() {
         let o = w.pg.entry(name.to_string()).or_default();
         (o.c, o.b, o.T1, o.T2, o.M) = (Some(l.c[i]), Some(l.b[i]), Some(l.T1[i]), Some(l.T2[i]), Some(l.M[i]));
@@ -141,6 +142,8 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style) {
         a.b_high = Some(a.b_high.unwrap_or(d.b_high) / s);
         a.b_low = Some(a.b_low.unwrap_or(d.b_low) / s);
         a.tau = Some(a.tau.unwrap_or(d.tau) / s);
+        // A speed target is also held online (slopes): `speed_control.rs`.
+        a.speed = a.speed.or(speed);
     }
 }
 
@@ -163,7 +166,7 @@ pub fn styled(spec: &Spec, check: impl Fn(&Spec) -> R<()>) -> R<Option<Spec>> {
     expand_schedule(&mut out, &base, w, own)?;
     check(&out)?;
     if style != Style::default() || w.speed.is_some() || w.cadence.is_some() {
-        write(&mut plain, &map(&style, &base), &style);
+        write(&mut plain, &map(&style, &base), &style, w.speed);
     }
     out.walker = Some(plain);
     Ok(Some(out))

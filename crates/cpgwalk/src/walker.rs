@@ -13,6 +13,7 @@
 //! joint angle (paper §2-3), so the terrain acts on the oscillators.
 
 use crate::auto::{self, AutoParams, AutoState, Setting};
+use crate::speed_control::{self, SpeedState};
 use crate::body::{Angles, BodyParams, Pose};
 use crate::foot::{FootParams, Roll};
 use crate::foot_stance::{self, slope_at, StanceFoot};
@@ -133,6 +134,8 @@ pub struct WalkerState {
     pub offset: [f64; 2],
     /// State of the terrain-adaptive controller.
     pub auto: AutoState,
+    /// State of the online speed controller (factor 1 without a speed target).
+    pub speed: SpeedState,
     /// How deep the legs are in the ground after the last step, m (≤ 0 when clear).
     depth: f64,
 }
@@ -162,6 +165,7 @@ impl WalkerState {
             offset_max: [WindowMax::new(m.gait.offset_window, dt), WindowMax::new(m.gait.offset_window, dt)],
             offset: [0.0; 2],
             auto: AutoState::default(),
+            speed: SpeedState::default(),
             depth: 0.0,
         };
         s.reset(m);
@@ -176,6 +180,7 @@ impl WalkerState {
         self.net.reset(&m.net);
         self.offset_max.iter_mut().for_each(WindowMax::clear);
         self.auto = AutoState::default();
+        self.speed = SpeedState::default();
         self.stance = m.first_stance;
         self.stance_toe = Vec2::new(0.0, m.terrain.course(self.stance).height(0.0));
         if let Control::Auto(p) = m.control {
@@ -367,6 +372,10 @@ fn lift_start_swing_leg(m: &WalkerModel, s: &mut WalkerState) {
 /// moved a fraction `a` of the way toward them.
 fn follow_auto(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams, a: f64) {
     s.auto = auto::targets(&m.terrain, s.stance_toe, p);
+    if p.speed.is_some() {
+        let (lo, hi) = Param::C.range();
+        s.auto.target[0] = (s.auto.target[0] * s.speed.factor).clamp(lo, hi);
+    }
     let cur = |pg: usize| s.net.params[pg];
     let now = Setting { c: [0, 1, 2, 3].map(|pg| cur(pg).pg.c), hip_k: [LH, RH].map(|pg| cur(pg).joint.k), hip_b: [LH, RH].map(|pg| cur(pg).joint.b) };
     let next = auto::toward(&s.auto, &now, a);
@@ -376,6 +385,14 @@ fn follow_auto(m: &WalkerModel, s: &mut WalkerState, p: &AutoParams, a: f64) {
             s.net.write_param(pg, Param::K, next.hip_k[pg - LH]);
             s.net.write_param(pg, Param::Damping, next.hip_b[pg - LH]);
         }
+    }
+}
+
+/// The online speed controller (with a speed target under `auto`): at a touchdown, its next
+/// factor on the `c` targets from the hip's travel.
+fn follow_speed(m: &WalkerModel, s: &mut WalkerState) {
+    if let (Control::Auto(AutoParams { speed: Some(p), .. }), Some(td)) = (m.control, s.events.touchdown) {
+        s.speed = speed_control::on_touchdown(&p, &s.speed, td.t, s.hip.x);
     }
 }
 
@@ -445,6 +462,7 @@ pub(crate) fn step_end(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
             set_swing_pitch(m, s);
         }
     }
+    follow_speed(m, s);
     stop_at_ground(m, s, before);
     set_arms(m, s);
     s.angles.ankle = s.ankle_angles(m);

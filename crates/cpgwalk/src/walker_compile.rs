@@ -9,6 +9,7 @@ use crate::foot::FootParams;
 use crate::gait::GaitParams;
 use crate::model::Model;
 use crate::params::Param;
+use crate::speed_control::SpeedParams;
 use crate::spec::{CouplingSpec, OscillatorSpec, Spec, Target};
 use crate::terrain::{Course, Segment, Terrain};
 use crate::terrain_random::{self, RandomTerrain};
@@ -144,6 +145,10 @@ fn auto_params(w: &WalkerSpec) -> R<AutoParams> {
         side_min: opt("walker.auto.side_min", a.side_min, d.side_min, (0.0, 2.0), "m")?,
         c_stairs_rise: opt("walker.auto.c_stairs_rise", a.c_stairs_rise, d.c_stairs_rise, (-20.0, 20.0), "1/m")?,
         c_downhill5: opt("walker.auto.c_downhill5", a.c_downhill5, d.c_downhill5, c, "")?,
+        speed: match a.speed {
+            Some(v) => Some(SpeedParams { target: opt("walker.auto.speed", Some(v), 0.0, (0.1, 5.0), "m/s")?, ..SpeedParams::default() }),
+            None => None,
+        },
     })
 }
 

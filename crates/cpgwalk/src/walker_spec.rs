@@ -199,6 +199,9 @@ pub struct AutoSpec {
     pub c_stairs_rise: Option<f64>,
     /// `c` on a 5° downhill grade.
     pub c_downhill5: Option<f64>,
+    /// Forward speed held by the online speed controller, m/s (`speed_control.rs`); set
+    /// from `[walker] speed` under `control = "auto"`. Unset: no speed controller.
+    pub speed: Option<f64>,
 }
 
 /// `walker.auto.preset`: the constants of the terrain-adaptive controller.
