@@ -21,6 +21,13 @@ fn speed_from(r: &WalkerRun, from: f64) -> f64 {
     (hx[n] - hx[i0]) / (t[n] - t[i0])
 }
 
+fn window(r: &WalkerRun, from: f64, to: f64) -> f64 {
+    let (t, hx) = (r.column("t").unwrap(), r.column("hip_x").unwrap());
+    let i0 = t.iter().position(|&t| t >= from).unwrap();
+    let i1 = t.iter().position(|&t| t >= to).unwrap();
+    (hx[i1] - hx[i0]) / (t[i1] - t[i0])
+}
+
 fn assert_clean(r: &WalkerRun, label: &str) {
     let m = &r.metrics;
     assert!(m.max_penetration_m < 0.002, "{label}: penetration {}", m.max_penetration_m);
@@ -36,31 +43,72 @@ fn slope(deg: f64) -> String {
 /// Settling time on slopes, s (the walk starts 0.5 m before the slope).
 const SETTLE: f64 = 5.0;
 
+fn without_controller(m: &WalkerModel) -> WalkerModel {
+    let mut off = m.clone();
+    if let Control::Auto(p) = &mut off.control {
+        p.speed = None;
+    }
+    off
+}
+
+/// Flat ground under `auto`: the targets 0.8–1.7 m/s within 5 % from 3 s on (as the table
+/// alone gives in manual control).
 #[test]
-fn explore() {
-    for v in [1.1, 1.4] {
-        for deg in [-8.0, -5.0, 0.0, 5.0, 8.0] {
+fn speed_targets_are_held_on_flat_ground_under_auto() {
+    for v in [0.8, 1.1, 1.4, 1.7] {
+        let r = run_walker(&model(&format!("speed = {v}"), "[{ flat = 40.0 }]", 12.0), |_, _| {}).unwrap();
+        assert_clean(&r, "flat");
+        let got = speed_from(&r, 3.0);
+        assert!((got / v - 1.0).abs() < 0.05, "target {v}: {got}");
+    }
+}
+
+/// Slopes ±5° and ±8°: the targets within 10 % after the settling time, over 5–14 s and
+/// over each half of it (the controller's slow swing must stay inside too); without the
+/// controller the slope rules' `c` misses them 5° uphill by 23–44 %, so the test
+/// can fail.
+#[test]
+fn speed_targets_are_held_on_slopes_under_auto() {
+    for v in [0.8, 1.1, 1.4, 1.7] {
+        for deg in [-8.0, -5.0, 5.0, 8.0] {
             let m = model(&format!("speed = {v}"), &slope(deg), 14.0);
             let r = run_walker(&m, |_, _| {}).unwrap();
-            let mut off = m.clone();
-            if let Control::Auto(p) = &mut off.control {
-                p.speed = None;
+            let l = format!("{v} m/s on {deg} deg");
+            assert_clean(&r, &l);
+            for got in [speed_from(&r, SETTLE), window(&r, SETTLE, 9.5), speed_from(&r, 9.5)] {
+                assert!((got / v - 1.0).abs() < 0.10, "{l}: {got}");
             }
-            let r0 = run_walker(&off, |_, _| {}).unwrap();
-            eprintln!("v {v} slope {deg}: with {:.4} ({:.4} from 3 s) without {:.4} stalled {}", speed_from(&r, SETTLE), speed_from(&r, 3.0), speed_from(&r0, SETTLE), r.metrics.stalled);
+            if deg == 5.0 {
+                let off = speed_from(&run_walker(&without_controller(&m), |_, _| {}).unwrap(), SETTLE);
+                assert!(off / v - 1.0 > 0.10, "{l}: without the controller {off}");
+            }
         }
     }
 }
 
+/// The factor moves `c` smoothly: between two samples (5 ms) no PG's `c` changes by more than
+/// the terrain controller's own rate allows, and it stays inside its bounds.
 #[test]
-fn trace() {
+fn the_factor_changes_c_smoothly_and_within_bounds() {
+    use cpgwalk::speed_control::SpeedParams;
     use cpgwalk::walker::{step, WalkerState};
     let m = model("speed = 1.4", &slope(8.0), 14.0);
+    let Control::Auto(p) = m.control else { panic!("not auto") };
+    let sp = p.speed.expect("a speed target turns the controller on");
+    assert_eq!(sp.target, 1.4);
     let mut s = WalkerState::new(&m);
+    let mut prev = s.net.params[0].pg.c;
+    let (lo, hi) = SpeedParams::default().range;
+    let mut moved = false;
     for _ in 0..m.net.n_steps {
         step(&m, &mut s);
-        if let Some(td) = s.events.touchdown {
-            eprintln!("t {:.2} factor {:.3} measured {:.3} c {:.3} target {:.3}", td.t, s.speed.factor, s.speed.measured, s.net.params[0].pg.c, s.auto.target[0]);
-        }
+        let c = s.net.params[0].pg.c;
+        // Per 1 ms step `c` covers dt/tau (about 0.4 %) of the way to its target; a
+        // touchdown moves the target by at most `max_step` (5 %).
+        assert!((c - prev).abs() < 0.01, "c jumped {prev} -> {c}");
+        assert!(s.speed.factor >= lo && s.speed.factor <= hi);
+        moved |= (s.speed.factor - 1.0).abs() > 0.1;
+        prev = c;
     }
+    assert!(moved, "the factor never acted on an 8 deg slope");
 }
