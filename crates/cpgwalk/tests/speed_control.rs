@@ -112,3 +112,22 @@ fn the_factor_changes_c_smoothly_and_within_bounds() {
     }
     assert!(moved, "the factor never acted on an 8 deg slope");
 }
+
+/// A speed out of the controller's range given directly: an error naming the key and range.
+#[test]
+fn a_bad_auto_speed_names_the_key() {
+    for bad in ["-1.0", "0.0", "7.5", "nan"] {
+        let text = format!("duration = 1.0\n[walker]\ncontrol = \"auto\"\n[walker.auto]\nspeed = {bad}\n");
+        let e = compile_scenario_toml(&text).err().unwrap_or_else(|| panic!("{bad} accepted")).to_string();
+        assert!(e.contains("walker.auto.speed") && e.contains("0.1"), "{bad}: {e}");
+    }
+}
+
+/// Given directly over the user's own `c`, the speed is held on flat ground too.
+#[test]
+fn an_auto_speed_over_the_users_c_is_held() {
+    let m = model("[walker.auto]\nc_flat = 1.0\nspeed = 1.1", "[{ flat = 40.0 }]", 12.0);
+    let r = run_walker(&m, |_, _| {}).unwrap();
+    let got = window(&r, 6.0, 12.0);
+    assert!((got / 1.1 - 1.0).abs() < 0.05, "{got}");
+}
