@@ -93,9 +93,10 @@ set = { c = 0.8 }
 
 #[test]
 fn walker_step_does_not_allocate() {
-    for (control, feet) in [("manual", false), ("auto", false), ("manual", true), ("auto", true)] {
+    // The last one runs the online speed controller (a speed target under auto).
+    for (control, feet, extra) in [("manual", false, ""), ("auto", false, ""), ("manual", true, ""), ("auto", true, ""), ("auto", false, "speed = 1.4\n")] {
         let text = format!(
-            "duration = 6.0\n[walker]\ncontrol = \"{control}\"\n[walker.body]\nfeet = {feet}\n[[disturbance]]\ntarget = \"hips\"\nstart = 2.0\nend = 2.2\nvalue = 0.4\n[terrain]\ncourse = [{{ flat = 1.5 }}, {{ slope = 5.0, length = 1.0 }}, {{ stairs = 4, rise = 0.15, run = 0.3 }}, {{ profile = [[0.5, 0.05], [1.0, 0.0]] }}]\n"
+            "duration = 6.0\n[walker]\ncontrol = \"{control}\"\n{extra}[walker.body]\nfeet = {feet}\n[[disturbance]]\ntarget = \"hips\"\nstart = 2.0\nend = 2.2\nvalue = 0.4\n[terrain]\ncourse = [{{ flat = 1.5 }}, {{ slope = 5.0, length = 1.0 }}, {{ stairs = 4, rise = 0.15, run = 0.3 }}, {{ profile = [[0.5, 0.05], [1.0, 0.0]] }}]\n"
         );
         let (_s, c) = cpgwalk::compile_scenario_toml(&text).unwrap();
         let cpgwalk::Compiled::Walker(m) = c else { unreachable!() };
