@@ -18,9 +18,9 @@
 pub struct SpeedParams {
     /// Target forward (horizontal) hip speed, m/s. Default 1.3.
     pub target: f64,
-    /// Fraction of the log speed error corrected per touchdown. Default 0.2.
+    /// Fraction of the log speed error corrected per touchdown. Default 0.12.
     pub gain: f64,
-    /// Largest change of the log factor per touchdown. Default 0.05 (about 5 %).
+    /// Largest change of the log factor per touchdown. Default 0.03 (about 3 %).
     pub max_step: f64,
     /// Bounds of the factor on `c` (low, high). Default (0.4, 2.0).
     pub range: (f64, f64),
@@ -28,7 +28,7 @@ pub struct SpeedParams {
 
 impl Default for SpeedParams {
     fn default() -> Self {
-        SpeedParams { target: 1.3, gain: 0.2, max_step: 0.05, range: (0.4, 2.0) }
+        SpeedParams { target: 1.3, gain: 0.12, max_step: 0.03, range: (0.4, 2.0) }
     }
 }
 
