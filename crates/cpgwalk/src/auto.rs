@@ -27,6 +27,7 @@
 //! writes it into its PGs.
 
 use crate::params::Param;
+use crate::speed_control::SpeedParams;
 use crate::terrain::Terrain;
 use crate::vec2::Vec2;
 
@@ -71,6 +72,9 @@ pub struct AutoParams {
     pub arm_scale: f64,
     /// Multiplier of each hip's `b` target (left, right): a style's limp. Default (1, 1).
     pub b_scale: [f64; 2],
+    /// The online speed controller (`speed_control.rs`), on when the walker has a speed
+    /// target (`[walker] speed`); it scales every `c` target. Default `None` (off).
+    pub speed: Option<SpeedParams>,
 }
 
 impl Default for AutoParams {
@@ -93,6 +97,7 @@ impl Default for AutoParams {
             c_downhill5: 1.0,
             arm_scale: 1.0,
             b_scale: [1.0, 1.0],
+            speed: None,
         }
     }
 }

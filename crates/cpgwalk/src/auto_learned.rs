@@ -43,6 +43,7 @@ pub fn overlay(s: &AutoSpec, base: AutoParams) -> AutoParams {
         c_downhill5: v(s.c_downhill5, base.c_downhill5),
         arm_scale: v(s.arm_scale, base.arm_scale),
         b_scale: [v(s.b_scale_left, base.b_scale[0]), v(s.b_scale_right, base.b_scale[1])],
+        speed: base.speed,
     }
 }
 

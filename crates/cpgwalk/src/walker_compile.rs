@@ -10,6 +10,7 @@ use crate::gait::GaitParams;
 use crate::style_ramp::{ramp_from, GaitRamp};
 use crate::model::Model;
 use crate::params::Param;
+use crate::speed_control::SpeedParams;
 use crate::spec::{CouplingSpec, OscillatorSpec, Spec, Target};
 use crate::terrain::{Course, Segment, Terrain};
 use crate::terrain_random::{self, RandomTerrain};
@@ -152,6 +153,10 @@ fn auto_params(w: &WalkerSpec) -> R<AutoParams> {
             opt("walker.auto.b_scale_left", a.b_scale_left, d.b_scale[0], (0.01, 10.0), "")?,
             opt("walker.auto.b_scale_right", a.b_scale_right, d.b_scale[1], (0.01, 10.0), "")?,
         ],
+        speed: match a.speed {
+            Some(v) => Some(SpeedParams { target: opt("walker.auto.speed", Some(v), 0.0, (0.1, 5.0), "m/s")?, ..SpeedParams::default() }),
+            None => None,
+        },
     })
 }
 

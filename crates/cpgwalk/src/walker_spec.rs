@@ -209,6 +209,9 @@ pub struct AutoSpec {
     pub b_scale_left: Option<f64>,
     /// Multiplier of the right hip's `b` target.
     pub b_scale_right: Option<f64>,
+    /// Forward speed held by the online speed controller, m/s (`speed_control.rs`); set
+    /// from `[walker] speed` under `control = "auto"`. Unset: no speed controller.
+    pub speed: Option<f64>,
 }
 
 /// `walker.auto.preset`: the constants of the terrain-adaptive controller.
