@@ -4,6 +4,8 @@
 use crate::result::{Output, RunResult};
 use crate::scenario::Scenario;
 use crate::RunError;
+use cpgwalk::batch::Batch;
+use cpgwalk::walker::WalkerModel;
 use cpgwalk::Compiled;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use pyo3::exceptions::{PyMemoryError, PyTypeError, PyValueError};
@@ -19,9 +21,57 @@ use std::time::Duration;
 /// [`cpgwalk::output::run`]) and returns what the CLI writes to `trajectory.csv` and
 /// `metrics.json`.
 fn run_compiled(c: &Compiled, progress: impl FnMut(u64, u64)) -> Result<Output, String> {
-    let run = c.run(progress).map_err(|e| e.to_string())?;
+    output_of(c.run(progress).map_err(|e| e.to_string())?)
+}
+
+/// What the CLI writes of a finished run.
+fn output_of(run: cpgwalk::Output) -> Result<Output, String> {
     let metrics_json = serde_json::to_string(&run.metrics).map_err(|e| e.to_string())?;
     Ok(Output { columns: run.columns(), data: run.data, metrics_json })
+}
+
+/// Walkers per chunk stepped together by one [`Batch`]: a multiple of the batch's 4 lanes,
+/// small enough that progress and Ctrl-C are seen every few thousand steps of a chunk and
+/// that the chunks spread over the threads.
+const CHUNK: usize = 64;
+
+/// What one task of a batch runs: one scenario alone, or a chunk of walker scenarios stepped
+/// together (indices into the jobs).
+enum Work {
+    One(usize),
+    Walkers(Vec<usize>),
+}
+
+fn walker_model(c: &Compiled) -> Option<&WalkerModel> {
+    match c {
+        Compiled::Walker(m) => Some(m),
+        Compiled::Network(_) => None,
+    }
+}
+
+/// The tasks of a batch: networks one by one (as before); walkers ordered by their number of
+/// steps (so that a chunk's runs end together and none is stepped past its end for long) and
+/// cut into chunks of at most [`CHUNK`], at least one per thread when there are enough.
+/// With `CPGWALK_SIMD=off` in the environment every scenario runs alone (the batch before
+/// chunks; what `benchmarks/batch_speedup.py` compares against).
+fn plan(jobs: &[Arc<Compiled>], threads: usize) -> Vec<Work> {
+    if std::env::var("CPGWALK_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("off")) {
+        return (0..jobs.len()).map(Work::One).collect();
+    }
+    let mut works: Vec<Work> = Vec::new();
+    let mut walkers: Vec<usize> = Vec::new();
+    for (i, c) in jobs.iter().enumerate() {
+        match walker_model(c) {
+            Some(_) => walkers.push(i),
+            None => works.push(Work::One(i)),
+        }
+    }
+    walkers.sort_by_key(|&i| jobs[i].net().n_steps);
+    let per = walkers.len().div_ceil(threads.max(1)).div_ceil(4) * 4;
+    for ids in walkers.chunks(per.clamp(4, CHUNK)) {
+        works.push(if ids.len() == 1 { Work::One(ids[0]) } else { Work::Walkers(ids.to_vec()) });
+    }
+    works
 }
 
 /// Bytes a run of `c` keeps while it runs (its sampled rows and the full-rate θ_out trace the
@@ -106,16 +156,19 @@ fn run_jobs(py: Python<'_>, jobs: &[Arc<Compiled>], threads: Option<usize>, prog
         Some(n) if n == 0 || n > 1024 => return Err(PyValueError::new_err(format!("threads = {n}: must be from 1 to 1024 (or None for all cores)"))),
         _ => rayon::ThreadPoolBuilder::new().num_threads(threads.unwrap_or(0)).build().map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?,
     };
-    check_memory(jobs, if jobs.len() == 1 { 1 } else { pool.current_num_threads() })?;
+    check_memory(jobs, if jobs.len() == 1 { 1 } else { pool.current_num_threads() * CHUNK })?;
     let done = AtomicU64::new(0);
     let cancel = AtomicBool::new(false);
-    let one = |c: &Arc<Compiled>| -> Result<Output, String> {
+    // Steps `f` with a progress callback that adds to `done` (what `count(k)` says is done at
+    // step `k`) and unwinds out when cancelled.
+    let guarded = |count: &dyn Fn(u64) -> u64, f: &mut dyn FnMut(&mut dyn FnMut(u64, u64))| -> Result<(), String> {
         if cancel.load(Ordering::Relaxed) {
             return Err("cancelled".into());
         }
         let mut last = 0;
         let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            run_compiled(c, |d, _| {
+            f(&mut |k, _| {
+                let d = count(k);
                 done.fetch_add(d - last, Ordering::Relaxed);
                 last = d;
                 if cancel.load(Ordering::Relaxed) {
@@ -124,16 +177,41 @@ fn run_jobs(py: Python<'_>, jobs: &[Arc<Compiled>], threads: Option<usize>, prog
             })
         }));
         match r {
-            Ok(r) => r,
+            Ok(()) => Ok(()),
             Err(p) if p.is::<Cancelled>() => Err("cancelled".into()),
             Err(p) => std::panic::resume_unwind(p),
         }
+    };
+    let work = |w: &Work| -> Vec<(usize, Result<Output, String>)> {
+        match w {
+            Work::One(i) => {
+                let mut out = Err("cancelled".to_string());
+                let r = guarded(&|k| k, &mut |p| out = run_compiled(&jobs[*i], p));
+                vec![(*i, r.and(out))]
+            }
+            Work::Walkers(ids) => {
+                let models: Vec<WalkerModel> = ids.iter().filter_map(|&i| walker_model(&jobs[i]).cloned()).collect();
+                let count = |k: u64| models.iter().map(|m| k.min(m.net.n_steps)).sum::<u64>();
+                let mut outs = Vec::new();
+                let r = guarded(&count, &mut |p| outs = cpgwalk::output::run_walkers(&models, &mut Batch::new(), p));
+                match r {
+                    Ok(()) => ids.iter().zip(outs).map(|(&i, o)| (i, o.map_err(|e| e.to_string()).and_then(|o| output_of(o)))).collect(),
+                    Err(e) => ids.iter().map(|&i| (i, Err(e.clone()))).collect(),
+                }
+            }
+        }
+    };
+    let works = plan(jobs, pool.current_num_threads());
+    let run_all = || -> Vec<Result<Output, String>> {
+        let mut flat: Vec<(usize, Result<Output, String>)> = if works.len() == 1 { work(&works[0]) } else { pool.install(|| works.par_iter().flat_map_iter(work).collect()) };
+        flat.sort_by_key(|(i, _)| *i);
+        flat.into_iter().map(|(_, r)| r).collect()
     };
     let outcome: Result<Vec<Result<Output, String>>, PyErr> = py.detach(|| {
         let (tx, rx) = mpsc::channel();
         std::thread::scope(|s| {
             s.spawn(move || {
-                let r: Vec<Result<Output, String>> = if jobs.len() == 1 { vec![one(&jobs[0])] } else { pool.install(|| jobs.par_iter().map(one).collect()) };
+                let r = run_all();
                 let _ = tx.send(r);
             });
             let mut pending_err: Option<PyErr> = None;

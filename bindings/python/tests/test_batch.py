@@ -32,6 +32,28 @@ def test_batch_equals_one_by_one(threads: int | None) -> None:
     assert not same(results[-1], results[-2])
 
 
+def test_walkers_batched_in_lanes_equal_runs_one_by_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    # Walkers run in chunks stepped together by the core's SIMD batch: every array and metric
+    # must equal its run alone, over every shipped terrain kind and both controls (manual and
+    # `control = "auto"`), with durations that differ within a chunk and networks mixed in.
+    monkeypatch.delenv("CPGWALK_SIMD", raising=False)
+    files = [p for p in WALKERS if p.parent.name in ("terrain", "paper", "styles")]
+    scenarios = [cpgwalk.Scenario.from_file(p) for p in files] + [cpgwalk.Scenario.from_file(p) for p in NETWORKS[:2]]
+    base = cpgwalk.Scenario.walker(duration=3.0)
+    scenarios += [base.replace(c=1.0 + 0.05 * i, duration=2.0 + 0.25 * i) for i in range(9)]
+    assert any("auto" in s.to_toml() for s in scenarios) and any("stairs" in s.to_toml() for s in scenarios)
+    singles = [cpgwalk.run(s) for s in scenarios]
+    for threads in (1, 2):
+        results = cpgwalk.batch(scenarios, threads)
+        for a, b in zip(singles, results):
+            assert a.columns == b.columns
+            np.testing.assert_array_equal(a.data, b.data)
+            assert a.data.tobytes() == b.data.tobytes() and a.metrics == b.metrics
+    # The scenarios alone, as before the batch (CPGWALK_SIMD=off), give the same too.
+    monkeypatch.setenv("CPGWALK_SIMD", "off")
+    assert all(same(a, b) for a, b in zip(singles, cpgwalk.batch(scenarios, 2)))
+
+
 def test_batch_accepts_any_iterable_and_empty() -> None:
     base = cpgwalk.Scenario.walker(duration=1.0)
     assert cpgwalk.batch([]) == []

@@ -6,6 +6,8 @@ use crate::layout::Layout;
 use crate::metrics::{self, Metrics};
 use crate::run::{column, RunError};
 use crate::scenario::Compiled;
+use crate::batch::Batch;
+use crate::walker::WalkerModel;
 use crate::walker_run::{run_walker, WalkerMetrics};
 use serde::Serialize;
 
@@ -78,6 +80,14 @@ pub fn run(c: &Compiled, progress: impl FnMut(u64, u64)) -> Result<Output, RunEr
             Ok(Output { layout: Layout::walker(), data: r.data, metrics: RunMetrics::Walker(Box::new(r.metrics)) })
         }
     }
+}
+
+/// Runs many walker scenarios to their ends, their walkers stepped together by `batch`
+/// ([`crate::batch_run::run_walkers`]); output `i` is equal bit for bit to [`run`] of
+/// `models[i]` alone. `progress(k, longest)` as there (steps of the longest run).
+pub fn run_walkers(models: &[WalkerModel], batch: &mut Batch, progress: impl FnMut(u64, u64)) -> Vec<Result<Output, RunError>> {
+    let runs = crate::batch_run::run_walkers(models, batch, progress);
+    runs.into_iter().map(|r| r.map(|r| Output { layout: Layout::walker(), data: r.data, metrics: RunMetrics::Walker(Box::new(r.metrics)) })).collect()
 }
 
 impl Compiled {
