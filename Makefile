@@ -81,10 +81,12 @@ test-python:
 	$(PY_VENV)/bin/python -c 'import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); s = r if r.tag == "testsuite" else r[0]; t, f, e, k = (int(s.get(a, 0)) for a in ("tests", "failures", "errors", "skipped")); print("test result: %s. %d passed; %d failed; %d skipped (python: pytest)" % ("ok" if f + e == 0 else "FAILED", t - f - e - k, f + e, k))' target/pytest.xml | tee -a target/test.log; \
 	exit $$rc
 
-## bench-python: batch speed-up of the Python package, 200 ten-second walker runs on 1 vs 2 threads (not a test)
+## bench-python: batch speed-up of the Python package, 200 ten-second walker runs on 1 vs 2 threads, then
+## 1000 ten-second walkers through the SIMD batch against each run alone (CPGWALK_SIMD=off) (not a test)
 bench-python:
 	@[ -x $(PY_VENV)/bin/python ] || $(MAKE) --no-print-directory test-python
 	$(PY_VENV)/bin/python bindings/python/benchmarks/batch_speedup.py
+	$(PY_VENV)/bin/python bindings/python/benchmarks/batch_lanes.py
 
 ## test-deps: install what the tests need on a fresh Debian machine with Rust and Node (apt
 ## packages, the wasm target, npm packages; tools/install-test-deps.sh says which); `make test`
