@@ -147,6 +147,51 @@ fn progress_from(py: Python<'_>, p: Option<&Bound<'_, PyAny>>, total: u64) -> Py
     Err(PyTypeError::new_err("progress must be True, False, None or a callable progress(done_steps, total_steps)"))
 }
 
+/// Runs `f` with a progress callback that adds to `done` what `count(k)` says is done at step
+/// `k`, and unwinds out of the run when `cancel` is set.
+fn guarded(done: &AtomicU64, cancel: &AtomicBool, count: &dyn Fn(u64) -> u64, f: &mut dyn FnMut(&mut dyn FnMut(u64, u64))) -> Result<(), String> {
+    if cancel.load(Ordering::Relaxed) {
+        return Err("cancelled".into());
+    }
+    let mut last = 0;
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        f(&mut |k, _| {
+            let d = count(k);
+            done.fetch_add(d - last, Ordering::Relaxed);
+            last = d;
+            if cancel.load(Ordering::Relaxed) {
+                std::panic::resume_unwind(Box::new(Cancelled));
+            }
+        })
+    }));
+    match r {
+        Ok(()) => Ok(()),
+        Err(p) if p.is::<Cancelled>() => Err("cancelled".into()),
+        Err(p) => std::panic::resume_unwind(p),
+    }
+}
+
+/// Runs one task of a batch; its outputs with their job indices.
+fn run_work(w: &Work, jobs: &[Arc<Compiled>], done: &AtomicU64, cancel: &AtomicBool) -> Vec<(usize, Result<Output, String>)> {
+    match w {
+        Work::One(i) => {
+            let mut out = Err("cancelled".to_string());
+            let r = guarded(done, cancel, &|k| k, &mut |p| out = run_compiled(&jobs[*i], p));
+            vec![(*i, r.and(out))]
+        }
+        Work::Walkers(ids) => {
+            let models: Vec<WalkerModel> = ids.iter().filter_map(|&i| walker_model(&jobs[i]).cloned()).collect();
+            let count = |k: u64| models.iter().map(|m| k.min(m.net.n_steps)).sum::<u64>();
+            let mut outs = Vec::new();
+            let r = guarded(done, cancel, &count, &mut |p| outs = cpgwalk::output::run_walkers(&models, &mut Batch::new(), p));
+            match r {
+                Ok(()) => ids.iter().zip(outs).map(|(&i, o)| (i, o.map_err(|e| e.to_string()).and_then(output_of))).collect(),
+                Err(e) => ids.iter().map(|&i| (i, Err(e.clone()))).collect(),
+            }
+        }
+    }
+}
+
 /// Runs `jobs` on `threads` threads (all cores if `None`) with the GIL released. The calling
 /// thread reports progress every 100 ms and checks for Ctrl-C (then no further run starts and
 /// `KeyboardInterrupt` is raised). Each entry is the run's output or its error message.
@@ -159,48 +204,7 @@ fn run_jobs(py: Python<'_>, jobs: &[Arc<Compiled>], threads: Option<usize>, prog
     check_memory(jobs, if jobs.len() == 1 { 1 } else { pool.current_num_threads() * CHUNK })?;
     let done = AtomicU64::new(0);
     let cancel = AtomicBool::new(false);
-    // Steps `f` with a progress callback that adds to `done` (what `count(k)` says is done at
-    // step `k`) and unwinds out when cancelled.
-    let guarded = |count: &dyn Fn(u64) -> u64, f: &mut dyn FnMut(&mut dyn FnMut(u64, u64))| -> Result<(), String> {
-        if cancel.load(Ordering::Relaxed) {
-            return Err("cancelled".into());
-        }
-        let mut last = 0;
-        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            f(&mut |k, _| {
-                let d = count(k);
-                done.fetch_add(d - last, Ordering::Relaxed);
-                last = d;
-                if cancel.load(Ordering::Relaxed) {
-                    std::panic::resume_unwind(Box::new(Cancelled));
-                }
-            })
-        }));
-        match r {
-            Ok(()) => Ok(()),
-            Err(p) if p.is::<Cancelled>() => Err("cancelled".into()),
-            Err(p) => std::panic::resume_unwind(p),
-        }
-    };
-    let work = |w: &Work| -> Vec<(usize, Result<Output, String>)> {
-        match w {
-            Work::One(i) => {
-                let mut out = Err("cancelled".to_string());
-                let r = guarded(&|k| k, &mut |p| out = run_compiled(&jobs[*i], p));
-                vec![(*i, r.and(out))]
-            }
-            Work::Walkers(ids) => {
-                let models: Vec<WalkerModel> = ids.iter().filter_map(|&i| walker_model(&jobs[i]).cloned()).collect();
-                let count = |k: u64| models.iter().map(|m| k.min(m.net.n_steps)).sum::<u64>();
-                let mut outs = Vec::new();
-                let r = guarded(&count, &mut |p| outs = cpgwalk::output::run_walkers(&models, &mut Batch::new(), p));
-                match r {
-                    Ok(()) => ids.iter().zip(outs).map(|(&i, o)| (i, o.map_err(|e| e.to_string()).and_then(|o| output_of(o)))).collect(),
-                    Err(e) => ids.iter().map(|&i| (i, Err(e.clone()))).collect(),
-                }
-            }
-        }
-    };
+    let work = |w: &Work| run_work(w, jobs, &done, &cancel);
     let works = plan(jobs, pool.current_num_threads());
     let run_all = || -> Vec<Result<Output, String>> {
         let mut flat: Vec<(usize, Result<Output, String>)> = if works.len() == 1 { work(&works[0]) } else { pool.install(|| works.par_iter().flat_map_iter(work).collect()) };
