@@ -147,9 +147,12 @@ fn progress_from(py: Python<'_>, p: Option<&Bound<'_, PyAny>>, total: u64) -> Py
     Err(PyTypeError::new_err("progress must be True, False, None or a callable progress(done_steps, total_steps)"))
 }
 
+/// A run's progress callback, `(done, total)` steps.
+type Tick<'a> = dyn FnMut(u64, u64) + 'a;
+
 /// Runs `f` with a progress callback that adds to `done` what `count(k)` says is done at step
 /// `k`, and unwinds out of the run when `cancel` is set.
-fn guarded(done: &AtomicU64, cancel: &AtomicBool, count: &dyn Fn(u64) -> u64, f: &mut dyn FnMut(&mut dyn FnMut(u64, u64))) -> Result<(), String> {
+fn guarded(done: &AtomicU64, cancel: &AtomicBool, count: &dyn Fn(u64) -> u64, f: &mut dyn FnMut(&mut Tick)) -> Result<(), String> {
     if cancel.load(Ordering::Relaxed) {
         return Err("cancelled".into());
     }
