@@ -2,6 +2,7 @@
 //! `control = "auto"` held on slopes, measured from the trajectory's points (the hip's x over
 //! time, after a settling time).
 
+mod common;
 use cpgwalk::walker::{Control, WalkerModel};
 use cpgwalk::walker_run::{run_walker, WalkerRun};
 use cpgwalk::{compile_scenario_toml, Compiled};
@@ -28,13 +29,7 @@ fn window(r: &WalkerRun, from: f64, to: f64) -> f64 {
     (hx[i1] - hx[i0]) / (t[i1] - t[i0])
 }
 
-fn assert_clean(r: &WalkerRun, label: &str) {
-    let m = &r.metrics;
-    assert!(m.max_penetration_m < 0.002, "{label}: penetration {}", m.max_penetration_m);
-    assert!(m.max_stance_slip_m < 1e-9, "{label}: slip {}", m.max_stance_slip_m);
-    assert!(m.max_backward_travel_m_per_step < 1e-9, "{label}: backward {}", m.max_backward_travel_m_per_step);
-    assert!(!m.stalled, "{label}: stalled");
-}
+use common::assert_walks_clean as assert_clean;
 
 fn slope(deg: f64) -> String {
     format!("[{{ flat = 0.5 }}, {{ slope = {deg}, length = 40.0 }}]")

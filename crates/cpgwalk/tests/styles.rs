@@ -3,6 +3,7 @@
 //! swing from the hand relative to the neck, hip height, and knee flexion from the hip, knee
 //! and toe points.
 
+mod common;
 use cpgwalk::style::{map, Levers, Style, KNOBS, PRESETS};
 use cpgwalk::style_target::{CADENCE_REF, C_TABLE, SPEED_TABLE};
 use cpgwalk::walker_run::{run_walker, WalkerRun};
@@ -74,14 +75,7 @@ fn measure(r: &WalkerRun) -> Gait {
     Gait { speed, cadence, step_length: mean(&lengths), hip_height, arm_swing, knee_peak, stance: [mean(&stance[0]), mean(&stance[1])], bounce, lean }
 }
 
-/// The walker's usual guarantees on flat ground.
-fn assert_clean(r: &WalkerRun, label: &str) {
-    let m = &r.metrics;
-    assert!(m.max_penetration_m < 0.002, "{label}: penetration {}", m.max_penetration_m);
-    assert!(m.max_stance_slip_m < 1e-9, "{label}: slip {}", m.max_stance_slip_m);
-    assert!(m.max_backward_travel_m_per_step < 1e-9, "{label}: backward {}", m.max_backward_travel_m_per_step);
-    assert!(!m.stalled, "{label}: stalled");
-}
+use common::assert_walks_clean as assert_clean;
 
 fn preset(name: &str) -> Gait {
     let r = run(&format!("style = \"{name}\""));

@@ -342,3 +342,13 @@ impl Rng {
         [self.range(0.0, 0.5), self.range(0.0, 0.5), self.range(0.0, 0.5), self.range(0.0, 0.5)]
     }
 }
+
+/// The walker's usual guarantees on flat ground and gentle terrain: penetration under 2 mm,
+/// no stance slip or backward travel beyond round-off, no stall.
+pub fn assert_walks_clean(r: &cpgwalk::walker_run::WalkerRun, label: &str) {
+    let m = &r.metrics;
+    assert!(m.max_penetration_m < 0.002, "{label}: penetration {}", m.max_penetration_m);
+    assert!(m.max_stance_slip_m < 1e-9, "{label}: slip {}", m.max_stance_slip_m);
+    assert!(m.max_backward_travel_m_per_step < 1e-9, "{label}: backward {}", m.max_backward_travel_m_per_step);
+    assert!(!m.stalled, "{label}: stalled");
+}
