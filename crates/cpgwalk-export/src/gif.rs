@@ -169,7 +169,7 @@ pub fn gif_with_progress(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOpti
         let frames = clip.frames.len() as u64;
         for (done, f) in clip.frames.iter().enumerate() {
             progress(done as u64, frames);
-            let pose = Pose::from_angles(&m.body, Vec2::new(f.hip[0], f.hip[1]), &f.angles);
+            let pose = m.pose_of(Vec2::new(f.hip[0], f.hip[1]), &f.angles);
             draw(&mut pm, m, &pose, f.hip[0], f.hip[1], opt);
             let idx: Vec<u8> = pm.data().chunks_exact(4).map(|p| cube_index(p[0], p[1], p[2])).collect();
             // The changed rectangle (the whole picture for the first frame).

@@ -73,6 +73,22 @@ pub struct WalkerModel {
     pub gait_ramps: Vec<crate::style_ramp::GaitRamp>,
 }
 
+impl WalkerModel {
+    /// Every point of the body from the hip and the joint angles, the feet pitched by the
+    /// ankle angles (the sole's pitch = dorsiflexion + the shank's angle): what a clip's frame is
+    /// drawn from. For a state's own hip and angles it is [`WalkerState::pose`] (to round-off).
+    pub fn pose_of(&self, hip: Vec2, a: &Angles) -> Pose {
+        let mut p = Pose::from_angles(&self.body, hip, a);
+        if let Some(f) = self.foot {
+            for leg in 0..2 {
+                let fp = f.points(p.ankle[leg], a.ankle[leg] + (a.hip[leg] - a.knee[leg]));
+                (p.heel[leg], p.toe[leg]) = (fp.heel, fp.toe);
+            }
+        }
+        p
+    }
+}
+
 /// A touchdown: the swing foot landed and became the stance foot.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Touchdown {

@@ -304,3 +304,32 @@ fn with_feet_stairs_up_are_climbed_clean() {
     assert!(m.height_gain_m > 2.85, "the whole flight (3.0 m) climbed: height gained {}", m.height_gain_m);
     assert!(m.max_stance_slip_m < 1e-9 && m.max_penetration_m <= 1e-3 && m.max_backward_travel_m_per_step < 1e-5);
 }
+
+/// Regression: a clip's frames (hip and joint angles) were drawn with point feet, so the GIF of
+/// a feet walker had no foot. `WalkerModel::pose_of` puts heel and toe where the trajectory has
+/// them, from the ankle angle alone.
+#[test]
+fn the_pose_from_the_angles_has_the_trajectorys_feet() {
+    let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let (_s, c) = cpgwalk::compile_scenario_toml(&with_feet(&base)).unwrap();
+    let Compiled::Walker(m) = c else { panic!("not a walker") };
+    let r = run_walker(&m, |_, _| {}).unwrap();
+    let col = |n: &str| r.column(n).unwrap();
+    let pair = |a: &str, b: &str| [col(a), col(b)];
+    let (hip, knee, shoulder, elbow, ankle) = (pair("hip_l", "hip_r"), pair("knee_l", "knee_r"), pair("shoulder_l", "shoulder_r"), pair("elbow_l", "elbow_r"), pair("ankle_l", "ankle_r"));
+    let (hx, hy, trunk) = (col("hip_x"), col("hip_y"), col("trunk"));
+    let mut worst: f64 = 0.0;
+    for i in (0..hx.len()).step_by(7) {
+        let at = |v: &[Vec<f64>; 2]| [v[0][i], v[1][i]];
+        let a = cpgwalk::body::Angles { hip: at(&hip), knee: at(&knee), shoulder: at(&shoulder), elbow: at(&elbow), ankle: at(&ankle), trunk: trunk[i] };
+        let p = m.pose_of(cpgwalk::vec2::Vec2::new(hx[i], hy[i]), &a);
+        for (leg, s) in [(0, "l"), (1, "r")] {
+            for (pt, name) in [(p.heel[leg], "heel"), (p.toe[leg], "toe")] {
+                let (x, y) = (col(&format!("{name}_{s}_x"))[i], col(&format!("{name}_{s}_y"))[i]);
+                worst = worst.max((pt.x - x).abs()).max((pt.y - y).abs());
+            }
+        }
+        assert!((p.toe[0] - p.heel[0]).length() > 0.2, "a foot, not a point");
+    }
+    assert!(worst < 1e-9, "heel/toe from the angles {worst} m from the trajectory's");
+}
