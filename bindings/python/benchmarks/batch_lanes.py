@@ -12,26 +12,16 @@ machine and on what else runs on it.
 
 from __future__ import annotations
 
-import argparse
 import os
 import time
 
-import numpy as np
-
 import cpgwalk
+import walkers
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--runs", type=int, default=1000)
-    ap.add_argument("--duration", type=float, default=10.0)
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--repeat", type=int, default=3)
-    args = ap.parse_args()
-
-    base = cpgwalk.Scenario.walker(duration=args.duration)
-    scenarios = [base.replace(c=float(c)) for c in np.linspace(0.9, 1.5, args.runs)]
-    steps = sum(s.n_steps for s in scenarios)
+    args = walkers.parse(__doc__, 1000)
+    scenarios, steps = walkers.scenarios(args)
 
     def timed(lanes: bool) -> tuple[float, list[cpgwalk.Result]]:
         if lanes:
