@@ -6,10 +6,44 @@
 //! 60 % (stance = 50 % + half the double support), never neither (Perry, *Gait Analysis*,
 //! 1992; Winter 2009).
 //!
-//! Pure: it reads heights, not the model's own contact flags.
+//! The one contact rule (docs/metrics.md, "Contact"): a foot point is *down* in a sample when
+//! it is within [`CONTACT_HEIGHT_M`] of the ground under it and the slower of its speeds into
+//! and out of that sample is at most [`CONTACT_SPEED_MPS`]; a foot is down while its heel or
+//! its toe is. `metrics.json` (`human.rs`), `gait_cycle.csv` and the tests all use it.
+//!
+//! Pure: it reads points and heights, not the model's own contact flags.
 
-/// How close to the ground a foot point counts as on it, m.
-pub const ON_GROUND: f64 = 0.002;
+/// A foot point this close above the ground under it (or below it) can be down, m. It only
+/// separates a foot on the ground from one in the air; the speed decides the rest.
+pub const CONTACT_HEIGHT_M: f64 = 0.005;
+
+/// A foot point moving faster than this both into and out of a sample is not down, m/s: a
+/// swing toe skimming the ground at walking speed (metres a second) is not a contact, a
+/// resting heel or toe (0) is, and a point that lands (or lifts) is down from its first
+/// (until its last) sample.
+pub const CONTACT_SPEED_MPS: f64 = 0.25;
+
+/// Whether a foot point `height` m above the ground under it, moving at `speed` m/s (the
+/// slower of its speeds into and out of the sample, [`slower_speed`]), is down.
+pub fn point_down(height: f64, speed: f64) -> bool {
+    height <= CONTACT_HEIGHT_M && speed <= CONTACT_SPEED_MPS
+}
+
+/// The slower of a point's speeds into and out of sample `i` of `n` (a point that lands is
+/// down from its first sample, one that lifts off until its last), m/s; `t(k)` is sample k's
+/// time, `dist(a, b)` how far the point moved from sample a to b. One sample: 0.
+pub fn slower_speed(n: usize, i: usize, t: impl Fn(usize) -> f64, dist: impl Fn(usize, usize) -> f64) -> f64 {
+    let between = |a: usize, b: usize| {
+        let dt = t(b) - t(a);
+        if dt > 0.0 { dist(a, b) / dt } else { f64::INFINITY }
+    };
+    match (i > 0, i + 1 < n) {
+        (true, true) => between(i - 1, i).min(between(i, i + 1)),
+        (true, false) => between(i - 1, i),
+        (false, true) => between(i, i + 1),
+        (false, false) => 0.0,
+    }
+}
 
 /// Timing over a run of samples.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,12 +56,6 @@ pub struct Timing {
     pub flight: f64,
     /// Number of samples.
     pub samples: usize,
-}
-
-/// Whether a foot whose lowest point is `y` over ground at `ground` is on the ground (within
-/// `tol`, m).
-pub fn on_ground(y: f64, ground: f64, tol: f64) -> bool {
-    y - ground <= tol
 }
 
 /// Timing of a sequence of (left, right) contacts; `None` for no samples.
@@ -78,9 +106,21 @@ mod tests {
     }
 
     #[test]
-    fn on_ground_within_the_tolerance() {
-        assert!(on_ground(0.101, 0.1, ON_GROUND));
-        assert!(on_ground(0.09, 0.1, ON_GROUND));
-        assert!(!on_ground(0.103, 0.1, ON_GROUND));
+    fn a_point_is_down_near_the_ground_and_at_rest() {
+        assert!(point_down(0.0, 0.0) && point_down(-0.01, 0.0) && point_down(CONTACT_HEIGHT_M, CONTACT_SPEED_MPS));
+        // In the air, or skimming the ground at a swing's speed: not down.
+        assert!(!point_down(CONTACT_HEIGHT_M + 1e-4, 0.0));
+        assert!(!point_down(0.0005, 6.0));
+    }
+
+    #[test]
+    fn a_landing_point_is_down_from_its_first_sample() {
+        // Positions 0, 1, 1, 1, 2 (m) at 1 s apart: moving into sample 1 but not out of it.
+        let x: [f64; 5] = [0.0, 1.0, 1.0, 1.0, 2.0];
+        let v: Vec<f64> = (0..5).map(|i| slower_speed(5, i, |k| k as f64, |a, b| (x[b] - x[a]).abs())).collect();
+        assert_eq!(v, vec![1.0, 0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(slower_speed(1, 0, |_| 0.0, |_, _| 1.0), 0.0);
+        // Two samples at the same time: no finite speed between them.
+        assert_eq!(slower_speed(2, 0, |_| 0.0, |_, _| 1.0), f64::INFINITY);
     }
 }

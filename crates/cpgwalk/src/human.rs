@@ -1,22 +1,16 @@
 //! Human gait measures from the trajectory's points (docs/metrics.md, "Human measures").
 //!
 //! Pure: rows in (read by column name through [`Layout`]), numbers out. Nothing here reads the
-//! model's own angle variables or contact flags: a foot is *down* where one of its points
-//! (heel or toe) is within [`CONTACT_HEIGHT_M`] of the ground under it and moves slower than
-//! [`CONTACT_SPEED_MPS`]; every angle is measured from the segment directions between points.
+//! model's own angle variables or contact flags: a foot is *down* by the one contact rule of
+//! [`crate::gait_timing`] (a heel or toe near the ground and at rest); every angle is measured
+//! from the segment directions between points.
 //! The same functions serve `metrics.json`, `gait_cycle.csv` ([`crate::gait_cycle`]) and any
 //! caller with rows (the viewer through the wasm).
 
+use crate::gait_timing::{point_down, slower_speed};
 use crate::layout::Layout;
 use crate::vec2::Vec2;
 use serde::Serialize;
-
-/// A foot point this close above the ground under it (or below it) can be down, m.
-pub const CONTACT_HEIGHT_M: f64 = 0.005;
-
-/// A foot point moving faster than this both into and out of a frame is not down, m/s (the
-/// swing foot passing close over the ground is not a contact).
-pub const CONTACT_SPEED_MPS: f64 = 0.25;
 
 /// A foot shorter than this (heel to toe) is a point foot: it has no ankle angle, m.
 pub const POINT_FOOT_M: f64 = 1e-3;
@@ -112,28 +106,13 @@ pub fn shoulder(f: &Frame, s: usize) -> f64 {
     from_vertical(f.neck, f.elbow[s])
 }
 
-/// The slower of the point's speeds into and out of frame `i` (a point that lands is still
-/// from its first frame down, one that lifts off until its last), m/s.
-fn speed(frames: &[Frame], i: usize, at: impl Fn(&Frame) -> Vec2) -> f64 {
-    let between = |a: usize, b: usize| {
-        let dt = frames[b].t - frames[a].t;
-        if dt > 0.0 { (at(&frames[b]) - at(&frames[a])).length() / dt } else { f64::INFINITY }
-    };
-    let (before, after) = (between(i.saturating_sub(1), i), between(i, (i + 1).min(frames.len() - 1)));
-    match (i > 0, i + 1 < frames.len()) {
-        (true, true) => before.min(after),
-        (true, false) => before,
-        (false, true) => after,
-        (false, false) => 0.0,
-    }
-}
-
-/// Whether each foot is down in each frame; `ground(foot, x)` is the ground height under `x`
-/// on that foot's course, m.
+/// Whether each foot is down in each frame by the contact rule ([`point_down`]: its heel or
+/// toe near the ground and at rest); `ground(foot, x)` is the ground height under `x` on that
+/// foot's course, m.
 pub fn contacts(frames: &[Frame], ground: impl Fn(usize, f64) -> f64) -> Vec<[bool; 2]> {
     let down = |i: usize, s: usize, at: &dyn Fn(&Frame) -> Vec2| {
         let p = at(&frames[i]);
-        p.y - ground(s, p.x) <= CONTACT_HEIGHT_M && speed(frames, i, at) <= CONTACT_SPEED_MPS
+        point_down(p.y - ground(s, p.x), slower_speed(frames.len(), i, |k| frames[k].t, |a, b| (at(&frames[b]) - at(&frames[a])).length()))
     };
     (0..frames.len()).map(|i| [0, 1].map(|s| down(i, s, &|f: &Frame| f.heel[s]) || down(i, s, &|f: &Frame| f.toe[s]))).collect()
 }
