@@ -611,8 +611,11 @@ fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: 
             break;
         }
     }
-    foot = stance_foot(m, s, f, out.phi - out.kappa);
-    out.hip = foot.points.ankle - m.body.leg(out.phi, out.kappa);
+    // The foot is the last pass's, whose ankle the hip was placed from: the hip is exactly
+    // where `stance::place` put it (held: at the previous hip's x, so never behind it), and
+    // the sole's pitch lags the final shank by the solve's residual (under a nanoradian once
+    // converged). Placing the foot once more from the final shank moved the hip by that
+    // residual instead: 1-40 nm back on flat ground, up to 3 µm on stairs.
     s.pitch[st] = foot.roll.pitch();
     (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
     out

@@ -143,8 +143,10 @@ fn with_feet_slopes_and_rough_ground_stay_clean() {
         assert!(deepest <= 1e-3, "{path}: a foot point {deepest} m in the ground");
         assert!(!r.metrics.stalled && r.metrics.distance_m > 3.0, "{path}: stalled");
         assert!(r.metrics.max_stance_slip_m < 1e-9, "{path}: slip {}", r.metrics.max_stance_slip_m);
-        // Regression: 4 fixed stance passes let the hip slide back up to 7.5 mm in a step.
-        assert!(r.metrics.max_backward_travel_m_per_step < 1e-5, "{path}: backward {}", r.metrics.max_backward_travel_m_per_step);
+        // Regression: 4 fixed stance passes let the hip slide back up to 7.5 mm in a step;
+        // then placing the foot once more after the solve moved the hip back by the solve's
+        // residual (1-40 nm on flat ground, up to 3 µm on stairs). Now round-off, as with point feet.
+        assert!(r.metrics.max_backward_travel_m_per_step < 1e-9, "{path}: backward {}", r.metrics.max_backward_travel_m_per_step);
     }
 }
 
@@ -307,7 +309,7 @@ fn with_feet_stairs_up_are_climbed_clean() {
     eprintln!("stairs up with feet: {} steps, distance {:.2} m, height {:.2} m, slip {:.1e}, depth {:.1e}, backward {:.1e}", m.steps.len(), m.distance_m, m.height_gain_m, m.max_stance_slip_m, m.max_penetration_m, m.max_backward_travel_m_per_step);
     assert!(!m.stalled && m.riser_hits == 0, "stalled {} riser hits {}", m.stalled, m.riser_hits);
     assert!(m.height_gain_m > 2.85, "the whole flight (3.0 m) climbed: height gained {}", m.height_gain_m);
-    assert!(m.max_stance_slip_m < 1e-9 && m.max_penetration_m <= 1e-3 && m.max_backward_travel_m_per_step < 1e-5);
+    assert!(m.max_stance_slip_m < 1e-9 && m.max_penetration_m <= 1e-3 && m.max_backward_travel_m_per_step < 1e-9, "backward {}", m.max_backward_travel_m_per_step);
 }
 
 /// Regression: a clip's frames (hip and joint angles) were drawn with point feet, so the GIF of
