@@ -32,6 +32,12 @@ fn flat(extra: &str) -> String {
     format!("duration = 9.0\n[walker]\n{extra}\n")
 }
 
+/// A scenario with the paper's point-footed body (`[walker.body] feet = false`), for the tests
+/// of the paper's own claims (its figures use that body), whatever the default body is.
+fn paper_body(text: &str) -> String {
+    format!("{text}\n[walker.body]\nfeet = false\n")
+}
+
 fn assert_flat_gait(m: &WalkerMetrics, label: &str) {
     let steps = &m.steps;
     let after: Vec<_> = steps.iter().filter(|s| s.t >= m.steady_from_s).collect();
@@ -73,7 +79,7 @@ fn flat_ground_from_random_cold_starts() {
 
 #[test]
 fn step_length_grows_with_c_at_equal_cadence() {
-    let ms: Vec<_> = [0.9, 1.0, 1.5].iter().map(|c| walk(&flat(&format!("c = {c}")))).collect();
+    let ms: Vec<_> = [0.9, 1.0, 1.5].iter().map(|c| walk(&paper_body(&flat(&format!("c = {c}"))))).collect();
     let len: Vec<f64> = ms.iter().map(|m| m.step_length_m.unwrap()).collect();
     let cad: Vec<f64> = ms.iter().map(|m| m.cadence_spm.unwrap()).collect();
     assert!(len[0] < len[1] && len[1] < len[2], "{len:?}");
@@ -86,7 +92,7 @@ fn step_length_grows_with_c_at_equal_cadence() {
 
 #[test]
 fn cadence_grows_with_k() {
-    let cad: Vec<f64> = [2.0, 5.0, 9.0].iter().map(|k| walk(&flat(&format!("k = {k}"))).cadence_spm.unwrap()).collect();
+    let cad: Vec<f64> = [2.0, 5.0, 9.0].iter().map(|k| walk(&paper_body(&flat(&format!("k = {k}")))).cadence_spm.unwrap()).collect();
     assert!(cad[0] < cad[1] && cad[1] < cad[2], "{cad:?}");
     eprintln!("k 2/5/9: cadence {cad:?}");
 }
@@ -194,7 +200,7 @@ fn settles(m: &WalkerMetrics, at: f64, until: f64, target: f64, tol: f64, label:
 #[test]
 fn paper_schedules_change_the_gait_smoothly() {
     let read = |f: &str| std::fs::read_to_string(format!("{}/../../scenarios/paper/{f}", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    let steady = |extra: &str| walk(&flat(extra)).step_length_m.unwrap();
+    let steady = |extra: &str| walk(&paper_body(&flat(extra))).step_length_m.unwrap();
     let fig09 = walk(&read("fig09_c_change.toml"));
     let fig10 = walk(&read("fig10_k_change.toml"));
     for (m, label) in [(&fig09, "fig09"), (&fig10, "fig10")] {
@@ -207,8 +213,12 @@ fn paper_schedules_change_the_gait_smoothly() {
     settles(&fig10, 6.0, 9.0, steady("k = 9.0"), 0.10, "fig10 k = 9");
 }
 
+fn stairs_text(c: f64, k: f64) -> String {
+    format!("duration = 12.0\n[walker]\nc = {c}\nk = {k}\n[terrain]\ncourse = [{{ flat = 1.5 }}, {{ stairs = 20, rise = 0.15, run = 0.30 }}]\n")
+}
+
 fn stairs(c: f64, k: f64) -> WalkerMetrics {
-    walk(&format!("duration = 12.0\n[walker]\nc = {c}\nk = {k}\n[terrain]\ncourse = [{{ flat = 1.5 }}, {{ stairs = 20, rise = 0.15, run = 0.30 }}]\n"))
+    walk(&stairs_text(c, k))
 }
 
 /// A clean walk: no riser hit, no penetration, no backward travel, no stall.
@@ -234,9 +244,8 @@ fn assert_on_treads(m: &WalkerMetrics, start: f64, count: usize, rise: f64, run:
 }
 
 /// The 20 stairs of [`stairs`] at `c`, `k`: all 20 treads, clean, every touchdown on a tread.
-fn assert_climbs(c: f64, k: f64) {
+fn assert_climbs(c: f64, k: f64, m: WalkerMetrics) {
     let label = format!("c = {c}, k = {k}");
-    let m = stairs(c, k);
     assert_clean(&m, &label);
     let treads = assert_on_treads(&m, 1.5, 20, 0.15, 0.3, &label);
     assert_eq!(treads, 20.0, "{label}: climbed {treads} of the 20 treads");
@@ -245,12 +254,13 @@ fn assert_climbs(c: f64, k: f64) {
 
 #[test]
 fn stairs_up_are_climbed_with_the_stair_values() {
-    assert_climbs(2.0, 5.0);
+    assert_climbs(2.0, 5.0, stairs(2.0, 5.0));
 }
 
 #[test]
 fn paper_stair_values_climb_without_riser_hits() {
-    assert_climbs(1.7, 13.0);
+    // The paper's Fig. 12 values, on the paper's body.
+    assert_climbs(1.7, 13.0, walk(&paper_body(&stairs_text(1.7, 13.0))));
 }
 
 #[test]
@@ -258,11 +268,11 @@ fn flat_values_on_stairs_report_their_failure_without_drawing_through() {
     // The flat values do not climb (the paper's observation): the walk stalls at the first
     // riser (the stair lean holds the body over the stance foot while the weak swing cannot
     // get the foot up), or, without the stair lean, stubs a riser. Either way it is reported.
-    let m = stairs(1.0, 5.0);
+    let m = walk(&paper_body(&stairs_text(1.0, 5.0)));
     assert!(m.riser_hits > 0 || m.stalled, "the failure must be reported");
     assert!(m.max_penetration_m < ROUND_OFF, "riser contacts are not drawn through: {}", m.max_penetration_m);
     let text = "duration = 12.0\n[walker]\nc = 1.0\nk = 5.0\n[walker.gait]\nstair_lean = 2.0\n[terrain]\ncourse = [{ flat = 1.5 }, { stairs = 20, rise = 0.15, run = 0.30 }]\n";
-    let free = walk(text);
+    let free = walk(&paper_body(text));
     assert!(free.riser_hits > 0, "without the stair lean: a riser hit");
     assert!(free.max_penetration_m < ROUND_OFF, "not drawn through: {}", free.max_penetration_m);
     eprintln!("stairs with flat values: stalled {} ({} riser hits); without the lean {} riser hits", m.stalled, m.riser_hits, free.riser_hits);
