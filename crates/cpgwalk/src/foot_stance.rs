@@ -12,15 +12,28 @@ use crate::vec2::Vec2;
 /// The pitch at which a foot with one end at `pivot` (on the ground) has its other end
 /// on the ground too: the toe ahead of a heel pivot, or (`on_toe`) the heel behind a toe
 /// pivot (rad, + = rising; the ground's slope on a plane, the foot's chord across a bend).
+///
+/// A fixed-point iteration that shrinks the error by about tan² of the slope a pass; it passes
+/// until the pitch stops changing (at most [`SLOPE_PASSES`]). A fixed 3 passes left a flat
+/// foot's toe 5 nm in a 5° slope (the error of 3 passes from a level start), which became the
+/// pinned toe at heel off.
 pub(crate) fn slope_at(f: &FootParams, course: &Course, pivot: Vec2, on_toe: bool) -> f64 {
     let (l, dir) = (f.length, if on_toe { -1.0 } else { 1.0 });
     let mut pitch = 0.0;
-    for _ in 0..3 {
+    for _ in 0..SLOPE_PASSES {
         let x = pivot.x + dir * l * libm::cos(pitch);
-        pitch = libm::asin((dir * (course.height(x) - pivot.y) / l).clamp(-0.9, 0.9));
+        let next = libm::asin((dir * (course.height(x) - pivot.y) / l).clamp(-0.9, 0.9));
+        let done = (next - pitch).abs() <= 1e-15;
+        pitch = next;
+        if done {
+            break;
+        }
     }
     pitch
 }
+
+/// Most passes of [`slope_at`]: enough for round-off on slopes to about 20°.
+const SLOPE_PASSES: usize = 12;
 
 /// The stance foot this step (with feet).
 pub(crate) struct StanceFoot {
@@ -74,5 +87,23 @@ mod tests {
         }
         assert_eq!(switched, 1);
         assert!(on_toe && (pivot.x - (1.0 + f.length)).abs() < 1e-12, "{pivot:?}");
+    }
+
+    proptest::proptest! {
+        /// On a plane the slope under a foot is the plane's, to round-off, from either end:
+        /// both ends of the foot lie on it (regression: 3 fixed passes left the toe 5 nm deep
+        /// in a 5° slope).
+        #[test]
+        fn on_a_plane_both_ends_lie_on_it(angle in -15.0..15.0f64, x in 1.3..3.0f64) {
+            let (f, c) = (FootParams::default(), Course::from_segments(&[crate::terrain::Segment::Flat { length: 1.0 }, crate::terrain::Segment::Slope { angle_deg: angle, length: 10.0 }]));
+            for on_toe in [false, true] {
+                let pivot = Vec2::new(x, c.height(x));
+                let p = slope_at(&f, &c, pivot, on_toe);
+                proptest::prop_assert!((p - angle.to_radians()).abs() < 1e-13, "{p} vs {angle}°");
+                let dir = if on_toe { -1.0 } else { 1.0 };
+                let end = pivot + Vec2::new(dir * f.length * libm::cos(p), dir * f.length * libm::sin(p));
+                proptest::prop_assert!((end.y - c.height(end.x)).abs() < 1e-14, "{end:?}");
+            }
+        }
     }
 }

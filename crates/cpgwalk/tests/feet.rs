@@ -143,6 +143,9 @@ fn with_feet_slopes_and_rough_ground_stay_clean() {
         assert!(deepest <= 1e-3, "{path}: a foot point {deepest} m in the ground");
         assert!(!r.metrics.stalled && r.metrics.distance_m > 3.0, "{path}: stalled");
         assert!(r.metrics.max_stance_slip_m < 1e-9, "{path}: slip {}", r.metrics.max_stance_slip_m);
+        // Regression: the slope under a flat foot from 3 fixed passes left its toe, pinned at
+        // heel off, 5 nm in a 5° slope; now round-off, as with point feet.
+        assert!(r.metrics.max_penetration_m < 1e-9, "{path}: penetration {}", r.metrics.max_penetration_m);
         // Regression: 4 fixed stance passes let the hip slide back up to 7.5 mm in a step;
         // then placing the foot once more after the solve moved the hip back by the solve's
         // residual (1-40 nm on flat ground, up to 3 µm on stairs). Now round-off, as with point feet.
