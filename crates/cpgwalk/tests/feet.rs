@@ -343,3 +343,25 @@ fn the_pose_from_the_angles_has_the_trajectorys_feet() {
     }
     assert!(worst < 1e-9, "heel/toe from the angles {worst} m from the trajectory's");
 }
+
+/// The hip's forward motion from its points at 1 kHz (Fig. 8 values, t ≥ 2 s): with point feet
+/// it never stops; with feet the no-backward-travel hold stops it in late single support
+/// (docs/feet.md, "Double support": 21.7 % of the samples, then up to 3.5 m/s). People's hips
+/// never stop: NOT reached; bounded at what is reached, so a regression fails.
+#[test]
+fn with_feet_the_hip_stands_still_in_late_single_support() {
+    let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let still = |text: &str| {
+        let r = run_text(&text.replace("sample_rate = 200", "sample_rate = 1000"));
+        let (t, x) = (r.column("t").unwrap(), r.column("hip_x").unwrap());
+        let steady: Vec<usize> = (1..t.len()).filter(|&i| t[i] >= 2.0).collect();
+        let v: Vec<f64> = steady.iter().map(|&i| (x[i] - x[i - 1]) / (t[i] - t[i - 1])).collect();
+        (v.iter().filter(|v| v.abs() < 1e-9).count() as f64 / v.len() as f64, v.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+    };
+    let (point, point_max) = still(&base);
+    let (feet, feet_max) = still(&with_feet(&base));
+    eprintln!("hip still: point feet {point:.3} (fastest {point_max:.2} m/s), feet {feet:.3} (fastest {feet_max:.2} m/s)");
+    assert_eq!(point, 0.0, "point feet: the hip stopped");
+    assert!(feet <= 0.23, "feet: the hip still in {feet} of the samples");
+    assert!(feet_max <= 3.6, "feet: the hip surges to {feet_max} m/s");
+}
