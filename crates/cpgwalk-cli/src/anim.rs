@@ -5,7 +5,9 @@
 //! of the two steps around each frame time, linearly interpolated.
 
 use crate::progress::Progress;
+use crate::run::{put, write_failure};
 use crate::Failure;
+use cpgwalk_export::Batch;
 use cpgwalk::walker::WalkerModel;
 use cpgwalk_export::anim::{clip_rows, walk, AnimError, ClipOptions, Format};
 use cpgwalk_export::clip::{Clip, FPS_CHOICES};
@@ -65,14 +67,11 @@ impl AnimOptions {
     }
 }
 
-/// Files to write: path and bytes.
-pub type Files = Vec<(PathBuf, Vec<u8>)>;
-
-/// The requested animation files of walker `m` (already run once without a fault), and for
-/// a loop a line about its cycle. A walk without a closing cycle is bad input (exit code 2).
-pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress) -> Result<(Files, Option<String>), Failure> {
+/// Writes the requested animation files of walker `m` (already run once without a fault) into
+/// `batch`, each streamed into its file; returns for a loop a line about its cycle. A walk
+/// without a closing cycle is bad input (exit code 2).
+pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress, batch: &mut Batch) -> Result<Option<String>, Failure> {
     let internal = |e: &dyn std::fmt::Display| Failure::internal(e.to_string());
-    let mut files = Vec::new();
     let mut note = None;
     let options = SkeletonOptions { scale: opt.scale, in_place: opt.in_place };
     if opt.bvh.is_some() || opt.glb.is_some() || opt.contacts.is_some() {
@@ -84,26 +83,13 @@ pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress) -> Result<
         })?;
         for (path, format) in [(&opt.bvh, Format::Bvh), (&opt.glb, Format::Glb)] {
             if let Some(p) = path {
-                files.push((p.clone(), w.file(m, format, options)));
+                batch.write(p, |f| w.write_file(m, format, options, f)).map_err(write_failure)?;
             }
         }
         if let Some(p) = &opt.contacts {
-            files.push((p.clone(), cpgwalk_export::json::pretty(&w.contacts_json()).into_bytes()));
+            put(batch, p.clone(), cpgwalk_export::json::pretty(&w.contacts_json()).as_bytes())?;
         }
-        note = w.cycle.map(|c| {
-            format!(
-                "  loop: {:.3} s to {:.3} s ({:.3} s, {} frames at {:.3} fps), root displacement {:.4} m forward, {:.4} m up; first and last frame {:.3}° and {:.2} mm apart\n",
-                c.start,
-                c.end,
-                c.end - c.start,
-                w.clip.frames.len(),
-                1.0 / w.clip.frame_time,
-                c.root_displacement[0],
-                c.root_displacement[1],
-                c.closure.angle_deg,
-                c.closure.position_m * 1000.0
-            )
-        });
+        note = w.cycle.map(|c| loop_note(&c, &w.clip));
     }
     if let Some(p) = &opt.gif {
         progress.phase("GIF frames", None, "");
@@ -112,8 +98,23 @@ pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress) -> Result<
         let clip = Clip::every(&columns, &data, delay as f64 / 100.0).map_err(|e| internal(&e))?;
         drop(data);
         progress.phase("GIF encoding", Some(clip.frames.len() as u64), "frames");
-        let bytes = cpgwalk_export::gif::gif_with_progress(m, &clip, delay, &Default::default(), |done, _| progress.update(done)).map_err(|e| internal(&e))?;
-        files.push((p.clone(), bytes));
+        batch.write(p, |f| cpgwalk_export::gif::write_gif(m, &clip, delay, &Default::default(), |done, _| progress.update(done), f)).map_err(write_failure)?;
     }
-    Ok((files, note))
+    Ok(note)
+}
+
+/// The summary's line about a loop's cycle.
+fn loop_note(c: &cpgwalk_export::cycle::Cycle, clip: &Clip) -> String {
+    format!(
+        "  loop: {:.3} s to {:.3} s ({:.3} s, {} frames at {:.3} fps), root displacement {:.4} m forward, {:.4} m up; first and last frame {:.3}° and {:.2} mm apart\n",
+        c.start,
+        c.end,
+        c.end - c.start,
+        clip.frames.len(),
+        1.0 / clip.frame_time,
+        c.root_displacement[0],
+        c.root_displacement[1],
+        c.closure.angle_deg,
+        c.closure.position_m * 1000.0
+    )
 }

@@ -24,24 +24,38 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
         return Err(Failure::input(format!("{}: {} need a walker scenario (a [walker] table); this is a network of oscillators", scenario.display(), opt.anim.names())));
     }
     let walker = matches!(compiled, cpgwalk::Compiled::Walker(_));
-    cpgwalk_export::check_targets(&targets(out, walker, opt)).map_err(|e| Failure::input(e.to_string()))?;
+    let targets = targets(out, walker, opt);
+    cpgwalk_export::check_targets(&targets).map_err(|e| Failure::input(e.to_string()))?;
+    // Each file is streamed into its temporary name as soon as it is made; all are moved into
+    // place together at the end (nothing is left if the run fails on the way).
+    let paths: Vec<PathBuf> = targets.into_iter().map(|(_, p)| p).collect();
+    let mut batch = cpgwalk_export::Batch::begin(&paths).map_err(write_failure)?;
     let progress = Progress::new();
-    let (files, summary) = match &compiled {
-        cpgwalk::Compiled::Network(model) => network_files(&compiled, model, out, &progress)?,
-        cpgwalk::Compiled::Walker(model) => walker_files(&compiled, model, out, opt, &progress)?,
+    let summary = match &compiled {
+        cpgwalk::Compiled::Network(model) => network_files(&compiled, model, out, &progress, &mut batch)?,
+        cpgwalk::Compiled::Walker(model) => walker_files(&compiled, model, out, opt, &progress, &mut batch)?,
     };
     progress.phase("writing files", None, "");
-    cpgwalk_export::write_files(&files).map_err(|e| if e.is_bad_input() { Failure::input(e.to_string()) } else { Failure::internal(e.to_string()) })?;
+    let written = batch.commit().map_err(write_failure)?;
     drop(progress);
     if !opt.quiet {
         let m = compiled.net();
         outln!("{}: {} steps", scenario.display(), m.n_steps);
         crate::emit(&summary);
-        for (p, _) in &files {
+        for p in &written {
             outln!("wrote {}", p.display());
         }
     }
     Ok(())
+}
+
+/// A failure to write: the user's (exit 2) or the environment's (exit 1).
+pub fn write_failure(e: cpgwalk_export::ExportError) -> Failure {
+    if e.is_bad_input() {
+        Failure::input(e.to_string())
+    } else {
+        Failure::internal(e.to_string())
+    }
 }
 
 /// Every file `cpgwalk run` will write, with the option that names it, checked before the run
@@ -64,52 +78,56 @@ fn targets(out: &Path, walker: bool, opt: &Options) -> Vec<(String, std::path::P
     t
 }
 
-/// The files of a run and the summary printed after it.
-type Files = (Vec<(PathBuf, Vec<u8>)>, String);
-
 fn render(e: cpgwalk_export::ExportError) -> Failure {
     Failure::internal(e.to_string())
 }
 
-fn network_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::Model, out: &Path, progress: &Progress) -> Result<Files, Failure> {
+/// Writes `bytes` as the batch's file `path`.
+pub fn put(batch: &mut cpgwalk_export::Batch, path: PathBuf, bytes: &[u8]) -> Result<(), Failure> {
+    batch.write_bytes(&path, bytes).map_err(write_failure)
+}
+
+/// Streams the run's trajectory.csv into the batch.
+fn put_trajectory(batch: &mut cpgwalk_export::Batch, out: &Path, run: &cpgwalk::Output) -> Result<(), Failure> {
+    batch.write(&out.join("trajectory.csv"), |f| cpgwalk_export::csv::write_trajectory(&run.layout, &run.data, f)).map_err(write_failure)
+}
+
+/// Runs a network scenario and writes its files; returns the summary printed after it.
+fn network_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::Model, out: &Path, progress: &Progress, batch: &mut cpgwalk_export::Batch) -> Result<String, Failure> {
     progress.phase("simulation", Some(model.n_steps), "steps");
     let run = compiled.run(|done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
     progress.phase("waveforms.svg", None, "");
     let svg = cpgwalk_export::svg::waveforms(model, &run).map_err(render)?;
     progress.phase("trajectory.csv", None, "");
-    let files = vec![
-        (out.join("trajectory.csv"), cpgwalk_export::csv::trajectory(&run.layout, &run.data).into_bytes()),
-        (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes()),
-        (out.join("waveforms.svg"), svg.into_bytes()),
-    ];
-    Ok((files, pg_summary(run.pg_metrics())))
+    put_trajectory(batch, out, &run)?;
+    put(batch, out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).as_bytes())?;
+    put(batch, out.join("waveforms.svg"), svg.as_bytes())?;
+    Ok(pg_summary(run.pg_metrics()))
 }
 
-fn walker_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::walker::WalkerModel, out: &Path, opt: &Options, progress: &Progress) -> Result<Files, Failure> {
+/// Runs a walker scenario and writes its files; returns the summary printed after it.
+fn walker_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::walker::WalkerModel, out: &Path, opt: &Options, progress: &Progress, batch: &mut cpgwalk_export::Batch) -> Result<String, Failure> {
     progress.phase("simulation", Some(model.net.n_steps), "steps");
     let run = compiled.run(|done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
     let summary = walker_summary(run.walker_metrics().ok_or_else(|| Failure::internal("a walker run without gait metrics"))?);
     progress.phase("strobe.svg", None, "");
     let svg = cpgwalk_export::strobe::strobe(model, &run, &opt.strobe).map_err(render)?;
     progress.phase("trajectory.csv", None, "");
-    let mut files = vec![
-        (out.join("trajectory.csv"), cpgwalk_export::csv::trajectory(&run.layout, &run.data).into_bytes()),
-        (out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).into_bytes()),
-    ];
+    put_trajectory(batch, out, &run)?;
+    put(batch, out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).as_bytes())?;
     progress.phase("gait_cycle.svg", None, "");
     let cycle = cpgwalk::gait_cycle::gait_cycle(&run.layout, &run.data, model.net.steady_from, |foot, x| model.terrain.course(foot).height(x));
-    files.push((out.join("gait_cycle.csv"), cpgwalk_export::gait_cycle::csv(cycle.as_ref()).into_bytes()));
-    files.push((out.join("gait_cycle.svg"), cpgwalk_export::gait_cycle_svg::gait_cycle_svg(&model.net.name, cycle.as_ref()).map_err(render)?.into_bytes()));
+    put(batch, out.join("gait_cycle.csv"), cpgwalk_export::gait_cycle::csv(cycle.as_ref()).as_bytes())?;
+    put(batch, out.join("gait_cycle.svg"), cpgwalk_export::gait_cycle_svg::gait_cycle_svg(&model.net.name, cycle.as_ref()).map_err(render)?.as_bytes())?;
     // The animations resimulate: the run's rows are not needed any more.
     drop(run);
     if opt.png {
         progress.phase("strobe.png", None, "");
-        files.push((out.join("strobe.png"), cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?));
+        put(batch, out.join("strobe.png"), &cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?)?;
     }
-    files.push((out.join("strobe.svg"), svg.into_bytes()));
-    let (anim, note) = crate::anim::files(model, &opt.anim, progress)?;
-    files.extend(anim);
-    Ok((files, summary + &note.unwrap_or_default()))
+    put(batch, out.join("strobe.svg"), svg.as_bytes())?;
+    let note = crate::anim::files(model, &opt.anim, progress, batch)?;
+    Ok(summary + &note.unwrap_or_default())
 }
 
 fn pg_summary(metrics: &cpgwalk::metrics::Metrics) -> String {

@@ -194,12 +194,20 @@ impl Walk {
 
     /// The clip as a file in `format` on the skeleton of walker `m` that `options` describe.
     pub fn file(&self, m: &WalkerModel, format: Format, options: SkeletonOptions) -> Vec<u8> {
+        let mut out = std::io::Cursor::new(Vec::new());
+        // Writing into a Vec cannot fail.
+        let _ = self.write_file(m, format, options, &mut out);
+        out.into_inner()
+    }
+
+    /// [`Walk::file`] streamed into `out` frame by frame (`cpgwalk run` writes it into its file).
+    pub fn write_file(&self, m: &WalkerModel, format: Format, options: SkeletonOptions, out: &mut (impl std::io::Write + std::io::Seek)) -> std::io::Result<()> {
         let sk = Skeleton::new(&m.body, options).with_foot(self.foot);
         match format {
-            Format::Bvh => crate::bvh::bvh(&sk, &self.clip).into_bytes(),
+            Format::Bvh => crate::bvh::write_bvh(&sk, &self.clip, out),
             Format::Glb => {
                 let name = if m.net.name.is_empty() { "cpgwalk walk" } else { &m.net.name };
-                crate::gltf::glb(&sk, &self.clip, name, &self.extras())
+                crate::gltf::write_glb(&sk, &self.clip, name, &self.extras(), out)
             }
         }
     }

@@ -1,5 +1,7 @@
 //! All-or-nothing output: every file goes to a temporary name beside its target, and only
-//! when all of them are written are they renamed into place.
+//! when all of them are written are they renamed into place. A [`Batch`] streams each file into
+//! its temporary name as it is made (an hour's trajectory or animation is never held whole in
+//! memory); [`write_files`] writes bytes already made.
 //!
 //! Each directory written into is locked (an exclusive `flock` on the directory) for the whole
 //! write, so two runs into the same place never leave a mix of their files: the set that ends
@@ -148,7 +150,7 @@ fn lock_dirs(paths: &[PathBuf], made: &mut Vec<PathBuf>) -> Result<Vec<fs::File>
     Ok(locks)
 }
 
-/// A point inside [`write_files`] where tests inject a failure or a pause.
+/// A point inside a [`Batch`] where tests inject a failure or a pause.
 #[doc(hidden)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stage {
@@ -158,11 +160,117 @@ pub enum Stage {
     Rename,
 }
 
-/// Writes every `(path, bytes)` atomically: each target is checked ([`crate::targets`]), its
-/// directory created and locked, each file goes to a temporary name first, and all are moved into
-/// place only after all were written. If moving one fails, the ones already moved are put back:
-/// on error no new file (nor a directory made for one) is left behind and every existing file
-/// keeps its old content. A symlink target is written through, the link kept.
+/// What a test's hook is: called at each [`Stage`] with the target; an error is taken as that
+/// step's IO error.
+type Hook<'h> = Box<dyn FnMut(Stage, &Path) -> std::io::Result<()> + 'h>;
+
+/// A set of outputs written all-or-nothing, one file at a time as each is produced (so a file
+/// never has to be held in memory whole). [`Batch::begin`] checks every target
+/// ([`crate::targets`]), creates and locks their directories; [`Batch::write`] streams one file
+/// into its temporary name beside its target; [`Batch::commit`] moves them all into place. If
+/// moving one fails, the ones already moved are put back; a batch dropped without a commit (an
+/// error, a panic) removes its temporary files: on error no new file (nor a directory made for
+/// one) is left behind and every existing file keeps its old content. A symlink target is
+/// written through, the link kept. The directories stay locked until the batch is gone.
+pub struct Batch<'h> {
+    /// Each target as given and as resolved.
+    targets: Vec<(PathBuf, PathBuf)>,
+    /// The temporary file of each target written so far.
+    temps: Vec<Option<PathBuf>>,
+    /// The targets in the order they were written.
+    order: Vec<usize>,
+    made: Vec<PathBuf>,
+    _locks: Vec<fs::File>,
+    hook: Hook<'h>,
+    committed: bool,
+}
+
+impl Batch<'static> {
+    /// Starts a batch of the files `paths` (each must then be [`Batch::write`]n once).
+    pub fn begin(paths: &[PathBuf]) -> Result<Self, ExportError> {
+        Batch::begin_with(paths, Box::new(|_, _| Ok(())))
+    }
+}
+
+impl<'h> Batch<'h> {
+    /// [`Batch::begin`] with a test's hook called at each [`Stage`].
+    #[doc(hidden)]
+    pub fn begin_with(paths: &[PathBuf], hook: Hook<'h>) -> Result<Self, ExportError> {
+        let labels: Vec<(String, PathBuf)> = paths.iter().map(|p| (p.display().to_string(), p.clone())).collect();
+        let real = crate::targets::checked(&labels, false)?;
+        let mut made: Vec<PathBuf> = Vec::new();
+        match lock_dirs(&real, &mut made) {
+            Ok(locks) => {
+                let targets: Vec<(PathBuf, PathBuf)> = paths.iter().cloned().zip(real).collect();
+                Ok(Batch { temps: vec![None; targets.len()], targets, order: Vec::new(), made, _locks: locks, hook, committed: false })
+            }
+            Err(e) => {
+                remove_dirs(&made);
+                Err(e)
+            }
+        }
+    }
+
+    /// Writes target `path` (one of those the batch began with): `content` streams the bytes into
+    /// its temporary file, which is then synced to disk.
+    pub fn write(&mut self, path: &Path, content: impl FnOnce(&mut fs::File) -> std::io::Result<()>) -> Result<(), ExportError> {
+        let i = self.targets.iter().position(|(p, _)| p == path);
+        let Some(i) = i.filter(|&i| self.temps[i].is_none()) else {
+            return Err(ExportError::Target { path: path.to_path_buf(), reason: "not an output of this batch, or written twice".into() });
+        };
+        let real = self.targets[i].1.clone();
+        (self.hook)(Stage::Write, &real).map_err(io(&real))?;
+        let tmp = with_suffix(&real, TMP);
+        let mut f = fs::File::create(&tmp).map_err(io(&real))?;
+        self.temps[i] = Some(tmp);
+        self.order.push(i);
+        content(&mut f).map_err(io(&real))?;
+        f.sync_all().map_err(io(&real))
+    }
+
+    /// [`Batch::write`] of bytes already made.
+    pub fn write_bytes(&mut self, path: &Path, bytes: &[u8]) -> Result<(), ExportError> {
+        self.write(path, |f| f.write_all(bytes))
+    }
+
+    /// Moves every file into place, keeping the old files aside until every move has worked;
+    /// returns the targets (as given) in the order they were written.
+    pub fn commit(mut self) -> Result<Vec<PathBuf>, ExportError> {
+        if let Some(i) = self.temps.iter().position(Option::is_none) {
+            return Err(ExportError::Target { path: self.targets[i].0.clone(), reason: "was never written".into() });
+        }
+        let mut done: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
+        for &i in &self.order {
+            let (path, tmp) = (&self.targets[i].1, self.temps[i].as_ref().expect("written"));
+            match move_into_place(path, tmp, &mut self.hook) {
+                Ok(backup) => done.push((path.clone(), backup)),
+                Err(e) => {
+                    roll_back(done);
+                    return Err(e);
+                }
+            }
+        }
+        for b in done.into_iter().filter_map(|(_, b)| b) {
+            let _ = fs::remove_file(b);
+        }
+        self.committed = true;
+        Ok(self.order.iter().map(|&i| self.targets[i].0.clone()).collect())
+    }
+}
+
+impl Drop for Batch<'_> {
+    /// Without a commit: removes the temporary files and the directories made for the batch.
+    fn drop(&mut self) {
+        if !self.committed {
+            for t in self.temps.iter().flatten() {
+                let _ = fs::remove_file(t);
+            }
+            remove_dirs(&self.made);
+        }
+    }
+}
+
+/// Writes every `(path, bytes)` atomically, as a [`Batch`].
 pub fn write_files(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ExportError> {
     write_files_with(files, &mut |_, _| Ok(()))
 }
@@ -171,92 +279,36 @@ pub fn write_files(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ExportError> {
 /// step's IO error. For tests of the rollback and the lock.
 #[doc(hidden)]
 pub fn write_files_with(files: &[(PathBuf, Vec<u8>)], hook: &mut dyn FnMut(Stage, &Path) -> std::io::Result<()>) -> Result<(), ExportError> {
-    let labels: Vec<(String, PathBuf)> = files.iter().map(|(p, _)| (p.display().to_string(), p.clone())).collect();
-    let real = crate::targets::checked(&labels, false)?;
-    let mut made: Vec<PathBuf> = Vec::new();
-    let result = lock_dirs(&real, &mut made).and_then(|_locks| {
-        let bytes: Vec<&[u8]> = files.iter().map(|(_, b)| b.as_slice()).collect();
-        write_all(&real, &bytes, hook)
-    });
-    if result.is_err() {
-        remove_dirs(&made);
+    let paths: Vec<PathBuf> = files.iter().map(|(p, _)| p.clone()).collect();
+    let mut batch = Batch::begin_with(&paths, Box::new(hook))?;
+    for (p, b) in files {
+        batch.write_bytes(p, b)?;
     }
-    result
+    batch.commit().map(|_| ())
 }
 
-/// Writes each file to its temporary name; on failure removes the ones written.
-fn write_temps(paths: &[PathBuf], bytes: &[&[u8]], hook: &mut dyn FnMut(Stage, &Path) -> std::io::Result<()>) -> Result<Vec<PathBuf>, ExportError> {
-    let mut temps: Vec<PathBuf> = Vec::new();
-    let written = (|| {
-        for (path, b) in paths.iter().zip(bytes) {
-            hook(Stage::Write, path).map_err(io(path))?;
-            let tmp = with_suffix(path, TMP);
-            let mut f = fs::File::create(&tmp).map_err(io(path))?;
-            temps.push(tmp.clone());
-            f.write_all(b).map_err(io(path))?;
-            f.sync_all().map_err(io(path))?;
+/// Moves `tmp` to `path`, setting an existing file aside first; returns where it was set aside.
+fn move_into_place(path: &Path, tmp: &Path, hook: &mut Hook<'_>) -> Result<Option<PathBuf>, ExportError> {
+    hook(Stage::Rename, path).map_err(io(path))?;
+    let backup = if path.exists() {
+        let b = with_suffix(path, BAK);
+        fs::rename(path, &b).map_err(io(path))?;
+        Some(b)
+    } else {
+        None
+    };
+    if let Err(e) = fs::rename(tmp, path) {
+        if let Some(b) = &backup {
+            let _ = fs::rename(b, path);
         }
-        Ok(())
-    })();
-    match written {
-        Ok(()) => Ok(temps),
-        Err(e) => {
-            for t in &temps {
-                let _ = fs::remove_file(t);
-            }
-            Err(e)
-        }
+        return Err(ExportError::Io { path: path.to_path_buf(), source: e });
     }
+    Ok(backup)
 }
 
-fn write_all(paths: &[PathBuf], bytes: &[&[u8]], hook: &mut dyn FnMut(Stage, &Path) -> std::io::Result<()>) -> Result<(), ExportError> {
-    let temps = write_temps(paths, bytes, hook)?;
-    // Move into place, keeping the old files aside until every move has worked.
-    let mut done: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
-    let mut failure = None;
-    for (path, tmp) in paths.iter().zip(&temps) {
-        if let Err(e) = hook(Stage::Rename, path) {
-            failure = Some(ExportError::Io { path: path.clone(), source: e });
-            break;
-        }
-        let backup = if path.exists() {
-            let b = with_suffix(path, BAK);
-            if let Err(e) = fs::rename(path, &b) {
-                failure = Some(ExportError::Io { path: path.clone(), source: e });
-                break;
-            }
-            Some(b)
-        } else {
-            None
-        };
-        if let Err(e) = fs::rename(tmp, path) {
-            if let Some(b) = &backup {
-                let _ = fs::rename(b, path);
-            }
-            failure = Some(ExportError::Io { path: path.clone(), source: e });
-            break;
-        }
-        done.push((path.clone(), backup));
-    }
-    match failure {
-        None => {
-            for (_, b) in done {
-                if let Some(b) = b {
-                    let _ = fs::remove_file(b);
-                }
-            }
-            Ok(())
-        }
-        Some(e) => {
-            roll_back(done, &temps);
-            Err(e)
-        }
-    }
-}
-
-/// Puts back what was moved (old files from their backups, new ones removed) and removes the
-/// temporary files.
-fn roll_back(done: Vec<(PathBuf, Option<PathBuf>)>, temps: &[PathBuf]) {
+/// Puts back what was moved (old files from their backups, new ones removed); the temporary
+/// files still there go when the batch is dropped.
+fn roll_back(done: Vec<(PathBuf, Option<PathBuf>)>) {
     for (path, b) in done.into_iter().rev() {
         match b {
             Some(b) => {
@@ -266,9 +318,6 @@ fn roll_back(done: Vec<(PathBuf, Option<PathBuf>)>, temps: &[PathBuf]) {
                 let _ = fs::remove_file(&path);
             }
         }
-    }
-    for t in temps {
-        let _ = fs::remove_file(t);
     }
 }
 
@@ -387,6 +436,36 @@ mod tests {
         left.sort();
         assert_eq!(left, vec![".keep.tmp".to_string(), ".notes.txt.tmp-12".to_string()]);
         assert_eq!(fs::read(d.join("metrics.json")).unwrap(), b"old metrics");
+    }
+
+    /// A batch streams each file into its temporary name; one dropped without a commit (a run
+    /// that failed after some files were written, or whose writer failed half-way) leaves
+    /// nothing: no temporary file, no new file, no directory made for it, old files untouched.
+    #[test]
+    fn a_batch_dropped_or_failing_half_way_leaves_nothing() {
+        let d = scratch("batch");
+        fs::write(d.join("old"), b"old").unwrap();
+        let (old, sub) = (d.join("old"), d.join("made/new"));
+        let mut b = Batch::begin(&[old.clone(), sub.clone()]).unwrap();
+        b.write(&old, |f| (0..1000).try_for_each(|i| write!(f, "{i},"))).unwrap();
+        assert_eq!(hidden(&d).len(), 1, "the streamed file is under its temporary name");
+        let e = b.write(&sub, |f| f.write_all(b"half").and(Err(std::io::Error::other("disk gone")))).unwrap_err();
+        assert!(e.to_string().contains("disk gone") && e.to_string().contains("new"), "{e}");
+        drop(b);
+        assert!(hidden(&d).is_empty() && !d.join("made").exists(), "{:?}", hidden(&d));
+        assert_eq!(fs::read(&old).unwrap(), b"old");
+        // A path it was not begun with, or one written twice, is refused; a commit before every
+        // file was written fails and leaves nothing.
+        let mut b = Batch::begin(std::slice::from_ref(&old)).unwrap();
+        assert!(b.write_bytes(&sub, b"x").is_err());
+        let e = b.commit().unwrap_err();
+        assert!(e.to_string().contains("never written"), "{e}");
+        let mut b = Batch::begin(std::slice::from_ref(&old)).unwrap();
+        b.write(&old, |f| (0..1000).try_for_each(|i| write!(f, "{i},"))).unwrap();
+        assert!(b.write_bytes(&old, b"again").is_err());
+        assert_eq!(b.commit().unwrap(), vec![old.clone()]);
+        let text = fs::read_to_string(&old).unwrap();
+        assert!(text.starts_with("0,1,2,") && text.ends_with("998,999,") && hidden(&d).is_empty());
     }
 
     #[cfg(unix)]

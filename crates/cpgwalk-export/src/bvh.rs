@@ -12,17 +12,30 @@
 use crate::clip::Clip;
 use crate::skeleton::{joint, Skeleton};
 use std::fmt::Write;
+use std::io::Write as _;
 
-/// BVH text of `clip` on `skeleton`.
+/// BVH text of `clip` on `skeleton` (in memory: what the viewer downloads; tests).
 pub fn bvh(skeleton: &Skeleton, clip: &Clip) -> String {
-    let mut s = String::with_capacity(2048 + clip.frames.len() * skeleton.joints.len() * 33);
+    let mut v = Vec::with_capacity(2048 + clip.frames.len() * skeleton.joints.len() * 33);
+    // Writing into a Vec cannot fail; the text is ASCII.
+    let _ = write_bvh(skeleton, clip, &mut v);
+    String::from_utf8(v).unwrap_or_default()
+}
+
+/// [`bvh`] written into `w` one frame at a time (`cpgwalk run` streams it into its file, so an
+/// hour at 120 fps, 200 MB of text, is never held in memory).
+pub fn write_bvh(skeleton: &Skeleton, clip: &Clip, w: &mut impl std::io::Write) -> std::io::Result<()> {
+    let mut w = std::io::BufWriter::with_capacity(1 << 16, w);
+    let mut s = String::with_capacity(2048);
     s.push_str("HIERARCHY\n");
     write_joint(&mut s, skeleton, 0, 0);
     let _ = writeln!(s, "MOTION\nFrames: {}\nFrame Time: {:.8}", clip.frames.len(), clip.frame_time);
+    w.write_all(s.as_bytes())?;
     let order = hierarchy_order(skeleton, 0);
+    let mut line = String::with_capacity(skeleton.joints.len() * 33);
     for f in &clip.frames {
         let pose = skeleton.pose(f);
-        let mut line = String::with_capacity(skeleton.joints.len() * 33);
+        line.clear();
         for (i, q) in order.iter().map(|&i| (i, &pose.local[i])) {
             let position = match i {
                 joint::ROOT => Some(pose.root),
@@ -37,10 +50,10 @@ pub fn bvh(skeleton: &Skeleton, clip: &Clip) -> String {
                 push_num(&mut line, a.to_degrees());
             }
         }
-        s.push_str(line.trim_start());
-        s.push('\n');
+        w.write_all(line.trim_start().as_bytes())?;
+        w.write_all(b"\n")?;
     }
-    s
+    w.flush()
 }
 
 /// Joint `i` and its subtree in the order `HIERARCHY` lists them (depth first, children in

@@ -4,12 +4,20 @@
 
 use cpgwalk::Layout;
 use std::fmt::Write;
+use std::io::Write as _;
+use std::io;
 
 /// `trajectory.csv` of rows in `layout`: its column names as the header, its labelled columns
-/// (the walker's `stance`) as their labels. What `cpgwalk run` writes and the viewer's Save CSV
-/// downloads (through the wasm crate).
+/// (the walker's `stance`) as their labels. What the viewer's Save CSV downloads (through the
+/// wasm crate); `cpgwalk run` streams the same bytes with [`write_trajectory`].
 pub fn trajectory(layout: &Layout, data: &[f64]) -> String {
-    table_labeled(&layout.names(), data, &layout.labels())
+    text(|w| write_trajectory(layout, data, w))
+}
+
+/// [`trajectory`] written into `w` row by row (`cpgwalk run` streams it into its file, so an
+/// hour's 900 MB of text is never held in memory).
+pub fn write_trajectory(layout: &Layout, data: &[f64], w: &mut impl io::Write) -> io::Result<()> {
+    write_table_labeled(&layout.names(), data, &layout.labels(), w)
 }
 
 /// CSV text of `columns` and row-major `data`.
@@ -20,25 +28,41 @@ pub fn table(columns: &[String], data: &[f64]) -> String {
 /// Like [`table`], with some columns written as labels: `(column, labels)` writes the value
 /// `v` of that column as `labels[v]` (e.g. the walker's `stance` as `l`/`r`).
 pub fn table_labeled(columns: &[String], data: &[f64], labels: &[(usize, &[&str])]) -> String {
-    let w = columns.len();
-    let mut s = String::with_capacity(data.len() * 20 + w * 16);
-    s.push_str(&columns.join(","));
-    s.push('\n');
-    for row in data.chunks_exact(w) {
+    text(|w| write_table_labeled(columns, data, labels, w))
+}
+
+/// The text a writer of this module writes (always UTF-8: names, labels and numbers).
+fn text(write: impl FnOnce(&mut Vec<u8>) -> io::Result<()>) -> String {
+    let mut v = Vec::new();
+    // Writing into a Vec cannot fail.
+    let _ = write(&mut v);
+    String::from_utf8(v).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
+}
+
+/// [`table_labeled`] written into `w`, one row at a time.
+pub fn write_table_labeled(columns: &[String], data: &[f64], labels: &[(usize, &[&str])], w: &mut impl io::Write) -> io::Result<()> {
+    let width = columns.len();
+    let mut w = io::BufWriter::with_capacity(1 << 16, w);
+    w.write_all(columns.join(",").as_bytes())?;
+    w.write_all(b"\n")?;
+    let mut line = String::with_capacity(width * 20);
+    for row in data.chunks_exact(width.max(1)) {
+        line.clear();
         for (j, v) in row.iter().enumerate() {
             if j > 0 {
-                s.push(',');
+                line.push(',');
             }
             match labels.iter().find(|(c, _)| *c == j).and_then(|(_, l)| l.get(*v as usize)) {
-                Some(label) => s.push_str(label),
+                Some(label) => line.push_str(label),
                 None => {
-                    let _ = write!(s, "{v}");
+                    let _ = write!(line, "{v}");
                 }
             }
         }
-        s.push('\n');
+        line.push('\n');
+        w.write_all(line.as_bytes())?;
     }
-    s
+    w.flush()
 }
 
 #[cfg(test)]

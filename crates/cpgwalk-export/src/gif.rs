@@ -149,62 +149,75 @@ fn draw(pm: &mut Pixmap, m: &WalkerModel, pose: &Pose, cx: f64, cy: f64, opt: &G
 
 /// GIF bytes of `clip` (its frame time should be `delay` centiseconds) for walker `m`.
 pub fn gif(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions) -> Result<Vec<u8>, ExportError> {
-    gif_with_progress(m, clip, delay, opt, |_, _| {})
+    let mut out = Vec::new();
+    write_gif(m, clip, delay, opt, |_, _| {}, &mut out).map_err(|e| ExportError::Render { what: "GIF", message: e.to_string() })?;
+    Ok(out)
 }
 
-/// [`gif`], calling `progress(frames done, frames)` before each frame is encoded (encoding a long
-/// walk takes a minute: the CLI shows a bar).
-pub fn gif_with_progress(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions, mut progress: impl FnMut(u64, u64)) -> Result<Vec<u8>, ExportError> {
-    let err = |e: String| ExportError::Render { what: "GIF", message: e };
+/// [`gif`] written into `out` frame by frame (an hour's GIF is never held in memory), calling
+/// `progress(frames done, frames)` before each frame is encoded (encoding a long walk takes
+/// minutes: the CLI shows a bar).
+pub fn write_gif(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions, mut progress: impl FnMut(u64, u64), out: &mut impl std::io::Write) -> std::io::Result<()> {
+    let err = |e: String| std::io::Error::new(std::io::ErrorKind::InvalidInput, e);
     let (w, h) = (opt.width, opt.height);
     if w < 16 || h < 16 || clip.frames.is_empty() {
         return Err(err(format!("{w}×{h} px, {} frames: nothing to draw", clip.frames.len())));
     }
     let mut pm = Pixmap::new(w as u32, h as u32).ok_or_else(|| err("cannot allocate the picture".into()))?;
-    let mut out = Vec::new();
-    {
-        let mut enc = ::gif::Encoder::new(&mut out, w, h, &palette()).map_err(|e| err(e.to_string()))?;
-        enc.set_repeat(::gif::Repeat::Infinite).map_err(|e| err(e.to_string()))?;
-        let mut prev: Option<Vec<u8>> = None;
-        let frames = clip.frames.len() as u64;
-        for (done, f) in clip.frames.iter().enumerate() {
-            progress(done as u64, frames);
-            let pose = m.pose_of(Vec2::new(f.hip[0], f.hip[1]), &f.angles);
-            draw(&mut pm, m, &pose, f.hip[0], f.hip[1], opt);
-            let idx: Vec<u8> = pm.data().chunks_exact(4).map(|p| cube_index(p[0], p[1], p[2])).collect();
-            // The changed rectangle (the whole picture for the first frame).
-            let (mut l, mut t, mut r, mut b) = (0usize, 0usize, w as usize, h as usize);
-            if let Some(p) = &prev {
-                (l, t, r, b) = (w as usize, h as usize, 0, 0);
-                for (i, (a, c)) in idx.iter().zip(p).enumerate() {
-                    if a != c {
-                        let (x, y) = (i % w as usize, i / w as usize);
-                        (l, t, r, b) = (l.min(x), t.min(y), r.max(x + 1), b.max(y + 1));
-                    }
-                }
-                if r == 0 {
-                    (l, t, r, b) = (0, 0, 1, 1);
-                }
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
+    let mut enc = ::gif::Encoder::new(&mut out, w, h, &palette()).map_err(encoding)?;
+    enc.set_repeat(::gif::Repeat::Infinite).map_err(encoding)?;
+    let mut prev: Option<Vec<u8>> = None;
+    let frames = clip.frames.len() as u64;
+    for (done, f) in clip.frames.iter().enumerate() {
+        progress(done as u64, frames);
+        let pose = m.pose_of(Vec2::new(f.hip[0], f.hip[1]), &f.angles);
+        draw(&mut pm, m, &pose, f.hip[0], f.hip[1], opt);
+        let idx: Vec<u8> = pm.data().chunks_exact(4).map(|p| cube_index(p[0], p[1], p[2])).collect();
+        enc.write_frame(&changed(&idx, prev.as_deref(), w as usize, h as usize, delay)).map_err(encoding)?;
+        prev = Some(idx);
+    }
+    drop(enc);
+    std::io::Write::flush(&mut out)
+}
+
+fn encoding(e: ::gif::EncodingError) -> std::io::Error {
+    match e {
+        ::gif::EncodingError::Io(e) => e,
+        other => std::io::Error::other(other.to_string()),
+    }
+}
+
+/// The GIF frame of the rectangle of `idx` (colour indices, `w`×`h`) that changed since `prev`
+/// (the whole picture for the first frame, one pixel when nothing changed).
+fn changed(idx: &[u8], prev: Option<&[u8]>, w: usize, h: usize, delay: u16) -> ::gif::Frame<'static> {
+    let (mut l, mut t, mut r, mut b) = (0usize, 0usize, w, h);
+    if let Some(p) = prev {
+        (l, t, r, b) = (w, h, 0, 0);
+        for (i, (a, c)) in idx.iter().zip(p).enumerate() {
+            if a != c {
+                let (x, y) = (i % w, i / w);
+                (l, t, r, b) = (l.min(x), t.min(y), r.max(x + 1), b.max(y + 1));
             }
-            let mut buf = Vec::with_capacity((r - l) * (b - t));
-            for y in t..b {
-                buf.extend_from_slice(&idx[y * w as usize + l..y * w as usize + r]);
-            }
-            let frame = ::gif::Frame {
-                left: l as u16,
-                top: t as u16,
-                width: (r - l) as u16,
-                height: (b - t) as u16,
-                delay,
-                dispose: ::gif::DisposalMethod::Keep,
-                buffer: buf.into(),
-                ..::gif::Frame::default()
-            };
-            enc.write_frame(&frame).map_err(|e| err(e.to_string()))?;
-            prev = Some(idx);
+        }
+        if r == 0 {
+            (l, t, r, b) = (0, 0, 1, 1);
         }
     }
-    Ok(out)
+    let mut buf = Vec::with_capacity((r - l) * (b - t));
+    for y in t..b {
+        buf.extend_from_slice(&idx[y * w + l..y * w + r]);
+    }
+    ::gif::Frame {
+        left: l as u16,
+        top: t as u16,
+        width: (r - l) as u16,
+        height: (b - t) as u16,
+        delay,
+        dispose: ::gif::DisposalMethod::Keep,
+        buffer: buf.into(),
+        ..::gif::Frame::default()
+    }
 }
 
 #[cfg(test)]

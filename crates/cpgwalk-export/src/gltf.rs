@@ -12,7 +12,9 @@ use crate::clip::Clip;
 use crate::gltf_mesh::{body_meshes, GroupMesh};
 use crate::quat::Quat;
 use crate::skeleton::{joint, Skeleton};
+use crate::regions::Regions;
 use serde_json::{json, Value};
+use std::io::{Seek, Write};
 
 const FLOAT: u32 = 5126;
 const UNSIGNED_SHORT: u32 = 5123;
@@ -26,7 +28,10 @@ const COLOURS: [[f64; 4]; 3] = [[0.10, 0.30, 0.85, 1.0], [0.85, 0.15, 0.10, 1.0]
 /// The binary chunk under construction, with its buffer views and accessors.
 #[derive(Default)]
 struct Bin {
+    /// The data of the views made in memory (the mesh, the bind matrices), first in the chunk.
     bytes: Vec<u8>,
+    /// Bytes of the views after them, streamed from the clip ([`Bin::streamed`]).
+    streamed: usize,
     views: Vec<Value>,
     accessors: Vec<Value>,
 }
@@ -34,6 +39,7 @@ struct Bin {
 impl Bin {
     /// Appends a buffer view of `data` (4-byte aligned) and returns its index.
     fn view(&mut self, data: &[u8], target: Option<u32>) -> usize {
+        assert_eq!(self.streamed, 0, "the views made in memory come first");
         while self.bytes.len() & 3 != 0 {
             self.bytes.push(0);
         }
@@ -68,6 +74,24 @@ impl Bin {
         self.accessors.len() - 1
     }
 
+    /// A float accessor of `count` `n`-component elements whose data is written later, at the
+    /// returned byte offset in the chunk (4-byte aligned: floats only follow).
+    fn streamed(&mut self, count: usize, n: usize, kind: &str) -> (usize, usize) {
+        while self.bytes.len() & 3 != 0 {
+            self.bytes.push(0);
+        }
+        let offset = self.bytes.len() + self.streamed;
+        self.streamed += count * n * 4;
+        self.views.push(json!({ "buffer": 0, "byteOffset": offset, "byteLength": count * n * 4 }));
+        self.accessors.push(json!({ "bufferView": self.views.len() - 1, "componentType": FLOAT, "count": count, "type": kind }));
+        (self.accessors.len() - 1, offset)
+    }
+
+    /// The chunk's length: a multiple of 4, as the streamed views are floats after aligned data.
+    fn len(&self) -> usize {
+        self.bytes.len() + self.streamed
+    }
+
     /// An integer accessor from raw little-endian bytes.
     fn ints(&mut self, bytes: &[u8], component: u32, count: usize, kind: &str, target: Option<u32>) -> usize {
         let view = self.view(bytes, target);
@@ -95,13 +119,17 @@ fn primitive(bin: &mut Bin, g: &GroupMesh, material: usize) -> Value {
     })
 }
 
-/// `.glb` bytes of `clip` on `skeleton`; `name` becomes the scene's and the file's title;
-/// `extras` (unless null) becomes the animation's `extras`.
+/// `.glb` bytes of `clip` on `skeleton` (in memory: what the viewer downloads; tests).
 pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str, extras: &Value) -> Vec<u8> {
-    let mut bin = Bin::default();
+    let mut out = std::io::Cursor::new(Vec::new());
+    // Writing into a Vec cannot fail.
+    let _ = write_glb(skeleton, clip, name, extras, &mut out);
+    out.into_inner()
+}
+
+/// The nodes: joints 0..n (index = joint index), the skinned body node n.
+fn nodes(skeleton: &Skeleton) -> Vec<Value> {
     let n = skeleton.joints.len();
-    let rest = skeleton.rest_positions();
-    // Joint nodes 0..n (index = joint index); the skinned body is node n.
     let mut nodes: Vec<Value> = skeleton
         .joints
         .iter()
@@ -120,47 +148,62 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str, extras: &Value) -> Vec<
         }
     }
     nodes.push(json!({ "name": "Body", "mesh": 0, "skin": 0 }));
+    nodes
+}
 
-    let primitives: Vec<Value> = body_meshes(skeleton, [0.0; 3]).iter().enumerate().map(|(m, g)| primitive(&mut bin, g, m)).collect();
+/// The animation's accessors (all streamed): the key times (with their bounds), the
+/// translations of `Root` and `Hips`, a rotation per joint; with its samplers and channels, and
+/// where each accessor's data starts in the chunk.
+fn animation(bin: &mut Bin, skeleton: &Skeleton, clip: &Clip) -> (Vec<Value>, Vec<Value>, Vec<usize>) {
+    let frames = clip.frames.len();
+    let (input, t_at) = bin.streamed(frames, 1, "SCALAR");
+    let (lo, hi) = (0..frames).map(|i| key_time(clip, i)).fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), t| (lo.min(t), hi.max(t)));
+    bin.accessors[input]["min"] = json!([lo as f64]);
+    bin.accessors[input]["max"] = json!([hi as f64]);
+    let mut starts = vec![t_at];
+    let (mut samplers, mut channels) = (Vec::new(), Vec::new());
+    let tracks = [(joint::ROOT, "translation", 3, "VEC3"), (joint::HIPS, "translation", 3, "VEC3")];
+    let rotations = (0..skeleton.joints.len()).map(|j| (j, "rotation", 4, "VEC4"));
+    for (node, path, width, kind) in tracks.into_iter().chain(rotations) {
+        let (output, at) = bin.streamed(frames, width, kind);
+        starts.push(at);
+        samplers.push(json!({ "input": input, "output": output, "interpolation": "LINEAR" }));
+        channels.push(json!({ "sampler": samplers.len() - 1, "target": { "node": node, "path": path } }));
+    }
+    (samplers, channels, starts)
+}
+
+/// The time of key `i`, s (every frame is a keyframe).
+fn key_time(clip: &Clip, i: usize) -> f32 {
+    (i as f64 * clip.frame_time) as f32
+}
+
+/// The skinned body's primitives and inverse bind matrices, made in memory (first in the chunk).
+fn body(bin: &mut Bin, skeleton: &Skeleton) -> (Vec<Value>, usize) {
+    let primitives: Vec<Value> = body_meshes(skeleton, [0.0; 3]).iter().enumerate().map(|(m, g)| primitive(bin, g, m)).collect();
     // Inverse bind matrices: rest rotations are the identity, so each is a translation by
     // minus the joint's rest position (column-major).
-    let ibm: Vec<f32> = rest
+    let ibm: Vec<f32> = skeleton
+        .rest_positions()
         .iter()
         .flat_map(|p| [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -p[0], -p[1], -p[2], 1.0].map(|v| v as f32))
         .collect();
-    let ibm = bin.floats(&ibm, 16, "MAT4", None, false);
+    (primitives, bin.floats(&ibm, 16, "MAT4", None, false))
+}
 
-    // The animation: every frame is a keyframe.
-    let times: Vec<f32> = (0..clip.frames.len()).map(|i| (i as f64 * clip.frame_time) as f32).collect();
-    let input = bin.floats(&times, 1, "SCALAR", None, true);
-    let poses: Vec<_> = clip.frames.iter().map(|f| skeleton.pose(f)).collect();
-    let mut samplers = Vec::new();
-    let mut channels = Vec::new();
-    for (node, at) in [(joint::ROOT, (|p: &crate::skeleton::SkeletonPose| p.root) as fn(&_) -> [f64; 3]), (joint::HIPS, |p| p.hips)] {
-        let v: Vec<f32> = poses.iter().flat_map(|p| at(p).map(|v| v as f32)).collect();
-        samplers.push(json!({ "input": input, "output": bin.floats(&v, 3, "VEC3", None, false), "interpolation": "LINEAR" }));
-        channels.push(json!({ "sampler": samplers.len() - 1, "target": { "node": node, "path": "translation" } }));
-    }
-    for j in 0..n {
-        let mut prev = Quat::IDENTITY;
-        let mut q = Vec::with_capacity(poses.len() * 4);
-        for p in &poses {
-            prev = p.local[j].normalized_near(prev);
-            q.extend([prev.x, prev.y, prev.z, prev.w].map(|v| v as f32));
-        }
-        let output = bin.floats(&q, 4, "VEC4", None, false);
-        samplers.push(json!({ "input": input, "output": output, "interpolation": "LINEAR" }));
-        channels.push(json!({ "sampler": samplers.len() - 1, "target": { "node": j, "path": "rotation" } }));
-    }
-
+/// [`glb`] written into `out`: the JSON chunk (the binary chunk's length is known from the
+/// frame count), then the binary chunk with the animation streamed frame by frame into its
+/// places ([`Regions`]), so neither the poses nor the bytes of a long clip are held.
+pub fn write_glb(skeleton: &Skeleton, clip: &Clip, name: &str, extras: &Value, out: &mut (impl Write + Seek)) -> std::io::Result<()> {
+    let mut bin = Bin::default();
+    let n = skeleton.joints.len();
+    let (primitives, ibm) = body(&mut bin, skeleton);
+    let (samplers, channels, starts) = animation(&mut bin, skeleton, clip);
     let materials: Vec<Value> = ["left", "right", "centre"]
         .iter()
         .zip(COLOURS)
         .map(|(m, c)| json!({ "name": m, "pbrMetallicRoughness": { "baseColorFactor": c, "metallicFactor": 0.0, "roughnessFactor": 0.8 } }))
         .collect();
-    while bin.bytes.len() & 3 != 0 {
-        bin.bytes.push(0);
-    }
     let mut animation = json!({ "name": "walk", "channels": channels, "samplers": samplers });
     if !extras.is_null() {
         animation["extras"] = extras.clone();
@@ -169,36 +212,61 @@ pub fn glb(skeleton: &Skeleton, clip: &Clip, name: &str, extras: &Value) -> Vec<
         "asset": { "version": "2.0", "generator": concat!("cpgwalk ", env!("CARGO_PKG_VERSION")) },
         "scene": 0,
         "scenes": [{ "name": name, "nodes": [0, n] }],
-        "nodes": nodes,
+        "nodes": nodes(skeleton),
         "meshes": [{ "name": "Body", "primitives": primitives }],
         "materials": materials,
         "skins": [{ "name": "Skeleton", "joints": (0..n).collect::<Vec<_>>(), "skeleton": 0, "inverseBindMatrices": ibm }],
         "animations": [animation],
-        "buffers": [{ "byteLength": bin.bytes.len() }],
+        "buffers": [{ "byteLength": bin.len() }],
         "bufferViews": bin.views,
         "accessors": bin.accessors,
     });
-    container(&doc.to_string(), &bin.bytes)
+    let bin_at = write_head(&doc.to_string(), &bin.bytes, bin.len(), out)?;
+    let starts: Vec<u64> = starts.iter().map(|&s| (bin_at + s) as u64).collect();
+    let mut regions = Regions::new(&starts);
+    write_keys(skeleton, clip, &mut regions, out)?;
+    regions.finish((bin_at + bin.len()) as u64, out)
 }
 
-/// The GLB container: 12-byte header, JSON chunk (space-padded), BIN chunk (zero-padded).
-fn container(json: &str, bin: &[u8]) -> Vec<u8> {
+/// Each frame's key time, root and hips translations and joint rotations, into their regions
+/// (the order of [`animation`]'s accessors).
+fn write_keys(skeleton: &Skeleton, clip: &Clip, regions: &mut Regions, out: &mut (impl Write + Seek)) -> std::io::Result<()> {
+    let mut prev = vec![Quat::IDENTITY; skeleton.joints.len()];
+    for (i, f) in clip.frames.iter().enumerate() {
+        let p = skeleton.pose(f);
+        regions.push_f32(0, &[key_time(clip, i)], out)?;
+        regions.push_f32(1, &p.root.map(|v| v as f32), out)?;
+        regions.push_f32(2, &p.hips.map(|v| v as f32), out)?;
+        for (j, prev) in prev.iter_mut().enumerate() {
+            *prev = p.local[j].normalized_near(*prev);
+            regions.push_f32(3 + j, &[prev.x, prev.y, prev.z, prev.w].map(|v| v as f32), out)?;
+        }
+    }
+    Ok(())
+}
+
+/// The GLB container up to the binary chunk's data: 12-byte header, JSON chunk (space-padded),
+/// the BIN chunk's header and the first `head` bytes of its `len`. Returns where the chunk's
+/// data starts in the file.
+fn write_head(json: &str, head: &[u8], len: usize, out: &mut impl Write) -> std::io::Result<usize> {
     let mut j = json.as_bytes().to_vec();
     while j.len() & 3 != 0 {
         j.push(b' ');
     }
-    let total = 12 + 8 + j.len() + 8 + bin.len();
-    let mut out = Vec::with_capacity(total);
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(j.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&j);
-    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(bin);
-    out
+    let total = 12 + 8 + j.len() + 8 + len;
+    let mut w = Vec::with_capacity(28 + j.len() + head.len());
+    w.extend_from_slice(b"glTF");
+    w.extend_from_slice(&2u32.to_le_bytes());
+    w.extend_from_slice(&(total as u32).to_le_bytes());
+    w.extend_from_slice(&(j.len() as u32).to_le_bytes());
+    w.extend_from_slice(b"JSON");
+    w.extend_from_slice(&j);
+    w.extend_from_slice(&(len as u32).to_le_bytes());
+    w.extend_from_slice(b"BIN\0");
+    let bin_at = w.len();
+    w.extend_from_slice(head);
+    out.write_all(&w)?;
+    Ok(bin_at)
 }
 
 #[cfg(test)]

@@ -1,5 +1,6 @@
-//! Writers for cpgwalk runs. Each format is a pure function to bytes; [`atomic::write_files`]
-//! puts them on disk all-or-nothing.
+//! Writers for cpgwalk runs. Each format is a pure function to bytes, or (the large ones:
+//! trajectory CSV, BVH, glb, GIF) writes into any `io::Write`; an [`atomic::Batch`] streams
+//! them into their files and puts them in place all-or-nothing.
 
 #![warn(missing_docs)]
 #![forbid(unsafe_code)]
@@ -26,6 +27,7 @@ pub mod json;
 #[cfg(feature = "figures")]
 pub mod png;
 pub mod quat;
+pub mod regions;
 pub mod skeleton;
 #[cfg(feature = "figures")]
 pub mod strobe;
@@ -33,5 +35,5 @@ pub mod strobe;
 pub mod svg;
 pub mod title;
 
-pub use atomic::{write_files, ExportError};
+pub use atomic::{write_files, Batch, ExportError};
 pub use targets::check_targets;
