@@ -9,7 +9,7 @@ use crate::run::{put, write_failure};
 use crate::Failure;
 use cpgwalk_export::Batch;
 use cpgwalk::walker::WalkerModel;
-use cpgwalk_export::anim::{clip_rows, walk, AnimError, ClipOptions, Format};
+use cpgwalk_export::anim::{clip_every, walk, AnimError, ClipOptions, Format};
 use cpgwalk_export::clip::{Clip, FPS_CHOICES};
 use cpgwalk_export::skeleton::SkeletonOptions;
 use std::path::PathBuf;
@@ -94,9 +94,7 @@ pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress, batch: &mu
     if let Some(p) = &opt.gif {
         progress.phase("GIF frames", None, "");
         let delay = cpgwalk_export::gif::delay_cs(opt.fps);
-        let (columns, data) = clip_rows(m, delay as f64 / 100.0).map_err(|e| internal(&e))?;
-        let clip = Clip::every(&columns, &data, delay as f64 / 100.0).map_err(|e| internal(&e))?;
-        drop(data);
+        let clip = clip_every(m, delay as f64 / 100.0).map_err(|e| internal(&e))?;
         progress.phase("GIF encoding", Some(clip.frames.len() as u64), "frames");
         batch.write(p, |f| cpgwalk_export::gif::write_gif(m, &clip, delay, &Default::default(), |done, _| progress.update(done), f)).map_err(write_failure)?;
     }

@@ -426,12 +426,14 @@ fn sha256_hex(bytes: &[u8]) -> String {
 /// The BVH, glb, GIF and contacts files are streamed into their files frame by frame; before
 /// (commit 77583bc) each was made whole in memory and written at the end. These SHA-256 are the
 /// in-memory writer's output, so the streamed files must be the same bytes: point feet and
-/// feet, stairs, uneven and mixed ground, every frame rate, a loop, in place and scaled.
+/// feet, stairs, uneven and mixed ground, every frame rate, a loop, in place and scaled. One
+/// changed on purpose: brisk's GIF, which now leans the trunk as the style does (its clip had
+/// no trunk column; `anim::tests::the_whole_run_clip_leans_the_trunk_as_the_trajectory`).
 #[test]
 fn streamed_animation_files_are_the_bytes_of_the_in_memory_writer() {
     let cases: [(&str, &[&str], [(&str, &str); 3]); 5] = [
         ("paper/fig08_flat_arms", &["--fps", "30"], [("a.bvh", "99a6d0c72f8ba3618fea3ba462e67848b6a4e4d99127eab1e1c27f4737a53aa2"), ("a.glb", "03955a0d8a06c295bc456dc1d1e0795ae1356a0696f5d2d097b155795b3c2828"), ("a.gif", "54e9c9035ae5d97bd1cb2cb8897f126d491f9bc3a77d843222832c71d501f3a3")]),
-        ("styles/brisk", &["--fps", "60"], [("a.bvh", "f814fa782f598a0b4ba5dc6490455afc7fb3038a45a6d39f15e24ba352466169"), ("a.glb", "3d59682efd25771b1549d8a3ab8e2aa02cf242413c0e1ef45bfda9b2071b571f"), ("a.gif", "102df0af927a6c5aaf79a00d8007e7ab2466e55603d1883a60af15edb4952f56")]),
+        ("styles/brisk", &["--fps", "60"], [("a.bvh", "f814fa782f598a0b4ba5dc6490455afc7fb3038a45a6d39f15e24ba352466169"), ("a.glb", "3d59682efd25771b1549d8a3ab8e2aa02cf242413c0e1ef45bfda9b2071b571f"), ("a.gif", "d90ed487c65df94c9a4e9bb47263879b8c68f69956365af78a7bf2fc3c79731a")]),
         ("paper/fig12_stairs", &["--fps", "24", "--in-place", "--scale", "100"], [("a.bvh", "d194bb2df3434c191f53888870ebb137290bade71d28f2d638a3edc098198de5"), ("a.glb", "47ae70dbca6e518f48c2b96c3c5be9bf77612b36065ad7c402d4d0fe966f4b27"), ("", "")]),
         ("styles/neutral", &["--fps", "120", "--loop"], [("a.bvh", "6058980746611ddf4c1c129a8e4455d2aeed520a611fd778953264f031be9b4e"), ("a.glb", "55d72704b498a4a782ab5429e62136c37156cfbf3f71996a27cf6d9682ebcca2"), ("c.json", "9aee2e340f08e38f2590ba17870bbbe8b094279991e9c9f61818ef2ba539cd0b")]),
         ("terrain/mixed_course", &["--fps", "30"], [("a.bvh", "d1e324544e0fb249c01b8cc0cbe9deb87b0ee8f94d1c2bb2026255b36c5fd613"), ("a.glb", "1659a25790e6ad4a3d545450961c00fcfc07d9877b0604910f801d75cbd6035a"), ("a.gif", "7251372a686a24a649d6acf39c6e3cf58dbfb0a1135b84bbec0a889683cdcb37")]),

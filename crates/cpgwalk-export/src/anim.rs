@@ -9,13 +9,14 @@
 //! frames (the nearest to the frame rate), so that its last frame falls on the cycle's end,
 //! and its `Root` starts at Z = 0.
 
-use crate::clip::{Clip, ClipError, COLUMNS, FPS_CHOICES};
+use crate::clip::{Clip, ClipError, FPS_CHOICES};
+use crate::resample::Resampler;
 use crate::contacts::{self, Contacts};
 use crate::cycle::{Cycle, CycleError};
 use crate::foot_shape::FootShape;
 use crate::skeleton::{Skeleton, SkeletonOptions};
 use cpgwalk::walker::WalkerModel;
-use cpgwalk::walker_run::{rows_around_frames, rows_around_times, run_walker};
+use cpgwalk::walker_run::{rows_around_times, run_walker};
 use cpgwalk::RunError;
 use serde_json::{json, Value};
 use thiserror::Error;
@@ -95,8 +96,7 @@ pub fn walk(m: &WalkerModel, options: ClipOptions) -> Result<Walk, AnimError> {
         let cycle = crate::cycle::choose(&m.body, &frames, m.net.steady_from).map_err(|e| explain(m, e))?;
         (cycle_clip(m, &cycle, options.fps, ground)?, Some(cycle))
     } else {
-        let (columns, data) = rows_around_frames(m, 1.0 / options.fps as f64)?;
-        let mut clip = Clip::at_fps(&columns, &data, options.fps)?;
+        let mut clip = clip_every(m, 1.0 / options.fps as f64)?;
         clip.set_ground(ground);
         (clip, None)
     };
@@ -219,17 +219,13 @@ pub fn animation(m: &WalkerModel, format: Format, fps: u32, options: SkeletonOpt
     Ok(walk(m, ClipOptions { fps, looped: false })?.file(m, format, options))
 }
 
-/// The rows of [`cpgwalk::walker_run::rows_around_frames`] with only the columns a [`Clip`]
-/// reads (11 of 80: the full rows of a one-hour walk at 120 fps took 550 MB).
-pub fn clip_rows(m: &WalkerModel, frame_time: f64) -> Result<(Vec<String>, Vec<f64>), AnimError> {
-    let all = cpgwalk::walker_run::columns();
-    let mut idx = Vec::with_capacity(COLUMNS.len());
-    for name in COLUMNS {
-        idx.push(all.iter().position(|c| c == name).ok_or(ClipError::MissingColumn(name))?);
-    }
-    let mut data = Vec::new();
-    cpgwalk::walker_run::each_row_around_frames(m, frame_time, |row| data.extend(idx.iter().map(|&i| row[i])))?;
-    Ok((COLUMNS.iter().map(|c| c.to_string()).collect(), data))
+/// The whole run of walker `m` as a clip every `frame_time` seconds, resampled from the rows
+/// of [`cpgwalk::walker_run::each_row_around_frames`] as they are made (the rows are not kept:
+/// for a one-hour walk at 120 fps they were 550 MB).
+pub fn clip_every(m: &WalkerModel, frame_time: f64) -> Result<Clip, AnimError> {
+    let mut r = Resampler::new(&cpgwalk::walker_run::columns(), frame_time)?;
+    cpgwalk::walker_run::each_row_around_frames(m, frame_time, |row| r.push(row))?;
+    Ok(r.finish()?)
 }
 
 /// The ground height where the `Root` bone stands under a hip at `x`: the mean of the two
@@ -237,4 +233,27 @@ pub fn clip_rows(m: &WalkerModel, frame_time: f64) -> Result<(Vec<String>, Vec<f
 /// clips here and by the C library's live pose.
 pub fn ground_under(m: &WalkerModel, x: f64) -> f64 {
     0.5 * (m.terrain.course(0).height(x) + m.terrain.course(1).height(x))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Regression: the GIF's clip was resampled from 13 columns without `trunk`, so a style that
+    /// leans the trunk (tired, proud) was drawn upright in the GIF while its BVH/glb leaned.
+    /// The whole-run clip now carries the trajectory's trunk lean at every frame.
+    #[test]
+    fn the_whole_run_clip_leans_the_trunk_as_the_trajectory() {
+        let text = "duration = 2.0\ndt = 0.001\nsample_rate = 50\n[walker]\nstyle = \"tired\"\n[[schedule]]\nat = 1.0\nstyle = \"proud\"\nramp = 0.5\n";
+        let (_, c) = cpgwalk::compile_scenario_toml(text).unwrap();
+        let cpgwalk::Compiled::Walker(m) = c else { panic!("a walker") };
+        let run = run_walker(&m, |_, _| {}).unwrap();
+        let trunk = run.column("trunk").unwrap();
+        let clip = clip_every(&m, 0.02).unwrap();
+        assert_eq!(clip.frames.len(), trunk.len());
+        assert!(trunk[0] > 0.1 && trunk[trunk.len() - 1] < 0.0, "{} {}", trunk[0], trunk[trunk.len() - 1]);
+        for (f, want) in clip.frames.iter().zip(&trunk) {
+            assert!((f.angles.trunk - want).abs() < 1e-9, "t = {}: {} against {want}", f.t, f.angles.trunk);
+        }
+    }
 }

@@ -65,15 +65,11 @@ impl Clip {
         Clip::every(columns, data, 1.0 / fps as f64)
     }
 
-    /// A walker trajectory resampled every `frame_time` seconds, up to its last row.
-    pub fn every(columns: &[String], data: &[f64], frame_time: f64) -> Result<Clip, ClipError> {
-        Clip::span(columns, data, None, frame_time)
-    }
-
     /// A walker trajectory resampled every `frame_time` seconds from `t0` for `frames` frames
-    /// (`span = Some((t0, frames))`), or from its first row to its last (`None`). Frames
-    /// outside the rows take the nearest row.
+    /// (`span = Some((t0, frames))`), or from its first row to its last (`None`, that is
+    /// [`Clip::every`]). Frames outside the rows take the nearest row.
     pub fn span(columns: &[String], data: &[f64], span: Option<(f64, usize)>, frame_time: f64) -> Result<Clip, ClipError> {
+        let Some((t0, n)) = span else { return Clip::every(columns, data, frame_time) };
         if !(frame_time.is_finite() && frame_time > 0.0) {
             return Err(ClipError::Interval(frame_time));
         }
@@ -90,7 +86,6 @@ impl Clip {
         if t.len() < 2 || t.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
             return Err(ClipError::TooShort);
         }
-        let (t0, n) = span.unwrap_or_else(|| (t[0], ((t[t.len() - 1] - t[0]) / frame_time + 1e-9).floor() as usize + 1));
         let frames = (0..n)
             .map(|i| {
                 let ti = t0 + i as f64 * frame_time;

@@ -28,6 +28,7 @@ pub mod json;
 pub mod png;
 pub mod quat;
 pub mod regions;
+pub mod resample;
 pub mod skeleton;
 #[cfg(feature = "figures")]
 pub mod strobe;
