@@ -13,6 +13,7 @@ use cpgwalk::body::Pose;
 use cpgwalk::terrain::Course;
 use cpgwalk::vec2::Vec2;
 use cpgwalk::walker::WalkerModel;
+use rayon::prelude::*;
 use resvg::tiny_skia::{Color, FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 /// Picture options.
@@ -46,10 +47,16 @@ const TORSO: Rgb = [51, 51, 51];
 const LIMB: [Rgb; 2] = [[0, 102, 204], [204, 51, 0]];
 const LIMB_FAR: [Rgb; 2] = [[153, 204, 255], [255, 153, 102]];
 
+/// The nearest level (0..=5) of the 6×6×6 cube to each channel value.
+fn cube_levels() -> [u8; 256] {
+    std::array::from_fn(|v| ((v as u16 + 25) / 51) as u8)
+}
+
 /// Index of the nearest colour of the 6×6×6 cube.
+#[cfg(test)]
 fn cube_index(r: u8, g: u8, b: u8) -> u8 {
-    let q = |v: u8| (v as u16 + 25) / 51;
-    (q(r) * 36 + q(g) * 6 + q(b)) as u8
+    let q = cube_levels();
+    q[r as usize] * 36 + q[g as usize] * 6 + q[b as usize]
 }
 
 fn palette() -> Vec<u8> {
@@ -154,31 +161,67 @@ pub fn gif(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions) -> Result
     Ok(out)
 }
 
-/// [`gif`] written into `out` frame by frame (an hour's GIF is never held in memory), calling
-/// `progress(frames done, frames)` before each frame is encoded (encoding a long walk takes
-/// minutes: the CLI shows a bar).
+/// Frames drawn and compressed together: enough for every thread, few enough that a batch's
+/// pictures (150 KB each at the default size) stay small.
+const BATCH: usize = 64;
+
+/// [`gif`] written into `out` a batch of frames at a time (an hour's GIF is never held in
+/// memory), calling `progress(frames done, frames)` as frames are written (encoding a long walk
+/// takes minutes: the CLI shows a bar). The frames of a batch are drawn, differenced and
+/// LZW-compressed in parallel (rayon) and written in order: each frame's bytes depend on its
+/// picture and the previous one only, so the file is the same with any number of threads.
 pub fn write_gif(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions, mut progress: impl FnMut(u64, u64), out: &mut impl std::io::Write) -> std::io::Result<()> {
     let err = |e: String| std::io::Error::new(std::io::ErrorKind::InvalidInput, e);
     let (w, h) = (opt.width, opt.height);
     if w < 16 || h < 16 || clip.frames.is_empty() {
         return Err(err(format!("{w}×{h} px, {} frames: nothing to draw", clip.frames.len())));
     }
-    let mut pm = Pixmap::new(w as u32, h as u32).ok_or_else(|| err("cannot allocate the picture".into()))?;
+    Pixmap::new(w as u32, h as u32).ok_or_else(|| err("cannot allocate the picture".into()))?;
     let mut out = std::io::BufWriter::with_capacity(1 << 16, out);
     let mut enc = ::gif::Encoder::new(&mut out, w, h, &palette()).map_err(encoding)?;
     enc.set_repeat(::gif::Repeat::Infinite).map_err(encoding)?;
     let mut prev: Option<Vec<u8>> = None;
     let frames = clip.frames.len() as u64;
-    for (done, f) in clip.frames.iter().enumerate() {
-        progress(done as u64, frames);
-        let pose = m.pose_of(Vec2::new(f.hip[0], f.hip[1]), &f.angles);
-        draw(&mut pm, m, &pose, f.hip[0], f.hip[1], opt);
-        let idx: Vec<u8> = pm.data().chunks_exact(4).map(|p| cube_index(p[0], p[1], p[2])).collect();
-        enc.write_frame(&changed(&idx, prev.as_deref(), w as usize, h as usize, delay)).map_err(encoding)?;
-        prev = Some(idx);
+    for (b, batch) in clip.frames.chunks(BATCH).enumerate() {
+        progress((b * BATCH) as u64, frames);
+        let pictures: Vec<Vec<u8>> = batch.par_iter().map_init(|| Pixmap::new(w as u32, h as u32), |pm, f| picture(pm.as_mut(), m, f, opt)).collect();
+        let encoded: Vec<::gif::Frame<'static>> = (0..pictures.len())
+            .into_par_iter()
+            .map(|k| {
+                let before = if k == 0 { prev.as_deref() } else { Some(pictures[k - 1].as_slice()) };
+                let mut frame = changed(&pictures[k], before, w as usize, h as usize, delay);
+                frame.make_lzw_pre_encoded();
+                frame
+            })
+            .collect();
+        for frame in &encoded {
+            enc.write_lzw_pre_encoded_frame(frame).map_err(encoding)?;
+        }
+        prev = pictures.into_iter().last();
     }
     drop(enc);
     std::io::Write::flush(&mut out)
+}
+
+/// Frame `f` drawn and mapped to palette indices, one per pixel (blank if there is no picture:
+/// [`write_gif`] checked that one can be allocated).
+fn picture(pm: Option<&mut Pixmap>, m: &WalkerModel, f: &crate::clip::Frame, opt: &GifOptions) -> Vec<u8> {
+    let Some(pm) = pm else { return vec![0; opt.width as usize * opt.height as usize] };
+    let pose = m.pose_of(Vec2::new(f.hip[0], f.hip[1]), &f.angles);
+    draw(pm, m, &pose, f.hip[0], f.hip[1], opt);
+    let q = cube_levels();
+    let mut idx = Vec::with_capacity(pm.data().len() / 4);
+    // Most pixels repeat their left neighbour (white sky, grey ground): map each run once.
+    let mut last: Option<(&[u8], u8)> = None;
+    for p in pm.data().chunks_exact(4) {
+        let i = match last {
+            Some((l, i)) if l == p => i,
+            _ => q[p[0] as usize] * 36 + q[p[1] as usize] * 6 + q[p[2] as usize],
+        };
+        last = Some((p, i));
+        idx.push(i);
+    }
+    idx
 }
 
 fn encoding(e: ::gif::EncodingError) -> std::io::Error {
@@ -188,22 +231,27 @@ fn encoding(e: ::gif::EncodingError) -> std::io::Error {
     }
 }
 
-/// The GIF frame of the rectangle of `idx` (colour indices, `w`×`h`) that changed since `prev`
-/// (the whole picture for the first frame, one pixel when nothing changed).
-fn changed(idx: &[u8], prev: Option<&[u8]>, w: usize, h: usize, delay: u16) -> ::gif::Frame<'static> {
-    let (mut l, mut t, mut r, mut b) = (0usize, 0usize, w, h);
-    if let Some(p) = prev {
-        (l, t, r, b) = (w, h, 0, 0);
-        for (i, (a, c)) in idx.iter().zip(p).enumerate() {
-            if a != c {
-                let (x, y) = (i % w, i / w);
-                (l, t, r, b) = (l.min(x), t.min(y), r.max(x + 1), b.max(y + 1));
-            }
-        }
-        if r == 0 {
-            (l, t, r, b) = (0, 0, 1, 1);
+/// The smallest rectangle of `idx` that differs from `prev` (both `w`×`h`): left, top, right,
+/// bottom (exclusive); the whole picture without `prev`, one pixel when nothing changed.
+fn changed_rect(idx: &[u8], prev: Option<&[u8]>, w: usize, h: usize) -> (usize, usize, usize, usize) {
+    let Some(p) = prev else { return (0, 0, w, h) };
+    let row = |y: usize| (&idx[y * w..(y + 1) * w], &p[y * w..(y + 1) * w]);
+    let Some(t) = (0..h).find(|&y| row(y).0 != row(y).1) else { return (0, 0, 1, 1) };
+    let b = (0..h).rfind(|&y| row(y).0 != row(y).1).map_or(t + 1, |y| y + 1);
+    let (mut l, mut r) = (w, 0);
+    for y in t..b {
+        let (a, c) = row(y);
+        if let Some(x) = a.iter().zip(c).position(|(a, c)| a != c) {
+            l = l.min(x);
+            r = r.max(a.iter().zip(c).rposition(|(a, c)| a != c).unwrap_or(x) + 1);
         }
     }
+    (l, t, r, b)
+}
+
+/// The GIF frame of the rectangle of `idx` (colour indices, `w`×`h`) that changed since `prev`.
+fn changed(idx: &[u8], prev: Option<&[u8]>, w: usize, h: usize, delay: u16) -> ::gif::Frame<'static> {
+    let (l, t, r, b) = changed_rect(idx, prev, w, h);
     let mut buf = Vec::with_capacity((r - l) * (b - t));
     for y in t..b {
         buf.extend_from_slice(&idx[y * w + l..y * w + r]);
@@ -224,6 +272,56 @@ fn changed(idx: &[u8], prev: Option<&[u8]>, w: usize, h: usize, delay: u16) -> :
 mod tests {
     use super::*;
     const WHITE: Rgb = [255, 255, 255];
+
+    /// The changed rectangle, found row by row, is the bounding box of the differing pixels
+    /// (what a scan of every pixel gives) for changes anywhere, one or many, or none.
+    #[test]
+    fn the_changed_rectangle_bounds_every_changed_pixel() {
+        let (w, h) = (37, 23);
+        let base: Vec<u8> = (0..w * h).map(|i| (i * 7 % 11) as u8).collect();
+        let naive = |a: &[u8], b: &[u8]| {
+            let mut r = (w, h, 0, 0);
+            for i in (0..w * h).filter(|&i| a[i] != b[i]) {
+                let (x, y) = (i % w, i / w);
+                r = (r.0.min(x), r.1.min(y), r.2.max(x + 1), r.3.max(y + 1));
+            }
+            if r.2 == 0 { (0, 0, 1, 1) } else { r }
+        };
+        let mut seed = 12345u64;
+        for n in [0, 1, 2, 5, 40, 400] {
+            for _ in 0..20 {
+                let mut next = base.clone();
+                for _ in 0..n {
+                    seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    let i = (seed >> 33) as usize % (w * h);
+                    next[i] = next[i].wrapping_add(1 + (seed >> 60) as u8);
+                }
+                assert_eq!(changed_rect(&next, Some(&base), w, h), naive(&next, &base), "{n} changes");
+            }
+        }
+        assert_eq!(changed_rect(&base, None, w, h), (0, 0, w, h));
+    }
+
+    /// Frames are drawn and compressed in parallel batches: one thread and three give the same
+    /// bytes, across a batch boundary, and the file decodes to every frame.
+    #[test]
+    fn the_same_bytes_with_any_number_of_threads() {
+        let text = "duration = 1.5\ndt = 0.001\n[walker]\n";
+        let (_, c) = cpgwalk::compile_scenario_toml(text).unwrap();
+        let cpgwalk::Compiled::Walker(m) = c else { panic!("a walker") };
+        let clip = crate::anim::clip_every(&m, 0.02).unwrap();
+        assert!(clip.frames.len() > BATCH, "{} frames", clip.frames.len());
+        let opt = GifOptions { width: 96, height: 64, pixels_per_metre: 40.0 };
+        let with = |threads: usize| rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap().install(|| gif(&m, &clip, 2, &opt).unwrap());
+        let one = with(1);
+        assert!(one == with(3), "1 and 3 threads differ");
+        let mut decoder = ::gif::DecodeOptions::new().read_info(one.as_slice()).unwrap();
+        let mut frames = 0;
+        while decoder.read_next_frame().unwrap().is_some() {
+            frames += 1;
+        }
+        assert_eq!(frames, clip.frames.len());
+    }
 
     #[test]
     fn delays_and_palette() {
