@@ -617,7 +617,10 @@ fn whole_run_contacts_match_the_trajectory_and_loops_that_do_not_close_are_exit_
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("--loop: no gait cycle closes"), "{err}");
     assert!(err.contains("the gait does not repeat: the ground has stairs"), "{err}");
+    // trajectory.csv and the other files were already streamed into temp files when the loop
+    // failed: none is left, nor the directory made for them.
     assert!(!out.exists() && !glb.exists());
+    assert!(std::fs::read_dir(&dir).unwrap().flatten().all(|e| !e.file_name().to_string_lossy().contains("cpgwalk-tmp")));
     // A schedule still changing the gait: the message names the change times.
     let o = cpgwalk(&["run", s(&root().join("scenarios/paper/fig10_k_change.toml")), "--out", s(&out), "--bvh", s(&dir.join("k.bvh")), "--loop"]);
     let err = String::from_utf8_lossy(&o.stderr);

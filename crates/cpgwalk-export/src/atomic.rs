@@ -4,7 +4,7 @@
 //! memory); [`write_files`] writes bytes already made.
 //!
 //! Each directory written into is locked (an exclusive `flock` on the directory) for the whole
-//! write, so two runs into the same place never leave a mix of their files: the set that ends
+//! write (for `cpgwalk run`, from its start), so two runs into the same place never leave a mix of their files: the set that ends
 //! up there is the last writer's. Holding the lock, a writer removes the temporary files a killed
 //! run left there (and puts back a file it had set aside). Targets are checked by
 //! [`crate::targets::resolve`]: devices, FIFOs and sockets are refused, symlinks written through.
