@@ -102,3 +102,51 @@ impl Clip {
         r.finish()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cpgwalk::walker_run::columns;
+
+    /// Rows at irregular, increasing times (gaps from a tenth of the frame time to several
+    /// frame times, so some frames share a pair of rows and some pairs hold no frame).
+    fn rows(seed: u64, n: usize, frame_time: f64) -> (Vec<String>, Vec<f64>) {
+        let columns = columns();
+        let mut s = seed;
+        let mut next = || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut t, mut data) = (next() * 3.0, Vec::new());
+        for _ in 0..n {
+            t += frame_time * (0.1 + 4.0 * next() * next());
+            data.extend((0..columns.len()).map(|c| if c == 0 { t } else { (c as f64 * t).sin() + next() }));
+        }
+        (columns, data)
+    }
+
+    /// The rows handed over one at a time give the frames that the search over all rows
+    /// ([`Clip::span`] from the first row, for as many frames) gives, bit for bit.
+    #[test]
+    fn streamed_frames_equal_the_search_over_all_rows() {
+        for (seed, ft) in [(1, 1.0 / 30.0), (2, 0.02), (3, 1.0 / 120.0), (4, 0.5), (5, 1e-3)] {
+            let (cols, data) = rows(seed, 300, ft);
+            let every = Clip::every(&cols, &data, ft).unwrap();
+            let t0 = data[0];
+            let searched = Clip::span(&cols, &data, Some((t0, every.frames.len())), ft).unwrap();
+            assert_eq!(every, searched, "seed {seed}");
+            let last = data[data.len() - cols.len()];
+            assert!(every.frames.last().unwrap().t <= last + 1e-9 * ft && every.frames.len() > 1);
+        }
+    }
+
+    #[test]
+    fn too_few_or_disordered_rows_and_bad_intervals_are_errors() {
+        let (cols, mut data) = rows(7, 5, 0.02);
+        assert_eq!(Clip::every(&cols, &data[..cols.len()], 0.02), Err(ClipError::TooShort));
+        data[2 * cols.len()] = data[0];
+        assert_eq!(Clip::every(&cols, &data, 0.02), Err(ClipError::TooShort));
+        assert!(matches!(Resampler::new(&cols, f64::NAN), Err(ClipError::Interval(_))));
+        assert_eq!(Resampler::new(&cols[1..], 0.02).err(), Some(ClipError::MissingColumn("t")));
+    }
+}
