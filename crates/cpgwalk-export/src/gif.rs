@@ -165,7 +165,7 @@ pub fn gif(m: &WalkerModel, clip: &Clip, delay: u16, opt: &GifOptions) -> Result
 /// pictures (150 KB each at the default size) stay small.
 const BATCH: usize = 64;
 
-/// [`gif`] written into `out` a batch of frames at a time (an hour's GIF is never held in
+/// [`gif()`] written into `out` a batch of frames at a time (an hour's GIF is never held in
 /// memory), calling `progress(frames done, frames)` as frames are written (encoding a long walk
 /// takes minutes: the CLI shows a bar). The frames of a batch are drawn, differenced and
 /// LZW-compressed in parallel (rayon) and written in order: each frame's bytes depend on its
