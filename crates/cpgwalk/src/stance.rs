@@ -30,6 +30,9 @@ pub(crate) struct StanceLeg {
     pub kappa: f64,
     /// Hip angle a step before, rad.
     pub prev_phi: f64,
+    /// With feet, the stance foot on its toe: the hip moves at least this far forward this
+    /// step, m, the stance knee yielding (flexing) to carry it there (`None`: the hold alone).
+    pub advance: Option<f64>,
 }
 
 /// Where the stance leg puts the hip.
@@ -43,6 +46,8 @@ pub(crate) struct Stance {
     pub kappa: f64,
     /// The knee was straightened so the leg reaches back to the held hip (its velocity stops).
     pub straightened: bool,
+    /// The stance knee yielded (flexed past the knee rule) to keep the hip moving.
+    pub yielded: bool,
     /// The hip was held by the no-backward-travel constraint.
     pub held: bool,
     /// The hip angle is constrained (held, or waiting on stairs): feed it back to the PG.
@@ -55,8 +60,12 @@ pub(crate) struct Stance {
 #[inline]
 pub(crate) fn place(body: &BodyParams, lean: f64, leg: &StanceLeg, up: Option<&StepUp>) -> Stance {
     let hip = leg.toe - body.leg(leg.phi, leg.kappa);
-    let mut out = Stance { phi: leg.phi, hip, kappa: leg.kappa, straightened: false, held: false, imposed: false };
-    if hip.x < leg.prev_hip.x {
+    let mut out = Stance { phi: leg.phi, hip, kappa: leg.kappa, straightened: false, yielded: false, held: false, imposed: false };
+    let yielded = match leg.advance {
+        Some(a) if hip.x < leg.prev_hip.x + a => yield_knee(body, leg, leg.prev_hip.x + a, &mut out),
+        _ => false,
+    };
+    if !yielded && hip.x < leg.prev_hip.x {
         hold(body, leg, &mut out);
     }
     if out.hip.x > leg.toe.x + lean && up.is_some() {
@@ -85,6 +94,30 @@ fn hold(body: &BodyParams, leg: &StanceLeg, out: &mut Stance) {
     out.imposed = true;
 }
 
+/// The most the stance knee yields to, rad: 50°, a little above a person's knee flexion at
+/// toe off (about 40°, Perry 1992). Measured: without a bound the yield crouched the walker
+/// on stairs up (knees at 90° on the landing); at 40° the hip was still held in 5.1 % of the
+/// samples on flat ground (the yield ran out before heel strike); at 50° never.
+const YIELD_KNEE_MAX: f64 = 0.873;
+
+/// On the toe, the stance knee yields: the hip angle stays the PG's, and the knee flexes just
+/// enough that the hip is at `x` (`L1·sin φ + L2·sin(φ − κ) = toe.x − x`). The knee yields only
+/// by flexing, to at most [`YIELD_KNEE_MAX`]; `false` (nothing changed) where it cannot.
+fn yield_knee(body: &BodyParams, leg: &StanceLeg, x: f64, out: &mut Stance) -> bool {
+    let u = (leg.toe.x - x - body.thigh * libm::sin(leg.phi)) / body.shank;
+    if !(-1.0..=1.0).contains(&u) {
+        return false;
+    }
+    let kappa = leg.phi - libm::asin(u);
+    if kappa < leg.kappa || kappa > YIELD_KNEE_MAX.min(body.knee_max) {
+        return false;
+    }
+    out.kappa = kappa;
+    out.hip = leg.toe - body.leg(leg.phi, kappa);
+    out.yielded = true;
+    true
+}
+
 /// Stairs up: the hip no further than `lean` ahead of the toe (or where it was, if further).
 fn wait_on_stairs(body: &BodyParams, lean: f64, leg: &StanceLeg, out: &mut Stance) {
     if let Some(p) = body.hip_angle_for(leg.toe.x - (leg.toe.x + lean).max(leg.prev_hip.x), out.kappa, out.phi) {
@@ -99,7 +132,7 @@ mod tests {
     use super::*;
 
     fn leg(phi: f64, prev_hip_x: f64) -> StanceLeg {
-        StanceLeg { toe: Vec2::new(0.0, 0.0), prev_hip: Vec2::new(prev_hip_x, 0.9), phi, kappa: 0.1, prev_phi: 0.0 }
+        StanceLeg { toe: Vec2::new(0.0, 0.0), prev_hip: Vec2::new(prev_hip_x, 0.9), phi, kappa: 0.1, prev_phi: 0.0, advance: None }
     }
 
     #[test]
@@ -110,6 +143,27 @@ mod tests {
         assert!(s.held && s.imposed);
         assert!((s.hip.x - 0.0).abs() < 1e-9, "held at the previous x: {:?}", s.hip);
         assert!((s.hip - (Vec2::default() - b.leg(s.phi, s.kappa))).length() < 1e-12);
+    }
+
+    #[test]
+    fn on_the_toe_the_knee_yields_so_the_hip_keeps_moving() {
+        let b = BodyParams::default();
+        // The PG flexes the hip forward: held without an advance, carried on with one.
+        let held = place(&b, 0.2, &leg(0.3, 0.0), None);
+        let l = StanceLeg { advance: Some(0.001), ..leg(0.3, 0.0) };
+        let s = place(&b, 0.2, &l, None);
+        assert!(s.yielded && !s.held && !s.imposed && s.phi == 0.3, "{s:?}");
+        assert!((s.hip.x - 0.001).abs() < 1e-12, "the hip advanced by exactly the advance: {:?}", s.hip);
+        assert!(s.kappa > l.kappa && s.kappa <= YIELD_KNEE_MAX, "the knee flexed: {}", s.kappa);
+        assert!((s.hip - (l.toe - b.leg(s.phi, s.kappa))).length() < 1e-12);
+        assert!(held.held && held.hip.x.abs() < 1e-9);
+        // Past the yield's bound the hold takes over (the hip stands, never goes back).
+        let far = StanceLeg { advance: Some(0.5), ..leg(0.3, 0.0) };
+        let s = place(&b, 0.2, &far, None);
+        assert!(!s.yielded && s.held && s.hip.x.abs() < 1e-9, "{s:?}");
+        // A hip already moving on by more than the advance is left free.
+        let free = place(&b, 0.2, &StanceLeg { advance: Some(0.001), ..leg(-0.4, 0.0) }, None);
+        assert!(!free.yielded && !free.held && free.kappa == 0.1);
     }
 
     #[test]

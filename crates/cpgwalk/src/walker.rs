@@ -134,6 +134,9 @@ pub struct WalkerState {
     pub trail: Option<Vec2>,
     /// Hip position, m.
     pub hip: Vec2,
+    /// The hip's forward speed, low-passed over [`HIP_SPEED_TAU`], m/s: with feet, the speed
+    /// the stance knee's yield on the toe keeps a fraction of ([`place_on_foot`]).
+    pub hip_speed: f64,
     /// Joint angles.
     pub angles: Angles,
     /// Knee flexion velocities, rad/s.
@@ -174,6 +177,7 @@ impl WalkerState {
             pitch: [0.0; 2],
             trail: None,
             hip: Vec2::default(),
+            hip_speed: 0.0,
             angles: Angles::default(),
             knee_vel: [0.0; 2],
             swing_time: 0.0,
@@ -231,6 +235,7 @@ impl WalkerState {
         }
         self.angles.ankle = self.ankle_angles(m);
         self.knee_vel = [0.0; 2];
+        self.hip_speed = 0.0;
         self.swing_time = 0.0;
         // The walk starts at mid-stance, past the loading response.
         self.stance_time = m.foot.map_or(0.0, |f| f.load_time);
@@ -486,10 +491,21 @@ pub(crate) fn step_end(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
     stop_at_ground(m, s, before);
     set_arms(m, s);
     s.angles.ankle = s.ankle_angles(m);
+    track_hip_speed(m, s, before.hip);
     let finite = s.hip.x.is_finite() && s.hip.y.is_finite() && s.angles.knee.iter().chain(&s.angles.hip).all(|a| a.is_finite());
     if !finite {
         s.body_fault = true;
     }
+}
+
+/// Time constant of the low-passed hip speed ([`WalkerState::hip_speed`]), s: about two steps.
+pub const HIP_SPEED_TAU: f64 = 1.0;
+
+/// The low-passed hip speed after this step (the hip was at `prev` a step before).
+fn track_hip_speed(m: &WalkerModel, s: &mut WalkerState, prev: Vec2) {
+    let dt = m.net.dt;
+    let v = (s.hip.x - prev.x) / dt;
+    s.hip_speed += (v - s.hip_speed) * (dt / HIP_SPEED_TAU).min(1.0);
 }
 
 /// Stepping down: when the swing foot (its toe at `toe` a step before) is in front over
@@ -556,12 +572,12 @@ const FOOT_CONVERGED: f64 = 1e-9;
 /// is fed back to the stance hip's PG.
 fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     let st = s.stance;
-    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st] };
+    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st], advance: None };
     let out = match m.foot {
         None => stance::place(&m.body, m.gait.stair_lean, &leg, up),
         Some(f) => place_on_foot(m, s, &f, leg, up),
     };
-    if out.straightened {
+    if out.straightened || out.yielded {
         s.angles.knee[st] = out.kappa;
         s.knee_vel[st] = 0.0;
     }
@@ -600,12 +616,15 @@ const SWING_PITCH_TAU: f64 = 0.06;
 fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: StanceLeg, up: Option<&StepUp>) -> stance::Stance {
     let st = s.stance;
     let mut foot = stance_foot(m, s, f, leg.phi - leg.kappa);
+    let advance = (up.is_none() && swing_over_no_higher(m, s)).then(|| TOE_YIELD_SPEED * s.hip_speed.max(0.0) * m.net.dt);
     leg.toe = foot.points.ankle;
+    leg.advance = advance.filter(|_| foot.on_toe);
     let mut out = stance::place(&m.body, carried_lean(m, &foot), &leg, up);
     for _ in 1..FOOT_PASSES {
         foot = stance_foot(m, s, f, out.phi - out.kappa);
         let moved = (foot.points.ankle - leg.toe).length();
         leg.toe = foot.points.ankle;
+        leg.advance = advance.filter(|_| foot.on_toe);
         out = stance::place(&m.body, carried_lean(m, &foot), &leg, up);
         if moved < FOOT_CONVERGED {
             break;
@@ -619,6 +638,25 @@ fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: 
     s.pitch[st] = foot.roll.pitch();
     (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
     out
+}
+
+/// With feet, on the toe (not waiting on stairs up): the fraction of the low-passed hip speed
+/// ([`WalkerState::hip_speed`]) below which the hip does not slow, the stance knee yielding.
+const TOE_YIELD_SPEED: f64 = 0.35;
+
+/// Ground samples of [`swing_over_no_higher`].
+const AHEAD_SAMPLES: usize = 8;
+
+/// Whether the ground from under the swing ankle to two foot lengths past the stance pivot is
+/// no higher than the stance foot's pivot: where the knee's yield on the toe may carry the
+/// hip on (the swing foot can come down). Before a higher footing or a step up the hip waits
+/// instead (the hold): yielding there lowered the hip and the swing foot could not get up
+/// (stairs up climbed 2.70 instead of 3.0 m, a swing foot 1 mm in a random course).
+fn swing_over_no_higher(m: &WalkerModel, s: &WalkerState) -> bool {
+    let (sw, c) = (s.swing(), m.terrain.course(s.swing()));
+    let ankle = s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]);
+    let end = s.stance_toe.x + 2.0 * m.foot.map_or(0.0, |f| f.length);
+    (0..=AHEAD_SAMPLES).all(|i| c.height(ankle.x + (end - ankle.x) * i as f64 / AHEAD_SAMPLES as f64) <= s.stance_toe.y + 1e-9)
 }
 
 /// How far ahead of the stance ankle the hip may go while waiting on stairs up, m:

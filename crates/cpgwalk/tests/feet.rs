@@ -345,23 +345,31 @@ fn the_pose_from_the_angles_has_the_trajectorys_feet() {
 }
 
 /// The hip's forward motion from its points at 1 kHz (Fig. 8 values, t ≥ 2 s): with point feet
-/// it never stops; with feet the no-backward-travel hold stops it in late single support
-/// (docs/feet.md, "Double support": 21.7 % of the samples, then up to 3.5 m/s). People's hips
-/// never stop: NOT reached; bounded at what is reached, so a regression fails.
+/// it never stops; with feet the no-backward-travel hold stopped it in late single support
+/// (21.7 % of the samples, then up to 3.5 m/s) until the stance knee yielded on the toe
+/// (docs/feet.md, "Stop and go"): now 0.21 % (a sample at each heel strike). The surge after
+/// heel strike (3.5 m/s, people ≤ about 2.2) is NOT reduced; bounded at what is reached.
 #[test]
-fn with_feet_the_hip_stands_still_in_late_single_support() {
+fn with_feet_the_hip_does_not_stand_still() {
     let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
     let still = |text: &str| {
         let r = run_text(&text.replace("sample_rate = 200", "sample_rate = 1000"));
         let (t, x) = (r.column("t").unwrap(), r.column("hip_x").unwrap());
         let steady: Vec<usize> = (1..t.len()).filter(|&i| t[i] >= 2.0).collect();
         let v: Vec<f64> = steady.iter().map(|&i| (x[i] - x[i - 1]) / (t[i] - t[i - 1])).collect();
-        (v.iter().filter(|v| v.abs() < 1e-9).count() as f64 / v.len() as f64, v.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+        let mut sorted = v.clone();
+        sorted.sort_by(f64::total_cmp);
+        (v.iter().filter(|v| v.abs() < 1e-9).count() as f64 / v.len() as f64, sorted[sorted.len() - 1], sorted[sorted.len() / 100])
     };
-    let (point, point_max) = still(&base);
-    let (feet, feet_max) = still(&with_feet(&base));
-    eprintln!("hip still: point feet {point:.3} (fastest {point_max:.2} m/s), feet {feet:.3} (fastest {feet_max:.2} m/s)");
+    let (point, point_max, _) = still(&base);
+    let (feet, feet_max, feet_p1) = still(&with_feet(&base));
+    eprintln!("hip still: point feet {point:.4} (fastest {point_max:.2} m/s), feet {feet:.4} (fastest {feet_max:.2} m/s, 1st percentile {feet_p1:.2} m/s)");
     assert_eq!(point, 0.0, "point feet: the hip stopped");
-    assert!(feet <= 0.23, "feet: the hip still in {feet} of the samples");
+    // Was 21.7 % (the hold on the toe); with the knee's yield 0.21 %: one sample at each heel
+    // strike, where the landing foot turns to neutral. Bounded at 10× that.
+    assert!(feet <= 0.021, "feet: the hip still in {feet} of the samples");
+    // The yield keeps the hip at 35 % of its low-passed speed or more while on the toe:
+    // measured 0.43 m/s in the slowest 1 % (was 0).
+    assert!(feet_p1 >= 0.35, "feet: the slowest 1 % of the hip's speed {feet_p1} m/s");
     assert!(feet_max <= 3.6, "feet: the hip surges to {feet_max} m/s");
 }
