@@ -30,8 +30,8 @@ pub(crate) struct StanceLeg {
     pub kappa: f64,
     /// Hip angle a step before, rad.
     pub prev_phi: f64,
-    /// With feet, the stance foot on its toe: the hip moves at least this far forward this
-    /// step, m, the stance knee yielding (flexing) to carry it there (`None`: the hold alone).
+    /// With feet: the hip moves at least this far forward this step, m, the stance knee
+    /// yielding (flexing) to carry it there (`None`, or a knee at its bound: the hold alone).
     pub advance: Option<f64>,
 }
 
@@ -100,7 +100,7 @@ fn hold(body: &BodyParams, leg: &StanceLeg, out: &mut Stance) {
 /// samples on flat ground (the yield ran out before heel strike); at 50° never.
 const YIELD_KNEE_MAX: f64 = 0.873;
 
-/// On the toe, the stance knee yields: the hip angle stays the PG's, and the knee flexes just
+/// The stance knee yields: the hip angle stays the PG's, and the knee flexes just
 /// enough that the hip is at `x` (`L1·sin φ + L2·sin(φ − κ) = toe.x − x`). The knee yields only
 /// by flexing, to at most [`YIELD_KNEE_MAX`]; `false` (nothing changed) where it cannot.
 fn yield_knee(body: &BodyParams, leg: &StanceLeg, x: f64, out: &mut Stance) -> bool {

@@ -346,8 +346,8 @@ fn the_pose_from_the_angles_has_the_trajectorys_feet() {
 
 /// The hip's forward motion from its points at 1 kHz (Fig. 8 values, t ≥ 2 s): with point feet
 /// it never stops; with feet the no-backward-travel hold stopped it in late single support
-/// (21.7 % of the samples, then up to 3.5 m/s) until the stance knee yielded on the toe
-/// (docs/feet.md, "Stop and go"): now 0.21 % (a sample at each heel strike). The surge after
+/// (21.7 % of the samples, then up to 3.5 m/s) until the stance knee yielded instead
+/// (docs/feet.md, "Stop and go"): now never. The surge after
 /// heel strike (3.5 m/s, people ≤ about 2.2) is NOT reduced; bounded at what is reached.
 #[test]
 fn with_feet_the_hip_does_not_stand_still() {
@@ -365,11 +365,10 @@ fn with_feet_the_hip_does_not_stand_still() {
     let (feet, feet_max, feet_p1) = still(&with_feet(&base));
     eprintln!("hip still: point feet {point:.4} (fastest {point_max:.2} m/s), feet {feet:.4} (fastest {feet_max:.2} m/s, 1st percentile {feet_p1:.2} m/s)");
     assert_eq!(point, 0.0, "point feet: the hip stopped");
-    // Was 21.7 % (the hold on the toe); with the knee's yield 0.21 %: one sample at each heel
-    // strike, where the landing foot turns to neutral. Bounded at 10× that.
-    assert!(feet <= 0.021, "feet: the hip still in {feet} of the samples");
-    // The yield keeps the hip at 35 % of its low-passed speed or more while on the toe:
-    // measured 0.43 m/s in the slowest 1 % (was 0).
+    // Was 21.7 % (the hold on the toe); with the stance knee's yield never.
+    assert_eq!(feet, 0.0, "feet: the hip still in {feet} of the samples");
+    // The yield keeps the hip at 35 % of its low-passed speed or more: measured 0.44 m/s in
+    // the slowest 1 % (was 0).
     assert!(feet_p1 >= 0.35, "feet: the slowest 1 % of the hip's speed {feet_p1} m/s");
     assert!(feet_max <= 3.6, "feet: the hip surges to {feet_max} m/s");
 }
