@@ -616,8 +616,8 @@ const SWING_PITCH_TAU: f64 = 0.06;
 fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: StanceLeg, up: Option<&StepUp>) -> stance::Stance {
     let st = s.stance;
     let mut foot = stance_foot(m, s, f, leg.phi - leg.kappa);
-    // The stance knee yields rather than the hip stopping, where the swing foot can come down.
-    let advance = (up.is_none() && swing_over_no_higher(m, s)).then(|| TOE_YIELD_SPEED * s.hip_speed.max(0.0) * m.net.dt);
+    // The stance knee yields rather than the hip stopping (not while waiting on stairs up).
+    let advance = up.is_none().then(|| TOE_YIELD_SPEED * s.hip_speed.max(0.0) * m.net.dt);
     leg.toe = foot.points.ankle;
     leg.advance = advance;
     let mut out = stance::place(&m.body, carried_lean(m, &foot), &leg, up);
@@ -641,27 +641,12 @@ fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: 
     out
 }
 
-/// With feet (not waiting on stairs up, nor before higher ground): the fraction of the
+/// With feet (not waiting on stairs up): the fraction of the
 /// low-passed hip speed ([`WalkerState::hip_speed`]) below which the hip does not slow, the
 /// stance knee yielding (`stance.rs`). Measured on flat ground (Fig. 8 values): 0.35 keeps the
 /// walk at 1.57 m/s (people 1.0–1.6) and the swing knee's peak at 56.8° (55–70°); 0.5 gave
 /// 1.71 m/s and 54.3°, 0.2 let the hip slow to 0.22 m/s.
 const TOE_YIELD_SPEED: f64 = 0.35;
-
-/// Ground samples of [`swing_over_no_higher`].
-const AHEAD_SAMPLES: usize = 8;
-
-/// Whether the ground from under the swing ankle to two foot lengths past the stance pivot is
-/// no higher than the stance foot's pivot: where the knee's yield on the toe may carry the
-/// hip on (the swing foot can come down). Before a higher footing or a step up the hip waits
-/// instead (the hold): yielding there lowered the hip and the swing foot could not get up
-/// (stairs up climbed 2.70 instead of 3.0 m, a swing foot 1 mm in a random course).
-fn swing_over_no_higher(m: &WalkerModel, s: &WalkerState) -> bool {
-    let (sw, c) = (s.swing(), m.terrain.course(s.swing()));
-    let ankle = s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]);
-    let end = s.stance_toe.x + 2.0 * m.foot.map_or(0.0, |f| f.length);
-    (0..=AHEAD_SAMPLES).all(|i| c.height(ankle.x + (end - ankle.x) * i as f64 / AHEAD_SAMPLES as f64) <= s.stance_toe.y + 1e-9)
-}
 
 /// How far ahead of the stance ankle the hip may go while waiting on stairs up, m:
 /// `stair_lean` ahead of the point that carries the body (the toe once the heel is off), as
