@@ -8,6 +8,10 @@
 //! joint angle fed back to the PG as `f` is the one the ground allows, so the terrain acts on
 //! the oscillator (paper §2-3) and its rhythm yields instead of the body sliding back.
 //!
+//! **The knee yields** (with feet, `StanceLeg::advance`). Where the hip should go on (the
+//! body's momentum), the stance knee flexes to carry it, the hip angle staying the PG's; the
+//! hold above takes over only past the yield's bound (docs/feet.md, "Stop and go").
+//!
 //! **Stairs up.** The body waits over the stance foot (at most `stair_lean` ahead of it) until
 //! the swing foot is up, so the hip stays high enough to put that foot on the next tread.
 //!
