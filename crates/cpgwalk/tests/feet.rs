@@ -372,3 +372,20 @@ fn with_feet_the_hip_does_not_stand_still() {
     assert!(feet_p1 >= 0.35, "feet: the slowest 1 % of the hip's speed {feet_p1} m/s");
     assert!(feet_max <= 3.6, "feet: the hip surges to {feet_max} m/s");
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 12, ..proptest::prelude::ProptestConfig::default() })]
+    /// Across the hip PGs' `c` and `k` (flat ground, feet, 1 kHz): the stance knee's yield keeps
+    /// the hip moving in every sample — never held, never back — and the carrying point never
+    /// slides. Measured over c 0.9–1.25, k 4–6: the slowest sample 0.31–0.59 m/s.
+    #[test]
+    fn with_feet_the_hip_never_stands_still_across_c_and_k(c in 0.9..1.25f64, k in 4.0..6.0f64) {
+        let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+        let text = with_feet(&base).replace("sample_rate = 200", "sample_rate = 1000").replace("c = 1.0", &format!("c = {c}")).replace("k = 5.0", &format!("k = {k}"));
+        let r = run_text(&text);
+        let (t, x) = (r.column("t").unwrap(), r.column("hip_x").unwrap());
+        let slowest = (1..t.len()).filter(|&i| t[i] >= 2.0).map(|i| (x[i] - x[i - 1]) / (t[i] - t[i - 1])).fold(f64::INFINITY, f64::min);
+        proptest::prop_assert!(slowest > 0.1, "c {c} k {k}: the hip's slowest sample {slowest} m/s");
+        proptest::prop_assert!(!r.metrics.stalled && r.metrics.max_stance_slip_m < 1e-9 && r.metrics.max_backward_travel_m_per_step < 1e-9);
+    }
+}
