@@ -43,7 +43,10 @@ check "mcs Walk.cs" 0 mcs -nologo -warnaserror -r:"$out/Cpgwalk.dll" -r:System.N
 check "mcs unity/CpgwalkWalker.cs (compiles against a UnityEngine stub; not run)" 0 mcs -nologo -warnaserror -target:library -r:"$out/Cpgwalk.dll" -out:"$out/CpgwalkWalker.dll" bindings/csharp/unity/CpgwalkWalker.cs bindings/csharp/unity/check/UnityEngineStub.cs
 cs() { LD_LIBRARY_PATH="$PWD/$rel" mono "$out/Walk.exe" "$@"; }
 
-for s in scenarios/terrain/mixed_course.toml scenarios/terrain/stairs_down.toml scenarios/paper/fig08_flat_arms.toml scenarios/networks/quadruped_walk.toml; do
+# A walker with feet (the paper's flat walk with `feet = true`): the pose has the foot bones.
+sed 's/^feet = false$/feet = true/' scenarios/paper/fig08_flat_arms.toml > "$out/fig08_feet.toml"
+check "fig08_feet.toml has feet = true" 0 grep -qx 'feet = true' "$out/fig08_feet.toml"
+for s in scenarios/terrain/mixed_course.toml scenarios/terrain/stairs_down.toml scenarios/paper/fig08_flat_arms.toml "$out/fig08_feet.toml" scenarios/networks/quadruped_walk.toml; do
   n=$(basename "$s" .toml)
   check "cpgwalk run $n" 0 $rel/cpgwalk run "$s" --out "$out/$n" --quiet
   csv="$out/$n/trajectory.csv"

@@ -10,6 +10,7 @@
  * Built and run by `make test-c` (docs/c-api.md). */
 #include "cpgwalk.h"
 
+#include <math.h>
 #include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -112,6 +113,41 @@ static void *walk(void *arg) {
     return NULL;
 }
 
+/* The value of column `name` in `row` (NaN if there is no such column): columns by name. */
+static double value(CpgwalkSim *sim, const double *row, const char *name) {
+    ptrdiff_t i = cpgwalk_sim_column_index(sim, name);
+    return i < 0 ? NAN : row[i];
+}
+
+/* The index of joint `name`, or -1. */
+static ptrdiff_t joint(CpgwalkSim *sim, const char *name) {
+    for (size_t i = 0; i < cpgwalk_sim_joints(sim); i++)
+        if (strcmp(cpgwalk_sim_joint_name(sim, i), name) == 0) return (ptrdiff_t)i;
+    return -1;
+}
+
+/* The foot bones against the row: with feet (heel apart from toe) LeftFoot is at the ankle and
+ * LeftToeBase at the toe, as in the BVH and glb exports; with point feet LeftFoot is at the toe
+ * and there is no LeftToeBase. Within 1e-9 m in Z and Y (simulation x -> Z, y -> Y). */
+static int check_feet(CpgwalkSim *sim, const double *row) {
+    size_t nj = cpgwalk_sim_joints(sim);
+    ptrdiff_t foot = joint(sim, "LeftFoot"), toe = joint(sim, "LeftToeBase");
+    int feet = value(sim, row, "heel_l_x") != value(sim, row, "toe_l_x") || value(sim, row, "heel_l_y") != value(sim, row, "toe_l_y");
+    double *p = malloc(3 * nj * sizeof *p), worst = 0;
+    int bad = foot < 0 || (feet != (toe >= 0)) || cpgwalk_sim_joint_positions(sim, p, 3 * nj) != CPGWALK_OK;
+    struct { ptrdiff_t joint; const char *x, *y; } pairs[2] = {{foot, feet ? "ankle_l_x" : "toe_l_x", feet ? "ankle_l_y" : "toe_l_y"}, {toe, "toe_l_x", "toe_l_y"}};
+    for (int k = 0; k < 1 + feet && !bad; k++) {
+        double dz = p[3 * pairs[k].joint + 2] - value(sim, row, pairs[k].x), dy = p[3 * pairs[k].joint + 1] - value(sim, row, pairs[k].y);
+        double d = dz < 0 ? -dz : dz;
+        d = dy > d ? dy : -dy > d ? -dy : d;
+        bad |= !(d <= 1e-9); /* NaN fails too */
+        worst = d > worst ? d : worst;
+    }
+    printf("  %s: %zu joints, LeftFoot%s within %.1e m of the row's points\n", feet ? "feet" : "point feet", nj, feet ? " (ankle) and LeftToeBase (toe)" : " (toe)", worst);
+    free(p);
+    return bad;
+}
+
 /* Live control, the pose, and errors coming back as codes and messages. */
 static int tour(const char *toml) {
     char err[256];
@@ -132,6 +168,7 @@ static int tour(const char *toml) {
         double *row = malloc(cpgwalk_sim_columns(sim) * sizeof *row);
         ptrdiff_t hip_x = cpgwalk_sim_column_index(sim, "hip_x"); /* by name, never a fixed index */
         bad |= hip_x < 0 || cpgwalk_sim_row(sim, row, cpgwalk_sim_columns(sim)) != CPGWALK_OK;
+        bad |= check_feet(sim, row);
         printf("  t = %.3f s: hip_x = %.3f m, %.1f steps/min, %.2f m/s; %zu joints, %s at (%.3f, %.3f, %.3f) m, %s q = (%.4f, %.4f, %.4f, %.4f)\n",
                cpgwalk_sim_time(sim), hip_x < 0 ? 0.0 : row[hip_x], g.cadence, g.speed, nj, cpgwalk_sim_joint_name(sim, 0), root[0], root[1], root[2],
                cpgwalk_sim_joint_name(sim, 1), q[4], q[5], q[6], q[7]);

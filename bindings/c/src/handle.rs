@@ -3,6 +3,7 @@
 
 use crate::ffi::{guard, write_err, Fail};
 use cpgwalk::Sim;
+use cpgwalk_export::foot_shape::FootShape;
 use cpgwalk_export::skeleton::{Skeleton, SkeletonOptions};
 use std::ffi::CString;
 use std::os::raw::{c_char, c_int};
@@ -17,7 +18,8 @@ pub struct CpgwalkSim {
     pub(crate) columns: Vec<CString>,
     /// Scratch for `Sim::row` (behind a lock so that the `const` readers may run at once).
     pub(crate) row: Mutex<Vec<f64>>,
-    /// The humanoid skeleton of a walker's body (None for a network).
+    /// The humanoid skeleton of a walker's body (None for a network): with feet, as the BVH and
+    /// glb exports have it, `LeftFoot` at the ankle and `LeftToeBase` at the toe.
     pub(crate) skeleton: Option<Skeleton>,
     /// Bone names of the skeleton, NUL-terminated.
     pub(crate) joint_names: Vec<CString>,
@@ -36,12 +38,20 @@ pub(crate) fn c_string(s: &str) -> CString {
     CString::new(s.replace('\0', "\\0")).unwrap_or_default()
 }
 
+/// The walker's foot shape (`None` with point feet), measured from its first row as the clip
+/// exporters measure it (the foot is rigid: any row gives the same shape).
+fn foot_shape(sim: &Sim) -> Option<FootShape> {
+    let mut row = Vec::new();
+    sim.row(&mut row);
+    FootShape::of_row(&sim.layout(), &row)
+}
+
 impl CpgwalkSim {
     /// The handle of a new simulation, with its buffers sized once.
     pub(crate) fn new(sim: Sim) -> CpgwalkSim {
         let columns: Vec<CString> = sim.columns().iter().map(|c| c_string(c)).collect();
         let skeleton = match &sim {
-            Sim::Walker { model, .. } => Some(Skeleton::new(&model.body, SkeletonOptions::default())),
+            Sim::Walker { model, .. } => Some(Skeleton::new(&model.body, SkeletonOptions::default()).with_foot(foot_shape(&sim))),
             Sim::Network { .. } => None,
         };
         let joint_names = skeleton.iter().flat_map(|s| s.joints.iter().map(|j| c_string(j.name))).collect();

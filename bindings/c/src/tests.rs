@@ -249,11 +249,11 @@ fn a_network_has_no_pose() {
     }
 }
 
-/// The pose's forward kinematics puts the knees and toes where the row's sagittal points
-/// are (simulation x → Z, y → Y), over a walk on stairs.
-#[test]
-fn pose_forward_kinematics_lands_on_the_rows_joint_points() {
-    let sim = new(&scenario("terrain/stairs_up.toml"));
+/// The largest distance (m) over a walk of `toml` between a joint of the pose's forward
+/// kinematics and the row's sagittal point it stands for (simulation x → Z, y → Y), for each
+/// `(joint, point)` pair; also checks the skeleton's tree, the root and unit quaternions.
+fn pose_distance_to_row_points(toml: &str, pairs: &[(&str, &str)]) -> f64 {
+    let sim = new(toml);
     unsafe {
         let nj = cpgwalk_sim_joints(sim);
         let names: Vec<String> = (0..nj).map(|i| s(cpgwalk_sim_joint_name(sim, i))).collect();
@@ -262,7 +262,7 @@ fn pose_forward_kinematics_lands_on_the_rows_joint_points() {
         assert!(parents.iter().enumerate().all(|(i, &p)| p < i as i32));
         let cols: Vec<String> = (0..cpgwalk_sim_columns(sim)).map(|i| s(cpgwalk_sim_column_name(sim, i))).collect();
         let col = |n: &str| cols.iter().position(|c| c == n).unwrap();
-        let joint = |n: &str| names.iter().position(|c| c == n).unwrap();
+        let joint = |n: &str| names.iter().position(|c| c == n).unwrap_or_else(|| panic!("no joint {n} in {names:?}"));
         let mut row = vec![0.0; cols.len()];
         let mut pos = vec![0.0; 3 * nj];
         let (mut root, mut rot) = ([0.0; 3], vec![0.0; 4 * nj]);
@@ -278,13 +278,50 @@ fn pose_forward_kinematics_lands_on_the_rows_joint_points() {
             for q in rot.chunks(4) {
                 assert!((q.iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-12);
             }
-            for (j, p) in [("LeftLeg", "knee_l"), ("RightLeg", "knee_r"), ("LeftFoot", "toe_l"), ("RightFoot", "toe_r"), ("LeftForeArm", "elbow_l"), ("Head", "head")] {
+            for (j, p) in pairs {
                 let w = &pos[3 * joint(j)..3 * joint(j) + 3];
                 worst = worst.max((w[2] - row[col(&format!("{p}_x"))]).abs()).max((w[1] - row[col(&format!("{p}_y"))]).abs());
             }
         }
-        assert!(worst < 1e-9, "largest distance {worst} m");
         cpgwalk_sim_free(sim);
+        worst
+    }
+}
+
+/// The pose's forward kinematics puts the knees and toes where the row's sagittal points
+/// are, over a walk on stairs (point feet: `LeftFoot` is the toe, there is no `LeftToeBase`).
+#[test]
+fn pose_forward_kinematics_lands_on_the_rows_joint_points() {
+    let toml = scenario("terrain/stairs_up.toml");
+    let pairs = [("LeftLeg", "knee_l"), ("RightLeg", "knee_r"), ("LeftFoot", "toe_l"), ("RightFoot", "toe_r"), ("LeftForeArm", "elbow_l"), ("Head", "head")];
+    let worst = pose_distance_to_row_points(&toml, &pairs);
+    assert!(worst < 1e-9, "largest distance {worst} m");
+    let sim = new(&toml);
+    let names: Vec<String> = (0..unsafe { cpgwalk_sim_joints(sim) }).map(|i| s(unsafe { cpgwalk_sim_joint_name(sim, i) })).collect();
+    unsafe { cpgwalk_sim_free(sim) };
+    assert!(!names.iter().any(|n| n.ends_with("ToeBase")), "point feet have no toe bones: {names:?}");
+}
+
+/// A walker with feet has the foot bones of the BVH and glb exports: `LeftFoot` at the ankle
+/// and `LeftToeBase` at the toe (appended, so the point-foot joints keep their indices), and the
+/// live pose's forward kinematics puts them on the row's ankle and toe points.
+#[test]
+fn pose_with_feet_has_ankle_and_toe_bones_on_the_rows_points() {
+    let toml = scenario("paper/fig08_flat_arms.toml").replace("feet = false", "feet = true");
+    assert!(toml.contains("feet = true"));
+    let pairs = [("LeftLeg", "knee_l"), ("RightLeg", "knee_r"), ("LeftFoot", "ankle_l"), ("RightFoot", "ankle_r"), ("LeftToeBase", "toe_l"), ("RightToeBase", "toe_r"), ("Head", "head")];
+    let worst = pose_distance_to_row_points(&toml, &pairs);
+    assert!(worst < 1e-9, "largest distance {worst} m");
+    let (feet, point) = (new(&toml), new(&scenario("paper/fig08_flat_arms.toml")));
+    unsafe {
+        let names = |h| (0..cpgwalk_sim_joints(h)).map(|i| s(cpgwalk_sim_joint_name(h, i))).collect::<Vec<_>>();
+        let (nf, np) = (names(feet), names(point));
+        assert_eq!(&nf[..np.len()], &np[..], "the point-foot joints keep their indices");
+        assert_eq!(&nf[np.len()..], &["LeftToeBase".to_string(), "RightToeBase".to_string()]);
+        let parent = |n: &str| cpgwalk_sim_joint_parent(feet, nf.iter().position(|c| c == n).unwrap());
+        assert_eq!(parent("LeftToeBase"), nf.iter().position(|c| c == "LeftFoot").unwrap() as i32);
+        cpgwalk_sim_free(feet);
+        cpgwalk_sim_free(point);
     }
 }
 

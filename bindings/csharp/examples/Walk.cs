@@ -97,6 +97,31 @@ public static class Walk
         }
     }
 
+    /// The foot bones against the row: with feet (heel apart from toe) LeftFoot is at the ankle
+    /// and LeftToeBase at the toe, as in the BVH and glb exports; with point feet LeftFoot is at
+    /// the toe and there is no LeftToeBase. Within 1e-9 m in Z and Y (simulation x -> Z, y -> Y).
+    static int CheckFeet(CpgwalkSim sim)
+    {
+        var row = sim.Row();
+        Func<string, double> v = name => { int i = sim.ColumnIndex(name); return i < 0 ? double.NaN : row[i]; };
+        bool feet = v("heel_l_x") != v("toe_l_x") || v("heel_l_y") != v("toe_l_y");
+        int foot = Array.IndexOf(sim.JointNames, "LeftFoot"), toe = Array.IndexOf(sim.JointNames, "LeftToeBase");
+        if (foot < 0 || feet != (toe >= 0)) return 1;
+        var p = new double[3 * sim.JointNames.Length];
+        sim.JointPositions(p);
+        var pairs = feet ? new[] { Tuple.Create(foot, "ankle_l"), Tuple.Create(toe, "toe_l") } : new[] { Tuple.Create(foot, "toe_l") };
+        double worst = 0;
+        foreach (var pr in pairs)
+        {
+            double d = Math.Max(Math.Abs(p[3 * pr.Item1 + 2] - v(pr.Item2 + "_x")), Math.Abs(p[3 * pr.Item1 + 1] - v(pr.Item2 + "_y")));
+            if (!(d <= 1e-9)) return 1; // NaN fails too
+            worst = Math.Max(worst, d);
+        }
+        Console.WriteLine("  {0}: {1} joints, LeftFoot{2} within {3:E1} m of the row's points", feet ? "feet" : "point feet", sim.JointNames.Length,
+            feet ? " (ankle) and LeftToeBase (toe)" : " (toe)", worst);
+        return 0;
+    }
+
     static int Tour(string toml)
     {
         int bad = 0;
@@ -112,6 +137,7 @@ public static class Walk
                 var q = new double[4 * sim.JointNames.Length];
                 sim.Pose(root, q);
                 var g = sim.GaitStats;
+                bad |= CheckFeet(sim);
                 Console.WriteLine("  t = {0:F3} s: {1:F1} steps/min, {2:F2} m/s; {3} joints, {4} at ({5:F3}, {6:F3}, {7:F3}) m",
                     sim.Time, g.Cadence, g.Speed, sim.JointNames.Length, sim.JointNames[0], root[0], root[1], root[2]);
             }

@@ -3,7 +3,8 @@
 // it up. Put Cpgwalk.cs beside it and the native library in Assets/Plugins.
 //
 // Each frame it advances the simulation by whole time steps to keep up with Time.time, reads the
-// skeleton pose (local rotations of the 16-joint humanoid, T-pose rest, right-handed: Y up, +Z
+// skeleton pose (local rotations of the humanoid: 17 joints, 19 with feet, LeftToeBase and
+// RightToeBase at the toes; T-pose rest, right-handed: Y up, +Z
 // forward, +X the character's left), converts it to Unity's left-handed frame (+X right) and
 // applies it to the Animator's humanoid bones as a change from the rig's own T-pose, so any
 // humanoid rig works whatever its bones' rest orientations. The forward travel becomes root
@@ -34,6 +35,7 @@ public class CpgwalkWalker : MonoBehaviour
         { "Hips", HumanBodyBones.Hips }, { "Spine", HumanBodyBones.Spine }, { "Neck", HumanBodyBones.Neck }, { "Head", HumanBodyBones.Head },
         { "LeftUpLeg", HumanBodyBones.LeftUpperLeg }, { "LeftLeg", HumanBodyBones.LeftLowerLeg }, { "LeftFoot", HumanBodyBones.LeftFoot },
         { "RightUpLeg", HumanBodyBones.RightUpperLeg }, { "RightLeg", HumanBodyBones.RightLowerLeg }, { "RightFoot", HumanBodyBones.RightFoot },
+        { "LeftToeBase", HumanBodyBones.LeftToes }, { "RightToeBase", HumanBodyBones.RightToes }, // walkers with feet
         { "LeftArm", HumanBodyBones.LeftUpperArm }, { "LeftForeArm", HumanBodyBones.LeftLowerArm }, { "LeftHand", HumanBodyBones.LeftHand },
         { "RightArm", HumanBodyBones.RightUpperArm }, { "RightForeArm", HumanBodyBones.RightLowerArm }, { "RightHand", HumanBodyBones.RightHand },
     };
