@@ -58,8 +58,14 @@ fi
 command -v npm >/dev/null || { say "npm not found: install Node.js (18 or newer)"; exit 1; }
 for d in tests/export viewer; do
   if [ ! -f "$d/node_modules/.package-lock.json" ] || [ "$d/package-lock.json" -nt "$d/node_modules/.package-lock.json" ]; then
-    say "npm ci in $d"
-    (cd "$d" && npm ci --no-audit --no-fund --loglevel=error)
+    # Up to 3 tries: a registry connection reset mid-install (ECONNRESET, seen in a fresh root)
+    # fails `npm ci` as a whole, and a second try usually goes through.
+    for try in 1 2 3; do
+      say "npm ci in $d${try:+ (try $try of 3)}"
+      (cd "$d" && npm ci --no-audit --no-fund --loglevel=error) && break
+      [ "$try" = 3 ] && { say "npm ci in $d failed 3 times"; exit 1; }
+      sleep 10
+    done
   fi
 done
 
