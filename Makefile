@@ -114,7 +114,7 @@ test-wheel: wheel
 .PHONY: test-c
 test-c:
 	@mkdir -p target
-	$(CARGO) build --release -p cpgwalk-c -p cpgwalk-cli
+	$(CARGO) build --release -p libcpgwalk -p cpgwalk-cli
 	@bash bindings/c/examples/test.sh --append-to target/test.log
 
 ALLOW_SKIPS ?= 0

@@ -4,47 +4,52 @@
 import type { GaitCycleData } from './gait-cycle-plot';
 import type { StyleInfo } from './style';
 
+// Pointers and size_t are 32-bit numbers in wasm32 (read as signed: `>>> 0` for addresses);
+// uint64_t comes back as a BigInt.
 interface Exports {
   memory: WebAssembly.Memory;
+  // The C ABI of bindings/c (include/cpgwalk.h), shared with C and C#: a simulation is a
+  // `CpgwalkSim *` (a number here).
+  cpgwalk_sim_new(toml: number, err: number, errLen: number): number;
+  cpgwalk_sim_free(sim: number): void;
+  cpgwalk_sim_step(sim: number, steps: number): number;
+  cpgwalk_sim_reset(sim: number): number;
+  cpgwalk_sim_time(sim: number): number;
+  cpgwalk_sim_steps_taken(sim: number): bigint;
+  cpgwalk_sim_dt(sim: number): number;
+  cpgwalk_sim_sample_every(sim: number): bigint;
+  cpgwalk_sim_is_walker(sim: number): number;
+  cpgwalk_sim_columns(sim: number): number;
+  cpgwalk_sim_row(sim: number, out: number, len: number): number;
+  cpgwalk_sim_set(sim: number, target: number, param: number, value: number, err: number, errLen: number): number;
+  cpgwalk_sim_get(sim: number, pg: number, param: number, out: number, err: number, errLen: number): number;
+  cpgwalk_sim_push(sim: number, target: number, value: number, duration: number, err: number, errLen: number): number;
+  cpgwalk_sim_set_gait(sim: number, key: number, value: number, err: number, errLen: number): number;
+  cpgwalk_sim_set_control(sim: number, control: number, err: number, errLen: number): number;
+  cpgwalk_sim_set_terrain(sim: number, terrain: number, err: number, errLen: number): number;
+  cpgwalk_sim_gait_stats(sim: number, out: number): number;
+  // The module's extras (bindings/wasm): what only the browser needs, on the same handle.
   cw_alloc(len: number): number;
   cw_free(ptr: number, len: number): void;
   cw_out_ptr(): number;
   cw_out_len(): number;
-  cw_sim_new(ptr: number, len: number): number;
-  cw_sim_free(h: number): void;
-  cw_sim_is_walker(h: number): number;
-  cw_sim_step(h: number, n: number): number;
-  cw_sim_reset(h: number): void;
-  cw_sim_t(h: number): number;
-  cw_sim_steps(h: number): number;
-  cw_sim_dt(h: number): number;
-  cw_sim_sample_every(h: number): number;
-  cw_sim_columns(h: number): number;
-  cw_sim_row(h: number): number;
-  cw_sim_row_len(h: number): number;
-  cw_sim_stats(h: number): number;
-  cw_sim_phase(h: number): number;
-  cw_sim_head_radius(h: number): number;
-  cw_sim_terrain(h: number, foot: number): number;
-  cw_sim_points_ptr(h: number): number;
-  cw_sim_set(h: number, tp: number, tl: number, pp: number, pl: number, v: number): number;
-  cw_sim_get(h: number, tp: number, tl: number, pp: number, pl: number): number;
-  cw_sim_push(h: number, tp: number, tl: number, v: number, d: number): number;
-  cw_sim_set_gait(h: number, kp: number, kl: number, v: number): number;
-  cw_sim_gait(h: number, kp: number, kl: number): number;
-  cw_sim_set_control(h: number, cp: number, cl: number): number;
-  cw_sim_is_auto(h: number): number;
-  cw_sim_set_terrain(h: number, tp: number, tl: number): number;
-  cw_sim_blend_style(h: number, tp: number, tl: number, ramp: number): number;
-  cw_sim_start_style(h: number, tp: number, tl: number): number;
+  cw_sim_record(sim: number): void;
+  cw_sim_phase(sim: number): number;
+  cw_sim_head_radius(sim: number): number;
+  cw_sim_terrain(sim: number, foot: number): number;
+  cw_points_ptr(): number;
+  cw_sim_gait(sim: number, kp: number, kl: number): number;
+  cw_sim_is_auto(sim: number): number;
+  cw_sim_blend_style(sim: number, tp: number, tl: number, ramp: number): number;
+  cw_sim_start_style(sim: number, tp: number, tl: number): number;
   cw_style_info(): number;
-  cw_sim_gait_cycle(h: number): number;
-  cw_sim_fault(h: number): number;
-  cw_sim_session_toml(h: number): number;
-  cw_sim_session_exact(h: number): number;
-  cw_sim_csv(h: number): number;
-  cw_sim_csv_truncated(h: number): number;
-  cw_sim_layout(h: number): number;
+  cw_sim_gait_cycle(sim: number): number;
+  cw_sim_fault(sim: number): number;
+  cw_sim_session_toml(sim: number): number;
+  cw_sim_session_exact(sim: number): number;
+  cw_sim_csv(sim: number): number;
+  cw_sim_csv_truncated(sim: number): number;
+  cw_sim_layout(sim: number): number;
   cw_walker_layout(): number;
   cw_pose_len(): number;
   cw_crowd_new(p: number, l: number, n: number, c0: number, c1: number, k0: number, k1: number): number;
@@ -58,6 +63,9 @@ interface Exports {
   cw_export_bvh(p: number, l: number, fps: number, inPlace: number): number;
   cw_export_glb(p: number, l: number, fps: number, inPlace: number): number;
 }
+
+/** Bytes of the error buffer passed to the C ABI (longer messages are cut there). */
+const ERR_LEN = 16384;
 
 /** The animation formats of `cpgwalk run --bvh/--glb`. */
 export type AnimFormat = 'bvh' | 'glb';
@@ -91,6 +99,7 @@ export class Core {
   private constructor(instance: WebAssembly.Instance, module: WebAssembly.Module) {
     this.x = instance.exports as unknown as Exports;
     this.module = module;
+    this.err = this.x.cw_alloc(ERR_LEN) >>> 0;
     this.walkerLayout = JSON.parse(this.out(this.x.cw_walker_layout())) as Layout;
   }
 
@@ -125,6 +134,35 @@ export class Core {
     } finally {
       this.x.cw_free(p, b.length);
     }
+  }
+
+  /** Calls `f` with a NUL-terminated UTF-8 copy of `s` in linear memory (for the C ABI), then frees it. */
+  cstr<T>(s: string, f: (ptr: number) => T): T {
+    const b = this.enc.encode(s);
+    const p = this.x.cw_alloc(b.length + 1);
+    const m = new Uint8Array(this.x.memory.buffer, p, b.length + 1);
+    m.set(b);
+    m[b.length] = 0;
+    try {
+      return f(p);
+    } finally {
+      this.x.cw_free(p, b.length + 1);
+    }
+  }
+
+  /** The error buffer handed to the C ABI's fallible calls (allocated once). */
+  readonly err: number;
+
+  /** The NUL-terminated string at `ptr` (e.g. the C ABI's error buffer). */
+  cstrAt(ptr: number): string {
+    const m = new Uint8Array(this.x.memory.buffer, ptr >>> 0);
+    const end = m.indexOf(0);
+    return this.dec.decode(m.slice(0, end < 0 ? 0 : end));
+  }
+
+  /** Throws the C ABI's message (in the error buffer) if `rc` is not CPGWALK_OK (0). */
+  checkC(rc: number): void {
+    if (rc !== 0) throw new Error(this.cstrAt(this.err));
   }
 
   /** The string the last call left in the output buffer. */
@@ -172,7 +210,7 @@ export interface GaitStats {
   speed: number;
 }
 
-/** One `cpgwalk::Sim`: a walker or a network, stepped and steered live. */
+/** One `cpgwalk::Sim`: a walker or a network, stepped and steered live through the C ABI (a `CpgwalkSim *`). */
 export class Sim {
   readonly core: Core;
   readonly h: number;
@@ -184,48 +222,59 @@ export class Sim {
   readonly sampleEvery: number;
   private freed = false;
   private readonly poseIdx: number[];
+  /** The row's buffer in linear memory (8-byte aligned, from cw_alloc). */
+  private readonly rowBuf: number;
+  /** 32 bytes for the C ABI's out-parameters (a double, the gait numbers). */
+  private readonly scratch: number;
 
   /** Compiles scenario TOML; throws the core's message (with line numbers) on error. */
   constructor(core: Core, toml: string) {
     this.core = core;
-    const h = core.str(toml, (p, l) => core.x.cw_sim_new(p, l));
-    if (h === 0) throw new Error(core.out());
+    const h = core.cstr(toml, (p) => core.x.cpgwalk_sim_new(p, core.err, ERR_LEN)) >>> 0;
+    if (h === 0) throw new Error(core.cstrAt(core.err));
     this.h = h;
+    core.x.cw_sim_record(h); // keep the session's rows for Save CSV and the gait cycle
     this.layout = JSON.parse(core.out(core.x.cw_sim_layout(h))) as Layout;
     this.columns = this.layout.columns.map((c) => c.name);
     this.poseIdx = this.layout.pose.map((n) => this.col(n));
-    this.walker = core.x.cw_sim_is_walker(h) === 1;
-    this.dt = core.x.cw_sim_dt(h);
-    this.sampleEvery = core.x.cw_sim_sample_every(h);
+    this.walker = core.x.cpgwalk_sim_is_walker(h) === 1;
+    this.dt = core.x.cpgwalk_sim_dt(h);
+    this.sampleEvery = Number(core.x.cpgwalk_sim_sample_every(h));
+    this.rowBuf = core.x.cw_alloc(8 * this.columns.length) >>> 0;
+    this.scratch = core.x.cw_alloc(32) >>> 0;
   }
 
   free(): void {
-    if (!this.freed) this.core.x.cw_sim_free(this.h);
+    if (!this.freed) {
+      this.core.x.cpgwalk_sim_free(this.h);
+      this.core.x.cw_free(this.rowBuf, 8 * this.columns.length);
+      this.core.x.cw_free(this.scratch, 32);
+    }
     this.freed = true;
   }
 
   /** Advances n steps; returns true if the state has become non-finite. */
   step(n: number): boolean {
-    return this.core.x.cw_sim_step(this.h, n) === 1;
+    return this.core.x.cpgwalk_sim_step(this.h, n) !== 0;
   }
 
   reset(): void {
-    this.core.x.cw_sim_reset(this.h);
+    this.core.x.cpgwalk_sim_reset(this.h);
   }
 
   get t(): number {
-    return this.core.x.cw_sim_t(this.h);
+    return this.core.x.cpgwalk_sim_time(this.h);
   }
 
   /** Steps taken since the start. */
   get steps(): number {
-    return this.core.x.cw_sim_steps(this.h);
+    return Number(this.core.x.cpgwalk_sim_steps_taken(this.h));
   }
 
   /** The current trajectory.csv row (a view: copy it to keep it). */
   row(): Float64Array {
-    const p = this.core.x.cw_sim_row(this.h);
-    return this.core.f64(p, this.columns.length);
+    this.core.x.cpgwalk_sim_row(this.h, this.rowBuf, this.columns.length);
+    return this.core.f64(this.rowBuf, this.columns.length);
   }
 
   /** PG names, in column order (from the layout's PG columns). */
@@ -246,9 +295,13 @@ export class Sim {
     return i;
   }
 
+  /** The C ABI's `CpgwalkGaitStats` (wasm32: `size_t steps` at 0, then three doubles from 8). */
   stats(): GaitStats {
-    const s = this.core.f64(this.core.x.cw_sim_stats(this.h), 4);
-    return { steps: s[0], stepLength: s[1], cadence: s[2], speed: s[3] };
+    const x = this.core.x;
+    x.cpgwalk_sim_gait_stats(this.h, this.scratch);
+    const steps = new Uint32Array(x.memory.buffer, this.scratch, 1)[0];
+    const s = this.core.f64(this.scratch + 8, 3);
+    return { steps, stepLength: s[0], cadence: s[1], speed: s[2] };
   }
 
   /** Phase lag of RH behind LH, degrees (NaN until measured). */
@@ -263,27 +316,29 @@ export class Sim {
   /** The ground outline under a foot (0 left, 1 right): x0, y0, x1, y1, … (a copy). */
   terrain(foot: 0 | 1): Float64Array {
     const n = this.core.x.cw_sim_terrain(this.h, foot);
-    return this.core.f64(this.core.x.cw_sim_points_ptr(this.h), 2 * n).slice();
+    return this.core.f64(this.core.x.cw_points_ptr(), 2 * n).slice();
   }
 
   set(target: string, param: string, value: number): void {
     const c = this.core;
-    c.check(c.str(target, (tp, tl) => c.str(param, (pp, pl) => c.x.cw_sim_set(this.h, tp, tl, pp, pl, value))));
+    c.checkC(c.cstr(target, (tp) => c.cstr(param, (pp) => c.x.cpgwalk_sim_set(this.h, tp, pp, value, c.err, ERR_LEN))));
   }
 
+  /** A PG parameter's value, or NaN if there is no such PG or parameter. */
   get(pg: string, param: string): number {
     const c = this.core;
-    return c.str(pg, (tp, tl) => c.str(param, (pp, pl) => c.x.cw_sim_get(this.h, tp, tl, pp, pl)));
+    const rc = c.cstr(pg, (tp) => c.cstr(param, (pp) => c.x.cpgwalk_sim_get(this.h, tp, pp, this.scratch, c.err, ERR_LEN)));
+    return rc === 0 ? c.f64(this.scratch, 1)[0] : NaN;
   }
 
   push(target: string, value: number, duration: number): void {
     const c = this.core;
-    c.check(c.str(target, (p, l) => c.x.cw_sim_push(this.h, p, l, value, duration)));
+    c.checkC(c.cstr(target, (p) => c.x.cpgwalk_sim_push(this.h, p, value, duration, c.err, ERR_LEN)));
   }
 
   setGait(key: string, value: number): void {
     const c = this.core;
-    c.check(c.str(key, (p, l) => c.x.cw_sim_set_gait(this.h, p, l, value)));
+    c.checkC(c.cstr(key, (p) => c.x.cpgwalk_sim_set_gait(this.h, p, value, c.err, ERR_LEN)));
   }
 
   /** A gait rule as the scenario states it, or NaN when left at its default. */
@@ -294,7 +349,7 @@ export class Sim {
 
   setControl(control: 'manual' | 'auto'): void {
     const c = this.core;
-    c.check(c.str(control, (p, l) => c.x.cw_sim_set_control(this.h, p, l)));
+    c.checkC(c.cstr(control, (p) => c.x.cpgwalk_sim_set_control(this.h, p, c.err, ERR_LEN)));
   }
 
   get auto(): boolean {
@@ -303,7 +358,7 @@ export class Sim {
 
   setTerrain(toml: string): void {
     const c = this.core;
-    c.check(c.str(toml, (p, l) => c.x.cw_sim_set_terrain(this.h, p, l)));
+    c.checkC(c.cstr(toml, (p) => c.x.cpgwalk_sim_set_terrain(this.h, p, c.err, ERR_LEN)));
   }
 
   /** Blends to a style (the TOML of `styleToml`) over `ramp` s from the next step (the core's `Sim::blend_style_toml`). Throws the core's message. */

@@ -25,6 +25,8 @@ pub struct CpgwalkSim {
     pub(crate) joint_names: Vec<CString>,
     /// The message of the last failed call on this handle.
     pub(crate) last_error: Mutex<CString>,
+    /// The session's rows when recording (`record.rs`); None by default.
+    pub(crate) record: Option<crate::record::Record>,
 }
 
 // Handles move between threads and `const` readers may share one: both must hold.
@@ -56,7 +58,7 @@ impl CpgwalkSim {
         };
         let joint_names = skeleton.iter().flat_map(|s| s.joints.iter().map(|j| c_string(j.name))).collect();
         let row = Mutex::new(Vec::with_capacity(columns.len()));
-        CpgwalkSim { sim, columns, row, skeleton, joint_names, last_error: Mutex::new(CString::default()) }
+        CpgwalkSim { sim, columns, row, skeleton, joint_names, last_error: Mutex::new(CString::default()), record: None }
     }
 
     /// Keeps `f`'s message for `cpgwalk_sim_last_error`.

@@ -25,6 +25,7 @@ mod handle;
 mod sim;
 mod walker;
 mod pose;
+mod record;
 
 pub use handle::CpgwalkSim;
 pub use sim::*;

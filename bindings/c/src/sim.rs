@@ -62,7 +62,7 @@ pub unsafe extern "C" fn cpgwalk_sim_step(sim: *mut CpgwalkSim, steps: u32) -> c
     // SAFETY: forwarded.
     unsafe {
         with_mut(sim, ptr::null_mut(), 0, |h| {
-            h.sim.step(u64::from(steps));
+            h.advance(u64::from(steps));
             h.sim.fault().map_or(Ok(()), |m| Err(Fail::Fault(m)))
         })
     }
@@ -79,6 +79,7 @@ pub unsafe extern "C" fn cpgwalk_sim_reset(sim: *mut CpgwalkSim) -> c_int {
     unsafe {
         with_mut(sim, ptr::null_mut(), 0, |h| {
             h.sim.reset();
+            h.restart_record();
             Ok(())
         })
     }
@@ -237,6 +238,7 @@ pub unsafe extern "C" fn cpgwalk_sim_set(sim: *mut CpgwalkSim, target: *const c_
     unsafe {
         with_mut(sim, err, err_len, |h| {
             let (target, param) = (text(target, "target")?, text(param, "param")?);
+            h.flush();
             Ok(h.sim.set(target, param, value)?)
         })
     }
@@ -269,7 +271,13 @@ pub unsafe extern "C" fn cpgwalk_sim_get(sim: *const CpgwalkSim, pg: *const c_ch
 #[no_mangle]
 pub unsafe extern "C" fn cpgwalk_sim_push(sim: *mut CpgwalkSim, target: *const c_char, value: f64, duration: f64, err: *mut c_char, err_len: usize) -> c_int {
     // SAFETY: forwarded.
-    unsafe { with_mut(sim, err, err_len, |h| Ok(h.sim.push(text(target, "target")?, value, duration)?)) }
+    unsafe {
+        with_mut(sim, err, err_len, |h| {
+            h.sim.push(text(target, "target")?, value, duration)?;
+            h.after_push();
+            Ok(())
+        })
+    }
 }
 
 /// The message of the last failed call on this handle ("" if none; owned by the handle, valid

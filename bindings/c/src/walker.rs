@@ -31,7 +31,11 @@ pub struct CpgwalkGaitStats {
 #[no_mangle]
 pub unsafe extern "C" fn cpgwalk_sim_set_terrain(sim: *mut CpgwalkSim, terrain_toml: *const c_char, err: *mut c_char, err_len: usize) -> c_int {
     // SAFETY: forwarded.
-    unsafe { with_mut(sim, err, err_len, |h| Ok(h.sim.set_terrain_toml(text(terrain_toml, "terrain_toml")?)?)) }
+    unsafe { with_mut(sim, err, err_len, |h| {
+            let t = text(terrain_toml, "terrain_toml")?;
+            h.flush();
+            Ok(h.sim.set_terrain_toml(t)?)
+        }) }
 }
 
 /// Switches the walker's control between `"manual"` and `"auto"` (the terrain-adaptive
@@ -42,7 +46,11 @@ pub unsafe extern "C" fn cpgwalk_sim_set_terrain(sim: *mut CpgwalkSim, terrain_t
 #[no_mangle]
 pub unsafe extern "C" fn cpgwalk_sim_set_control(sim: *mut CpgwalkSim, control: *const c_char, err: *mut c_char, err_len: usize) -> c_int {
     // SAFETY: forwarded.
-    unsafe { with_mut(sim, err, err_len, |h| Ok(h.sim.set_control(text(control, "control")?)?)) }
+    unsafe { with_mut(sim, err, err_len, |h| {
+            let c = text(control, "control")?;
+            h.flush();
+            Ok(h.sim.set_control(c)?)
+        }) }
 }
 
 /// Sets the gait rule `walker.gait.KEY` (e.g. `hip_offset`, `k_f`, `knee_kp`, `elbow_gain`:
@@ -54,7 +62,11 @@ pub unsafe extern "C" fn cpgwalk_sim_set_control(sim: *mut CpgwalkSim, control: 
 #[no_mangle]
 pub unsafe extern "C" fn cpgwalk_sim_set_gait(sim: *mut CpgwalkSim, key: *const c_char, value: f64, err: *mut c_char, err_len: usize) -> c_int {
     // SAFETY: forwarded.
-    unsafe { with_mut(sim, err, err_len, |h| Ok(h.sim.set_gait(text(key, "key")?, value)?)) }
+    unsafe { with_mut(sim, err, err_len, |h| {
+            let k = text(key, "key")?;
+            h.flush();
+            Ok(h.sim.set_gait(k, value)?)
+        }) }
 }
 
 /// Writes the gait numbers of the last touchdowns into `*out`. 0, or `CPGWALK_ERR_NULL`.

@@ -3,30 +3,29 @@
 //! s.d. over the steady strides) and the export's normative band behind it, as JSON.
 
 use crate::registry::with;
+use crate::sim::on;
 use cpgwalk::Sim;
+use cpgwalk_c::CpgwalkSim;
 use serde_json::json;
 
 /// `{"cycle": {strides, hip: {mean, sd}, knee, ankle|null} | null, "band": {hip, knee, ankle:
-/// [[percent, mean, sd], …]}, "source"}` (°) of the session's rows from the model's
-/// `steady_from` (as `cpgwalk run` measures it), in the
-/// output buffer; returns its length (0 for an unknown handle or a network).
+/// [[percent, mean, sd], …]}, "source"}` (°) of the session's rows (kept since `cw_sim_record`)
+/// from the model's `steady_from` (as `cpgwalk run` measures it), in the output buffer; returns
+/// its length (0 for NULL or a network).
+///
+/// # Safety
+/// `sim` NULL or a live handle.
 #[no_mangle]
-pub extern "C" fn cw_sim_gait_cycle(h: u32) -> usize {
-    with(|r| {
-        let text = match r.sim(h) {
-            Some(e) => {
-                e.flush();
-                match &e.sim {
-                    Sim::Walker { model, .. } => {
-                        let cycle = cpgwalk::gait_cycle::gait_cycle(&e.sim.layout(), &e.rows, model.net.steady_from, |foot, x| model.terrain.course(foot).height(x));
-                        let b = cpgwalk_export::gait_cycle::normative();
-                        json!({"cycle": cycle, "band": {"hip": b.hip, "knee": b.knee, "ankle": b.ankle}, "source": cpgwalk_export::gait_cycle::NORMATIVE_SOURCE}).to_string()
-                    }
-                    Sim::Network { .. } => String::new(),
-                }
-            }
-            None => String::new(),
-        };
-        r.say(&text)
-    })
+pub unsafe extern "C" fn cw_sim_gait_cycle(sim: *mut CpgwalkSim) -> usize {
+    // SAFETY: forwarded.
+    let text = unsafe {
+        on(sim, String::new(), |h| {
+            h.flush();
+            let Sim::Walker { model, .. } = h.sim() else { return String::new() };
+            let cycle = cpgwalk::gait_cycle::gait_cycle(&h.sim().layout(), h.kept().0, model.net.steady_from, |foot, x| model.terrain.course(foot).height(x));
+            let b = cpgwalk_export::gait_cycle::normative();
+            json!({"cycle": cycle, "band": {"hip": b.hip, "knee": b.knee, "ankle": b.ankle}, "source": cpgwalk_export::gait_cycle::NORMATIVE_SOURCE}).to_string()
+        })
+    };
+    with(|r| r.say(&text))
 }

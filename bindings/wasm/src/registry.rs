@@ -1,16 +1,17 @@
-//! Handles: every simulation and crowd lives in a thread-local registry, addressed by a `u32`
-//! handle (slot index + 1; 0 means none), with the one output buffer strings and files leave in.
+//! What the module keeps besides the C ABI's handles: the crowds (viewer only) in a
+//! thread-local registry addressed by a `u32` handle (slot index + 1; 0 means none), the one
+//! output buffer strings and files leave in, and the ground outline's point buffer.
 
 use crate::crowd::Crowd;
-use crate::sim::Entry;
 use std::cell::RefCell;
 
 #[derive(Default)]
-/// Every live simulation and crowd, by handle (index + 1), and the shared output buffer.
+/// Every live crowd, by handle (index + 1), and the shared output buffers.
 pub(crate) struct Registry {
-    pub(crate) sims: Vec<Option<Entry>>,
     pub(crate) crowds: Vec<Option<Crowd>>,
     pub(crate) out: Vec<u8>,
+    /// The points of the last `cw_sim_terrain`.
+    pub(crate) pts: Vec<f64>,
 }
 
 thread_local! {
@@ -27,11 +28,6 @@ impl Registry {
         self.out.clear();
         self.out.extend_from_slice(s.as_bytes());
         self.out.len()
-    }
-
-    /// The simulation of handle `h`.
-    pub(crate) fn sim(&mut self, h: u32) -> Option<&mut Entry> {
-        self.sims.get_mut((h as usize).checked_sub(1)?)?.as_mut()
     }
 
     /// The crowd of handle `h`.
@@ -53,21 +49,4 @@ pub(crate) fn insert<T>(slots: &mut Vec<Option<T>>, v: T) -> u32 {
         }
     };
     (i + 1) as u32
-}
-
-/// Runs a fallible operation on a sim: 0 on success; 1 with the message in the output buffer.
-pub(crate) fn fallible(h: u32, f: impl FnOnce(&mut Entry) -> Result<(), String>) -> u32 {
-    with(|r| {
-        let res = match r.sim(h) {
-            Some(e) => f(e),
-            None => Err(format!("no simulation with handle {h}")),
-        };
-        match res {
-            Ok(()) => 0,
-            Err(m) => {
-                r.say(&m);
-                1
-            }
-        }
-    })
 }

@@ -16,13 +16,19 @@ pub(crate) unsafe fn text<'a>(ptr: *const u8, len: usize) -> Result<&'a str, Str
     std::str::from_utf8(bytes).map_err(|e| format!("text is not UTF-8: {e}"))
 }
 
-/// Allocates `len` bytes (at least 1) for the caller to write a string into.
+/// 8-byte words holding `len` bytes (at least 1 word).
+fn words(len: usize) -> usize {
+    len.div_ceil(8).max(1)
+}
+
+/// Allocates `len` bytes (at least 1), 8-byte aligned, for the caller to write a string into or
+/// to pass as a `double` buffer or an error buffer to the C ABI's functions.
 #[no_mangle]
 pub extern "C" fn cw_alloc(len: usize) -> *mut u8 {
-    let mut v = Vec::<u8>::with_capacity(len.max(1));
+    let mut v = Vec::<u64>::with_capacity(words(len));
     let p = v.as_mut_ptr();
     std::mem::forget(v);
-    p
+    p.cast()
 }
 
 /// Frees what [`cw_alloc`] returned for the same `len`.
@@ -31,8 +37,8 @@ pub extern "C" fn cw_alloc(len: usize) -> *mut u8 {
 /// `ptr` must come from `cw_alloc(len)` and not have been freed.
 #[no_mangle]
 pub unsafe extern "C" fn cw_free(ptr: *mut u8, len: usize) {
-    // SAFETY: the caller guarantees ptr came from cw_alloc(len), whose capacity was len.max(1).
-    drop(unsafe { Vec::from_raw_parts(ptr, 0, len.max(1)) });
+    // SAFETY: the caller guarantees ptr came from cw_alloc(len), whose capacity was words(len).
+    drop(unsafe { Vec::from_raw_parts(ptr.cast::<u64>(), 0, words(len)) });
 }
 
 /// Where the last string output is.

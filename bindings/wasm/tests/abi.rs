@@ -1,6 +1,9 @@
-//! The exports, called natively: handles, strings in and out, buffers, errors, crowd.
+//! The exports, called natively: the C ABI's handles (shared with bindings/c) with the
+//! module's extras on them, strings in and out, buffers, errors, crowd.
 
 use cpgwalk_wasm::*;
+use std::ffi::{CStr, CString};
+use std::os::raw::c_char;
 
 const FLAT: &str = "duration = 12.0\n[walker]\nc = 1.0\nk = 5.0\nb = 1.0\n";
 
@@ -24,102 +27,130 @@ fn out(len: usize) -> String {
     String::from_utf8(unsafe { std::slice::from_raw_parts(cw_out_ptr(), len) }.to_vec()).unwrap()
 }
 
-fn new(text: &str) -> u32 {
-    let s = S::new(text);
-    unsafe { cw_sim_new(s.0, s.1) }
+fn c(s: &str) -> CString {
+    CString::new(s).unwrap()
 }
 
-fn row(h: u32) -> Vec<f64> {
-    let p = cw_sim_row(h);
-    unsafe { std::slice::from_raw_parts(p, cw_sim_row_len(h)) }.to_vec()
+/// A simulation through the C ABI, keeping its session's rows as the viewer does; panics with
+/// the message on error.
+fn new(text: &str) -> *mut CpgwalkSim {
+    let mut err = [0 as c_char; 512];
+    let h = unsafe { cpgwalk_sim_new(c(text).as_ptr(), err.as_mut_ptr(), err.len()) };
+    assert!(!h.is_null(), "{}", unsafe { CStr::from_ptr(err.as_ptr()) }.to_string_lossy());
+    unsafe { cw_sim_record(h) };
+    h
+}
+
+/// The message of the last failed C ABI call on `h`.
+fn last_error(h: *mut CpgwalkSim) -> String {
+    unsafe { CStr::from_ptr(cpgwalk_sim_last_error(h)) }.to_str().unwrap().to_string()
+}
+
+fn row(h: *mut CpgwalkSim) -> Vec<f64> {
+    let mut r = vec![0.0; unsafe { cpgwalk_sim_columns(h) }];
+    assert_eq!(unsafe { cpgwalk_sim_row(h, r.as_mut_ptr(), r.len()) }, CPGWALK_OK);
+    r
+}
+
+fn step(h: *mut CpgwalkSim, n: u32) -> i32 {
+    unsafe { cpgwalk_sim_step(h, n) }
+}
+
+fn set(h: *mut CpgwalkSim, target: &str, param: &str, v: f64) -> i32 {
+    unsafe { cpgwalk_sim_set(h, c(target).as_ptr(), c(param).as_ptr(), v, std::ptr::null_mut(), 0) }
+}
+
+fn set_gait(h: *mut CpgwalkSim, key: &str, v: f64) -> i32 {
+    unsafe { cpgwalk_sim_set_gait(h, c(key).as_ptr(), v, std::ptr::null_mut(), 0) }
 }
 
 #[test]
 fn a_walker_through_the_exports_equals_the_library() {
     let h = new(FLAT);
-    assert!(h > 0);
-    assert_eq!(cw_sim_is_walker(h), 1);
-    let cols = out(cw_sim_columns(h));
-    let mut sim = cpgwalk::Sim::from_toml(FLAT).unwrap();
-    assert_eq!(cols, sim.columns().join(","));
-    assert_eq!(cw_sim_dt(h), 0.001);
-    assert_eq!(cw_sim_sample_every(h), 5);
-    assert_eq!(cw_sim_step(h, 1500), 0);
-    sim.step(1500);
-    let (t, c) = (S::new("hips"), S::new("c"));
-    assert_eq!(unsafe { cw_sim_set(h, t.0, t.1, c.0, c.1, 1.3) }, 0);
-    sim.set("hips", "c", 1.3).unwrap();
-    let p = S::new("*");
-    assert_eq!(unsafe { cw_sim_push(h, p.0, p.1, 0.5, 0.2) }, 0);
-    sim.push("*", 0.5, 0.2).unwrap();
-    cw_sim_step(h, 2500);
-    sim.step(2500);
-    let mut want = Vec::new();
-    sim.row(&mut want);
-    assert_eq!(row(h), want);
-    assert_eq!(cw_sim_steps(h), 4000.0);
-    assert_eq!(cw_sim_t(h), sim.t());
-    let lh = S::new("LH");
-    assert_eq!(unsafe { cw_sim_get(h, lh.0, lh.1, c.0, c.1) }, 1.3);
-    let st = unsafe { std::slice::from_raw_parts(cw_sim_stats(h), 4) };
-    let g = sim.gait_stats();
-    assert_eq!(st, [g.steps as f64, g.step_length, g.cadence, g.speed]);
-    assert!(cw_sim_head_radius(h) > 0.05);
-    let ph = cw_sim_phase(h);
-    assert!((ph - 180.0).abs() < 3.0, "legs in anti-phase: {ph}");
-    assert_eq!(cw_sim_terrain(h, 0), 1);
-    cw_sim_reset(h);
-    assert_eq!(cw_sim_t(h), 0.0);
-    cw_sim_free(h);
-    assert_eq!(cw_sim_step(h, 1), 1, "a freed handle is refused");
+    unsafe {
+        assert_eq!(cpgwalk_sim_is_walker(h), 1);
+        let mut sim = cpgwalk::Sim::from_toml(FLAT).unwrap();
+        let cols: Vec<String> = (0..cpgwalk_sim_columns(h)).map(|i| CStr::from_ptr(cpgwalk_sim_column_name(h, i)).to_str().unwrap().to_string()).collect();
+        assert_eq!(cols, sim.columns());
+        let layout: serde_json::Value = serde_json::from_str(&out(cw_sim_layout(h))).unwrap();
+        assert_eq!(layout["columns"].as_array().unwrap().len(), cols.len());
+        assert_eq!(cpgwalk_sim_dt(h), 0.001);
+        assert_eq!(cpgwalk_sim_sample_every(h), 5);
+        assert_eq!(step(h, 1500), CPGWALK_OK);
+        sim.step(1500);
+        assert_eq!(set(h, "hips", "c", 1.3), CPGWALK_OK);
+        sim.set("hips", "c", 1.3).unwrap();
+        assert_eq!(cpgwalk_sim_push(h, c("*").as_ptr(), 0.5, 0.2, std::ptr::null_mut(), 0), CPGWALK_OK);
+        sim.push("*", 0.5, 0.2).unwrap();
+        step(h, 2500);
+        sim.step(2500);
+        let mut want = Vec::new();
+        sim.row(&mut want);
+        assert_eq!(row(h), want);
+        assert_eq!(cpgwalk_sim_steps_taken(h), 4000);
+        assert_eq!(cpgwalk_sim_time(h), sim.t());
+        let mut v = 0.0;
+        assert_eq!(cpgwalk_sim_get(h, c("LH").as_ptr(), c("c").as_ptr(), &mut v, std::ptr::null_mut(), 0), CPGWALK_OK);
+        assert_eq!(v, 1.3);
+        let mut st = CpgwalkGaitStats::default();
+        assert_eq!(cpgwalk_sim_gait_stats(h, &mut st), CPGWALK_OK);
+        let g = sim.gait_stats();
+        assert_eq!((st.steps, st.step_length, st.cadence, st.speed), (g.steps, g.step_length, g.cadence, g.speed));
+        assert!(cw_sim_head_radius(h) > 0.05);
+        let ph = cw_sim_phase(h);
+        assert!((ph - 180.0).abs() < 3.0, "legs in anti-phase: {ph}");
+        assert_eq!(cw_sim_terrain(h, 0), 1);
+        cpgwalk_sim_reset(h);
+        assert_eq!(cpgwalk_sim_time(h), 0.0);
+        cpgwalk_sim_free(h);
+        assert_eq!(cpgwalk_sim_step(std::ptr::null_mut(), 1), CPGWALK_ERR_NULL, "NULL is refused");
+        assert!(cw_sim_phase(std::ptr::null_mut()).is_nan());
+    }
 }
 
 #[test]
 fn errors_come_back_as_readable_strings() {
-    assert_eq!(new("duration = 1.0\n[walker]\nc = 99.0\n"), 0);
-    let e = out(cw_out_len());
+    let mut err = [0 as c_char; 512];
+    assert!(unsafe { cpgwalk_sim_new(c("duration = 1.0\n[walker]\nc = 99.0\n").as_ptr(), err.as_mut_ptr(), err.len()) }.is_null());
+    let e = unsafe { CStr::from_ptr(err.as_ptr()) }.to_str().unwrap();
     assert!(e.contains("walker.c") && e.contains("line 3"), "{e}");
     let h = new(FLAT);
-    let (t, c) = (S::new("LX"), S::new("c"));
-    assert_eq!(unsafe { cw_sim_set(h, t.0, t.1, c.0, c.1, 1.0) }, 1);
-    let e = out(cw_out_len());
+    assert_eq!(set(h, "LX", "c", 1.0), CPGWALK_ERR_INVALID);
+    let e = last_error(h);
     assert!(e.contains("LX") && e.contains("LH"), "{e}");
-    let k = S::new("k_f");
-    assert_eq!(unsafe { cw_sim_set_gait(h, k.0, k.1, 7.0) }, 1);
-    assert!(out(cw_out_len()).contains("walker.gait.k_f"));
-    let a = S::new("auto");
-    assert_eq!(unsafe { cw_sim_set_control(h, a.0, a.1) }, 0);
-    assert_eq!(cw_sim_is_auto(h), 1);
-    let tt = S::new("[terrain]\ncourse = [ { slope = 45.0, length = 1.0 } ]\n");
-    assert_eq!(unsafe { cw_sim_set_terrain(h, tt.0, tt.1) }, 1);
-    assert!(out(cw_out_len()).contains("terrain.course[0].slope"));
-    assert_eq!(cw_sim_fault(h), 0);
-    cw_sim_free(h);
+    assert_eq!(set_gait(h, "k_f", 7.0), CPGWALK_ERR_INVALID);
+    assert!(last_error(h).contains("walker.gait.k_f"));
+    unsafe {
+        assert_eq!(cpgwalk_sim_set_control(h, c("auto").as_ptr(), std::ptr::null_mut(), 0), CPGWALK_OK);
+        assert_eq!(cw_sim_is_auto(h), 1);
+        let tt = c("[terrain]\ncourse = [ { slope = 45.0, length = 1.0 } ]\n");
+        assert_eq!(cpgwalk_sim_set_terrain(h, tt.as_ptr(), std::ptr::null_mut(), 0), CPGWALK_ERR_INVALID);
+        assert!(last_error(h).contains("terrain.course[0].slope"));
+        assert_eq!(cw_sim_fault(h), 0);
+        cpgwalk_sim_free(h);
+    }
 }
 
 #[test]
 fn terrain_outline_and_gait_values() {
     let h = new(FLAT);
-    let tt =
-        S::new("[terrain]\ncourse = [ { flat = 2.0 }, { stairs = 2, rise = 0.15, run = 0.3 } ]\n");
-    assert_eq!(unsafe { cw_sim_set_terrain(h, tt.0, tt.1) }, 0);
-    let n = cw_sim_terrain(h, 1);
-    let pts = unsafe { std::slice::from_raw_parts(cw_sim_points_ptr(h), 2 * n) }.to_vec();
-    assert_eq!(n, 6, "{pts:?}");
-    assert_eq!(&pts[..4], &[0.0, 0.0, 2.0, 0.0]);
-    assert!((pts[5] - 0.15).abs() < 1e-12);
-    let k = S::new("k_f");
-    assert_eq!(
-        unsafe { cw_sim_gait(h, k.0, k.1) },
-        0.35,
-        "a rule the scenario leaves out reads as the model's default"
-    );
-    assert_eq!(unsafe { cw_sim_set_gait(h, k.0, k.1, 0.5) }, 0);
-    assert_eq!(unsafe { cw_sim_gait(h, k.0, k.1) }, 0.5);
-    let bad = S::new("k_q");
-    assert!(unsafe { cw_sim_gait(h, bad.0, bad.1) }.is_nan());
-    assert!(out(cw_out_len()).contains("walker.gait.k_q"));
-    cw_sim_free(h);
+    unsafe {
+        let tt = c("[terrain]\ncourse = [ { flat = 2.0 }, { stairs = 2, rise = 0.15, run = 0.3 } ]\n");
+        assert_eq!(cpgwalk_sim_set_terrain(h, tt.as_ptr(), std::ptr::null_mut(), 0), CPGWALK_OK);
+        let n = cw_sim_terrain(h, 1);
+        let pts = std::slice::from_raw_parts(cw_points_ptr(), 2 * n).to_vec();
+        assert_eq!(n, 6, "{pts:?}");
+        assert_eq!(&pts[..4], &[0.0, 0.0, 2.0, 0.0]);
+        assert!((pts[5] - 0.15).abs() < 1e-12);
+        let k = S::new("k_f");
+        assert_eq!(cw_sim_gait(h, k.0, k.1), 0.35, "a rule the scenario leaves out reads as the model's default");
+        assert_eq!(set_gait(h, "k_f", 0.5), CPGWALK_OK);
+        assert_eq!(cw_sim_gait(h, k.0, k.1), 0.5);
+        let bad = S::new("k_q");
+        assert!(cw_sim_gait(h, bad.0, bad.1).is_nan());
+        assert!(out(cw_out_len()).contains("walker.gait.k_q"));
+        cpgwalk_sim_free(h);
+    }
 }
 
 #[test]
@@ -127,21 +158,18 @@ fn saved_session_replays_the_session() {
     // Live: 2 s, set c, push the hips, 1 s more. Saved by the core: the spec with duration 3, a
     // schedule entry and a disturbance; its run ends where the live walk is.
     let h = new(FLAT);
-    cw_sim_step(h, 2000);
-    let (t, c) = (S::new("*"), S::new("c"));
-    assert_eq!(unsafe { cw_sim_set(h, t.0, t.1, c.0, c.1, 1.4) }, 0);
-    let hips = S::new("hips");
-    assert_eq!(unsafe { cw_sim_push(h, hips.0, hips.1, 0.3, 0.2) }, 0);
-    cw_sim_step(h, 1000);
-    let toml = out(cw_sim_session_toml(h));
+    step(h, 2000);
+    assert_eq!(set(h, "*", "c", 1.4), CPGWALK_OK);
+    assert_eq!(unsafe { cpgwalk_sim_push(h, c("hips").as_ptr(), 0.3, 0.2, std::ptr::null_mut(), 0) }, CPGWALK_OK);
+    step(h, 1000);
+    let toml = out(unsafe { cw_sim_session_toml(h) });
     assert!(toml.contains("duration = 3.0") && toml.contains("\n[[schedule]]\n") && toml.contains("\n[[disturbance]]\n"), "{toml}");
-    assert_eq!(cw_sim_session_exact(h), 1);
+    assert_eq!(unsafe { cw_sim_session_exact(h) }, 1);
     let h2 = new(&toml);
-    assert!(h2 > 0, "{}", out(cw_out_len()));
-    cw_sim_step(h2, 3000);
+    step(h2, 3000);
     assert_eq!(row(h), row(h2));
     // Save CSV: the session's rows, written as `cpgwalk run` writes the saved scenario's.
-    let csv = out(cw_sim_csv(h));
+    let csv = out(unsafe { cw_sim_csv(h) });
     let (_, compiled) = cpgwalk::compile_scenario_toml(&toml).unwrap();
     let run = compiled.run(|_, _| {}).unwrap();
     let want = cpgwalk_export::csv::trajectory(&run.layout, &run.data);
@@ -153,22 +181,45 @@ fn saved_session_replays_the_session() {
     assert_eq!(diff, None, "first differing line {diff:?}: {:?}", diff.map(cols));
     assert_eq!(csv.len(), want.len());
     assert_eq!(csv.lines().count(), 1 + 601, "header and 3 s at 200 Hz");
-    assert_eq!(cw_sim_csv_truncated(h), 0);
+    assert_eq!(unsafe { cw_sim_csv_truncated(h) }, 0);
     // A reset starts the session again.
-    cw_sim_reset(h);
-    assert_eq!(out(cw_sim_csv(h)).lines().count(), 2);
-    let reset = out(cw_sim_session_toml(h));
+    unsafe { cpgwalk_sim_reset(h) };
+    assert_eq!(out(unsafe { cw_sim_csv(h) }).lines().count(), 2);
+    let reset = out(unsafe { cw_sim_session_toml(h) });
     assert!(!reset.contains("\n[[schedule]]\n") && reset.contains("duration = 0.0"), "{reset}");
     // A schedule change after the session's end is dropped (it never acted); a mid-walk gait
     // change makes the save inexact and says so.
     let h3 = new("duration = 12.0\n[walker]\n[[schedule]]\nat = 6.0\ntarget = \"*\"\nset = { c = 1.2 }\n");
-    cw_sim_step(h3, 4000);
-    let k = S::new("k_f");
-    assert_eq!(unsafe { cw_sim_set_gait(h3, k.0, k.1, 0.4) }, 0);
-    let text = out(cw_sim_session_toml(h3));
+    step(h3, 4000);
+    assert_eq!(set_gait(h3, "k_f", 0.4), CPGWALK_OK);
+    let text = out(unsafe { cw_sim_session_toml(h3) });
     assert!(!text.contains("\n[[schedule]]\n") && text.contains("duration = 4.0"), "{text}");
     assert!(text.contains("# Not exact: walker.gait.k_f at t = 4.0 s"), "{text}");
-    assert_eq!(cw_sim_session_exact(h3), 0);
+    assert_eq!(unsafe { cw_sim_session_exact(h3) }, 0);
+    unsafe {
+        cpgwalk_sim_free(h);
+        cpgwalk_sim_free(h2);
+        cpgwalk_sim_free(h3);
+    }
+}
+
+/// Without `cw_sim_record` a handle keeps no rows (the C ABI's default: stepping never
+/// allocates), and its rows are those of a recording handle all the same.
+#[test]
+fn rows_are_kept_only_when_recording() {
+    let mut err = [0 as c_char; 256];
+    let plain = unsafe { cpgwalk_sim_new(c(FLAT).as_ptr(), err.as_mut_ptr(), err.len()) };
+    let rec = new(FLAT);
+    for h in [plain, rec] {
+        step(h, 1234);
+    }
+    assert_eq!(row(plain), row(rec));
+    assert_eq!(out(unsafe { cw_sim_csv(plain) }).lines().count(), 1, "the header alone");
+    assert_eq!(out(unsafe { cw_sim_csv(rec) }).lines().count(), 1 + 1 + 1234 / 5);
+    unsafe {
+        cpgwalk_sim_free(plain);
+        cpgwalk_sim_free(rec);
+    }
 }
 
 #[test]
@@ -283,20 +334,22 @@ fn styles_through_the_exports() {
     assert_eq!(info["knobs"][0]["name"], "stride");
     assert_eq!(info["knobs"][0]["min"], 0.4);
     let h = new("duration = 12.0\n[walker]\n");
-    cw_sim_step(h, 1000);
+    step(h, 1000);
     let s = S::new("style = \"tired\"\nspeed = 1.0");
     assert_eq!(unsafe { cw_sim_blend_style(h, s.0, s.1, 1.0) }, 0);
     let bad = S::new("style = \"jog\"");
     assert_eq!(unsafe { cw_sim_blend_style(h, bad.0, bad.1, 1.0) }, 1);
     let e = out(cw_out_len());
     assert!(e.contains("style") && e.contains("jog"), "{e}");
-    cw_sim_step(h, 10); // the session holds what acted within it
-    let toml = out(cw_sim_session_toml(h));
+    step(h, 10); // the session holds what acted within it
+    let toml = out(unsafe { cw_sim_session_toml(h) });
     assert!(toml.contains("style = \"tired\"") && toml.contains("ramp = 1.0"), "{toml}");
     let h2 = new("duration = 12.0\n[walker]\n");
     let st = S::new("style = \"march\"");
     assert_eq!(unsafe { cw_sim_start_style(h2, st.0, st.1) }, 0);
-    assert!(out(cw_sim_session_toml(h2)).contains("style = \"march\""));
-    cw_sim_free(h);
-    cw_sim_free(h2);
+    assert!(out(unsafe { cw_sim_session_toml(h2) }).contains("style = \"march\""));
+    unsafe {
+        cpgwalk_sim_free(h);
+        cpgwalk_sim_free(h2);
+    }
 }
