@@ -269,7 +269,8 @@ fn a_scenario_from_a_finite_pipe_is_read() {
 }
 
 /// Issue 16 item 5: every phase of a run shows on a terminal, by name, not only the
-/// simulation (`CPGWALK_PROGRESS_AFTER=0` shows the bar at once; `script` gives a terminal).
+/// simulation (`CPGWALK_PROGRESS_AFTER=0` shows the bar at once; `script` gives a terminal,
+/// `TERM=xterm` its type, without which, as in a CI job, no bar is drawn).
 #[test]
 fn progress_names_every_phase_of_a_run() {
     let dir = scratch("phases");
@@ -285,7 +286,7 @@ fn progress_names_every_phase_of_a_run() {
         out.join("w.bvh").display(),
         out.join("w.glb").display()
     );
-    let o = Command::new("script").args(["-qec", &cmd, "/dev/null"]).env("CPGWALK_PROGRESS_AFTER", "0").output().expect("script (util-linux) runs");
+    let o = Command::new("script").args(["-qec", &cmd, "/dev/null"]).env("CPGWALK_PROGRESS_AFTER", "0").env("TERM", "xterm").output().expect("script (util-linux) runs");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let tty = String::from_utf8_lossy(&o.stdout);
     // "writing files" is not required: here it lasts a few milliseconds, and the terminal is

@@ -425,14 +425,15 @@ fn walker_groups_and_bench() {
 
 /// The progress bar appears on a terminal once a run has taken longer than its threshold (1 s;
 /// `CPGWALK_PROGRESS_AFTER=0` here so the test stays short), and never when stderr is not a
-/// terminal. `script` (util-linux) gives the run a pseudo-terminal.
+/// terminal. `script` (util-linux) gives the run a pseudo-terminal, and `TERM=xterm` says what
+/// it is: with `TERM` unset or `dumb` (a CI job, a fresh root) the bar library draws nothing.
 #[test]
 fn progress_bar_only_on_a_terminal_for_long_runs() {
     let dir = scratch("progress");
     let p = dir.join("long.toml");
     std::fs::write(&p, "duration = 300.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\n[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = -1.0\nsymmetric = true\n").unwrap();
     let cmd = format!("{} run {} --out {} --quiet", env!("CARGO_BIN_EXE_cpgwalk"), p.display(), dir.join("tty").display());
-    let o = Command::new("script").args(["-qec", &cmd, "/dev/null"]).env("CPGWALK_PROGRESS_AFTER", "0").output().expect("script (util-linux) runs");
+    let o = Command::new("script").args(["-qec", &cmd, "/dev/null"]).env("CPGWALK_PROGRESS_AFTER", "0").env("TERM", "xterm").output().expect("script (util-linux) runs");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let tty = String::from_utf8_lossy(&o.stdout);
     assert!(tty.contains('%') && tty.contains("steps"), "no progress bar on the terminal: {tty:?}");
