@@ -8,6 +8,7 @@
 #           python3-venv            - the Python package's venv (make test-python, make wheel)
 #           mono-mcs, mono-runtime  - the C# binding's example (bindings/csharp)
 #           gcc                     - the C example (bindings/c/examples); also cargo's linker
+#           g++                     - the C example's check that cpgwalk.h compiles as C++
 #   rustup: the stable toolchain as default, the wasm32-unknown-unknown target (the viewer)
 #   npm:    tests/export (the Khronos glTF validator) and viewer/ packages, exactly as their
 #           package-lock.json say (npm ci), when node_modules is missing or older than the lock
@@ -19,7 +20,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-APT_PACKAGES=(blender python3-numpy chromium python3-venv mono-mcs mono-runtime gcc)
+APT_PACKAGES=(blender python3-numpy chromium python3-venv mono-mcs mono-runtime gcc g++)
 
 say() { echo "test-deps: $*"; }
 
