@@ -8,6 +8,7 @@
 #           python3-venv            - the Python package's venv (make test-python, make wheel)
 #           mono-mcs, mono-runtime  - the C# binding's example (bindings/csharp)
 #           gcc                     - the C example (bindings/c/examples); also cargo's linker
+#           g++                     - the C example's check that cpgwalk.h compiles as C++
 #   rustup: the stable toolchain as default, the wasm32-unknown-unknown target (the viewer)
 #   npm:    tests/export (the Khronos glTF validator) and viewer/ packages, exactly as their
 #           package-lock.json say (npm ci), when node_modules is missing or older than the lock
@@ -19,7 +20,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-APT_PACKAGES=(blender python3-numpy chromium python3-venv mono-mcs mono-runtime gcc)
+APT_PACKAGES=(blender python3-numpy chromium python3-venv mono-mcs mono-runtime gcc g++)
 
 say() { echo "test-deps: $*"; }
 
@@ -58,8 +59,14 @@ fi
 command -v npm >/dev/null || { say "npm not found: install Node.js (18 or newer)"; exit 1; }
 for d in tests/export viewer; do
   if [ ! -f "$d/node_modules/.package-lock.json" ] || [ "$d/package-lock.json" -nt "$d/node_modules/.package-lock.json" ]; then
-    say "npm ci in $d"
-    (cd "$d" && npm ci --no-audit --no-fund --loglevel=error)
+    # Up to 3 tries: a registry connection reset mid-install (ECONNRESET, seen in a fresh root)
+    # fails `npm ci` as a whole, and a second try usually goes through.
+    for try in 1 2 3; do
+      say "npm ci in $d${try:+ (try $try of 3)}"
+      (cd "$d" && npm ci --no-audit --no-fund --loglevel=error) && break
+      [ "$try" = 3 ] && { say "npm ci in $d failed 3 times"; exit 1; }
+      sleep 10
+    done
   fi
 done
 
