@@ -72,7 +72,7 @@ fn compile_pg(i: usize, n: usize, o: &OscillatorSpec) -> R<PgModel> {
         b: param(&key("joint.b"), j.b, Param::Damping, jr.b)?,
     };
     let mut init = default_init(i, n);
-    if let Some(spec_init) = o.init {
+    if let Some(spec_init) = &o.init {
         for (slot, (v, name)) in spec_init.values().into_iter().zip(VAR_NAMES).enumerate() {
             let Some(v) = v else { continue };
             if matches!(kind, Kind::Hopf(_)) && (slot == V1 || slot == V2) {

@@ -75,6 +75,7 @@ pub mod scenario_split;
 pub mod session;
 mod simd;
 mod schedule;
+mod set_list;
 pub mod spec;
 mod toml_errors;
 pub mod state;

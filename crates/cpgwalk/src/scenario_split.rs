@@ -154,41 +154,62 @@ impl Arrays {
         [self.oscillators.len(), self.couplings.len(), self.disturbances.len(), self.schedule.len()][k]
     }
 
-    fn push(&mut self, k: usize, text: &str, at: Located) -> Result<(), ScenarioError> {
-        let i = self.len(k);
+    /// Parses `batch` (elements of `ARRAYS[k]` in a row) and appends them.
+    fn push(&mut self, k: usize, text: &str, batch: &Batch) -> Result<(), ScenarioError> {
+        let base = self.len(k);
         match k {
-            0 => self.oscillators.push(element(text, k, i, at)?),
-            1 => self.couplings.push(element(text, k, i, at)?),
-            2 => self.disturbances.push(element(text, k, i, at)?),
-            _ => self.schedule.push(element(text, k, i, at)?),
+            0 => self.oscillators.extend(elements(text, k, base, batch)?),
+            1 => self.couplings.extend(elements(text, k, base, batch)?),
+            2 => self.disturbances.extend(elements(text, k, base, batch)?),
+            _ => self.schedule.extend(elements(text, k, base, batch)?),
         }
         Ok(())
     }
 }
 
-/// Where a piece's text sits in the whole text: its first line.
+/// Elements of one array in a row, parsed as one text: one TOML parse for many elements
+/// (a parse of each alone cost about 4.6 µs of set-up per element, most of the time of
+/// 999 000 couplings), within [`BATCH_BYTES`] (plus one element) so that memory stays small.
 #[derive(Clone, Copy, Debug)]
-struct Located {
+struct Batch {
+    /// Which array.
+    kind: usize,
+    /// First byte in the whole text.
+    start: usize,
+    /// One past the last byte.
+    end: usize,
+    /// How many elements.
+    count: usize,
+    /// The line of `start` in the whole text.
     first_line: usize,
 }
 
-/// Parses one element `[[X]] …` as element `index` of `ARRAYS[k]`; errors name the line in
-/// the whole text and the element's index.
-fn element<T: DeserializeOwned>(text: &str, k: usize, index: usize, at: Located) -> Result<T, ScenarioError> {
+/// A batch is closed once it holds this many bytes: the TOML parser takes 40–70 times a
+/// text's size while it parses it, so a batch takes at most a few MB.
+pub const BATCH_BYTES: usize = 8 << 10;
+
+/// Parses the `batch.count` elements `[[X]] … [[X]] …` of `text` as elements `base…` of
+/// `ARRAYS[k]`; errors name the line in the whole text and the element's own index.
+fn elements<T: DeserializeOwned>(text: &str, k: usize, base: usize, batch: &Batch) -> Result<Vec<T>, ScenarioError> {
     let name = ARRAYS[k];
-    let mut map: std::collections::BTreeMap<String, Vec<T>> = crate::toml_errors::parse_whole(text).map_err(|e| relocate(e, at.first_line, name, index))?;
-    match map.remove(name).and_then(|v| v.into_iter().next()) {
-        Some(t) => Ok(t),
-        None => Err(ScenarioError::Parse { line: Some(at.first_line), key: Some(format!("{name}[{index}]")), message: "an empty element".into() }),
+    let mut map: std::collections::BTreeMap<String, Vec<T>> = crate::toml_errors::parse_whole(text).map_err(|e| relocate(e, batch.first_line, name, base))?;
+    let v = map.remove(name).unwrap_or_default();
+    if v.len() != batch.count {
+        let key = Some(format!("{name}[{}]", base + v.len()));
+        return Err(ScenarioError::Parse { line: Some(batch.first_line), key, message: "an empty element".into() });
     }
+    Ok(v)
 }
 
-/// An error found in a piece, moved to the whole text: lines shifted, `X[0]` → `X[index]`.
-pub fn relocate(e: ScenarioError, first_line: usize, name: &str, index: usize) -> ScenarioError {
+/// An error found in a piece, moved to the whole text: lines shifted, `X[j]` → `X[base + j]`.
+pub fn relocate(e: ScenarioError, first_line: usize, name: &str, base: usize) -> ScenarioError {
     let shift = |line: Option<usize>| line.map(|l| l + first_line - 1);
-    let rename = |key: String| match key.strip_prefix(&format!("{name}[0]")) {
-        Some(rest) => format!("{name}[{index}]{rest}"),
-        None => key,
+    let rename = |key: String| {
+        let index = key.strip_prefix(name).and_then(|r| r.strip_prefix('[')).and_then(|r| r.split_once(']'));
+        match index.and_then(|(j, rest)| Some((j.parse::<usize>().ok()?, rest))) {
+            Some((j, rest)) => format!("{name}[{}]{rest}", base + j),
+            None => key,
+        }
     };
     match e {
         ScenarioError::Parse { line, key, message } => ScenarioError::Parse { line: shift(line), key: key.map(rename), message },
@@ -241,22 +262,38 @@ pub fn parse_split(text: &str) -> Result<Option<(Spec, Split)>, ScenarioError> {
     let mut arrays = Arrays::with_capacity(count_elements(text));
     let mut split = Split::default();
     let mut lines = LineCursor { text: text.as_bytes(), pos: 0, line: 1 };
+    let mut batch: Option<Batch> = None;
+    let flush = |arrays: &mut Arrays, batch: &mut Option<Batch>| match batch.take() {
+        Some(b) => arrays.push(b.kind, &text[b.start..b.end], &b),
+        None => Ok(()),
+    };
     let separable = pieces(text, |p| {
         let first_line = lines.line_at(p.start);
         let body = &text[p.start..p.end];
-        match p.kind {
-            Some(k) => {
-                let i = arrays.len(k);
-                if body.len() > MAX_ELEMENT {
-                    let message = format!("this [[{}]] table is {} bytes; at most {MAX_ELEMENT} bytes are accepted for one element", ARRAYS[k], body.len());
-                    return Err(ScenarioError::Parse { line: Some(first_line), key: Some(format!("{}[{i}]", ARRAYS[k])), message });
-                }
-                split.elements[k].push((p.start, p.end));
-                arrays.push(k, body, Located { first_line })
+        let Some(k) = p.kind else {
+            flush(&mut arrays, &mut batch)?;
+            return add_rest(&mut split, body, first_line);
+        };
+        let i = arrays.len(k) + batch.filter(|b| b.kind == k).map_or(0, |b| b.count);
+        if body.len() > MAX_ELEMENT {
+            let message = format!("this [[{}]] table is {} bytes; at most {MAX_ELEMENT} bytes are accepted for one element", ARRAYS[k], body.len());
+            return Err(ScenarioError::Parse { line: Some(first_line), key: Some(format!("{}[{i}]", ARRAYS[k])), message });
+        }
+        split.elements[k].push((p.start, p.end));
+        match &mut batch {
+            Some(b) if b.kind == k && b.end == p.start && b.end - b.start < BATCH_BYTES => {
+                b.end = p.end;
+                b.count += 1;
+                Ok(())
             }
-            None => add_rest(&mut split, body, first_line),
+            _ => {
+                flush(&mut arrays, &mut batch)?;
+                batch = Some(Batch { kind: k, start: p.start, end: p.end, count: 1, first_line });
+                Ok(())
+            }
         }
     })?;
+    flush(&mut arrays, &mut batch)?;
     let fallback = |why: &str| -> Result<Option<(Spec, Split)>, ScenarioError> {
         if text.len() <= FALLBACK_UP_TO {
             return Ok(None);

@@ -9,9 +9,8 @@
 //! the start ([`SessionLog::exact`] says whether there was one).
 
 use crate::params::Param;
-use crate::spec::{DisturbanceSpec, ScheduleSpec, Spec, Target};
+use crate::spec::{DisturbanceSpec, ScheduleSpec, SetList, Spec, Target};
 use crate::style_toml::StyleSpec;
-use std::collections::BTreeMap;
 
 /// A live parameter change, after `step` steps.
 #[derive(Clone, Debug, PartialEq)]
@@ -57,7 +56,7 @@ pub struct LiveStyle {
 impl LiveStyle {
     /// The blend as a `[[schedule]]` entry of a walk of time step `dt`.
     pub fn entry(&self, dt: f64) -> ScheduleSpec {
-        ScheduleSpec { at: self.step as f64 * dt, target: Target::all(), set: BTreeMap::new(), ramp: Some(self.ramp), style: self.style.clone(), speed: self.speed, cadence: self.cadence, gait: None }
+        ScheduleSpec { at: self.step as f64 * dt, target: Target::all(), set: SetList::new(), ramp: Some(self.ramp), style: self.style.clone().map(Box::new), speed: self.speed, cadence: self.cadence, gait: None }
     }
 }
 
@@ -127,7 +126,7 @@ impl SessionLog {
         // values set at its step).
         let mut live: Vec<(u64, u8, ScheduleSpec)> = Vec::with_capacity(self.sets.len() + self.styles.len());
         for e in self.sets.iter().filter(|e| e.step < steps) {
-            let set = BTreeMap::from([(e.param.key().to_string(), e.value)]);
+            let set = SetList::from_iter([(e.param.key(), e.value)]);
             live.push((e.step, 0, ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None, style: None, speed: None, cadence: None, gait: None }));
         }
         live.extend(self.styles.iter().filter(|e| e.step < steps).map(|e| (e.step, 1, e.entry(dt))));

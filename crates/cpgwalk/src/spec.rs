@@ -4,11 +4,11 @@
 //! validated, by [`crate::compile`]. Unknown keys are rejected while parsing.
 
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
 
 // The `init` table lives below both this file's tables and the walker's (`walker_spec.rs`),
 // which use it, so neither imports the other back.
 pub use crate::init_spec::InitSpec;
+pub use crate::set_list::SetList;
 
 /// A whole scenario file.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -73,8 +73,9 @@ pub struct OscillatorSpec {
     pub feedback: Option<bool>,
     /// Joint parameters.
     pub joint: Option<JointSpec>,
-    /// Initial state; unspecified variables take the documented defaults.
-    pub init: Option<InitSpec>,
+    /// Initial state; unspecified variables take the documented defaults. Boxed: rarely
+    /// given, and six optional numbers inline would make every PG's spec 96 bytes larger.
+    pub init: Option<Box<InitSpec>>,
 }
 
 /// The `joint = { M, k, b }` table.
@@ -164,12 +165,12 @@ pub struct ScheduleSpec {
     pub target: Target,
     /// Parameter keys and their new values (`T1, T2, B, W, c, M, k, b`).
     #[serde(default)]
-    pub set: BTreeMap<String, f64>,
+    pub set: SetList,
     /// Ramp duration, s; 0 (default) is a step change.
     pub ramp: Option<f64>,
     /// Walker only: a walking style to change to instead of `set` (`docs/styles.md`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub style: Option<crate::style_toml::StyleSpec>,
+    pub style: Option<Box<crate::style_toml::StyleSpec>>,
     /// Walker only: a flat-ground speed target to change to, m/s (`docs/styles.md`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed: Option<f64>,
@@ -178,8 +179,9 @@ pub struct ScheduleSpec {
     pub cadence: Option<f64>,
     /// Walker only, internal: the gait rules a scheduled style blends to over the entry's ramp
     /// (written by `style_spec.rs` from the entry's `style`; not a scenario key).
+    /// Boxed, as `style`: most entries have neither, and every entry is kept small.
     #[serde(skip)]
-    pub gait: Option<crate::walker_spec::GaitSpec>,
+    pub gait: Option<Box<crate::walker_spec::GaitSpec>>,
 }
 
 impl Target {

@@ -224,7 +224,7 @@ fn expand_schedule(spec: &mut Spec, base: &Levers, w: &WalkerSpec, own: Style) -
         };
         let rest: Vec<ScheduleSpec> = (1..4).map(entry).collect();
         // The gait rules blend over the same ramp (`style_ramp.rs`), from the scenario's own.
-        spec.schedule[j] = ScheduleSpec { gait: Some(gait_spec(w.gait, &l)), ..entry(0) };
+        spec.schedule[j] = ScheduleSpec { gait: Some(Box::new(gait_spec(w.gait, &l))), ..entry(0) };
         spec.schedule.extend(rest);
     }
     Ok(())

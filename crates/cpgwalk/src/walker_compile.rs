@@ -309,8 +309,8 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
 fn gait_ramps(spec: &Spec, w: &WalkerSpec, net: &crate::model::Model, start: &GaitParams) -> R<Vec<GaitRamp>> {
     let mut entries: Vec<(u64, u64, GaitParams)> = Vec::new();
     for s in &spec.schedule {
-        if let Some(g) = s.gait {
-            let to = gait(&WalkerSpec { gait: Some(g), ..w.clone() }, net.dt)?;
+        if let Some(g) = s.gait.as_deref() {
+            let to = gait(&WalkerSpec { gait: Some(*g), ..w.clone() }, net.dt)?;
             let steps = (s.ramp.unwrap_or(0.0).max(0.0) / net.dt).round() as u64;
             entries.push((crate::compile::to_step(s.at, net.dt), steps, to));
         }
@@ -377,7 +377,7 @@ fn pg_oscillators(w: &WalkerSpec) -> R<Vec<OscillatorSpec>> {
             c: each(Param::C, c, 4)?,
             feedback: Some(true),
             joint: Some(JointSpec { M: each(Param::M, M, 5)?, k: each(Param::K, k, 6)?, b: each(Param::Damping, b, 7)? }),
-            init: Some(init),
+            init: Some(Box::new(init)),
             ..OscillatorSpec::default()
         });
     }

@@ -93,31 +93,28 @@ fn schedule(n: usize) -> String {
     s
 }
 
-/// Peak heap while parsing, the parsed `Spec` included, against the text's size. What makes a
-/// scenario large is its couplings, disturbances or schedule (at most 1000 oscillators are
-/// allowed, about 100 kB). Couplings and disturbances stay under 4×. For the schedule and for
-/// oscillators the parsed spec itself is larger than 4× the text (about 510 bytes per change
-/// and 350 per PG: structs of many optional fields), not reached; for every kind the parser's
-/// own overhead above the kept spec is bounded (under 1×).
+/// Peak heap while parsing, the parsed `Spec` included, against the text's size: under 4× for
+/// what makes a scenario large (couplings, disturbances, the schedule) and for the most PGs
+/// with subtables; the parser's own overhead above the kept spec is under 1×. (The schedule
+/// and the PGs were 9.4× and 4.1× while a `set` was a map and `init` inline: the kept spec is
+/// now about 150 bytes per change and 230 per PG.)
 #[test]
 fn large_scenarios_parse_within_4x_their_size() {
     let cases = [
-        ("100 000 disturbances", disturbances(100_000), [1, 0, 100_000], true),
-        ("1000 PGs all-to-all", all_to_all(1000), [1000, 999_000, 0], true),
-        ("100 000 schedule changes", schedule(100_000), [1, 0, 0], false),
-        ("20 000 PGs with subtables", with_subtables(20_000), [20_000, 0, 0], false),
+        ("100 000 disturbances", disturbances(100_000), [1, 0, 100_000, 0]),
+        ("1000 PGs all-to-all", all_to_all(1000), [1000, 999_000, 0, 0]),
+        ("100 000 schedule changes", schedule(100_000), [1, 0, 0, 100_000]),
+        ("20 000 PGs with subtables", with_subtables(20_000), [20_000, 0, 0, 200]),
     ];
-    for (label, text, n, under_4x) in cases {
+    for (label, text, n) in cases {
         assert!(text.len() <= cpgwalk::MAX_SCENARIO_BYTES, "{label}: {} bytes", text.len());
         let base = LIVE.with(|l| l.get());
         let (peak, spec) = peak_of(|| cpgwalk::parse_toml(&text).unwrap());
         let kept = (LIVE.with(|l| l.get()) - base) as usize;
         let (ratio, overhead) = (peak as f64 / text.len() as f64, (peak - kept) as f64 / text.len() as f64);
         eprintln!("{label}: {} bytes, peak {peak} bytes while parsing ({ratio:.2}x), the spec kept {kept} ({:.2}x), overhead {overhead:.2}x", text.len(), kept as f64 / text.len() as f64);
-        assert_eq!([spec.oscillators.len(), spec.couplings.len(), spec.disturbances.len()], n, "{label}");
-        if under_4x {
-            assert!(ratio < 4.0, "{label}: parsing took {ratio:.2} times the text's size");
-        }
+        assert_eq!([spec.oscillators.len(), spec.couplings.len(), spec.disturbances.len(), spec.schedule.len()], n, "{label}");
+        assert!(ratio < 4.0, "{label}: parsing took {ratio:.2} times the text's size");
         assert!(overhead < 1.0, "{label}: the parser's overhead was {overhead:.2} times the text's size");
     }
 }
@@ -150,6 +147,8 @@ fn pieces_equal_the_whole_parse() {
     }
     assert!(texts.len() >= 20, "{} scenarios", texts.len());
     texts.push(("subtables".into(), with_subtables(50)));
+    // Over 40 batches of oscillators, cut by schedule entries and by the batch size.
+    texts.push(("subtables, many batches".into(), with_subtables(4000)));
     texts.push(("tricky".into(), "description = '''\n[[coupling]]\nfrom = \"x\"\n'''\nduration = 2.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\n[[disturbance]]\ntarget = [\n[\"a\"][0],\n]\nstart = 0.5\nend = 0.6\nvalue = 1.0\n".replace("[\"a\"][0]", "\"a\"")));
     texts.push(("multiline-array".into(), "duration = 2.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\n[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = -1.0\n[[schedule]]\ntarget = [\n  \"a\",\n  \"b\"\n]\nat = 1.0\nset = { c = 1.5 }\n[[coupling]]\nfrom = \"b\"\nto = \"a\"\nw = -1.0\n".into()));
     for (label, text) in &texts {
