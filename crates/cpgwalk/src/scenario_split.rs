@@ -10,8 +10,9 @@
 //! index (`coupling[51234].w`). See docs/reliability.md.
 
 use crate::error::ScenarioError;
+pub use crate::scenario_batches::{relocate, ARRAYS};
+use crate::scenario_batches::Batcher;
 use crate::spec::Spec;
-use serde::de::DeserializeOwned;
 use toml_parser::lexer::TokenKind as K;
 
 /// Texts up to this many bytes are parsed whole, as one TOML document.
@@ -23,8 +24,6 @@ pub const MAX_ELEMENT: usize = 64 << 10;
 /// Texts up to this many bytes may fall back to a whole parse when their pieces cannot be
 /// read apart (an array given both as `[[X]]` tables and in another form).
 pub const FALLBACK_UP_TO: usize = 8 << 20;
-/// The top-level arrays of tables parsed element by element.
-pub const ARRAYS: [&str; 4] = ["oscillator", "coupling", "disturbance", "schedule"];
 
 /// What a table header line starts.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,18 +36,29 @@ enum Header {
     Other,
 }
 
-/// Classifies a header line (from its `[` to the end of the line).
+/// Classifies a header line (from its `[` to the end of the line). No allocation: it runs on
+/// every header line of a large text (a million of them for 1000 PGs all-to-all).
 fn classify(line: &str) -> Header {
     if line.contains(['"', '\'']) {
         return Header::Other; // quoted keys: read with the rest (a clash is found there)
     }
     let code = line.split('#').next().unwrap_or("");
-    let s: String = code.chars().filter(|c| !matches!(c, ' ' | '\t' | '\r')).collect();
+    // The first bytes without blanks (enough to tell the arrays apart) and how many there are.
+    let (mut head, mut len) = ([0u8; 32], 0usize);
+    for b in code.bytes().filter(|b| !matches!(b, b' ' | b'\t' | b'\r')) {
+        if len < head.len() {
+            head[len] = b;
+        }
+        len += 1;
+    }
+    let s = &head[..len.min(head.len())];
     for (k, name) in ARRAYS.iter().enumerate() {
-        if s == format!("[[{name}]]") {
+        let name = name.as_bytes();
+        let after = |open: &[u8]| s.strip_prefix(open).and_then(|r| r.strip_prefix(name));
+        if after(b"[[").is_some_and(|r| r == b"]]") && len == name.len() + 4 {
             return Header::Element(k);
         }
-        if s == format!("[{name}]") || s.starts_with(&format!("[{name}.")) || s.starts_with(&format!("[[{name}.")) {
+        if after(b"[").is_some_and(|r| (r == b"]" && len == name.len() + 2) || r.first() == Some(&b'.')) || after(b"[[").is_some_and(|r| r.first() == Some(&b'.')) {
             return Header::Sub(k);
         }
     }
@@ -136,87 +146,6 @@ fn count_elements(text: &str) -> [usize; 4] {
     n
 }
 
-/// The elements read so far, in order.
-#[derive(Default)]
-struct Arrays {
-    oscillators: Vec<crate::spec::OscillatorSpec>,
-    couplings: Vec<crate::spec::CouplingSpec>,
-    disturbances: Vec<crate::spec::DisturbanceSpec>,
-    schedule: Vec<crate::spec::ScheduleSpec>,
-}
-
-impl Arrays {
-    fn with_capacity(n: [usize; 4]) -> Self {
-        Arrays { oscillators: Vec::with_capacity(n[0]), couplings: Vec::with_capacity(n[1]), disturbances: Vec::with_capacity(n[2]), schedule: Vec::with_capacity(n[3]) }
-    }
-
-    fn len(&self, k: usize) -> usize {
-        [self.oscillators.len(), self.couplings.len(), self.disturbances.len(), self.schedule.len()][k]
-    }
-
-    /// Parses `batch` (elements of `ARRAYS[k]` in a row) and appends them.
-    fn push(&mut self, k: usize, text: &str, batch: &Batch) -> Result<(), ScenarioError> {
-        let base = self.len(k);
-        match k {
-            0 => self.oscillators.extend(elements(text, k, base, batch)?),
-            1 => self.couplings.extend(elements(text, k, base, batch)?),
-            2 => self.disturbances.extend(elements(text, k, base, batch)?),
-            _ => self.schedule.extend(elements(text, k, base, batch)?),
-        }
-        Ok(())
-    }
-}
-
-/// Elements of one array in a row, parsed as one text: one TOML parse for many elements
-/// (a parse of each alone cost about 4.6 µs of set-up per element, most of the time of
-/// 999 000 couplings), within [`BATCH_BYTES`] (plus one element) so that memory stays small.
-#[derive(Clone, Copy, Debug)]
-struct Batch {
-    /// Which array.
-    kind: usize,
-    /// First byte in the whole text.
-    start: usize,
-    /// One past the last byte.
-    end: usize,
-    /// How many elements.
-    count: usize,
-    /// The line of `start` in the whole text.
-    first_line: usize,
-}
-
-/// A batch is closed once it holds this many bytes: the TOML parser takes 40–70 times a
-/// text's size while it parses it, so a batch takes at most a few MB.
-pub const BATCH_BYTES: usize = 8 << 10;
-
-/// Parses the `batch.count` elements `[[X]] … [[X]] …` of `text` as elements `base…` of
-/// `ARRAYS[k]`; errors name the line in the whole text and the element's own index.
-fn elements<T: DeserializeOwned>(text: &str, k: usize, base: usize, batch: &Batch) -> Result<Vec<T>, ScenarioError> {
-    let name = ARRAYS[k];
-    let mut map: std::collections::BTreeMap<String, Vec<T>> = crate::toml_errors::parse_whole(text).map_err(|e| relocate(e, batch.first_line, name, base))?;
-    let v = map.remove(name).unwrap_or_default();
-    if v.len() != batch.count {
-        let key = Some(format!("{name}[{}]", base + v.len()));
-        return Err(ScenarioError::Parse { line: Some(batch.first_line), key, message: "an empty element".into() });
-    }
-    Ok(v)
-}
-
-/// An error found in a piece, moved to the whole text: lines shifted, `X[j]` → `X[base + j]`.
-pub fn relocate(e: ScenarioError, first_line: usize, name: &str, base: usize) -> ScenarioError {
-    let shift = |line: Option<usize>| line.map(|l| l + first_line - 1);
-    let rename = |key: String| {
-        let index = key.strip_prefix(name).and_then(|r| r.strip_prefix('[')).and_then(|r| r.split_once(']'));
-        match index.and_then(|(j, rest)| Some((j.parse::<usize>().ok()?, rest))) {
-            Some((j, rest)) => format!("{name}[{}]{rest}", base + j),
-            None => key,
-        }
-    };
-    match e {
-        ScenarioError::Parse { line, key, message } => ScenarioError::Parse { line: shift(line), key: key.map(rename), message },
-        ScenarioError::Invalid { key, value, allowed, line } => ScenarioError::Invalid { key: rename(key), value, allowed, line: shift(line) },
-    }
-}
-
 /// Counts newlines up to increasing byte offsets: line numbers in one pass.
 struct LineCursor<'a> {
     text: &'a [u8],
@@ -259,41 +188,25 @@ impl Split {
 /// Reads `text` in pieces (see the module doc). `Ok(None)`: the pieces cannot be read apart
 /// and the text is small enough to be parsed whole; the caller does that.
 pub fn parse_split(text: &str) -> Result<Option<(Spec, Split)>, ScenarioError> {
-    let mut arrays = Arrays::with_capacity(count_elements(text));
+    let mut batches = Batcher::new(text, count_elements(text));
     let mut split = Split::default();
     let mut lines = LineCursor { text: text.as_bytes(), pos: 0, line: 1 };
-    let mut batch: Option<Batch> = None;
-    let flush = |arrays: &mut Arrays, batch: &mut Option<Batch>| match batch.take() {
-        Some(b) => arrays.push(b.kind, &text[b.start..b.end], &b),
-        None => Ok(()),
-    };
     let separable = pieces(text, |p| {
         let first_line = lines.line_at(p.start);
         let body = &text[p.start..p.end];
         let Some(k) = p.kind else {
-            flush(&mut arrays, &mut batch)?;
-            return add_rest(&mut split, body, first_line);
+            // An error here comes after every element before it (any error there first).
+            return add_rest(&mut split, body, first_line).or_else(|e| batches.flush().and(Err(e)));
         };
-        let i = arrays.len(k) + batch.filter(|b| b.kind == k).map_or(0, |b| b.count);
         if body.len() > MAX_ELEMENT {
+            batches.flush()?;
             let message = format!("this [[{}]] table is {} bytes; at most {MAX_ELEMENT} bytes are accepted for one element", ARRAYS[k], body.len());
-            return Err(ScenarioError::Parse { line: Some(first_line), key: Some(format!("{}[{i}]", ARRAYS[k])), message });
+            return Err(ScenarioError::Parse { line: Some(first_line), key: Some(format!("{}[{}]", ARRAYS[k], batches.given(k))), message });
         }
         split.elements[k].push((p.start, p.end));
-        match &mut batch {
-            Some(b) if b.kind == k && b.end == p.start && b.end - b.start < BATCH_BYTES => {
-                b.end = p.end;
-                b.count += 1;
-                Ok(())
-            }
-            _ => {
-                flush(&mut arrays, &mut batch)?;
-                batch = Some(Batch { kind: k, start: p.start, end: p.end, count: 1, first_line });
-                Ok(())
-            }
-        }
+        batches.element(k, p.start, p.end, first_line)
     })?;
-    flush(&mut arrays, &mut batch)?;
+    batches.flush()?;
     let fallback = |why: &str| -> Result<Option<(Spec, Split)>, ScenarioError> {
         if text.len() <= FALLBACK_UP_TO {
             return Ok(None);
@@ -311,23 +224,12 @@ pub fn parse_split(text: &str) -> Result<Option<(Spec, Split)>, ScenarioError> {
     // The rest's top-level keys first: an array also named there (even `coupling = []`) is
     // given in two forms, which TOML refuses; the whole parse says how.
     let top: std::collections::BTreeMap<String, serde::de::IgnoredAny> = crate::toml_errors::parse_whole(&split.rest).map_err(in_rest)?;
-    if (0..4).any(|k| top.contains_key(ARRAYS[k]) && arrays.len(k) > 0) {
+    if (0..4).any(|k| top.contains_key(ARRAYS[k]) && batches.given(k) > 0) {
         return fallback("an array is given both as [[…]] tables and in another form");
     }
     let mut spec: Spec = crate::toml_errors::parse_whole(&split.rest).map_err(in_rest)?;
-    move_arrays(&mut spec, arrays);
+    batches.finish(&mut spec)?;
     Ok(Some((spec, split)))
-}
-
-fn move_arrays(spec: &mut Spec, mut a: Arrays) {
-    a.oscillators.shrink_to_fit();
-    a.couplings.shrink_to_fit();
-    a.disturbances.shrink_to_fit();
-    a.schedule.shrink_to_fit();
-    spec.oscillators = a.oscillators;
-    spec.couplings = a.couplings;
-    spec.disturbances = a.disturbances;
-    spec.schedule = a.schedule;
 }
 
 /// Appends a piece of the rest, refusing a rest over [`MAX_REST`].

@@ -49,6 +49,13 @@ fn peak_of<T>(f: impl FnOnce() -> T) -> (usize, T) {
     ((peak - base).max(0) as usize, out)
 }
 
+/// Runs `f` on a rayon pool of one thread, so that the pieces, which are parsed in parallel,
+/// allocate on the thread whose counters `f` reads. (With more threads each parses its own
+/// batch of about 8 KiB at a time: well under 1 MB more per thread.)
+fn on_one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(f)
+}
+
 fn disturbances(n: usize) -> String {
     let mut s = String::from("duration = 1000.0\n[[oscillator]]\nname = \"a\"\n");
     for i in 0..n {
@@ -108,9 +115,11 @@ fn large_scenarios_parse_within_4x_their_size() {
     ];
     for (label, text, n) in cases {
         assert!(text.len() <= cpgwalk::MAX_SCENARIO_BYTES, "{label}: {} bytes", text.len());
-        let base = LIVE.with(|l| l.get());
-        let (peak, spec) = peak_of(|| cpgwalk::parse_toml(&text).unwrap());
-        let kept = (LIVE.with(|l| l.get()) - base) as usize;
+        let (peak, kept, spec) = on_one_thread(|| {
+            let base = LIVE.with(|l| l.get());
+            let (peak, spec) = peak_of(|| cpgwalk::parse_toml(&text).unwrap());
+            (peak, (LIVE.with(|l| l.get()) - base) as usize, spec)
+        });
         let (ratio, overhead) = (peak as f64 / text.len() as f64, (peak - kept) as f64 / text.len() as f64);
         eprintln!("{label}: {} bytes, peak {peak} bytes while parsing ({ratio:.2}x), the spec kept {kept} ({:.2}x), overhead {overhead:.2}x", text.len(), kept as f64 / text.len() as f64);
         assert_eq!([spec.oscillators.len(), spec.couplings.len(), spec.disturbances.len(), spec.schedule.len()], n, "{label}");
@@ -151,6 +160,11 @@ fn pieces_equal_the_whole_parse() {
     texts.push(("subtables, many batches".into(), with_subtables(4000)));
     texts.push(("tricky".into(), "description = '''\n[[coupling]]\nfrom = \"x\"\n'''\nduration = 2.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\n[[disturbance]]\ntarget = [\n[\"a\"][0],\n]\nstart = 0.5\nend = 0.6\nvalue = 1.0\n".replace("[\"a\"][0]", "\"a\"")));
     texts.push(("multiline-array".into(), "duration = 2.0\n[[oscillator]]\nname = \"a\"\n[[oscillator]]\nname = \"b\"\n[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = -1.0\n[[schedule]]\ntarget = [\n  \"a\",\n  \"b\"\n]\nat = 1.0\nset = { c = 1.5 }\n[[coupling]]\nfrom = \"b\"\nto = \"a\"\nw = -1.0\n".into()));
+    // 100 PGs all-to-all (9900 couplings, 70 batches: two windows): the same on 1 and 3 threads.
+    let big = all_to_all(100);
+    let (one, three) = (on_one_thread(|| cpgwalk::parse_toml_in_pieces(&big)), rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap().install(|| cpgwalk::parse_toml_in_pieces(&big)));
+    assert_eq!(one.unwrap().unwrap(), three.unwrap().unwrap());
+    texts.push(("100 PGs all-to-all".into(), big));
     for (label, text) in &texts {
         let whole = cpgwalk::parse_toml_whole(text);
         let pieces = cpgwalk::parse_toml_in_pieces(text).unwrap_or_else(|e| panic!("{label}: {e}"));
