@@ -133,6 +133,46 @@ mod tests {
         }
     }
 
+    /// Lines a coupling table may or may not hold, plain and odd.
+    const LINES: [&str; 24] = [
+        "[[coupling]]", "  [[coupling]] ", "[[coupling]] # x", "from = \"a\"", "to = \"b\"", "to=\"b c\"", "from = \"\"",
+        "w = -0.5", "w = 1", "w = -0", "w = 1e-3", "w = 01", "w = 1.", "w = +0.25", "w = 9223372036854775808",
+        "symmetric = true", "symmetric = false", "symmetric = 1", "", "  ", "# comment", "from = 'a'", "weight = 1.0", "w = 1.0\r",
+    ];
+
+    /// Texts of plain tables (random `w` and `symmetric`, LF or CRLF) mixed with odd lines:
+    /// the fast path gives TOML's couplings, bit for bit, or leaves the text to the TOML parser;
+    /// at least a fifth of the texts take the fast path.
+    #[test]
+    fn agrees_with_toml_on_texts_of_plain_tables_and_odd_lines() {
+        use proptest::prelude::*;
+        let w = prop_oneof![any::<f64>().prop_filter("finite", |w| w.is_finite()).prop_map(|w| format!("{w:?}")), (-1000i64..1000).prop_map(|n| n.to_string()), Just("-0".to_string())];
+        let table = (w, proptest::option::of(any::<bool>()), any::<bool>()).prop_map(|(w, sym, crlf)| {
+            let sym = sym.map_or(String::new(), |b| format!("symmetric = {b}\n"));
+            let t = format!("[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = {w}\n{sym}");
+            if crlf { t.replace('\n', "\r\n") } else { t }
+        });
+        let piece = prop_oneof![12 => table, 1 => (0..LINES.len()).prop_map(|i| format!("{}\n", LINES[i]))];
+        let (fast, runs) = (std::cell::Cell::new(0), std::cell::Cell::new(0));
+        let mut runner = proptest::test_runner::TestRunner::deterministic();
+        runner.run(&proptest::collection::vec(piece, 1..6), |pieces| {
+            let text: String = pieces.concat();
+            runs.set(runs.get() + 1);
+            fast.set(fast.get() + usize::from(parse_couplings(&text, 0).is_some()));
+            prop_assert!(same_as_toml(&text), "{:?}", text);
+            Ok(())
+        }).unwrap();
+        eprintln!("{} of {} texts took the fast path", fast.get(), runs.get());
+        assert!(fast.get() * 5 >= runs.get(), "{} of {} texts took the fast path", fast.get(), runs.get());
+    }
+
+    #[test]
+    fn the_plain_form_takes_the_fast_path() {
+        let t = "[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = -0.5\n\n[[coupling]]\r\nfrom = \"b\"\r\nto = \"a\"\r\nw = 1\r\nsymmetric = true\r\n";
+        assert_eq!(parse_couplings(t, 0).map(|v| v.len()), Some(2));
+        assert!(same_as_toml(t));
+    }
+
     #[test]
     fn accepts_only_what_toml_accepts_with_its_values() {
         let base = "[[coupling]]\nfrom = \"a\"\nto = \"b\"\nw = W\n";
