@@ -3,11 +3,12 @@
 //! The TOML parser tokenises a whole text and builds a tree of it before the scenario is read,
 //! about 40–70 times the text's size. A large scenario is large because of its top-level
 //! arrays of tables (`[[oscillator]]`, `[[coupling]]`, `[[disturbance]]`, `[[schedule]]`), so a
-//! text longer than [`WHOLE_UP_TO`] is cut at its table headers: each element of those arrays
-//! (its `[[X]]` header, its keys and any `[X.…]` subtables up to the next other header) is
-//! parsed alone and kept as its spec, and everything else (the rest, at most [`MAX_REST`]
-//! bytes) is parsed as one text. Errors carry the line in the whole text and the element's own
-//! index (`coupling[51234].w`). See docs/reliability.md.
+//! text longer than [`WHOLE_UP_TO`] is cut at its table headers: the elements of those arrays
+//! (each its `[[X]]` header, its keys and any `[X.…]` subtables up to the next other header)
+//! are parsed in small batches and kept as their specs ([`crate::scenario_batches`]), and
+//! everything else (the rest, at most [`MAX_REST`] bytes) is parsed as one text. Errors carry
+//! the line in the whole text and the element's own index (`coupling[51234].w`). See
+//! docs/reliability.md.
 
 use crate::error::ScenarioError;
 pub use crate::scenario_batches::{relocate, ARRAYS};
