@@ -5,7 +5,7 @@
 //! arrays of tables (`[[oscillator]]`, `[[coupling]]`, `[[disturbance]]`, `[[schedule]]`), so a
 //! text longer than [`WHOLE_UP_TO`] is cut at its table headers: the elements of those arrays
 //! (each its `[[X]]` header, its keys and any `[X.…]` subtables up to the next other header)
-//! are parsed in small batches and kept as their specs ([`crate::scenario_batches`]), and
+//! are parsed in small batches and kept as their specs (`scenario_batches.rs`), and
 //! everything else (the rest, at most [`MAX_REST`] bytes) is parsed as one text. Errors carry
 //! the line in the whole text and the element's own index (`coupling[51234].w`). See
 //! docs/reliability.md.
