@@ -30,6 +30,8 @@ const LAYERS: &[&[&str]] = &[&["vec2"], &["body", "foot"], &["terrain"], &["gait
 /// One function: where it is and how long.
 #[derive(Debug)]
 struct FnLen {
+    /// The file, relative to `src/` (`walker.rs`, `walker/swing_phase.rs`).
+    file: String,
     name: String,
     line: usize,
     lines: usize,
@@ -45,7 +47,7 @@ impl Scan {
     fn block(&mut self, name: &syn::Ident, block: &syn::Block) {
         let start = name.span().start().line;
         let end = block.brace_token.span.close().end().line;
-        self.fns.push(FnLen { name: name.to_string(), line: start, lines: end + 1 - start });
+        self.fns.push(FnLen { file: String::new(), name: name.to_string(), line: start, lines: end + 1 - start });
     }
 }
 
@@ -101,15 +103,34 @@ fn scan(text: &str) -> Scan {
 }
 
 /// Every module of the core (file stem → its scan); `lib.rs` is the crate root, not a module.
+/// A module's child files (`src/walker/*.rs`: `mod` items of `walker.rs`, parts of the one
+/// module split for length) count as that module: their functions are measured, their
+/// imports are the module's.
 fn modules() -> BTreeMap<String, Scan> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-    let mut out = BTreeMap::new();
+    let mut out: BTreeMap<String, Scan> = BTreeMap::new();
+    let mut add = |module: String, file: String, path: &Path| {
+        let mut s = scan(&std::fs::read_to_string(path).unwrap());
+        s.fns.iter_mut().for_each(|f| f.file = file.clone());
+        let m = out.entry(module).or_default();
+        m.fns.extend(s.fns);
+        m.uses.extend(s.uses);
+    };
     for e in std::fs::read_dir(&dir).unwrap() {
         let p = e.unwrap().path();
-        assert!(p.extension().is_some_and(|x| x == "rs"), "{}: the checks expect a flat src/ of .rs files", p.display());
         let stem = p.file_stem().unwrap().to_string_lossy().to_string();
+        if p.is_dir() {
+            assert!(dir.join(format!("{stem}.rs")).exists(), "{}: a directory of src/ holds the child modules of its .rs file", p.display());
+            for c in std::fs::read_dir(&p).unwrap() {
+                let c = c.unwrap().path();
+                assert!(c.extension().is_some_and(|x| x == "rs"), "{}: the checks expect .rs files", c.display());
+                add(stem.clone(), format!("{stem}/{}", c.file_name().unwrap().to_string_lossy()), &c);
+            }
+            continue;
+        }
+        assert!(p.extension().is_some_and(|x| x == "rs"), "{}: the checks expect src/ of .rs files", p.display());
         if stem != "lib" {
-            out.insert(stem, scan(&std::fs::read_to_string(&p).unwrap()));
+            add(stem.clone(), format!("{stem}.rs"), &p);
         }
     }
     out
@@ -184,11 +205,11 @@ fn layer_violations(g: &BTreeMap<String, Vec<String>>) -> Vec<String> {
 fn no_function_is_longer_than_the_limit() {
     let mut long = Vec::new();
     let mut pending = Vec::new();
-    for (m, s) in modules() {
-        let file = format!("{m}.rs");
+    for s in modules().into_values() {
         for f in &s.fns {
-            let allowed = LONG_ALLOWED.iter().any(|(fl, name, _)| *fl == file && *name == f.name);
-            let not_yet = NOT_YET_SPLIT.iter().any(|(fl, name)| *fl == file && *name == f.name);
+            let file = &f.file;
+            let allowed = LONG_ALLOWED.iter().any(|(fl, name, _)| fl == file && *name == f.name);
+            let not_yet = NOT_YET_SPLIT.iter().any(|(fl, name)| fl == file && *name == f.name);
             if f.lines > MAX_FN_LINES && !allowed && !not_yet {
                 long.push(format!("{file}:{} fn {} is {} lines", f.line, f.name, f.lines));
             }
@@ -206,6 +227,9 @@ fn no_function_is_longer_than_the_limit() {
 fn the_core_has_no_import_cycle() {
     let g = graph(&modules());
     assert!(g.contains_key("walker") && g["walker"].contains(&"swing".to_string()), "the scan sees the walker's imports: {g:?}");
+    // The walker's child files are its: `trail` is used only by `walker/swing_phase.rs`.
+    assert!(g["walker"].contains(&"trail".to_string()), "the scan sees the walker's child files: {g:?}");
+    assert!(modules()["walker"].fns.iter().any(|f| f.file == "walker/swing_phase.rs" && f.name == "touch_down"));
     if let Some(c) = find_cycle(&g) {
         panic!("import cycle: {}", c.join(" -> "));
     }

@@ -1,0 +1,104 @@
+//! The walker's stance-leg phase (a part of `walker.rs`, split out for length): the stance
+//! leg placed with its toe pinned — with feet, through the rolling foot (heel, flat, toe) —
+//! by the pure `stance.rs` and `foot_stance.rs`; what they return is applied here.
+
+use super::{hip_angle, impose_hip, WalkerModel, WalkerState};
+use crate::foot::FootParams;
+use crate::foot_stance::{self, StanceFoot};
+use crate::stairs::StepUp;
+use crate::stance::{self, StanceLeg};
+use crate::vec2::Vec2;
+
+/// Most fixed-point passes of the stance solve with feet (the ankle moves with the shank as the
+/// foot rolls, so the hip angle the constraints want is solved again from the moved ankle),
+/// and the ankle's move below which the solve has converged, m. A fixed 4 passes left up to
+/// 7.5 mm of backward travel in a step where the hip was held with the knee deeply bent.
+const FOOT_PASSES: usize = 12;
+const FOOT_CONVERGED: f64 = 1e-9;
+
+/// Stance leg: toe pinned (with feet: the heel, then after heel off the toe — the ankle where
+/// the foot's roll puts it), the hip where [`stance::place`] puts it; a constrained hip angle
+/// is fed back to the stance hip's PG.
+pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
+    let st = s.stance;
+    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st], advance: None };
+    let out = match m.foot {
+        None => stance::place(&m.body, m.gait.stair_lean, &leg, up),
+        Some(f) => place_on_foot(m, s, &f, leg, up),
+    };
+    if out.straightened || out.yielded {
+        s.angles.knee[st] = out.kappa;
+        s.knee_vel[st] = 0.0;
+    }
+    if out.imposed {
+        impose_hip(s, st, out.phi);
+    }
+    s.events.held |= out.held;
+    s.angles.hip[st] = out.phi;
+    s.hip = out.hip;
+}
+
+/// The stance foot under a shank at `shank` ([`foot_stance::stance_foot`]).
+fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> StanceFoot {
+    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, shank)
+}
+
+/// The first stance foot at the start: its pivot at the start's pinned point, its roll from
+/// the stance shank. Returns the ankle.
+pub(super) fn start_stance_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams) -> Vec2 {
+    let st = s.stance;
+    let foot = stance_foot(m, s, f, s.angles.hip[st] - s.angles.knee[st]);
+    // A foot starting on its toe has that toe at the start point.
+    let foot = if foot.on_toe { StanceFoot { points: f.stance(foot.roll, s.stance_toe), pivot: s.stance_toe, ..foot } } else { foot };
+    s.pitch[st] = foot.roll.pitch();
+    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    foot.points.ankle
+}
+
+/// With feet: the stance solve through the rolling foot, passes of [`stance::place`] from the
+/// ankle the last pass's shank puts the foot's ankle at, until the ankle stops moving; the
+/// foot's pitch and pivot are set.
+fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: StanceLeg, up: Option<&StepUp>) -> stance::Stance {
+    let st = s.stance;
+    let mut foot = stance_foot(m, s, f, leg.phi - leg.kappa);
+    // The stance knee yields rather than the hip stopping (not while waiting on stairs up).
+    let advance = up.is_none().then(|| TOE_YIELD_SPEED * s.hip_speed.max(0.0) * m.net.dt);
+    leg.toe = foot.points.ankle;
+    leg.advance = advance;
+    let mut out = stance::place(&m.body, carried_lean(m, &foot), &leg, up);
+    for _ in 1..FOOT_PASSES {
+        foot = stance_foot(m, s, f, out.phi - out.kappa);
+        let moved = (foot.points.ankle - leg.toe).length();
+        leg.toe = foot.points.ankle;
+        leg.advance = advance;
+        out = stance::place(&m.body, carried_lean(m, &foot), &leg, up);
+        if moved < FOOT_CONVERGED {
+            break;
+        }
+    }
+    // The foot is the last pass's, whose ankle the hip was placed from: the hip is exactly
+    // where `stance::place` put it (held: at the previous hip's x, so never behind it), and
+    // the sole's pitch lags the final shank by the solve's residual (under a nanoradian once
+    // converged). Placing the foot once more from the final shank moved the hip by that
+    // residual instead: 1-40 nm back on flat ground, up to 3 µm on stairs.
+    s.pitch[st] = foot.roll.pitch();
+    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    out
+}
+
+/// With feet (not waiting on stairs up): the fraction of the
+/// low-passed hip speed ([`WalkerState::hip_speed`]) below which the hip does not slow, the
+/// stance knee yielding (`stance.rs`). Measured on flat ground (Fig. 8 values): 0.35 keeps the
+/// walk at 1.57 m/s (people 1.0–1.6) and the swing knee's peak at 56.8° (55–70°); 0.5 gave
+/// 1.71 m/s and 54.3°, 0.2 let the hip slow to 0.22 m/s.
+const TOE_YIELD_SPEED: f64 = 0.35;
+
+/// How far ahead of the stance ankle the hip may go while waiting on stairs up, m:
+/// `stair_lean` ahead of the point that carries the body (the toe once the heel is off), as
+/// with point feet, not of the ankle. Measured from the ankle, a foot on its toe held the hip
+/// 0.19 m further back, and the swing foot hovered short of the ground (the mixed course
+/// stalled at 5.0 m).
+fn carried_lean(m: &WalkerModel, foot: &StanceFoot) -> f64 {
+    m.gait.stair_lean + (foot.pivot.x - foot.points.ankle.x).max(0.0)
+}
+
