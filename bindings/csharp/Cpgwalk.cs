@@ -71,6 +71,10 @@ namespace Cpgwalk
         [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_set_control(SimHandle sim, [In] byte[] control, [Out] byte[] err, UIntPtr errLen);
         [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_set_gait(SimHandle sim, [In] byte[] key, double value, [Out] byte[] err, UIntPtr errLen);
         [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_gait_stats(SimHandle sim, out GaitStats stats);
+        [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_gait(SimHandle sim, [In] byte[] key, out double value, [Out] byte[] err, UIntPtr errLen);
+        [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_is_auto(SimHandle sim);
+        [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_blend_style(SimHandle sim, [In] byte[] styleToml, double ramp, [Out] byte[] err, UIntPtr errLen);
+        [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_start_style(SimHandle sim, [In] byte[] styleToml, [Out] byte[] err, UIntPtr errLen);
         [DllImport(Lib, CallingConvention = C)] public static extern UIntPtr cpgwalk_sim_joints(SimHandle sim);
         [DllImport(Lib, CallingConvention = C)] public static extern IntPtr cpgwalk_sim_joint_name(SimHandle sim, UIntPtr i);
         [DllImport(Lib, CallingConvention = C)] public static extern int cpgwalk_sim_joint_parent(SimHandle sim, UIntPtr i);
@@ -185,6 +189,14 @@ namespace Cpgwalk
         public void SetControl(string control) => Check(Native.cpgwalk_sim_set_control(h, Native.Utf8(control), err, (UIntPtr)ErrLen));
         /// <summary>A gait rule walker.gait.KEY (the walk's style).</summary>
         public void SetGait(string key, double value) => Check(Native.cpgwalk_sim_set_gait(h, Native.Utf8(key), value, err, (UIntPtr)ErrLen));
+        /// <summary>A gait rule's value in the running model (its default if the scenario leaves it out).</summary>
+        public double Gait(string key) { Check(Native.cpgwalk_sim_gait(h, Native.Utf8(key), out double v, err, (UIntPtr)ErrLen)); return v; }
+        /// <summary>Whether the walker is under auto control.</summary>
+        public bool IsAuto => Native.cpgwalk_sim_is_auto(h) == 1;
+        /// <summary>Blends over ramp seconds (0-60) to a style and/or targets, as TOML: style = "tired", speed = 1.4, cadence = 110 (docs/styles.md).</summary>
+        public void BlendStyle(string styleToml, double ramp) => Check(Native.cpgwalk_sim_blend_style(h, Native.Utf8(styleToml), ramp, err, (UIntPtr)ErrLen));
+        /// <summary>The same style and targets at once; before the first step the walk starts afresh with them.</summary>
+        public void StartStyle(string styleToml) => Check(Native.cpgwalk_sim_start_style(h, Native.Utf8(styleToml), err, (UIntPtr)ErrLen));
         public GaitStats GaitStats { get { Check(Native.cpgwalk_sim_gait_stats(h, out GaitStats g)); return g; } }
 
         /// <summary>Rest offset of joint i from its parent (x, y, z; m; Y up, +Z forward, +X the character's left).</summary>

@@ -28,6 +28,10 @@ interface Exports {
   cpgwalk_sim_set_control(sim: number, control: number, err: number, errLen: number): number;
   cpgwalk_sim_set_terrain(sim: number, terrain: number, err: number, errLen: number): number;
   cpgwalk_sim_gait_stats(sim: number, out: number): number;
+  cpgwalk_sim_gait(sim: number, key: number, out: number, err: number, errLen: number): number;
+  cpgwalk_sim_is_auto(sim: number): number;
+  cpgwalk_sim_blend_style(sim: number, style: number, ramp: number, err: number, errLen: number): number;
+  cpgwalk_sim_start_style(sim: number, style: number, err: number, errLen: number): number;
   // The module's extras (bindings/wasm): what only the browser needs, on the same handle.
   cw_alloc(len: number): number;
   cw_free(ptr: number, len: number): void;
@@ -38,10 +42,6 @@ interface Exports {
   cw_sim_head_radius(sim: number): number;
   cw_sim_terrain(sim: number, foot: number): number;
   cw_points_ptr(): number;
-  cw_sim_gait(sim: number, kp: number, kl: number): number;
-  cw_sim_is_auto(sim: number): number;
-  cw_sim_blend_style(sim: number, tp: number, tl: number, ramp: number): number;
-  cw_sim_start_style(sim: number, tp: number, tl: number): number;
   cw_style_info(): number;
   cw_sim_gait_cycle(sim: number): number;
   cw_sim_fault(sim: number): number;
@@ -344,7 +344,8 @@ export class Sim {
   /** A gait rule as the scenario states it, or NaN when left at its default. */
   gait(key: string): number {
     const c = this.core;
-    return c.str(key, (p, l) => c.x.cw_sim_gait(this.h, p, l));
+    const rc = c.cstr(key, (p) => c.x.cpgwalk_sim_gait(this.h, p, this.scratch, c.err, ERR_LEN));
+    return rc === 0 ? c.f64(this.scratch, 1)[0] : NaN;
   }
 
   setControl(control: 'manual' | 'auto'): void {
@@ -353,7 +354,7 @@ export class Sim {
   }
 
   get auto(): boolean {
-    return this.core.x.cw_sim_is_auto(this.h) === 1;
+    return this.core.x.cpgwalk_sim_is_auto(this.h) === 1;
   }
 
   setTerrain(toml: string): void {
@@ -364,13 +365,13 @@ export class Sim {
   /** Blends to a style (the TOML of `styleToml`) over `ramp` s from the next step (the core's `Sim::blend_style_toml`). Throws the core's message. */
   blendStyle(toml: string, ramp: number): void {
     const c = this.core;
-    c.check(c.str(toml, (p, l) => c.x.cw_sim_blend_style(this.h, p, l, ramp)));
+    c.checkC(c.cstr(toml, (p) => c.x.cpgwalk_sim_blend_style(this.h, p, ramp, c.err, ERR_LEN)));
   }
 
   /** Sets a style at once; before the first step the walk starts as with `[walker] style` (the core's `Sim::start_style_toml`). Throws the core's message. */
   startStyle(toml: string): void {
     const c = this.core;
-    c.check(c.str(toml, (p, l) => c.x.cw_sim_start_style(this.h, p, l)));
+    c.checkC(c.cstr(toml, (p) => c.x.cpgwalk_sim_start_style(this.h, p, c.err, ERR_LEN)));
   }
 
   /** The session's gait cycle (the core's `gait_cycle` over the rows so far) and the normative band; null for a network. */

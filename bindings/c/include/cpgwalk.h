@@ -278,6 +278,53 @@ int cpgwalk_sim_pose(const struct CpgwalkSim *sim, double *root, double *rotatio
 // `sim` NULL or a live handle; `out` NULL or `len` writable doubles.
 int cpgwalk_sim_joint_positions(const struct CpgwalkSim *sim, double *out, size_t len);
 
+// Blends the walker over `ramp` s (0 to 60; 0: at once) to the style and targets given as
+// TOML, from the next step on: `style = "tired"`, or `style = { preset = "tired", stride =
+// 1.1 }`, and/or `speed = 1.4` (m/s), `cadence = 110` (steps/min). The blend is recorded in
+// the session like a `[[schedule]]` style entry (its scenario replays it bit for bit). 0, or an
+// error code with the message (naming the key) in `err`; on error nothing changes.
+//
+// # Safety
+// `sim` NULL or a live handle used by no other thread; `style_toml` NULL or NUL-terminated;
+// `err` NULL or `err_len` writable bytes.
+int cpgwalk_sim_blend_style(struct CpgwalkSim *sim,
+                            const char *style_toml,
+                            double ramp,
+                            char *err,
+                            size_t err_len);
+
+// Sets the style and targets of the same TOML as [`cpgwalk_sim_blend_style`] at once. Before
+// the first step the walk starts afresh with them, exactly as a scenario with that `[walker]
+// style` would (and the recorded rows start again). 0, or an error code with the message in
+// `err`; on error nothing changes.
+//
+// # Safety
+// As [`cpgwalk_sim_blend_style`].
+int cpgwalk_sim_start_style(struct CpgwalkSim *sim,
+                            const char *style_toml,
+                            char *err,
+                            size_t err_len);
+
+// Writes into `*out` the value gait rule `walker.gait.KEY` has in the running model (its
+// default if the scenario leaves it out; docs/scenario.md). 0, or an error code with the
+// message in `err` (no such rule, or not a walker).
+//
+// # Safety
+// `sim` NULL or a live handle; `key` NULL or NUL-terminated; `out` NULL or writable; `err` as
+// in [`cpgwalk_sim_blend_style`].
+int cpgwalk_sim_gait(const struct CpgwalkSim *sim,
+                     const char *key,
+                     double *out,
+                     char *err,
+                     size_t err_len);
+
+// 1 if the walker is under auto control (the terrain-adaptive controller sets `c`, `k`, `b`),
+// 0 under manual control, for a network, or for NULL.
+//
+// # Safety
+// `sim` NULL or a live handle.
+int cpgwalk_sim_is_auto(const struct CpgwalkSim *sim);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -26,11 +26,13 @@ mod sim;
 mod walker;
 mod pose;
 mod record;
+mod style;
 
 pub use handle::CpgwalkSim;
 pub use sim::*;
 pub use walker::*;
 pub use pose::*;
+pub use style::*;
 
 use std::os::raw::c_int;
 
@@ -55,3 +57,5 @@ pub const CPGWALK_ERR_PANIC: c_int = 7;
 mod tests;
 #[cfg(test)]
 mod catalogue;
+#[cfg(test)]
+mod style_tests;

@@ -89,7 +89,7 @@ pub unsafe extern "C" fn cpgwalk_sim_reset(sim: *mut CpgwalkSim) -> c_int {
 ///
 /// # Safety
 /// `sim` NULL or a live handle.
-unsafe fn read<T>(sim: *const CpgwalkSim, fallback: T, f: impl FnOnce(&CpgwalkSim) -> T) -> T {
+pub(crate) unsafe fn read<T>(sim: *const CpgwalkSim, fallback: T, f: impl FnOnce(&CpgwalkSim) -> T) -> T {
     // SAFETY: the caller's contract.
     match unsafe { sim.as_ref() } {
         Some(h) => guard_value(fallback, || f(h)),

@@ -122,6 +122,24 @@ public static class Walk
         return 0;
     }
 
+    // Styles, gait rules and the control mode through the C ABI (a manual walker).
+    static int StyleTour(CpgwalkSim sim)
+    {
+        int bad = 0;
+        sim.SetControl("auto");
+        bad |= sim.IsAuto ? 0 : 1;
+        sim.SetControl("manual");
+        bad |= sim.IsAuto ? 1 : 0;
+        sim.BlendStyle("style = { preset = \"tired\", stride = 1.1 }", 1.0);
+        sim.Step(1500);
+        sim.SetGait("k_f", 0.5);
+        bad |= sim.Gait("k_f") == 0.5 ? 0 : 1;
+        try { sim.BlendStyle("style = \"jog\"", 1.0); bad = 1; }
+        catch (CpgwalkException e) { Console.WriteLine("  blend to jog -> {0}: {1}", e.Status, e.Message); bad |= e.Status == Status.Invalid && e.Message.Contains("jog") ? 0 : 1; }
+        Console.WriteLine("  blended to tired: t = {0:F3} s, {1:F2} m/s, k_f = {2}", sim.Time, sim.GaitStats.Speed, sim.Gait("k_f"));
+        return bad;
+    }
+
     static int Tour(string toml)
     {
         int bad = 0;
@@ -138,6 +156,7 @@ public static class Walk
                 sim.Pose(root, q);
                 var g = sim.GaitStats;
                 bad |= CheckFeet(sim);
+                bad |= StyleTour(sim);
                 Console.WriteLine("  t = {0:F3} s: {1:F1} steps/min, {2:F2} m/s; {3} joints, {4} at ({5:F3}, {6:F3}, {7:F3}) m",
                     sim.Time, g.Cadence, g.Speed, sim.JointNames.Length, sim.JointNames[0], root[0], root[1], root[2]);
             }

@@ -122,7 +122,7 @@ fn errors_come_back_as_readable_strings() {
     assert!(last_error(h).contains("walker.gait.k_f"));
     unsafe {
         assert_eq!(cpgwalk_sim_set_control(h, c("auto").as_ptr(), std::ptr::null_mut(), 0), CPGWALK_OK);
-        assert_eq!(cw_sim_is_auto(h), 1);
+        assert_eq!(cpgwalk_sim_is_auto(h), 1);
         let tt = c("[terrain]\ncourse = [ { slope = 45.0, length = 1.0 } ]\n");
         assert_eq!(cpgwalk_sim_set_terrain(h, tt.as_ptr(), std::ptr::null_mut(), 0), CPGWALK_ERR_INVALID);
         assert!(last_error(h).contains("terrain.course[0].slope"));
@@ -142,13 +142,15 @@ fn terrain_outline_and_gait_values() {
         assert_eq!(n, 6, "{pts:?}");
         assert_eq!(&pts[..4], &[0.0, 0.0, 2.0, 0.0]);
         assert!((pts[5] - 0.15).abs() < 1e-12);
-        let k = S::new("k_f");
-        assert_eq!(cw_sim_gait(h, k.0, k.1), 0.35, "a rule the scenario leaves out reads as the model's default");
+        let gait = |key: &str| {
+            let mut v = f64::NAN;
+            (cpgwalk_sim_gait(h, c(key).as_ptr(), &mut v, std::ptr::null_mut(), 0), v)
+        };
+        assert_eq!(gait("k_f"), (CPGWALK_OK, 0.35), "a rule the scenario leaves out reads as the model's default");
         assert_eq!(set_gait(h, "k_f", 0.5), CPGWALK_OK);
-        assert_eq!(cw_sim_gait(h, k.0, k.1), 0.5);
-        let bad = S::new("k_q");
-        assert!(cw_sim_gait(h, bad.0, bad.1).is_nan());
-        assert!(out(cw_out_len()).contains("walker.gait.k_q"));
+        assert_eq!(gait("k_f"), (CPGWALK_OK, 0.5));
+        assert_eq!(gait("k_q").0, CPGWALK_ERR_INVALID);
+        assert!(last_error(h).contains("walker.gait.k_q"));
         cpgwalk_sim_free(h);
     }
 }
@@ -335,18 +337,16 @@ fn styles_through_the_exports() {
     assert_eq!(info["knobs"][0]["min"], 0.4);
     let h = new("duration = 12.0\n[walker]\n");
     step(h, 1000);
-    let s = S::new("style = \"tired\"\nspeed = 1.0");
-    assert_eq!(unsafe { cw_sim_blend_style(h, s.0, s.1, 1.0) }, 0);
-    let bad = S::new("style = \"jog\"");
-    assert_eq!(unsafe { cw_sim_blend_style(h, bad.0, bad.1, 1.0) }, 1);
-    let e = out(cw_out_len());
+    let blend = |t: &str| unsafe { cpgwalk_sim_blend_style(h, c(t).as_ptr(), 1.0, std::ptr::null_mut(), 0) };
+    assert_eq!(blend("style = \"tired\"\nspeed = 1.0"), CPGWALK_OK);
+    assert_eq!(blend("style = \"jog\""), CPGWALK_ERR_INVALID);
+    let e = last_error(h);
     assert!(e.contains("style") && e.contains("jog"), "{e}");
     step(h, 10); // the session holds what acted within it
     let toml = out(unsafe { cw_sim_session_toml(h) });
     assert!(toml.contains("style = \"tired\"") && toml.contains("ramp = 1.0"), "{toml}");
     let h2 = new("duration = 12.0\n[walker]\n");
-    let st = S::new("style = \"march\"");
-    assert_eq!(unsafe { cw_sim_start_style(h2, st.0, st.1) }, 0);
+    assert_eq!(unsafe { cpgwalk_sim_start_style(h2, c("style = \"march\"").as_ptr(), std::ptr::null_mut(), 0) }, CPGWALK_OK);
     assert!(out(unsafe { cw_sim_session_toml(h2) }).contains("style = \"march\""));
     unsafe {
         cpgwalk_sim_free(h);
