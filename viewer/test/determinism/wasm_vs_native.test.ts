@@ -82,6 +82,36 @@ describe('wasm under Node vs native cpgwalk run', () => {
   }
 });
 
+/** Rows of `a` and `b` that differ in any value's bits. */
+function differing(a: number[][], b: number[][]): number {
+  let diffs = 0;
+  a.forEach((row, i) => row.forEach((v, j) => { if (!Object.is(v, b[i][j])) diffs++; }));
+  return diffs;
+}
+
+describe('a scenario too large to parse whole', () => {
+  // Over 256 KiB the core parses a scenario in batches with rayon, which under wasm (no
+  // threads) runs them on the calling thread: the same network, bit for bit.
+  test('80 PGs all-to-all (6320 couplings) give the native rows', () => {
+    let text = 'duration = 0.5\n';
+    for (let i = 0; i < 80; i++) text += `[[oscillator]]\nname = "p${i}"\n`;
+    for (let i = 0; i < 80; i++) for (let j = 0; j < 80; j++) if (i !== j) text += `[[coupling]]\nfrom = "p${i}"\nto = "p${j}"\nw = -0.001\n`;
+    expect(text.length).toBeGreaterThan(256 * 1024);
+    const dir = mkdtempSync(join(tmpdir(), 'cpgwalk-large-'));
+    try {
+      const file = join(dir, 'large.toml');
+      writeFileSync(file, text);
+      const n = native(file);
+      const w = wasm(text, n.rows.length);
+      expect(w.columns).toEqual(n.columns);
+      expect(n.rows.length).toBeGreaterThan(10);
+      expect(differing(n.rows, w.rows)).toBe(0);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+});
+
 describe('the wasm wrapper', () => {
   test('views are made fresh after memory grows; errors come back as the core\'s messages', () => {
     const text = readFileSync(join(ROOT, 'scenarios/paper/fig08_flat_arms.toml'), 'utf8');
