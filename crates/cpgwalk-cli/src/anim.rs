@@ -7,7 +7,7 @@
 use crate::progress::Progress;
 use crate::run::{put, write_failure};
 use crate::Failure;
-use cpgwalk_export::Batch;
+use cpgwalk_export::FileSet;
 use cpgwalk::walker::WalkerModel;
 use cpgwalk_export::anim::{clip_every, walk, AnimError, ClipOptions, Format};
 use cpgwalk_export::clip::{Clip, FPS_CHOICES};
@@ -68,9 +68,9 @@ impl AnimOptions {
 }
 
 /// Writes the requested animation files of walker `m` (already run once without a fault) into
-/// `batch`, each streamed into its file; returns for a loop a line about its cycle. A walk
+/// `set`, each streamed into its file; returns for a loop a line about its cycle. A walk
 /// without a closing cycle is bad input (exit code 2).
-pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress, batch: &mut Batch) -> Result<Option<String>, Failure> {
+pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress, set: &mut FileSet) -> Result<Option<String>, Failure> {
     let internal = |e: &dyn std::fmt::Display| Failure::internal(e.to_string());
     let mut note = None;
     let options = SkeletonOptions { scale: opt.scale, in_place: opt.in_place };
@@ -83,11 +83,11 @@ pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress, batch: &mu
         })?;
         for (path, format) in [(&opt.bvh, Format::Bvh), (&opt.glb, Format::Glb)] {
             if let Some(p) = path {
-                batch.write(p, |f| w.write_file(m, format, options, f)).map_err(write_failure)?;
+                set.write(p, |f| w.write_file(m, format, options, f)).map_err(write_failure)?;
             }
         }
         if let Some(p) = &opt.contacts {
-            put(batch, p.clone(), cpgwalk_export::json::pretty(&w.contacts_json()).as_bytes())?;
+            put(set, p.clone(), cpgwalk_export::json::pretty(&w.contacts_json()).as_bytes())?;
         }
         note = w.cycle.map(|c| loop_note(&c, &w.clip));
     }
@@ -96,7 +96,7 @@ pub fn files(m: &WalkerModel, opt: &AnimOptions, progress: &Progress, batch: &mu
         let delay = cpgwalk_export::gif::delay_cs(opt.fps);
         let clip = clip_every(m, delay as f64 / 100.0).map_err(|e| internal(&e))?;
         progress.phase("GIF encoding", Some(clip.frames.len() as u64), "frames");
-        batch.write(p, |f| cpgwalk_export::gif::write_gif(m, &clip, delay, &Default::default(), |done, _| progress.update(done), f)).map_err(write_failure)?;
+        set.write(p, |f| cpgwalk_export::gif::write_gif(m, &clip, delay, &Default::default(), |done, _| progress.update(done), f)).map_err(write_failure)?;
     }
     Ok(note)
 }

@@ -29,14 +29,14 @@ pub fn run(scenario: &Path, out: &Path, opt: &Options) -> Result<(), Failure> {
     // Each file is streamed into its temporary name as soon as it is made; all are moved into
     // place together at the end (nothing is left if the run fails on the way).
     let paths: Vec<PathBuf> = targets.into_iter().map(|(_, p)| p).collect();
-    let mut batch = cpgwalk_export::Batch::begin(&paths).map_err(write_failure)?;
+    let mut set = cpgwalk_export::FileSet::begin(&paths).map_err(write_failure)?;
     let progress = Progress::new();
     let summary = match &compiled {
-        cpgwalk::Compiled::Network(model) => network_files(&compiled, model, out, &progress, &mut batch)?,
-        cpgwalk::Compiled::Walker(model) => walker_files(&compiled, model, out, opt, &progress, &mut batch)?,
+        cpgwalk::Compiled::Network(model) => network_files(&compiled, model, out, &progress, &mut set)?,
+        cpgwalk::Compiled::Walker(model) => walker_files(&compiled, model, out, opt, &progress, &mut set)?,
     };
     progress.phase("writing files", None, "");
-    let written = batch.commit().map_err(write_failure)?;
+    let written = set.commit().map_err(write_failure)?;
     drop(progress);
     if !opt.quiet {
         let m = compiled.net();
@@ -82,51 +82,51 @@ fn render(e: cpgwalk_export::ExportError) -> Failure {
     Failure::internal(e.to_string())
 }
 
-/// Writes `bytes` as the batch's file `path`.
-pub fn put(batch: &mut cpgwalk_export::Batch, path: PathBuf, bytes: &[u8]) -> Result<(), Failure> {
-    batch.write_bytes(&path, bytes).map_err(write_failure)
+/// Writes `bytes` as the set's file `path`.
+pub fn put(set: &mut cpgwalk_export::FileSet, path: PathBuf, bytes: &[u8]) -> Result<(), Failure> {
+    set.write_bytes(&path, bytes).map_err(write_failure)
 }
 
-/// Streams the run's trajectory.csv into the batch.
-fn put_trajectory(batch: &mut cpgwalk_export::Batch, out: &Path, run: &cpgwalk::Output) -> Result<(), Failure> {
-    batch.write(&out.join("trajectory.csv"), |f| cpgwalk_export::csv::write_trajectory(&run.layout, &run.data, f)).map_err(write_failure)
+/// Streams the run's trajectory.csv into the set.
+fn put_trajectory(set: &mut cpgwalk_export::FileSet, out: &Path, run: &cpgwalk::Output) -> Result<(), Failure> {
+    set.write(&out.join("trajectory.csv"), |f| cpgwalk_export::csv::write_trajectory(&run.layout, &run.data, f)).map_err(write_failure)
 }
 
 /// Runs a network scenario and writes its files; returns the summary printed after it.
-fn network_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::Model, out: &Path, progress: &Progress, batch: &mut cpgwalk_export::Batch) -> Result<String, Failure> {
+fn network_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::Model, out: &Path, progress: &Progress, set: &mut cpgwalk_export::FileSet) -> Result<String, Failure> {
     progress.phase("simulation", Some(model.n_steps), "steps");
     let run = compiled.run(|done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
     progress.phase("waveforms.svg", None, "");
     let svg = cpgwalk_export::svg::waveforms(model, &run).map_err(render)?;
     progress.phase("trajectory.csv", None, "");
-    put_trajectory(batch, out, &run)?;
-    put(batch, out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).as_bytes())?;
-    put(batch, out.join("waveforms.svg"), svg.as_bytes())?;
+    put_trajectory(set, out, &run)?;
+    put(set, out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).as_bytes())?;
+    put(set, out.join("waveforms.svg"), svg.as_bytes())?;
     Ok(pg_summary(run.pg_metrics()))
 }
 
 /// Runs a walker scenario and writes its files; returns the summary printed after it.
-fn walker_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::walker::WalkerModel, out: &Path, opt: &Options, progress: &Progress, batch: &mut cpgwalk_export::Batch) -> Result<String, Failure> {
+fn walker_files(compiled: &cpgwalk::Compiled, model: &cpgwalk::walker::WalkerModel, out: &Path, opt: &Options, progress: &Progress, set: &mut cpgwalk_export::FileSet) -> Result<String, Failure> {
     progress.phase("simulation", Some(model.net.n_steps), "steps");
     let run = compiled.run(|done, _| progress.update(done)).map_err(|e| Failure::internal(e.to_string()))?;
     let summary = walker_summary(run.walker_metrics().ok_or_else(|| Failure::internal("a walker run without gait metrics"))?);
     progress.phase("strobe.svg", None, "");
     let svg = cpgwalk_export::strobe::strobe(model, &run, &opt.strobe).map_err(render)?;
     progress.phase("trajectory.csv", None, "");
-    put_trajectory(batch, out, &run)?;
-    put(batch, out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).as_bytes())?;
+    put_trajectory(set, out, &run)?;
+    put(set, out.join("metrics.json"), cpgwalk_export::json::pretty(&run.metrics).as_bytes())?;
     progress.phase("gait_cycle.svg", None, "");
     let cycle = cpgwalk::gait_cycle::gait_cycle(&run.layout, &run.data, model.net.steady_from, |foot, x| model.terrain.course(foot).height(x));
-    put(batch, out.join("gait_cycle.csv"), cpgwalk_export::gait_cycle::csv(cycle.as_ref()).as_bytes())?;
-    put(batch, out.join("gait_cycle.svg"), cpgwalk_export::gait_cycle_svg::gait_cycle_svg(&model.net.name, cycle.as_ref()).map_err(render)?.as_bytes())?;
+    put(set, out.join("gait_cycle.csv"), cpgwalk_export::gait_cycle::csv(cycle.as_ref()).as_bytes())?;
+    put(set, out.join("gait_cycle.svg"), cpgwalk_export::gait_cycle_svg::gait_cycle_svg(&model.net.name, cycle.as_ref()).map_err(render)?.as_bytes())?;
     // The animations resimulate: the run's rows are not needed any more.
     drop(run);
     if opt.png {
         progress.phase("strobe.png", None, "");
-        put(batch, out.join("strobe.png"), &cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?)?;
+        put(set, out.join("strobe.png"), &cpgwalk_export::png::from_svg(&svg, 1.0).map_err(render)?)?;
     }
-    put(batch, out.join("strobe.svg"), svg.as_bytes())?;
-    let note = crate::anim::files(model, &opt.anim, progress, batch)?;
+    put(set, out.join("strobe.svg"), svg.as_bytes())?;
+    let note = crate::anim::files(model, &opt.anim, progress, set)?;
     Ok(summary + &note.unwrap_or_default())
 }
 

@@ -1,5 +1,5 @@
 //! All-or-nothing output: every file goes to a temporary name beside its target, and only
-//! when all of them are written are they renamed into place. A [`Batch`] streams each file into
+//! when all of them are written are they renamed into place. A [`FileSet`] streams each file into
 //! its temporary name as it is made (an hour's trajectory or animation is never held whole in
 //! memory); [`write_files`] writes bytes already made.
 //!
@@ -150,7 +150,7 @@ fn lock_dirs(paths: &[PathBuf], made: &mut Vec<PathBuf>) -> Result<Vec<fs::File>
     Ok(locks)
 }
 
-/// A point inside a [`Batch`] where tests inject a failure or a pause.
+/// A point inside a [`FileSet`] where tests inject a failure or a pause.
 #[doc(hidden)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stage {
@@ -165,14 +165,14 @@ pub enum Stage {
 type Hook<'h> = Box<dyn FnMut(Stage, &Path) -> std::io::Result<()> + 'h>;
 
 /// A set of outputs written all-or-nothing, one file at a time as each is produced (so a file
-/// never has to be held in memory whole). [`Batch::begin`] checks every target
-/// ([`crate::targets`]), creates and locks their directories; [`Batch::write`] streams one file
-/// into its temporary name beside its target; [`Batch::commit`] moves them all into place. If
-/// moving one fails, the ones already moved are put back; a batch dropped without a commit (an
+/// never has to be held in memory whole). [`FileSet::begin`] checks every target
+/// ([`crate::targets`]), creates and locks their directories; [`FileSet::write`] streams one file
+/// into its temporary name beside its target; [`FileSet::commit`] moves them all into place. If
+/// moving one fails, the ones already moved are put back; a set dropped without a commit (an
 /// error, a panic) removes its temporary files: on error no new file (nor a directory made for
 /// one) is left behind and every existing file keeps its old content. A symlink target is
-/// written through, the link kept. The directories stay locked until the batch is gone.
-pub struct Batch<'h> {
+/// written through, the link kept. The directories stay locked until the set is gone.
+pub struct FileSet<'h> {
     /// Each target as given and as resolved.
     targets: Vec<(PathBuf, PathBuf)>,
     /// The temporary file of each target written so far.
@@ -185,15 +185,15 @@ pub struct Batch<'h> {
     committed: bool,
 }
 
-impl Batch<'static> {
-    /// Starts a batch of the files `paths` (each must then be [`Batch::write`]n once).
+impl FileSet<'static> {
+    /// Starts a set of the files `paths` (each must then be [`FileSet::write`]n once).
     pub fn begin(paths: &[PathBuf]) -> Result<Self, ExportError> {
-        Batch::begin_with(paths, Box::new(|_, _| Ok(())))
+        FileSet::begin_with(paths, Box::new(|_, _| Ok(())))
     }
 }
 
-impl<'h> Batch<'h> {
-    /// [`Batch::begin`] with a test's hook called at each [`Stage`].
+impl<'h> FileSet<'h> {
+    /// [`FileSet::begin`] with a test's hook called at each [`Stage`].
     #[doc(hidden)]
     pub fn begin_with(paths: &[PathBuf], hook: Hook<'h>) -> Result<Self, ExportError> {
         let labels: Vec<(String, PathBuf)> = paths.iter().map(|p| (p.display().to_string(), p.clone())).collect();
@@ -202,7 +202,7 @@ impl<'h> Batch<'h> {
         match lock_dirs(&real, &mut made) {
             Ok(locks) => {
                 let targets: Vec<(PathBuf, PathBuf)> = paths.iter().cloned().zip(real).collect();
-                Ok(Batch { temps: vec![None; targets.len()], targets, order: Vec::new(), made, _locks: locks, hook, committed: false })
+                Ok(FileSet { temps: vec![None; targets.len()], targets, order: Vec::new(), made, _locks: locks, hook, committed: false })
             }
             Err(e) => {
                 remove_dirs(&made);
@@ -211,12 +211,12 @@ impl<'h> Batch<'h> {
         }
     }
 
-    /// Writes target `path` (one of those the batch began with): `content` streams the bytes into
+    /// Writes target `path` (one of those the set began with): `content` streams the bytes into
     /// its temporary file, which is then synced to disk.
     pub fn write(&mut self, path: &Path, content: impl FnOnce(&mut fs::File) -> std::io::Result<()>) -> Result<(), ExportError> {
         let i = self.targets.iter().position(|(p, _)| p == path);
         let Some(i) = i.filter(|&i| self.temps[i].is_none()) else {
-            return Err(ExportError::Target { path: path.to_path_buf(), reason: "not an output of this batch, or written twice".into() });
+            return Err(ExportError::Target { path: path.to_path_buf(), reason: "not an output of this set, or written twice".into() });
         };
         let real = self.targets[i].1.clone();
         (self.hook)(Stage::Write, &real).map_err(io(&real))?;
@@ -228,7 +228,7 @@ impl<'h> Batch<'h> {
         f.sync_all().map_err(io(&real))
     }
 
-    /// [`Batch::write`] of bytes already made.
+    /// [`FileSet::write`] of bytes already made.
     pub fn write_bytes(&mut self, path: &Path, bytes: &[u8]) -> Result<(), ExportError> {
         self.write(path, |f| f.write_all(bytes))
     }
@@ -258,8 +258,8 @@ impl<'h> Batch<'h> {
     }
 }
 
-impl Drop for Batch<'_> {
-    /// Without a commit: removes the temporary files and the directories made for the batch.
+impl Drop for FileSet<'_> {
+    /// Without a commit: removes the temporary files and the directories made for the set.
     fn drop(&mut self) {
         if !self.committed {
             for t in self.temps.iter().flatten() {
@@ -270,7 +270,7 @@ impl Drop for Batch<'_> {
     }
 }
 
-/// Writes every `(path, bytes)` atomically, as a [`Batch`].
+/// Writes every `(path, bytes)` atomically, as a [`FileSet`].
 pub fn write_files(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ExportError> {
     write_files_with(files, &mut |_, _| Ok(()))
 }
@@ -280,11 +280,11 @@ pub fn write_files(files: &[(PathBuf, Vec<u8>)]) -> Result<(), ExportError> {
 #[doc(hidden)]
 pub fn write_files_with(files: &[(PathBuf, Vec<u8>)], hook: &mut dyn FnMut(Stage, &Path) -> std::io::Result<()>) -> Result<(), ExportError> {
     let paths: Vec<PathBuf> = files.iter().map(|(p, _)| p.clone()).collect();
-    let mut batch = Batch::begin_with(&paths, Box::new(hook))?;
+    let mut set = FileSet::begin_with(&paths, Box::new(hook))?;
     for (p, b) in files {
-        batch.write_bytes(p, b)?;
+        set.write_bytes(p, b)?;
     }
-    batch.commit().map(|_| ())
+    set.commit().map(|_| ())
 }
 
 /// Moves `tmp` to `path`, setting an existing file aside first; returns where it was set aside.
@@ -307,7 +307,7 @@ fn move_into_place(path: &Path, tmp: &Path, hook: &mut Hook<'_>) -> Result<Optio
 }
 
 /// Puts back what was moved (old files from their backups, new ones removed); the temporary
-/// files still there go when the batch is dropped.
+/// files still there go when the set is dropped.
 fn roll_back(done: Vec<(PathBuf, Option<PathBuf>)>) {
     for (path, b) in done.into_iter().rev() {
         match b {
@@ -332,7 +332,7 @@ mod tests {
         let ok = dir.join("a.txt");
         write_files(&[(ok.clone(), b"one".to_vec())]).unwrap();
         assert_eq!(fs::read(&ok).unwrap(), b"one");
-        // The second target is a directory: the whole batch fails and a.txt keeps its content.
+        // The second target is a directory: the whole set fails and a.txt keeps its content.
         let blocked = dir.join("sub");
         fs::create_dir_all(blocked.join("x")).unwrap();
         let err = write_files(&[(ok.clone(), b"two".to_vec()), (blocked.clone(), b"x".to_vec())]);
@@ -340,11 +340,11 @@ mod tests {
         assert_eq!(fs::read(&ok).unwrap(), b"one");
         let leftovers: Vec<_> = fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().starts_with('.')).collect();
         assert!(leftovers.is_empty(), "{leftovers:?}");
-        // Directories made for a failed batch are removed again; ones that existed stay.
+        // Directories made for a failed set are removed again; ones that existed stay.
         let deep = dir.join("made/deeper/c.txt");
         assert!(write_files(&[(deep.clone(), b"c".to_vec()), (blocked.clone(), b"x".to_vec())]).is_err());
         assert!(!dir.join("made").exists() && blocked.join("x").is_dir());
-        // A successful batch replaces existing files and removes the set-aside old ones.
+        // A successful set replaces existing files and removes the set-aside old ones.
         let new = dir.join("new.txt");
         write_files(&[(new.clone(), b"n".to_vec()), (ok.clone(), b"three".to_vec())]).unwrap();
         assert_eq!(fs::read(&ok).unwrap(), b"three");
@@ -438,15 +438,15 @@ mod tests {
         assert_eq!(fs::read(d.join("metrics.json")).unwrap(), b"old metrics");
     }
 
-    /// A batch streams each file into its temporary name; one dropped without a commit (a run
+    /// A set streams each file into its temporary name; one dropped without a commit (a run
     /// that failed after some files were written, or whose writer failed half-way) leaves
     /// nothing: no temporary file, no new file, no directory made for it, old files untouched.
     #[test]
     fn a_batch_dropped_or_failing_half_way_leaves_nothing() {
-        let d = scratch("batch");
+        let d = scratch("set");
         fs::write(d.join("old"), b"old").unwrap();
         let (old, sub) = (d.join("old"), d.join("made/new"));
-        let mut b = Batch::begin(&[old.clone(), sub.clone()]).unwrap();
+        let mut b = FileSet::begin(&[old.clone(), sub.clone()]).unwrap();
         b.write(&old, |f| (0..1000).try_for_each(|i| write!(f, "{i},"))).unwrap();
         assert_eq!(hidden(&d).len(), 1, "the streamed file is under its temporary name");
         let e = b.write(&sub, |f| f.write_all(b"half").and(Err(std::io::Error::other("disk gone")))).unwrap_err();
@@ -456,11 +456,11 @@ mod tests {
         assert_eq!(fs::read(&old).unwrap(), b"old");
         // A path it was not begun with, or one written twice, is refused; a commit before every
         // file was written fails and leaves nothing.
-        let mut b = Batch::begin(std::slice::from_ref(&old)).unwrap();
+        let mut b = FileSet::begin(std::slice::from_ref(&old)).unwrap();
         assert!(b.write_bytes(&sub, b"x").is_err());
         let e = b.commit().unwrap_err();
         assert!(e.to_string().contains("never written"), "{e}");
-        let mut b = Batch::begin(std::slice::from_ref(&old)).unwrap();
+        let mut b = FileSet::begin(std::slice::from_ref(&old)).unwrap();
         b.write(&old, |f| (0..1000).try_for_each(|i| write!(f, "{i},"))).unwrap();
         assert!(b.write_bytes(&old, b"again").is_err());
         assert_eq!(b.commit().unwrap(), vec![old.clone()]);

@@ -1,5 +1,5 @@
 //! Writers for cpgwalk runs. Each format is a pure function to bytes, or (the large ones:
-//! trajectory CSV, BVH, glb, GIF) writes into any `io::Write`; an [`atomic::Batch`] streams
+//! trajectory CSV, BVH, glb, GIF) writes into any `io::Write`; an [`atomic::FileSet`] streams
 //! them into their files and puts them in place all-or-nothing.
 
 #![warn(missing_docs)]
@@ -36,5 +36,5 @@ pub mod strobe;
 pub mod svg;
 pub mod title;
 
-pub use atomic::{write_files, Batch, ExportError};
+pub use atomic::{write_files, FileSet, ExportError};
 pub use targets::check_targets;
