@@ -4,6 +4,7 @@
 //! equals `[walker] style`; a blend neutral -> tired -> neutral moves no joint by more than 3x
 //! the largest per-step change of the steady walk; bad input changes nothing.
 
+mod common;
 use cpgwalk::layout::Layout;
 use cpgwalk::Sim;
 
@@ -80,9 +81,7 @@ fn style_before_the_first_step_equals_the_walker_style() {
 
 /// The largest change of any joint angle between two consecutive rows of `rows[from..to]`.
 fn largest_joint_step(rows: &[Vec<f64>], from: usize, to: usize) -> f64 {
-    let l = Layout::walker();
-    let joints: Vec<usize> = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"].iter().map(|n| l.index(n).unwrap()).collect();
-    rows[from..to].windows(2).flat_map(|w| joints.iter().map(move |&j| (w[1][j] - w[0][j]).abs())).fold(0.0, f64::max)
+    common::largest_joint_step(&Layout::walker().names(), rows, from..to - 1, &common::JOINT_COLUMNS)
 }
 
 #[test]

@@ -353,11 +353,11 @@ fn live_rows(sim: &mut cpgwalk::Sim, n: u64, mut each: impl FnMut(&mut cpgwalk::
     rows
 }
 
-/// The largest change of any joint angle (hips, knees, shoulders, elbows) in one step over
-/// `range` of the rows.
+/// The largest change of any joint angle (hips, knees, shoulders, elbows, the trunk) in one
+/// step over `range` of the rows.
 fn largest_joint_step(cols: &[String], rows: &[Vec<f64>], range: std::ops::Range<usize>) -> f64 {
-    let idx: Vec<usize> = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r", "trunk"].iter().map(|n| cols.iter().position(|c| c == n).unwrap()).collect();
-    range.map(|i| idx.iter().map(|&j| (rows[i + 1][j] - rows[i][j]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max)
+    let names: Vec<&str> = common::JOINT_COLUMNS.iter().copied().chain(["trunk"]).collect();
+    common::largest_joint_step(cols, rows, range, &names)
 }
 
 #[test]

@@ -352,3 +352,14 @@ pub fn assert_walks_clean(r: &cpgwalk::walker_run::WalkerRun, label: &str) {
     assert!(m.max_backward_travel_m_per_step < 1e-9, "{label}: backward {}", m.max_backward_travel_m_per_step);
     assert!(!m.stalled, "{label}: stalled");
 }
+
+/// The joints whose per-step change a live blend must keep small: hips, knees, shoulders,
+/// elbows.
+pub const JOINT_COLUMNS: [&str; 8] = ["hip_l", "hip_r", "knee_l", "knee_r", "shoulder_l", "shoulder_r", "elbow_l", "elbow_r"];
+
+/// The largest change of any of the columns `names` (of `cols`) from row `i` to row `i + 1`,
+/// over `i` in `steps`.
+pub fn largest_joint_step(cols: &[String], rows: &[Vec<f64>], steps: std::ops::Range<usize>, names: &[&str]) -> f64 {
+    let idx: Vec<usize> = names.iter().map(|n| cols.iter().position(|c| c == n).unwrap_or_else(|| panic!("no column {n}"))).collect();
+    steps.map(|i| idx.iter().map(|&j| (rows[i + 1][j] - rows[i][j]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max)
+}
