@@ -121,6 +121,30 @@ fn elderly_takes_shorter_steps() {
     assert!(p.cadence < n.cadence, "{p:?} vs {n:?}");
 }
 
+/// Both feet down, as a fraction of the samples from [`FROM`] on, by the one contact rule
+/// (`gait_timing::point_down`) read off the trajectory's heel and toe points.
+fn double_support(r: &WalkerRun) -> f64 {
+    let t = r.column("t").unwrap();
+    let frames = cpgwalk::human::frames(&cpgwalk::Layout::walker(), &r.data).unwrap();
+    let downs = cpgwalk::human::contacts(&frames, |_, _| 0.0);
+    let steady = downs.iter().zip(&t).filter(|(_, &t)| t >= FROM).map(|(d, _)| *d);
+    cpgwalk::gait_timing::timing(steady).unwrap().double_support
+}
+
+#[test]
+fn elderly_with_feet_keeps_both_feet_down_longer() {
+    // Double support needs the feet body (point feet swap legs at once); the style is the
+    // same preset on it.
+    let feet = "[walker.body]\nfeet = true";
+    let n = run(feet);
+    let e = run(&format!("style = \"elderly\"\n{feet}"));
+    assert_clean(&e, "elderly with feet");
+    let (dn, de) = (double_support(&n), double_support(&e));
+    eprintln!("double support with feet: neutral {dn:.3}, elderly {de:.3} ({:.2}x)", de / dn);
+    assert!(dn > 0.05, "neutral with feet has no double support: {dn}");
+    assert!(de >= 1.2 * dn, "elderly {de} vs neutral {dn}");
+}
+
 #[test]
 fn proud_swings_the_arms_more() {
     let (n, p) = (neutral(), preset("proud"));
