@@ -250,8 +250,9 @@ impl Walker {
 
     /// Sets the walking style from the next step on, blended over `ramp` seconds (default 1;
     /// 0 = at once): a preset name (`"tired"`) or a dict of `[walker.style]` keys
-    /// (`{"preset": "tired", "arm_swing": 0.4}`); see docs/styles.md. Validated like the file;
-    /// on error nothing changes.
+    /// (`{"preset": "tired", "arm_swing": 0.4}`); see docs/styles.md. After the first step this
+    /// is the scheduled style entry at that step (the session replays it; `reset` drops it),
+    /// under manual or auto control. Validated like the file; on error nothing changes.
     #[pyo3(signature = (style, ramp=1.0))]
     fn set_style(mut slf: PyRefMut<'_, Self>, py: Python<'_>, style: &Bound<'_, PyAny>, ramp: f64) -> PyResult<()> {
         let value = to_value(style, "walker.style").map_err(|e| Simulation::err(py, e))?;
@@ -263,8 +264,9 @@ impl Walker {
     }
 
     /// Sets flat-ground targets from the next step on, blended over `ramp` seconds (default 1;
-    /// 0 = at once): `speed` in m/s and/or `cadence` in steps/min (`None` clears one); see
-    /// docs/styles.md.
+    /// 0 = at once): `speed` in m/s and/or `cadence` in steps/min; before the first step `None`
+    /// clears one, after it `None` is no target and one is needed (a scheduled target entry,
+    /// as `set_style`); see docs/styles.md.
     #[pyo3(signature = (speed=None, cadence=None, ramp=1.0))]
     fn set_target(mut slf: PyRefMut<'_, Self>, py: Python<'_>, speed: Option<f64>, cadence: Option<f64>, ramp: f64) -> PyResult<()> {
         slf.as_super().sim.set_target_ramp(speed, cadence, ramp).map_err(|e| Simulation::err(py, e))

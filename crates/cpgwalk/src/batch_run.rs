@@ -7,7 +7,7 @@ use crate::run::RunError;
 #[cfg(doc)]
 use crate::walker_run::run_walker;
 use crate::walker::{WalkerModel, WalkerState};
-use crate::walker_run::{apply_gait_ramps, Recorder, WalkerRun};
+use crate::walker_run::{apply_style_ramps, Recorder, WalkerRun};
 
 /// Runs every walker of `models` from its cold start to the end of its duration, all of
 /// them stepped together by `batch`. A walker whose run has ended (its duration, or a fault:
@@ -23,7 +23,7 @@ pub fn run_walkers(models: &[WalkerModel], batch: &mut Batch, mut progress: impl
     let mut own: Vec<WalkerModel> = models.to_vec();
     for k in 1..=longest {
         for (m, s) in own.iter_mut().zip(&states) {
-            apply_gait_ramps(m, s);
+            apply_style_ramps(m, s);
         }
         batch.step(&own, &mut states);
         for (i, m) in own.iter().enumerate() {

@@ -26,7 +26,6 @@ use crate::spec::{Spec, Target};
 use crate::state::State;
 use crate::walker::{self, Control, WalkerModel, WalkerState};
 use crate::walker_compile::{compile_walker, expand_groups};
-use crate::style_ramp::{self, GaitRamp, LiveRamp, PG_LEVERS};
 use crate::walker_run;
 
 type R<T> = Result<T, ScenarioError>;
@@ -68,8 +67,6 @@ pub enum Sim {
         log: SessionLog,
         /// The live phase of RH behind LH.
         phase: PhaseTracker,
-        /// The latest live style change's blend (`style_ramp.rs`), kept after it ends.
-        ramp: Option<Box<LiveRamp>>,
     },
 }
 
@@ -121,7 +118,7 @@ impl Sim {
             Compiled::Walker(m) => {
                 let state = Box::new(WalkerState::new(&m));
                 let touchdowns = Vec::with_capacity(STATS_STEPS + 1);
-                Sim::Walker { spec: Box::new(spec), model: m, state, pushes: Vec::with_capacity(16), touchdowns, log: SessionLog::default(), phase: PhaseTracker::default(), ramp: None }
+                Sim::Walker { spec: Box::new(spec), model: m, state, pushes: Vec::with_capacity(16), touchdowns, log: SessionLog::default(), phase: PhaseTracker::default() }
             }
         }
     }
@@ -223,11 +220,8 @@ impl Sim {
                     apply_pushes(pushes, state);
                     (&**state, phase)
                 }
-                Sim::Walker { model, state, pushes, touchdowns, phase, ramp, .. } => {
-                    walker_run::apply_gait_ramps(model, state);
-                    if let Some(r) = ramp {
-                        apply_live_ramp(r, model, state);
-                    }
+                Sim::Walker { model, state, pushes, touchdowns, phase, .. } => {
+                    walker_run::apply_style_ramps(model, state);
                     walker::step(model, state);
                     apply_pushes(pushes, &mut state.net);
                     if let Some(td) = state.events.touchdown {
@@ -266,11 +260,7 @@ impl Sim {
                 log.clear();
                 *phase = PhaseTracker::default();
             }
-            Sim::Walker { model, state, pushes, touchdowns, log, phase, ramp, .. } => {
-                // A live style change stays, at its end: the new style from the start.
-                if let Some(r) = ramp.take() {
-                    model.gait = r.gait.to;
-                }
+            Sim::Walker { model, state, pushes, touchdowns, log, phase, .. } => {
                 state.reset(model);
                 pushes.clear();
                 touchdowns.clear();
@@ -379,78 +369,64 @@ impl Sim {
     }
 
     /// Sets the walking style (a preset name or a `[walker.style]` table; `docs/styles.md`)
-    /// from the next step on, at once (no blend): the PGs' styled parameters, the gait rules
-    /// and the controller's values are replaced; the body's state is kept, so no joint jumps
-    /// (the knee PD and the PGs follow the new values). The style applies to the scenario's
-    /// own values, not on top of the previous style. Validated like the file (keys under
-    /// `walker.style`); on error nothing changes.
+    /// from the next step on, at once: [`Sim::set_style_ramp`] with no ramp.
     pub fn set_style(&mut self, style: crate::style_spec::StyleSpec) -> R<()> {
         self.set_style_ramp(style, 0.0)
     }
 
-    /// [`Sim::set_style`] blended over `ramp` seconds (0: at once): the gait rules, the trunk
-    /// lean and the PGs' `c`, `b`, `T1`, `T2`, `M` move linearly from where they are to the
-    /// new style's (`style_ramp.rs`; under `auto` the controller keeps setting `c` and `b`,
-    /// from the new style's controller values at once). It overrides scheduled styles from
-    /// then on. `ramp` must be finite and from 0 to 60 s (key `ramp`).
+    /// Changes the walking style over `ramp` seconds (0: at once). Before the first step the
+    /// walk starts as a scenario with this `[walker] style` would; after it, this is
+    /// [`Sim::blend_style`]: the scheduled style entry at this step (the session replays it),
+    /// whose PG values and gait rules blend from where they are and, under `auto`, whose
+    /// controller values take over. `ramp` must be from 0 to 60 s (key `ramp`); on error
+    /// nothing changes.
     pub fn set_style_ramp(&mut self, style: crate::style_spec::StyleSpec, ramp: f64) -> R<()> {
+        if self.steps_taken() > 0 {
+            return self.blend_style(Some(style), None, None, ramp);
+        }
         let mut spec = self.walker_spec()?.clone();
         spec.walker.as_mut().expect("a walker").style = Some(style);
-        self.restyle(spec, ramp)?;
+        self.restart_with(spec, ramp)?;
         self.record_whole("walker.style".to_string());
         Ok(())
     }
 
-    /// Sets speed (m/s) and/or cadence (steps/min) targets (`None` clears one) from the next
-    /// step on, at once, as [`Sim::set_style`] does (the `[walker] speed`/`cadence` keys;
-    /// `docs/styles.md`). Validated like the file; on error nothing changes.
+    /// Sets speed (m/s) and/or cadence (steps/min) targets from the next step on, at once
+    /// ([`Sim::set_target_ramp`] with no ramp).
     pub fn set_target(&mut self, speed: Option<f64>, cadence: Option<f64>) -> R<()> {
         self.set_target_ramp(speed, cadence, 0.0)
     }
 
-    /// [`Sim::set_target`] blended over `ramp` seconds, as [`Sim::set_style_ramp`].
+    /// Speed and cadence targets (the `[walker] speed`/`cadence` keys; `docs/styles.md`) over
+    /// `ramp` seconds, as [`Sim::set_style_ramp`]: before the first step the walk starts with
+    /// them (`None` clears one); after it, [`Sim::blend_style`] to them (`None`: not a
+    /// target; at least one is needed). Validated like the file; on error nothing changes.
     pub fn set_target_ramp(&mut self, speed: Option<f64>, cadence: Option<f64>, ramp: f64) -> R<()> {
+        if self.steps_taken() > 0 {
+            return self.blend_style(None, speed, cadence, ramp);
+        }
         let mut spec = self.walker_spec()?.clone();
         let w = spec.walker.as_mut().expect("a walker");
         (w.speed, w.cadence) = (speed, cadence);
-        self.restyle(spec, ramp)?;
+        self.restart_with(spec, ramp)?;
         self.record_whole("walker.speed".to_string());
         Ok(())
     }
 
-    /// Compiles a walker spec whose style or targets changed and takes over its PG values,
-    /// gait rules, controller and network model over `ramp` seconds, keeping the body's state.
-    /// Before the first step the walk starts afresh from the styled scenario instead.
-    fn restyle(&mut self, spec: Spec, ramp_s: f64) -> R<()> {
-        if !(ramp_s.is_finite() && (0.0..=60.0).contains(&ramp_s)) {
-            return Err(ScenarioError::invalid("ramp", ramp_s, "a ramp from 0 to 60 s"));
-        }
+    /// Before the first step: the walk starts afresh from a walker spec whose style or
+    /// targets changed, exactly as a scenario file with them would (the session stays exact).
+    fn restart_with(&mut self, spec: Spec, ramp_s: f64) -> R<()> {
+        crate::compile::in_range("ramp", ramp_s, (0.0, crate::style_ramp::MAX_RAMP), "s")?;
         let m = compile_walker(&spec)?;
-        if self.steps_taken() == 0 {
-            // Before the first step: the walk starts afresh from the styled scenario, exactly
-            // as a scenario file with this style would (the session stays exact).
-            self.replace_walker(spec, |model| *model = m);
-            return self.restart_styled();
-        }
-        if let Sim::Walker { state, model, ramp, .. } = self {
-            let (n, steps) = (state.net.step, (ramp_s / model.net.dt).round() as u64);
-            let levers = |get: &dyn Fn(usize, Param) -> f64| [0, 1, 2, 3].map(|pg| PG_LEVERS.map(|p| get(pg, p)));
-            let pg_from = levers(&|pg, p| state.net.params[pg].get(p));
-            let pg_to = levers(&|pg, p| m.net.pgs[pg].params.get(p));
-            let gait = GaitRamp { at_step: n, steps, from: model.gait, to: m.gait };
-            let r = ramp.insert(Box::new(LiveRamp { gait, pg_from, pg_to }));
-            model.control = m.control;
-            apply_live_ramp(r, model, state);
-        }
-        self.replace_walker(spec, |model| model.net = m.net);
-        Ok(())
+        self.replace_walker(spec, |model| *model = m);
+        self.restart_styled()
     }
 
     /// Switches the walker between `"manual"` and `"auto"` control, from the next step on.
     /// Manual control keeps the values auto control had reached.
     pub fn set_control(&mut self, control: &str) -> R<()> {
-        if control == "auto" && !self.session().styles.is_empty() {
-            return Err(ScenarioError::invalid("walker.control", "\"auto\"", "this session has a live style blend, which needs manual control (auto sets c and b itself): reset the walk first"));
+        if !self.session().styles.is_empty() {
+            return Err(ScenarioError::invalid("walker.control", format!("\"{control}\""), "this session has a live style blend, made under the control it has now (under auto the controller sets c and b, under manual the blend does): reset the walk first"));
         }
         let mut spec = self.walker_spec()?.clone();
         spec.walker.as_mut().expect("a walker").control = Some(control.to_string());
@@ -513,32 +489,6 @@ impl Sim {
         if let Sim::Walker { spec, model, .. } = self {
             **spec = new_spec;
             f(model);
-        }
-    }
-}
-
-/// Writes a live style change's blended values for the coming step: the gait rules into the
-/// model, the PGs' values into the state (under `auto`, not the `c` and `b` it sets).
-fn apply_live_ramp(r: &LiveRamp, model: &mut WalkerModel, state: &mut WalkerState) {
-    let n = state.net.step;
-    if n < r.gait.at_step {
-        return;
-    }
-    if n > r.gait.at_step + r.gait.steps {
-        // Ended: its gait rules stay over any scheduled style's.
-        if !model.gait_ramps.is_empty() {
-            model.gait = r.gait.to;
-        }
-        return;
-    }
-    model.gait = style_ramp::gait_at(std::slice::from_ref(&r.gait), n).unwrap_or(r.gait.to);
-    let auto = matches!(model.control, Control::Auto(_));
-    let values = r.pg_at(n);
-    for (pg, v) in values.iter().enumerate() {
-        for (k, p) in PG_LEVERS.iter().enumerate() {
-            if !(auto && matches!(p, Param::C | Param::Damping)) {
-                state.net.write_param(pg, *p, v[k]);
-            }
         }
     }
 }

@@ -20,8 +20,7 @@ use crate::walker_compile::compile_walker;
 
 type R<T> = Result<T, ScenarioError>;
 
-/// Longest blend, s.
-pub const MAX_RAMP: f64 = 60.0;
+pub use crate::style_ramp::MAX_RAMP;
 
 impl Sim {
     /// Blends from the current values to `style` (a preset name or a `[walker.style]` table;

@@ -56,7 +56,7 @@ pub struct LiveStyle {
 impl LiveStyle {
     /// The blend as a `[[schedule]]` entry of a walk of time step `dt`.
     pub fn entry(&self, dt: f64) -> ScheduleSpec {
-        ScheduleSpec { at: self.step as f64 * dt, target: Target::all(), set: SetList::new(), ramp: Some(self.ramp), style: self.style.clone().map(Box::new), speed: self.speed, cadence: self.cadence, gait: None }
+        ScheduleSpec { at: self.step as f64 * dt, target: Target::all(), set: SetList::new(), ramp: Some(self.ramp), style: self.style.clone().map(Box::new), speed: self.speed, cadence: self.cadence, gait: None, auto: None }
     }
 }
 
@@ -127,7 +127,7 @@ impl SessionLog {
         let mut live: Vec<(u64, u8, ScheduleSpec)> = Vec::with_capacity(self.sets.len() + self.styles.len());
         for e in self.sets.iter().filter(|e| e.step < steps) {
             let set = SetList::from_iter([(e.param.key(), e.value)]);
-            live.push((e.step, 0, ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None, style: None, speed: None, cadence: None, gait: None }));
+            live.push((e.step, 0, ScheduleSpec { at: e.step as f64 * dt, target: target_of(&e.target), set, ramp: None, style: None, speed: None, cadence: None, gait: None, auto: None }));
         }
         live.extend(self.styles.iter().filter(|e| e.step < steps).map(|e| (e.step, 1, e.entry(dt))));
         live.sort_by_key(|e| (e.0, e.1));

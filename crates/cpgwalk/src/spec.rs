@@ -182,6 +182,10 @@ pub struct ScheduleSpec {
     /// Boxed, as `style`: most entries have neither, and every entry is kept small.
     #[serde(skip)]
     pub gait: Option<Box<crate::walker_spec::GaitSpec>>,
+    /// Walker under `auto` only, internal: the controller values a scheduled style takes over
+    /// at the entry's time (written by `style_spec.rs`; not a scenario key).
+    #[serde(skip)]
+    pub auto: Option<Box<crate::walker_spec::AutoSpec>>,
 }
 
 impl Target {

@@ -1,13 +1,19 @@
-//! Blending the gait rules of a style change over a ramp (a scheduled `style` or a live
-//! `set_style(…, ramp)`): the knee rule, the knee floor and PD, the minimum swing, the elbows,
-//! the bounce and the trunk lean move linearly from the values they had when the ramp started
-//! to the new style's, as the PGs' `c`, `b`, `T1`, `T2`, `M` do in the schedule.
+//! Blending the gait rules of a style change over a ramp (a scheduled `style`, which is also
+//! what a live blend is, `live_style.rs`): the knee rule, the knee floor and PD, the minimum
+//! swing, the elbows, the bounce and the trunk lean move linearly from the values they had when
+//! the ramp started to the new style's, as the PGs' `c`, `b`, `T1`, `T2`, `M` do in the
+//! schedule. Under `auto` the ramp also carries the new style's controller values, which
+//! take over at its start (the controller's own time constant smooths the `c` and `b` it sets).
 //!
-//! Pure: [`gait_at`] is the gait at a step; the drivers (`walker_run`, the live `Sim`) write
-//! it into the model before each step (`walker_run::apply_gait_ramps`).
+//! Pure: [`latest`] is the ramp in force at a step and [`GaitRamp::gait_at`] its gait; the
+//! drivers (`walker_run`, the live `Sim`, the batch) write them into the model before each
+//! step (`walker_run::apply_style_ramps`).
 
+use crate::auto::AutoParams;
 use crate::gait::GaitParams;
-use crate::params::Param;
+
+/// Longest blend of a style change, s.
+pub const MAX_RAMP: f64 = 60.0;
 
 /// One blend of the gait rules: from `from` at `at_step` to `to` over `steps` steps.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,6 +26,21 @@ pub struct GaitRamp {
     pub from: GaitParams,
     /// The gait rules it ends at.
     pub to: GaitParams,
+    /// Under `auto`: the new style's controller values, from `at_step` on (`None` under manual
+    /// control).
+    pub auto: Option<AutoParams>,
+}
+
+impl GaitRamp {
+    /// The gait rules at step `n` (from `at_step` on): `from` blended toward `to`.
+    pub fn gait_at(&self, n: u64) -> GaitParams {
+        let elapsed = n.saturating_sub(self.at_step);
+        if elapsed >= self.steps {
+            self.to
+        } else {
+            lerp(&self.from, &self.to, elapsed as f64 / self.steps as f64)
+        }
+    }
 }
 
 /// `a` + (`b` − `a`)·`u`, field by field (the window and pre-roll, which shape the start only,
@@ -49,44 +70,19 @@ pub fn lerp(a: &GaitParams, b: &GaitParams, u: f64) -> GaitParams {
 /// The gait rules at step `n` under `ramps` (sorted by start), `None` before the first one
 /// starts: a later ramp takes over from an earlier one at its start.
 pub fn gait_at(ramps: &[GaitRamp], n: u64) -> Option<GaitParams> {
+    latest(ramps, n).map(|r| r.gait_at(n))
+}
+
+/// The ramp in force at step `n` under `ramps` (sorted by start): the last one started.
+pub fn latest(ramps: &[GaitRamp], n: u64) -> Option<&GaitRamp> {
     let started = ramps.partition_point(|r| r.at_step <= n);
-    let r = ramps.get(started.checked_sub(1)?)?;
-    let elapsed = n - r.at_step;
-    Some(if elapsed >= r.steps { r.to } else { lerp(&r.from, &r.to, elapsed as f64 / r.steps as f64) })
+    ramps.get(started.checked_sub(1)?)
 }
 
-/// A ramp from the gait at `at_step` (under the earlier `ramps`, or `start`) to `to`.
-pub fn ramp_from(ramps: &[GaitRamp], start: &GaitParams, at_step: u64, steps: u64, to: GaitParams) -> GaitRamp {
-    GaitRamp { at_step, steps, from: gait_at(ramps, at_step).unwrap_or(*start), to }
-}
-
-/// The PG parameters a live style change blends, per PG: `c`, `b`, `T1`, `T2`, `M`.
-pub const PG_LEVERS: [Param; 5] = [Param::C, Param::Damping, Param::T1, Param::T2, Param::M];
-
-/// A live style change blending over a ramp: the gait rules and the PGs' styled values.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LiveRamp {
-    /// The gait rules' blend.
-    pub gait: GaitRamp,
-    /// The PGs' [`PG_LEVERS`] when it starts, per PG.
-    pub pg_from: [[f64; 5]; 4],
-    /// The PGs' [`PG_LEVERS`] it ends at.
-    pub pg_to: [[f64; 5]; 4],
-}
-
-impl LiveRamp {
-    /// The PGs' values at step `n` (the start's before it, the end's after it).
-    pub fn pg_at(&self, n: u64) -> [[f64; 5]; 4] {
-        let r = &self.gait;
-        let u = if n < r.at_step { 0.0 } else if n - r.at_step >= r.steps { 1.0 } else { (n - r.at_step) as f64 / r.steps as f64 };
-        let mut out = self.pg_to;
-        for (o, (a, b)) in out.iter_mut().zip(self.pg_from.iter().zip(&self.pg_to)) {
-            for k in 0..5 {
-                o[k] = if u >= 1.0 || a[k] == b[k] { b[k] } else { a[k] + (b[k] - a[k]) * u };
-            }
-        }
-        out
-    }
+/// A ramp from the gait at `at_step` (under the earlier `ramps`, or `start`) to `to`, with the
+/// controller values `auto` from its start.
+pub fn ramp_from(ramps: &[GaitRamp], start: &GaitParams, at_step: u64, steps: u64, to: GaitParams, auto: Option<AutoParams>) -> GaitRamp {
+    GaitRamp { at_step, steps, from: gait_at(ramps, at_step).unwrap_or(*start), to, auto }
 }
 
 #[cfg(test)]
@@ -97,8 +93,8 @@ mod tests {
     fn a_ramp_moves_linearly_and_a_later_one_takes_over() {
         let a = GaitParams::default();
         let b = GaitParams { k_f: 0.5, trunk_lean: 0.2, ..a };
-        let r1 = ramp_from(&[], &a, 100, 100, b);
-        let ramps = [r1, ramp_from(&[r1], &a, 150, 10, a)];
+        let r1 = ramp_from(&[], &a, 100, 100, b, None);
+        let ramps = [r1, ramp_from(&[r1], &a, 150, 10, a, None)];
         assert_eq!(gait_at(&ramps, 99), None);
         assert_eq!(gait_at(&ramps, 100), Some(a));
         let mid = gait_at(&ramps, 125).unwrap();

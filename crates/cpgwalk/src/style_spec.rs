@@ -140,26 +140,34 @@ fn write(w: &mut WalkerSpec, l: &Levers, style: &Style, speed: Option<f64>) {
     }
     w.gait = Some(gait_spec(w.gait, l));
     if w.control.as_deref() == Some("auto") {
-        let a = w.auto.get_or_insert_with(AutoSpec::default);
-        let d = crate::auto_learned::preset(a.preset.unwrap_or_default()).unwrap_or_default();
-        let (c, s) = (style.stride, style.tempo);
-        a.c_flat = Some(a.c_flat.unwrap_or(d.c_flat) * c);
-        a.c_uphill5 = Some(a.c_uphill5.unwrap_or(d.c_uphill5) * c);
-        a.c_downhill5 = Some(a.c_downhill5.unwrap_or(d.c_downhill5) * c);
-        a.c_stairs_rise = Some(a.c_stairs_rise.unwrap_or(d.c_stairs_rise) * c);
-        a.c_stairs = Some(a.c_stairs.unwrap_or(d.c_stairs) * c);
-        a.c_stairs_down = Some(a.c_stairs_down.unwrap_or(d.c_stairs_down) * c);
-        a.b_high = Some(a.b_high.unwrap_or(d.b_high) / s);
-        a.b_low = Some(a.b_low.unwrap_or(d.b_low) / s);
-        a.tau = Some(a.tau.unwrap_or(d.tau) / s);
-        // The controller sets the hips' c and b; the style keeps the arms' share and the limp.
-        let limp = limp_factors(style);
-        a.arm_scale = Some(a.arm_scale.unwrap_or(d.arm_scale) * arm_factor(style));
-        a.b_scale_left = Some(a.b_scale_left.unwrap_or(d.b_scale[0]) * limp[0]);
-        a.b_scale_right = Some(a.b_scale_right.unwrap_or(d.b_scale[1]) * limp[1]);
-        // A speed target is also held online (slopes): `speed_control.rs`.
-        a.speed = a.speed.or(speed);
+        w.auto = Some(styled_auto(w, style, speed));
     }
+}
+
+/// The controller's values under `style` (from the walker's own `[walker.auto]`, or the
+/// preset's): its `c` scaled by the stride, its damping and time constant by the tempo, the
+/// style's arm share and limp kept, and the speed target handed to it to hold online.
+fn styled_auto(w: &WalkerSpec, style: &Style, speed: Option<f64>) -> AutoSpec {
+    let mut a = w.auto.unwrap_or_default();
+    let d = crate::auto_learned::preset(a.preset.unwrap_or_default()).unwrap_or_default();
+    let (c, s) = (style.stride, style.tempo);
+    a.c_flat = Some(a.c_flat.unwrap_or(d.c_flat) * c);
+    a.c_uphill5 = Some(a.c_uphill5.unwrap_or(d.c_uphill5) * c);
+    a.c_downhill5 = Some(a.c_downhill5.unwrap_or(d.c_downhill5) * c);
+    a.c_stairs_rise = Some(a.c_stairs_rise.unwrap_or(d.c_stairs_rise) * c);
+    a.c_stairs = Some(a.c_stairs.unwrap_or(d.c_stairs) * c);
+    a.c_stairs_down = Some(a.c_stairs_down.unwrap_or(d.c_stairs_down) * c);
+    a.b_high = Some(a.b_high.unwrap_or(d.b_high) / s);
+    a.b_low = Some(a.b_low.unwrap_or(d.b_low) / s);
+    a.tau = Some(a.tau.unwrap_or(d.tau) / s);
+    // The controller sets the hips' c and b; the style keeps the arms' share and the limp.
+    let limp = limp_factors(style);
+    a.arm_scale = Some(a.arm_scale.unwrap_or(d.arm_scale) * arm_factor(style));
+    a.b_scale_left = Some(a.b_scale_left.unwrap_or(d.b_scale[0]) * limp[0]);
+    a.b_scale_right = Some(a.b_scale_right.unwrap_or(d.b_scale[1]) * limp[1]);
+    // A speed target is also held online (slopes): `speed_control.rs`.
+    a.speed = a.speed.or(speed);
+    a
 }
 
 /// The scenario with its style and targets written into the walker's own keys, or `None`
@@ -190,7 +198,9 @@ pub fn styled(spec: &Spec, check: impl Fn(&Spec) -> R<()>) -> R<Option<Spec>> {
 /// `[[schedule]]` entries with a `style`: each becomes one entry per PG that sets (with the
 /// entry's ramp) the PG values the style maps the scenario's own values to. The first takes
 /// the entry's place, so later entries keep their index in messages, and carries the style's
-/// gait rules, which blend over the same ramp (`style_ramp.rs`).
+/// gait rules, which blend over the same ramp (`style_ramp.rs`). Under `auto` the controller
+/// owns `c` and `b`: the entries set the rest, and the first carries the style's controller
+/// values instead.
 fn expand_schedule(spec: &mut Spec, base: &Levers, w: &WalkerSpec, own: Style) -> R<()> {
     let auto = w.control.as_deref() == Some("auto");
     let n = spec.schedule.len();
@@ -201,31 +211,35 @@ fn expand_schedule(spec: &mut Spec, base: &Levers, w: &WalkerSpec, own: Style) -
         if st.is_none() && speed.is_none() && cadence.is_none() {
             continue;
         }
-        let what = if st.is_some() { "style" } else if speed.is_some() { "speed" } else { "cadence" };
-        let key = format!("schedule[{j}].{what}");
-        if auto {
-            return Err(ScenarioError::invalid(key, "…", "walker.control = \"auto\" sets c and b itself: a scheduled style or target needs manual control"));
-        }
-        if !spec.schedule[j].set.is_empty() {
-            return Err(ScenarioError::invalid(format!("schedule[{j}].set"), "{…}", "give either `style`/`speed`/`cadence` or `set` in one entry"));
-        }
-        if spec.schedule[j].target != crate::spec::Target::all() {
-            return Err(ScenarioError::invalid(format!("schedule[{j}].target"), "…", "a style applies to all four PGs: leave `target` out"));
-        }
+        check_style_entry(&spec.schedule[j], j)?;
         // The entry's style, or the walker's own, with the entry's targets.
         let style = match &st {
             Some(st) => style_from(&format!("schedule[{j}].style"), st)?,
             None => own,
         };
-        let l = map(&targets_at(&format!("schedule[{j}]"), w, style, speed, cadence)?, base);
+        let style = targets_at(&format!("schedule[{j}]"), w, style, speed, cadence)?;
+        let l = map(&style, base);
         let entry = |pg: usize| {
-            let set = [("c", l.c[pg]), ("b", l.b[pg]), ("T1", l.T1[pg]), ("T2", l.T2[pg]), ("M", l.M[pg])].into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+            let all = [("c", l.c[pg]), ("b", l.b[pg]), ("T1", l.T1[pg]), ("T2", l.T2[pg]), ("M", l.M[pg])];
+            let set = all.into_iter().filter(|(k, _)| !(auto && matches!(*k, "c" | "b"))).map(|(k, v)| (k.to_string(), v)).collect();
             ScheduleSpec { target: crate::spec::Target::One(PG_NAMES[pg].to_string()), set, ..spec.schedule[j].clone() }
         };
         let rest: Vec<ScheduleSpec> = (1..4).map(entry).collect();
         // The gait rules blend over the same ramp (`style_ramp.rs`), from the scenario's own.
-        spec.schedule[j] = ScheduleSpec { gait: Some(Box::new(gait_spec(w.gait, &l))), ..entry(0) };
+        let controller = auto.then(|| Box::new(styled_auto(w, &style, speed)));
+        spec.schedule[j] = ScheduleSpec { gait: Some(Box::new(gait_spec(w.gait, &l))), auto: controller, ..entry(0) };
         spec.schedule.extend(rest);
+    }
+    Ok(())
+}
+
+/// A style entry sets no parameters itself and applies to all four PGs.
+fn check_style_entry(e: &ScheduleSpec, j: usize) -> R<()> {
+    if !e.set.is_empty() {
+        return Err(ScenarioError::invalid(format!("schedule[{j}].set"), "{…}", "give either `style`/`speed`/`cadence` or `set` in one entry"));
+    }
+    if e.target != crate::spec::Target::all() {
+        return Err(ScenarioError::invalid(format!("schedule[{j}].target"), "…", "a style applies to all four PGs: leave `target` out"));
     }
     Ok(())
 }

@@ -305,23 +305,44 @@ pub fn compile_walker(spec: &Spec) -> R<WalkerModel> {
     Ok(WalkerModel { net, body: body(w)?, foot: foot(w)?, gait, terrain: terrain(spec)?, control, first_stance, gait_ramps })
 }
 
-/// The blends of the gait rules of scheduled styles, sorted by start.
+/// The blends of the gait rules of scheduled styles, sorted by start, each with the style's
+/// controller values under `auto`. A style whose rules or controller values go out of range is
+/// reported under its entry (`schedule[j].style`, the rule named in the message).
 fn gait_ramps(spec: &Spec, w: &WalkerSpec, net: &crate::model::Model, start: &GaitParams) -> R<Vec<GaitRamp>> {
-    let mut entries: Vec<(u64, u64, GaitParams)> = Vec::new();
-    for s in &spec.schedule {
+    let mut entries: Vec<(u64, u64, GaitParams, Option<AutoParams>)> = Vec::new();
+    for (j, s) in spec.schedule.iter().enumerate() {
         if let Some(g) = s.gait.as_deref() {
-            let to = gait(&WalkerSpec { gait: Some(*g), ..w.clone() }, net.dt)?;
+            let under = |e: ScenarioError| scheduled_style_key(j, e);
+            let to = gait(&WalkerSpec { gait: Some(*g), ..w.clone() }, net.dt).map_err(under)?;
+            let auto = match s.auto.as_deref() {
+                Some(a) => {
+                    let a = auto_params(&WalkerSpec { auto: Some(*a), ..w.clone() }).map_err(under)?;
+                    check_auto_margin(&a, net).map_err(under)?;
+                    Some(a)
+                }
+                None => None,
+            };
             let steps = (s.ramp.unwrap_or(0.0).max(0.0) / net.dt).round() as u64;
-            entries.push((crate::compile::to_step(s.at, net.dt), steps, to));
+            entries.push((crate::compile::to_step(s.at, net.dt), steps, to, auto));
         }
     }
     entries.sort_by_key(|e| e.0);
     let mut ramps: Vec<GaitRamp> = Vec::with_capacity(entries.len());
-    for (at, steps, to) in entries {
-        let r = ramp_from(&ramps, start, at, steps, to);
+    for (at, steps, to, auto) in entries {
+        let r = ramp_from(&ramps, start, at, steps, to, auto);
         ramps.push(r);
     }
     Ok(ramps)
+}
+
+/// An error about the rules a scheduled style (entry `j`) maps to, reported under the entry.
+fn scheduled_style_key(j: usize, e: ScenarioError) -> ScenarioError {
+    match e {
+        ScenarioError::Invalid { key, value, allowed, line } => {
+            ScenarioError::Invalid { key: format!("schedule[{j}].style"), value, allowed: format!("the style maps `{key}` out of range: {allowed}"), line }
+        }
+        e => e,
+    }
 }
 
 /// The `[walker]` table, in a scenario without `[[oscillator]]` or `[[coupling]]` and with
@@ -437,6 +458,11 @@ fn check_auto(spec: &Spec, a: &AutoParams, net: &Model) -> R<()> {
             ));
         }
     }
+    check_auto_margin(a, net)
+}
+
+/// The controller's stiffest values stable at the time step.
+fn check_auto_margin(a: &AutoParams, net: &Model) -> R<()> {
     for (i, pg) in net.pgs.iter().enumerate().take(2) {
         let mut p = pg.params;
         p.joint.k = p.joint.k.max(a.k_stairs).max(a.k_flat).max(a.k_stairs_down);

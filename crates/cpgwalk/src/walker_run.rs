@@ -10,11 +10,15 @@ use crate::vec2::Vec2;
 use crate::human::{self, Measures};
 use serde::Serialize;
 
-/// Writes the gait rules of the step about to be taken into the model when it has gait ramps
-/// (`style_ramp.rs`; nothing before the first ramp starts, nor without ramps). Never allocates.
-pub fn apply_gait_ramps(m: &mut WalkerModel, s: &WalkerState) {
-    if let Some(g) = crate::style_ramp::gait_at(&m.gait_ramps, s.net.step) {
-        m.gait = g;
+/// Writes the gait rules of the step about to be taken into the model when it has style ramps
+/// (`style_ramp.rs`; nothing before the first ramp starts, nor without ramps), and under `auto`
+/// the controller values of the ramp in force. Never allocates.
+pub fn apply_style_ramps(m: &mut WalkerModel, s: &WalkerState) {
+    if let Some(r) = crate::style_ramp::latest(&m.gait_ramps, s.net.step) {
+        m.gait = r.gait_at(s.net.step);
+        if let (Some(a), crate::walker::Control::Auto(_)) = (r.auto, m.control) {
+            m.control = crate::walker::Control::Auto(a);
+        }
     }
 }
 
@@ -196,7 +200,7 @@ pub fn each_row_around_times(m: &WalkerModel, times: &[f64], mut f: impl FnMut(&
     let mut own = m.clone();
     for k in 0..=n {
         if k > 0 {
-            apply_gait_ramps(&mut own, &s);
+            apply_style_ramps(&mut own, &s);
             let m = &own;
             step(m, &mut s);
             if let Some(e) = fault_of(m, &s) {
@@ -308,7 +312,7 @@ pub fn run_walker(m: &WalkerModel, mut progress: impl FnMut(u64, u64)) -> Result
     let mut r = Recorder::new(m, &s);
     let mut own = m.clone();
     for k in 1..=m.net.n_steps {
-        apply_gait_ramps(&mut own, &s);
+        apply_style_ramps(&mut own, &s);
         let m = &own;
         step(m, &mut s);
         r.observe(m, &s, k)?;

@@ -116,11 +116,14 @@ fn a_refused_blend_changes_nothing() {
     assert!(e.contains("style") && e.contains("tempo"), "{e}");
     assert_eq!(s.session_toml(), before);
     assert!(s.session().styles.is_empty());
-    // Under auto control a blend is refused (auto sets c and b itself) ...
+    // Under auto control a blend is taken (the controller takes the style's values), and
+    // the control cannot change while it is in the session ...
     let mut auto = Sim::from_toml(&FLAT.replace("[walker]\n", "[walker]\ncontrol = \"auto\"\n")).unwrap();
-    let e = auto.blend_style_toml("style = \"tired\"", 1.0).unwrap_err().to_string();
-    assert!(e.contains("manual"), "{e}");
-    // ... and auto is refused while a blend is in the session; a reset drops the blends.
+    auto.step(10);
+    auto.blend_style_toml("style = \"tired\"", 1.0).unwrap();
+    let e = auto.set_control("manual").unwrap_err().to_string();
+    assert!(e.contains("reset"), "{e}");
+    // ... nor under manual control; a reset drops the blends.
     s.blend_style_toml("style = \"tired\"", 1.0).unwrap();
     let e = s.set_control("auto").unwrap_err().to_string();
     assert!(e.contains("manual") && e.contains("reset"), "{e}");
@@ -165,12 +168,77 @@ fn a_live_change_takes_over_from_a_running_ramp() {
 }
 
 /// Regression: `set_style` after the first step was not recorded, so Save TOML claimed to be
-/// exact while holding the style from the start.
+/// exact while holding the style from the start. It is now the scheduled style entry at that
+/// step with no ramp (one live path for styles), so the session replays it bit for bit.
 #[test]
-fn a_style_set_at_once_mid_walk_is_not_exact() {
+fn a_style_set_at_once_mid_walk_is_recorded_and_replays() {
+    let n = 3000;
     let mut s = Sim::from_toml(FLAT).unwrap();
-    s.step(1000);
-    s.start_style_toml("style = \"tired\"").unwrap();
-    assert!(!s.session().exact());
-    assert!(s.session_toml().contains("# Not exact: walker.style"));
+    let live = rows(&mut s, n, |s, i| {
+        if i == 1000 {
+            s.start_style_toml("style = \"tired\"").unwrap();
+        }
+    });
+    assert!(s.session().exact());
+    assert!(s.session_toml().contains("style = \"tired\""), "{}", s.session_toml());
+    assert_eq!(first_difference(&live, &replay(&s, n)), None);
+}
+
+/// Under `auto` a blend is the scheduled style under auto: the controller takes the new
+/// style's values (its `c` scaled by the stride, its damping by the tempo, the arm share), so
+/// the walk settles where the style under auto from the start walks, and the session replays
+/// it bit for bit.
+#[test]
+fn under_auto_a_blend_replays_and_the_controller_takes_the_styles_values() {
+    let auto = FLAT.replace("[walker]\n", "[walker]\ncontrol = \"auto\"\n");
+    let n = 12_000;
+    let hip = Layout::walker().index("hip_x").unwrap();
+    let speed = |r: &[Vec<f64>]| (r[n as usize - 1][hip] - r[8000][hip]) / 4.0;
+    let mut s = Sim::from_toml(&auto).unwrap();
+    let live = rows(&mut s, n, |s, i| {
+        if i == 2000 {
+            s.blend_style_toml("style = \"tired\"", 1.0).unwrap();
+        }
+    });
+    assert!(s.session().exact());
+    assert_eq!(first_difference(&live, &replay(&s, n)), None);
+    let mut tired = Sim::from_toml(&auto.replace("[walker]\n", "[walker]\nstyle = \"tired\"\n")).unwrap();
+    let own = rows(&mut tired, n, |_, _| {});
+    let mut plain = Sim::from_toml(&auto).unwrap();
+    let neutral = rows(&mut plain, n, |_, _| {});
+    let (v_live, v_own, v_neutral) = (speed(&live), speed(&own), speed(&neutral));
+    eprintln!("auto: neutral {v_neutral:.3} m/s, tired from the start {v_own:.3}, blended to tired {v_live:.3}");
+    assert!(v_own < 0.9 * v_neutral, "tired under auto is not slower: {v_own} vs {v_neutral}");
+    assert!((v_live - v_own).abs() < 0.05 * v_own, "blended {v_live} vs from the start {v_own}");
+}
+
+/// A scheduled style whose controller values go out of range under `auto` is reported under
+/// its entry, with the value it maps out of range named in the message.
+#[test]
+fn a_scheduled_style_out_of_range_under_auto_names_its_entry() {
+    let text = "duration = 4.0\n[walker]\ncontrol = \"auto\"\n[walker.auto]\nc_flat = 6.0\n[[schedule]]\nat = 1.0\nstyle = { stride = 1.8 }\n";
+    let e = Sim::from_toml(text).unwrap_err().to_string();
+    assert!(e.contains("schedule[0].style") && e.contains("walker.auto.c_flat"), "{e}");
+    // With a c_flat that the stride keeps in range, it compiles.
+    let ok = text.replace("c_flat = 6.0", "c_flat = 1.2");
+    Sim::from_toml(&ok).unwrap();
+}
+
+/// Under `auto` a speed target blended in live (the scheduled entry it records) is held by
+/// the controller: flat ground, 1.0 m/s asked at 2 s over 1 s, within 5 % over 8–14 s.
+#[test]
+fn under_auto_a_live_speed_target_is_held() {
+    let auto = FLAT.replace("[walker]\n", "[walker]\ncontrol = \"auto\"\n");
+    let hip = Layout::walker().index("hip_x").unwrap();
+    for target in [1.0, 1.5] {
+        let mut s = Sim::from_toml(&auto).unwrap();
+        let r = rows(&mut s, 14_000, |s, i| {
+            if i == 2000 {
+                s.blend_style_toml(&format!("speed = {target}"), 1.0).unwrap();
+            }
+        });
+        let v = (r[13_999][hip] - r[8000][hip]) / 6.0;
+        eprintln!("auto, live speed target {target}: {v:.3} m/s");
+        assert!((v - target).abs() <= 0.05 * target, "{v} for {target}");
+    }
 }
