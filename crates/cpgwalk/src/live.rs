@@ -382,7 +382,7 @@ impl Sim {
     /// nothing changes.
     pub fn set_style_ramp(&mut self, style: crate::style_spec::StyleSpec, ramp: f64) -> R<()> {
         if self.steps_taken() > 0 {
-            return self.blend_style(Some(style), None, None, ramp);
+            return self.blend_style(Some(style), None, None, ramp).map_err(walker_keys);
         }
         let mut spec = self.walker_spec()?.clone();
         spec.walker.as_mut().expect("a walker").style = Some(style);
@@ -403,7 +403,7 @@ impl Sim {
     /// target; at least one is needed). Validated like the file; on error nothing changes.
     pub fn set_target_ramp(&mut self, speed: Option<f64>, cadence: Option<f64>, ramp: f64) -> R<()> {
         if self.steps_taken() > 0 {
-            return self.blend_style(None, speed, cadence, ramp);
+            return self.blend_style(None, speed, cadence, ramp).map_err(walker_keys);
         }
         let mut spec = self.walker_spec()?.clone();
         let w = spec.walker.as_mut().expect("a walker");
@@ -490,6 +490,22 @@ impl Sim {
             **spec = new_spec;
             f(model);
         }
+    }
+}
+
+/// A blend's error under the `[walker]` keys these calls stand for (`style.stride` is
+/// `walker.style.stride`, `style.speed` is `walker.speed`).
+fn walker_keys(e: ScenarioError) -> ScenarioError {
+    match e {
+        ScenarioError::Invalid { key, value, allowed, line } => {
+            let key = match key.strip_prefix("style") {
+                Some(rest @ (".speed" | ".cadence")) => format!("walker{rest}"),
+                Some(rest) if rest.is_empty() || rest.starts_with('.') => format!("walker.style{rest}"),
+                _ => key,
+            };
+            ScenarioError::Invalid { key, value, allowed, line }
+        }
+        e => e,
     }
 }
 
