@@ -21,11 +21,12 @@ pub(crate) const MAX_LINKS: usize = 16;
 
 /// One number per lane.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C, align(32))]
 pub(crate) struct V(pub [f64; LANES]);
 
 impl V {
     #[inline(always)]
-    fn map2(self, o: V, f: impl Fn(f64, f64) -> f64) -> V {
+    pub(crate) fn map2(self, o: V, f: impl Fn(f64, f64) -> f64) -> V {
         let mut r = [0.0; LANES];
         for l in 0..LANES {
             r[l] = f(self.0[l], o.0[l]);
@@ -34,13 +35,13 @@ impl V {
     }
 
     #[inline(always)]
-    fn splat(x: f64) -> V {
+    pub(crate) fn splat(x: f64) -> V {
         V([x; LANES])
     }
 
     /// [`crate::oscillator::relu`] per lane.
     #[inline(always)]
-    fn relu(self) -> V {
+    pub(crate) fn relu(self) -> V {
         self.map2(self, |x, _| if x > 0.0 { x } else { 0.0 })
     }
 
@@ -136,18 +137,34 @@ pub(crate) struct Net {
     pub dt: V,
 }
 
-/// Derivative of PG `i` at the point `p` (see `pg_derivative` in [`crate::integrator`]).
-#[inline(always)]
-fn derivative(l: &Net, p: &Point, i: usize) -> [V; STATE_LEN] {
-    let k = &l.k[i];
-    let (mut s1, mut s2) = (V::splat(0.0), V::splat(0.0));
-    for j in l.start[i]..l.start[i + 1] {
-        let from = &p[l.from[j]];
-        s1 = s1 + l.w[j] * from[X1].relu();
-        s2 = s2 + l.w[j] * from[X2].relu();
+/// The derivative of PG entry `i` at a point of `N` PG entries: what [`rk4_points`] steps.
+/// (A trait, not a closure, so that it is inlined into the AVX2 build of its caller.)
+pub(crate) trait Derivative<const N: usize> {
+    /// The derivative of entry `i` at `p`.
+    fn at(&self, p: &[[V; STATE_LEN]; N], i: usize) -> [V; STATE_LEN];
+}
+
+impl Derivative<MAX_PG> for Net {
+    /// Derivative of PG `i` at the point `p` (see `pg_derivative` in [`crate::integrator`]).
+    #[inline(always)]
+    fn at(&self, p: &Point, i: usize) -> [V; STATE_LEN] {
+        let (mut s1, mut s2) = (V::splat(0.0), V::splat(0.0));
+        for j in self.start[i]..self.start[i + 1] {
+            let from = &p[self.from[j]];
+            s1 = s1 + self.w[j] * from[X1].relu();
+            s2 = s2 + self.w[j] * from[X2].relu();
+        }
+        neurons(&self.k[i], &p[i], self.dist[i], s1, s2)
     }
-    let s = &p[i];
-    let f = k[FB].select(s[THETA] + l.dist[i], l.dist[i]);
+}
+
+/// The derivative of Matsuoka PG states `s` (coefficients `k`, disturbance `dist`, coupling
+/// inputs `s1`, `s2`): [`crate::oscillator::feedback_of`], [`crate::matsuoka::neurons`] and
+/// the joint of [`crate::oscillator::derivative`], per lane. The one copy of this arithmetic
+/// for lanes of walkers (this module) and lanes of one network's PGs ([`crate::pg_lanes`]).
+#[inline(always)]
+pub(crate) fn neurons(k: &[V; 8], s: &[V; STATE_LEN], dist: V, s1: V, s2: V) -> [V; STATE_LEN] {
+    let f = k[FB].select(s[THETA] + dist, dist);
     let (y1, y2, f_pos, f_neg) = (s[X1].relu(), s[X2].relu(), f.relu(), (-f).relu());
     let mut ds = [V::default(); STATE_LEN];
     ds[X1] = ((k[C] + s1 - s[X1]) - (k[B] * s[V1] + (k[W] * y2 + f_pos))) * k[IT1];
@@ -166,31 +183,42 @@ pub(crate) fn rk4(l: &mut Lanes) {
     let Lanes { y, net, acc, a, b } = l;
     let n = net.n_pg.min(MAX_PG);
     let dt = net.dt;
+    rk4_points(y, [acc, a, b], n, dt, &*net);
+}
+
+/// One RK4 step of the first `n` PG entries of `y` with time step `dt` (per lane) and derivative
+/// `deriv`; `scratch` holds the weighted sum of
+/// the stage derivatives and two stage points. The four stages of `rk4` in
+/// [`crate::integrator`], operation for operation.
+#[inline(always)]
+pub(crate) fn rk4_points<const N: usize>(y: &mut [[V; STATE_LEN]; N], scratch: [&mut [[V; STATE_LEN]; N]; 3], n: usize, dt: V, deriv: &impl Derivative<N>) {
+    let [acc, a, b] = scratch;
+    let n = n.min(N);
     let (hh, h6) = (V::splat(0.5) * dt, dt.map2(dt, |d, _| d / 6.0));
     let two = V::splat(2.0);
     for i in 0..n {
-        let d = derivative(net, y, i);
+        let d = deriv.at(y, i);
         for v in 0..STATE_LEN {
             acc[i][v] = d[v];
             a[i][v] = y[i][v] + hh * d[v];
         }
     }
     for i in 0..n {
-        let d = derivative(net, a, i);
+        let d = deriv.at(a, i);
         for v in 0..STATE_LEN {
             acc[i][v] = acc[i][v] + two * d[v];
             b[i][v] = y[i][v] + hh * d[v];
         }
     }
     for i in 0..n {
-        let d = derivative(net, b, i);
+        let d = deriv.at(b, i);
         for v in 0..STATE_LEN {
             acc[i][v] = acc[i][v] + two * d[v];
             a[i][v] = y[i][v] + dt * d[v];
         }
     }
     for i in 0..n {
-        let d = derivative(net, a, i);
+        let d = deriv.at(a, i);
         for v in 0..STATE_LEN {
             y[i][v] = y[i][v] + h6 * (acc[i][v] + d[v]);
         }

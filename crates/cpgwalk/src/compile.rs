@@ -50,6 +50,7 @@ pub fn compile(spec: &Spec) -> R<Model> {
         in_start: Vec::new(),
         in_from: Vec::new(),
         in_w: Vec::new(),
+        pg_lanes: None,
         dist_index: Default::default(),
     };
     model.index_links();

@@ -78,15 +78,23 @@ pub(crate) fn step_count(model: &Model, state: &mut State) {
     check_finite(model, state, n);
 }
 
+/// Whether networks that fit are stepped with their PGs in lanes: where the target has SIMD
+/// registers (x86-64: SSE2, AVX2 at run time; aarch64: NEON; wasm with `+simd128`). Without
+/// them the lanes are plain scalar code with a gather and a scatter more: the results are the
+/// same bits either way.
+const PG_LANES: bool = cfg!(any(target_arch = "x86_64", target_arch = "aarch64", target_feature = "simd128"));
+
 /// The integration of one step with the inputs held (the middle part of [`step`]).
 pub(crate) fn integrate(model: &Model, state: &mut State) {
     // A network of Matsuoka PGs only (every shipped one but hopf_pair) runs code without the
     // dispatch on the kind.
-    match (model.integrator, state.mixed) {
-        (Integrator::Rk4, false) => rk4::<false>(model, state),
-        (Integrator::Rk4, true) => rk4::<true>(model, state),
-        (Integrator::Euler, false) => euler::<false>(model, state),
-        (Integrator::Euler, true) => euler::<true>(model, state),
+    match (model.integrator, state.mixed, &model.pg_lanes) {
+        // A network that fits the lanes (the walker's): all its PGs at once (`pg_lanes.rs`).
+        (Integrator::Rk4, false, Some(p)) if PG_LANES => crate::simd::rk4_pgs(p, model.dt, &mut state.y, &state.coeffs, &state.dist, crate::simd::avx2()),
+        (Integrator::Rk4, false, _) => rk4::<false>(model, state),
+        (Integrator::Rk4, true, _) => rk4::<true>(model, state),
+        (Integrator::Euler, false, _) => euler::<false>(model, state),
+        (Integrator::Euler, true, _) => euler::<true>(model, state),
     }
 }
 
@@ -185,6 +193,66 @@ pub const RUNAWAY: f64 = 1e12;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    /// A network of `n` PGs (c, k and feedback per PG), each linked to the next ones of
+    /// `links` (weights `w`), in the scenario format.
+    fn network(pgs: &[(f64, f64, bool)], links: &[(usize, usize, f64)]) -> Model {
+        let mut text = String::from("duration = 1.0\n");
+        for (i, (c, k, fb)) in pgs.iter().enumerate() {
+            text += &format!("[[oscillator]]\nname = \"p{i}\"\nc = {c}\nfeedback = {fb}\njoint = {{ k = {k} }}\n");
+        }
+        for (from, to, w) in links {
+            text += &format!("[[coupling]]\nfrom = \"p{from}\"\nto = \"p{to}\"\nw = {w}\n");
+        }
+        crate::compile_toml(&text).unwrap().1
+    }
+
+    /// One RK4 step of `y` (inputs `dist`) by the scalar code, the baseline build of the PG
+    /// lanes and the build [`crate::simd`] picks (AVX2 where the CPU has it), as bits.
+    fn three_ways(m: &Model, y: &[[f64; STATE_LEN]], dist: &[f64]) -> [Vec<u64>; 3] {
+        let lanes = m.pg_lanes.as_ref().expect("the network fits the lanes");
+        let mut st = State::new(m);
+        st.y.copy_from_slice(y);
+        st.dist.copy_from_slice(dist);
+        let mut scalar = st.clone();
+        rk4::<false>(m, &mut scalar);
+        let mut base = st.clone();
+        crate::pg_lanes::rk4(lanes, m.dt, &mut base.y, &base.coeffs, &base.dist);
+        crate::simd::rk4_pgs(lanes, m.dt, &mut st.y, &st.coeffs, &st.dist, true);
+        [scalar, base, st].map(|s| s.y.iter().flatten().map(|v| v.to_bits()).collect())
+    }
+
+    proptest! {
+        #[test]
+        fn the_pgs_in_lanes_step_equal_the_scalar_step_bit_for_bit(
+            y in proptest::collection::vec(-3.0..3.0f64, 4 * STATE_LEN),
+            dist in proptest::collection::vec(-1.0..1.0f64, 4),
+            w in proptest::collection::vec(-3.0..0.5f64, 8),
+            pgs in proptest::collection::vec((0.2..3.0f64, 1.0..15.0f64, any::<bool>()), 4),
+        ) {
+            let y: Vec<[f64; STATE_LEN]> = y.chunks(STATE_LEN).map(|c| c.try_into().unwrap()).collect();
+            // The walker's links (hips, shoulders, each side: two into every PG), a ring of
+            // three (two into each), a mutual pair (one) and a lone PG (none).
+            let biped = [(0, 1, w[0]), (1, 0, w[1]), (2, 3, w[2]), (3, 2, w[3]), (0, 2, w[4]), (2, 0, w[5]), (1, 3, w[6]), (3, 1, w[7])];
+            let ring = [(0, 1, w[0]), (1, 0, w[1]), (1, 2, w[2]), (2, 1, w[3]), (2, 0, w[4]), (0, 2, w[5])];
+            for (n, links) in [(4, &biped[..]), (3, &ring[..]), (2, &biped[..2]), (1, &[][..])] {
+                let m = network(&pgs[..n], links);
+                let [scalar, base, picked] = three_ways(&m, &y[..n], &dist[..n]);
+                prop_assert_eq!(&scalar, &base, "{} PGs, baseline", n);
+                prop_assert_eq!(&scalar, &picked, "{} PGs, AVX2 if present", n);
+            }
+        }
+    }
+
+    #[test]
+    fn networks_the_pg_lanes_cannot_take_are_left_to_the_scalar_step() {
+        let p = (1.0, 5.0, true);
+        // Five PGs; PGs with different numbers of incoming links.
+        assert!(network(&[p; 5], &[]).pg_lanes.is_none());
+        assert!(network(&[p; 3], &[(0, 1, -1.0)]).pg_lanes.is_none());
+        assert!(network(&[p; 2], &[(0, 1, -1.0), (1, 0, -1.0)]).pg_lanes.is_some());
+    }
 
     #[test]
     fn non_finite_state_sets_the_fault_and_stops() {

@@ -70,6 +70,7 @@ pub mod output;
 pub mod params;
 pub mod pg_state;
 pub mod phase;
+mod pg_lanes;
 pub mod run;
 pub mod scenario;
 mod scenario_batches;

@@ -98,6 +98,8 @@ pub struct Model {
     pub(crate) in_start: Vec<usize>,
     pub(crate) in_from: Vec<usize>,
     pub(crate) in_w: Vec<f64>,
+    /// The links laid out for stepping the PGs in lanes, if they fit ([`crate::pg_lanes`]).
+    pub(crate) pg_lanes: Option<crate::pg_lanes::PgLanes>,
     /// `disturbances` as per-PG sums over time, for [`Model::disturbance_at`].
     pub(crate) dist_index: crate::disturbance_index::DisturbanceIndex,
 }
@@ -124,6 +126,7 @@ impl Model {
             next[l.to] += 1;
         }
         self.in_start = start;
+        self.pg_lanes = crate::pg_lanes::PgLanes::new(n, &self.in_start, &self.in_from, &self.in_w);
     }
 
     /// Builds the disturbance index; called by `compile()`.

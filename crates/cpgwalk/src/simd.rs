@@ -1,5 +1,6 @@
-//! Which build of the batch kernel ([`crate::batch_rk4`]) runs: the only module with unsafe
-//! code, one call behind a safe wrapper.
+//! Which build of the lane kernels ([`crate::batch_rk4`]: walkers in lanes; [`crate::pg_lanes`]:
+//! one network's PGs in lanes) runs: the only module with unsafe code, each kernel one call
+//! behind a safe wrapper.
 //!
 //! The kernel is written once, over fixed-size lane arrays. On x86-64 it is also compiled
 //! with AVX2 enabled (no FMA: the results must equal the scalar walker's bit for bit), and
@@ -7,6 +8,8 @@
 //! (SSE2 on x86-64, SIMD128 in a wasm build with `+simd128`) runs the same operations.
 
 use crate::batch_rk4::{self, Lanes};
+use crate::oscillator::{Coeffs, STATE_LEN};
+use crate::pg_lanes::{self, PgLanes};
 
 /// Whether the AVX2 build can run on this CPU.
 pub(crate) fn avx2() -> bool {
@@ -41,4 +44,28 @@ pub(crate) fn rk4(l: &mut Lanes, avx2: bool) {
 #[target_feature(enable = "avx2")]
 fn rk4_avx2(l: &mut Lanes) {
     batch_rk4::rk4(l);
+}
+
+/// One RK4 step of a network's PGs in lanes ([`pg_lanes::rk4`]); `avx2` (from [`avx2`]) picks
+/// the AVX2 build.
+#[inline]
+pub(crate) fn rk4_pgs(p: &PgLanes, dt: f64, y: &mut [[f64; STATE_LEN]], coeffs: &[Coeffs], dist: &[f64], avx2: bool) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 && self::avx2() {
+        // SAFETY: the CPU supports AVX2 (checked just above; the check is a cached load).
+        #[allow(unsafe_code)]
+        unsafe {
+            rk4_pgs_avx2(p, dt, y, coeffs, dist)
+        };
+        return;
+    }
+    let _ = avx2;
+    pg_lanes::rk4(p, dt, y, coeffs, dist);
+}
+
+/// [`pg_lanes::rk4`] compiled with AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn rk4_pgs_avx2(p: &PgLanes, dt: f64, y: &mut [[f64; STATE_LEN]], coeffs: &[Coeffs], dist: &[f64]) {
+    pg_lanes::rk4(p, dt, y, coeffs, dist);
 }
