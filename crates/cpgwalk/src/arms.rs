@@ -49,10 +49,29 @@ fn elbow_ceiling(body: &BodyParams, shoulder: f64, margin: f64) -> f64 {
 }
 
 /// Shoulder angle and elbow flexion for the shoulder PG's joint angle `psi`, rad.
+/// A cheap lower bound of [`elbow_ceiling`] (no `cos`, no `acos`): with `cos s ≥ 1 − s²/2`
+/// the hand's `u` is at most `u⁺ = (margin − upper_arm·(1 − s²/2)) / forearm`, and for
+/// `u⁺ ≤ 0`, `acos u ≥ acos u⁺ ≥ π/2 − u⁺` (`asin t ≥ t` for `t ≥ 0`); less a nanoradian for
+/// the rounding of both. `−∞` (no bound) where `u⁺ > 0`. For the default body the elbow's
+/// range (≤ 100°) is below it at every shoulder angle the arm swing allows, so the ceiling's
+/// `cos` and `acos` are not needed (they were 8 % of a walker step).
+#[inline]
+fn ceiling_floor(body: &BodyParams, shoulder: f64, margin: f64) -> f64 {
+    let u = (margin - body.upper_arm * (1.0 - 0.5 * shoulder * shoulder)) / body.forearm;
+    if u > 0.0 || !u.is_finite() {
+        return f64::NEG_INFINITY;
+    }
+    std::f64::consts::FRAC_PI_2 - u - shoulder - 1e-9
+}
+
 #[inline]
 pub(crate) fn arm(body: &BodyParams, gait: &GaitParams, psi: f64) -> (f64, f64) {
     let shoulder = bounded_shoulder(psi, body.arm_swing_max);
     let elbow = (gait.elbow_base + gait.elbow_gain * shoulder).clamp(0.0, body.elbow_max);
+    if elbow <= ceiling_floor(body, shoulder, body.hand_below_neck) {
+        // Below the ceiling for sure: the same elbow as `elbow.min(ceiling)`.
+        return (shoulder, elbow);
+    }
     (shoulder, elbow.min(elbow_ceiling(body, shoulder, body.hand_below_neck)))
 }
 
@@ -77,6 +96,25 @@ mod tests {
             assert!((0.0..=1.0 + 1e-6).contains(&slope), "psi {psi}: slope {slope}");
         }
         assert_eq!(bounded_shoulder(0.3, max), 0.3, "a flat walk's swing is unchanged");
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn the_ceilings_floor_is_below_the_ceiling(shoulder in -1.6..1.6f64, upper in 0.05..0.6f64, fore in 0.05..0.6f64, margin in 0.0..0.5f64) {
+            let body = BodyParams { upper_arm: upper, forearm: fore, ..BodyParams::default() };
+            let (floor, ceiling) = (ceiling_floor(&body, shoulder, margin), elbow_ceiling(&body, shoulder, margin));
+            proptest::prop_assert!(floor <= ceiling, "floor {} ceiling {}", floor, ceiling);
+        }
+    }
+
+    #[test]
+    fn the_default_arm_never_needs_the_ceiling() {
+        // Over the whole swing the default body allows, the floor alone keeps the elbow's range.
+        let body = BodyParams::default();
+        for i in -100..=100 {
+            let shoulder = bounded_shoulder(i as f64 * 0.05, body.arm_swing_max);
+            assert!(body.elbow_max <= ceiling_floor(&body, shoulder, body.hand_below_neck), "shoulder {shoulder}");
+        }
     }
 
     #[test]

@@ -84,13 +84,23 @@ pub(crate) fn step_count(model: &Model, state: &mut State) {
 /// same bits either way.
 const PG_LANES: bool = cfg!(any(target_arch = "x86_64", target_arch = "aarch64", target_feature = "simd128"));
 
+/// The state's PGs, coefficients and inputs as the PG lanes take them (`None`: not
+/// [`crate::batch_rk4::LANES`] PGs, which a network whose links fit the lanes always has).
+#[allow(clippy::type_complexity)]
+fn pgs_in_lanes(state: &mut State) -> Option<(&mut crate::pg_lanes::Pgs4, &[Coeffs; 4], &[f64; 4])> {
+    Some(((&mut state.y[..]).try_into().ok()?, (&state.coeffs[..]).try_into().ok()?, (&state.dist[..]).try_into().ok()?))
+}
+
 /// The integration of one step with the inputs held (the middle part of [`step`]).
 pub(crate) fn integrate(model: &Model, state: &mut State) {
     // A network of Matsuoka PGs only (every shipped one but hopf_pair) runs code without the
     // dispatch on the kind.
     match (model.integrator, state.mixed, &model.pg_lanes) {
         // A network that fits the lanes (the walker's): all its PGs at once (`pg_lanes.rs`).
-        (Integrator::Rk4, false, Some(p)) if PG_LANES => crate::simd::rk4_pgs(p, model.dt, &mut state.y, &state.coeffs, &state.dist, crate::simd::avx2()),
+        (Integrator::Rk4, false, Some(p)) if PG_LANES => match pgs_in_lanes(state) {
+            Some((y, coeffs, dist)) => crate::simd::rk4_pgs(p, model.dt, y, coeffs, dist, crate::simd::avx2()),
+            None => rk4::<false>(model, state),
+        },
         (Integrator::Rk4, false, _) => rk4::<false>(model, state),
         (Integrator::Rk4, true, _) => rk4::<true>(model, state),
         (Integrator::Euler, false, _) => euler::<false>(model, state),
@@ -218,8 +228,10 @@ mod tests {
         let mut scalar = st.clone();
         rk4::<false>(m, &mut scalar);
         let mut base = st.clone();
-        crate::pg_lanes::rk4(lanes, m.dt, &mut base.y, &base.coeffs, &base.dist);
-        crate::simd::rk4_pgs(lanes, m.dt, &mut st.y, &st.coeffs, &st.dist, true);
+        let (y, coeffs, dist) = pgs_in_lanes(&mut base).unwrap();
+        crate::pg_lanes::rk4(lanes, m.dt, y, coeffs, dist);
+        let (y, coeffs, dist) = pgs_in_lanes(&mut st).unwrap();
+        crate::simd::rk4_pgs(lanes, m.dt, y, coeffs, dist, true);
         [scalar, base, st].map(|s| s.y.iter().flatten().map(|v| v.to_bits()).collect())
     }
 
@@ -232,15 +244,15 @@ mod tests {
             pgs in proptest::collection::vec((0.2..3.0f64, 1.0..15.0f64, any::<bool>()), 4),
         ) {
             let y: Vec<[f64; STATE_LEN]> = y.chunks(STATE_LEN).map(|c| c.try_into().unwrap()).collect();
-            // The walker's links (hips, shoulders, each side: two into every PG), a ring of
-            // three (two into each), a mutual pair (one) and a lone PG (none).
+            // The walker's links (hips, shoulders, each side: two into every PG), a one-way
+            // ring (one into each, from the next lane), two pairs, and no links.
             let biped = [(0, 1, w[0]), (1, 0, w[1]), (2, 3, w[2]), (3, 2, w[3]), (0, 2, w[4]), (2, 0, w[5]), (1, 3, w[6]), (3, 1, w[7])];
-            let ring = [(0, 1, w[0]), (1, 0, w[1]), (1, 2, w[2]), (2, 1, w[3]), (2, 0, w[4]), (0, 2, w[5])];
-            for (n, links) in [(4, &biped[..]), (3, &ring[..]), (2, &biped[..2]), (1, &[][..])] {
-                let m = network(&pgs[..n], links);
-                let [scalar, base, picked] = three_ways(&m, &y[..n], &dist[..n]);
-                prop_assert_eq!(&scalar, &base, "{} PGs, baseline", n);
-                prop_assert_eq!(&scalar, &picked, "{} PGs, AVX2 if present", n);
+            let ring = [(1, 0, w[0]), (2, 1, w[1]), (3, 2, w[2]), (0, 3, w[3])];
+            for (name, links) in [("biped", &biped[..]), ("ring", &ring[..]), ("pairs", &biped[..4]), ("alone", &[][..])] {
+                let m = network(&pgs, links);
+                let [scalar, base, picked] = three_ways(&m, &y, &dist);
+                prop_assert_eq!(&scalar, &base, "{}, baseline", name);
+                prop_assert_eq!(&scalar, &picked, "{}, AVX2 if present", name);
             }
         }
     }
@@ -248,10 +260,11 @@ mod tests {
     #[test]
     fn networks_the_pg_lanes_cannot_take_are_left_to_the_scalar_step() {
         let p = (1.0, 5.0, true);
-        // Five PGs; PGs with different numbers of incoming links.
+        // Five PGs, three; PGs with different numbers of incoming links.
         assert!(network(&[p; 5], &[]).pg_lanes.is_none());
-        assert!(network(&[p; 3], &[(0, 1, -1.0)]).pg_lanes.is_none());
-        assert!(network(&[p; 2], &[(0, 1, -1.0), (1, 0, -1.0)]).pg_lanes.is_some());
+        assert!(network(&[p; 3], &[]).pg_lanes.is_none());
+        assert!(network(&[p; 4], &[(0, 1, -1.0)]).pg_lanes.is_none());
+        assert!(network(&[p; 4], &[(0, 1, -1.0), (1, 0, -1.0), (2, 3, -1.0), (3, 2, -1.0)]).pg_lanes.is_some());
     }
 
     #[test]

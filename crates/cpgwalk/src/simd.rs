@@ -8,8 +8,9 @@
 //! (SSE2 on x86-64, SIMD128 in a wasm build with `+simd128`) runs the same operations.
 
 use crate::batch_rk4::{self, Lanes};
-use crate::oscillator::{Coeffs, STATE_LEN};
-use crate::pg_lanes::{self, PgLanes};
+use crate::oscillator::Coeffs;
+use crate::batch_rk4::LANES;
+use crate::pg_lanes::{self, PgLanes, Pgs4};
 
 /// Whether the AVX2 build can run on this CPU.
 pub(crate) fn avx2() -> bool {
@@ -49,7 +50,7 @@ fn rk4_avx2(l: &mut Lanes) {
 /// One RK4 step of a network's PGs in lanes ([`pg_lanes::rk4`]); `avx2` (from [`avx2`]) picks
 /// the AVX2 build.
 #[inline]
-pub(crate) fn rk4_pgs(p: &PgLanes, dt: f64, y: &mut [[f64; STATE_LEN]], coeffs: &[Coeffs], dist: &[f64], avx2: bool) {
+pub(crate) fn rk4_pgs(p: &PgLanes, dt: f64, y: &mut Pgs4, coeffs: &[Coeffs; LANES], dist: &[f64; LANES], avx2: bool) {
     #[cfg(target_arch = "x86_64")]
     if avx2 && self::avx2() {
         // SAFETY: the CPU supports AVX2 (checked just above; the check is a cached load).
@@ -66,6 +67,6 @@ pub(crate) fn rk4_pgs(p: &PgLanes, dt: f64, y: &mut [[f64; STATE_LEN]], coeffs: 
 /// [`pg_lanes::rk4`] compiled with AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn rk4_pgs_avx2(p: &PgLanes, dt: f64, y: &mut [[f64; STATE_LEN]], coeffs: &[Coeffs], dist: &[f64]) {
+fn rk4_pgs_avx2(p: &PgLanes, dt: f64, y: &mut Pgs4, coeffs: &[Coeffs; LANES], dist: &[f64; LANES]) {
     pg_lanes::rk4(p, dt, y, coeffs, dist);
 }
