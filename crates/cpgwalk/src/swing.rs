@@ -55,25 +55,35 @@ impl Sole {
         self.heel.y.min(self.toe.y).min(0.0)
     }
 
-    /// The three points: the leg's end at `end`, the heel and the toe.
+    /// The three points: the leg's end at `end`, the heel and the toe; for point feet (a zero
+    /// sole) only the first is looked at (the other two are the same point).
     fn points(&self, end: Vec2) -> [Vec2; 3] {
         [end, end + self.heel, end + self.toe]
+    }
+
+    /// How many of [`Sole::points`] are distinct enough to test: 1 for point feet, else 3.
+    fn tested(&self) -> usize {
+        if *self == Sole::default() {
+            1
+        } else {
+            3
+        }
     }
 
     /// How deep the deepest of the leg's end at `end`, the heel and the toe is in the ground,
     /// m (< 0: clear by that much).
     pub(crate) fn depth(&self, course: &Course, end: Vec2) -> f64 {
-        self.points(end).iter().map(|p| course.height(p.x) - p.y).fold(f64::NEG_INFINITY, f64::max)
+        self.points(end)[..self.tested()].iter().map(|p| course.height(p.x) - p.y).fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// Whether all three are at least `margin` above the ground.
     fn above(&self, course: &Course, end: Vec2, margin: f64) -> bool {
-        self.points(end).iter().all(|p| p.y >= course.height(p.x) + margin)
+        self.points(end)[..self.tested()].iter().all(|p| p.y >= course.height(p.x) + margin)
     }
 
     /// Whether any of the three is at or below the ground.
     fn touching(&self, course: &Course, end: Vec2) -> bool {
-        self.points(end).iter().any(|p| p.y <= course.height(p.x))
+        self.points(end)[..self.tested()].iter().any(|p| p.y <= course.height(p.x))
     }
 }
 

@@ -32,7 +32,7 @@ impl Vec2 {
 }
 
 /// Entries of the [`sincos`] memo (a power of two).
-const MEMO: usize = 16;
+const MEMO: usize = 64;
 
 /// A key no angle has: a NaN with a payload no arithmetic produces (its entry's values, NaN,
 /// are what `sincos` of a NaN gives anyway).
