@@ -81,7 +81,7 @@ pub(crate) fn step_count(model: &Model, state: &mut State) {
 /// Whether networks that fit are stepped with their PGs in lanes: where the target has SIMD
 /// registers (x86-64: SSE2, AVX2 at run time; aarch64: NEON; wasm with `+simd128`). Without
 /// them the lanes are plain scalar code with a gather and a scatter more: the results are the
-/// same bits either way.
+/// same bits either way. `CPGWALK_SIMD=off` turns them off ([`crate::simd::forced_off`]).
 const PG_LANES: bool = cfg!(any(target_arch = "x86_64", target_arch = "aarch64", target_feature = "simd128"));
 
 /// The state's PGs, coefficients and inputs as the PG lanes take them (`None`: not
@@ -97,7 +97,7 @@ pub(crate) fn integrate(model: &Model, state: &mut State) {
     // dispatch on the kind.
     match (model.integrator, state.mixed, &model.pg_lanes) {
         // A network that fits the lanes (the walker's): all its PGs at once (`pg_lanes.rs`).
-        (Integrator::Rk4, false, Some(p)) if PG_LANES => match pgs_in_lanes(state) {
+        (Integrator::Rk4, false, Some(p)) if PG_LANES && !crate::simd::forced_off() => match pgs_in_lanes(state) {
             Some((y, coeffs, dist)) => crate::simd::rk4_pgs(p, model.dt, y, coeffs, dist, crate::simd::avx2()),
             None => rk4::<false>(model, state),
         },

@@ -12,6 +12,15 @@ use crate::oscillator::Coeffs;
 use crate::batch_rk4::LANES;
 use crate::pg_lanes::{self, PgLanes, Pgs4};
 
+/// Whether the environment has `CPGWALK_SIMD=off` (read once per process): the single
+/// walker's network is then stepped by the scalar RK4 instead of [`rk4_pgs`] (the same bits
+/// either way; the switch is there to test the scalar path), and [`crate::batch::Batch::new`]
+/// steps every walker alone.
+pub(crate) fn forced_off() -> bool {
+    static OFF: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *OFF.get_or_init(|| std::env::var("CPGWALK_SIMD").is_ok_and(|v| v.eq_ignore_ascii_case("off")))
+}
+
 /// Whether the AVX2 build can run on this CPU.
 pub(crate) fn avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
