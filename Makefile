@@ -26,12 +26,14 @@ figures: build
 build:
 	$(CARGO) build --release -p cpgwalk-cli
 
-## wasm: the core for the browser (bindings/wasm), copied to viewer/public/cpgwalk.wasm
+## wasm: the core for the browser (bindings/wasm), copied to viewer/public/cpgwalk.wasm; built with
+## SIMD128 (the crowd's batch lanes as 128-bit vector instructions; every current browser has it)
 VIEWER := viewer
 WASM_OUT := target/wasm32-unknown-unknown/release/cpgwalk_wasm.wasm
+WASM_RUSTFLAGS := -C target-feature=+simd128
 wasm:
 	@rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
-	CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_PROFILE_RELEASE_STRIP=true CARGO_PROFILE_RELEASE_LTO=fat CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1 $(CARGO) build --release --target wasm32-unknown-unknown -p cpgwalk-wasm
+	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="$(WASM_RUSTFLAGS)" CARGO_PROFILE_RELEASE_DEBUG=0 CARGO_PROFILE_RELEASE_STRIP=true CARGO_PROFILE_RELEASE_LTO=fat CARGO_PROFILE_RELEASE_CODEGEN_UNITS=1 $(CARGO) build --release --target wasm32-unknown-unknown -p cpgwalk-wasm
 	@mkdir -p $(VIEWER)/public && cp $(WASM_OUT) $(VIEWER)/public/cpgwalk.wasm
 
 ## viewer-deps: the viewer's npm packages, exactly as package-lock.json says (npm ci)

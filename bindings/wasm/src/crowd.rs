@@ -1,14 +1,19 @@
-//! Crowd mode: a batch of walkers (or one worker's part of it) with `c` and `k` spread across
-//! them, stepped by one call, their poses in a preallocated `f32` buffer.
+//! Crowd mode: a crowd of walkers (or one worker's part of it) with `c` and `k` spread across
+//! them, stepped by one call through the core's SIMD batch ([`cpgwalk::crowd::Crowd`]), their
+//! poses in a preallocated `f32` buffer.
 
 use crate::registry::{insert, with};
 use crate::strings::text;
+use cpgwalk::batch::Simd;
 use cpgwalk::layout::pose_of_row;
 use cpgwalk::Sim;
 
-/// A batch of walkers stepped together (crowd mode) and their poses.
+/// Most walkers in a crowd.
+pub const MAX_CROWD: u32 = 10_000;
+
+/// A crowd stepped together (crowd mode) and its poses.
 pub(crate) struct Crowd {
-    pub(crate) sims: Vec<Sim>,
+    pub(crate) walkers: cpgwalk::crowd::Crowd,
     pub(crate) row: Vec<f64>,
     pub(crate) poses: Vec<f32>,
     pub(crate) hips: Vec<f64>,
@@ -18,7 +23,7 @@ pub(crate) struct Crowd {
     pub(crate) hip_x: usize,
 }
 
-/// Creates a crowd of `n` walkers (1–2000) from walker scenario TOML: walker `i` gets
+/// Creates a crowd of `n` walkers (1–[`MAX_CROWD`]) from walker scenario TOML: walker `i` gets
 /// `c = c_lo + (c_hi − c_lo)·u` and `k = k_lo + (k_hi − k_lo)·v` for all four PGs, with `u`
 /// running over `0..1` across the crowd and `v` over `0..1` repeating every ⌈√n⌉ walkers (so both
 /// spreads are covered), set live at t = 0 after the common start. Returns the handle or 0 with
@@ -94,8 +99,8 @@ fn crowd(
     c: (f64, f64),
     k: (f64, f64),
 ) -> Result<Crowd, String> {
-    if !(1..=2000).contains(&n) {
-        return Err(format!("crowd size = {n}: must be from 1 to 2000"));
+    if !(1..=MAX_CROWD).contains(&n) {
+        return Err(format!("crowd size = {n}: must be from 1 to {MAX_CROWD}"));
     }
     let end = first
         .checked_add(count)
@@ -106,24 +111,23 @@ fn crowd(
         ));
     }
     let base = Sim::from_toml(text).map_err(|e| e.to_string())?;
-    if !base.is_walker() {
-        return Err("crowd mode needs a walker scenario".into());
-    }
     let (n, first, count) = (n as usize, first as usize, count as usize);
-    let mut sims = Vec::with_capacity(count);
-    for i in first..first + count {
-        let mut s = base.clone();
-        let (ci, ki) = crowd_values(i, n, c, k);
-        s.set("*", "c", ci)
-            .map_err(|e| format!("crowd walker {i}: {e}"))?;
-        s.set("*", "k", ki)
-            .map_err(|e| format!("crowd walker {i}: {e}"))?;
-        sims.push(s);
-    }
+    let walkers = cpgwalk::crowd::Crowd::new(&base, count, |j, w| {
+        let (ci, ki) = crowd_values(first + j, n, c, k);
+        w.set("*", "c", ci)?;
+        w.set("*", "k", ki)
+    })
+    // The message names the walker by its place in the whole crowd.
+    .map_err(|e| match e {
+        cpgwalk::crowd::CrowdError::Walker(j, e) => format!("crowd walker {}: {e}", first + j),
+        e => e.to_string(),
+    })?;
     let layout = base.layout();
-    let hip_x = layout.index("hip_x").ok_or("the walker's row has no hip_x")?;
+    let hip_x = layout
+        .index("hip_x")
+        .ok_or("the walker's row has no hip_x")?;
     Ok(Crowd {
-        sims,
+        walkers,
         row: Vec::with_capacity(layout.len()),
         poses: vec![0.0; count * layout.pose_len()],
         hips: vec![0.0; count],
@@ -151,17 +155,48 @@ pub extern "C" fn cw_crowd_free(h: u32) {
 pub extern "C" fn cw_crowd_step(h: u32, n: u32) -> u32 {
     with(|r| {
         let Some(c) = r.crowd(h) else { return 0 };
-        let mut faulted = 0;
+        c.walkers.step(n as u64);
         let len = c.pose_idx.len();
-        for (i, s) in c.sims.iter_mut().enumerate() {
-            s.step(n as u64);
-            faulted += s.faulted() as u32;
-            s.row(&mut c.row);
+        for i in 0..c.walkers.len() {
+            c.walkers.row(i, &mut c.row);
             pose_of_row(&c.row, &c.pose_idx, &mut c.poses[i * len..(i + 1) * len]);
             c.hips[i] = c.row[c.hip_x];
         }
-        faulted
+        c.walkers.faulted() as u32
     })
+}
+
+/// Pointer to walker `i`'s whole row (`f64`, the walker layout of [`crate::cw_walker_layout`]),
+/// as `cpgwalk_sim_row` gives a lone walker's; null if there is no such walker. Valid until
+/// the next call on this crowd.
+#[no_mangle]
+pub extern "C" fn cw_crowd_row(h: u32, i: u32) -> *const f64 {
+    with(|r| {
+        let Some(c) = r.crowd(h).filter(|c| (i as usize) < c.walkers.len()) else {
+            return std::ptr::null();
+        };
+        c.walkers.row(i as usize, &mut c.row);
+        c.row.as_ptr()
+    })
+}
+
+/// Steps the crowd's networks in SIMD lanes (`lanes` = 1, the default) or each walker alone
+/// (0): the same results either way (for benchmarks and tests).
+#[no_mangle]
+pub extern "C" fn cw_crowd_set_lanes(h: u32, lanes: u32) {
+    with(|r| {
+        if let Some(c) = r.crowd(h) {
+            c.walkers
+                .set_simd(if lanes == 0 { Simd::Off } else { Simd::Lanes });
+        }
+    })
+}
+
+/// 1 if this build of the module has SIMD128 (`-C target-feature=+simd128`: the batch's lanes
+/// then run as 128-bit vector instructions), else 0.
+#[no_mangle]
+pub extern "C" fn cw_simd128() -> u32 {
+    cfg!(target_feature = "simd128") as u32
 }
 
 /// Pointer to the crowd's poses: [`crate::cw_pose_len`] `f32` per walker, the values named by the
@@ -181,7 +216,7 @@ pub extern "C" fn cw_crowd_hips(h: u32) -> *const f64 {
 /// Number of walkers in the crowd.
 #[no_mangle]
 pub extern "C" fn cw_crowd_len(h: u32) -> u32 {
-    with(|r| r.crowd(h).map_or(0, |c| c.sims.len() as u32))
+    with(|r| r.crowd(h).map_or(0, |c| c.walkers.len() as u32))
 }
 
 /// Replaces the terrain of every walker of the crowd (as [`crate::cw_sim_set_terrain`]).
@@ -194,11 +229,7 @@ pub unsafe extern "C" fn cw_crowd_set_terrain(h: u32, tp: *const u8, tl: usize) 
     let t = unsafe { text(tp, tl) };
     with(|r| {
         let res = match (t, r.crowd(h)) {
-            (Ok(t), Some(c)) => c
-                .sims
-                .iter_mut()
-                .try_for_each(|s| s.set_terrain_toml(t))
-                .map_err(|e| e.to_string()),
+            (Ok(t), Some(c)) => c.walkers.set_terrain_toml(t).map_err(|e| e.to_string()),
             (Err(e), _) => Err(e),
             (_, None) => Err(format!("no crowd with handle {h}")),
         };
@@ -211,4 +242,3 @@ pub unsafe extern "C" fn cw_crowd_set_terrain(h: u32, tp: *const u8, tl: usize) 
         )
     })
 }
-

@@ -268,7 +268,7 @@ fn crowd_steps_every_walker_like_a_lone_sim() {
     cw_crowd_free(part);
     cw_crowd_free(h);
     assert_eq!(unsafe { cw_crowd_new(s.0, s.1, 0, 1.0, 1.0, 5.0, 5.0) }, 0);
-    assert!(out(cw_out_len()).contains("1 to 2000"));
+    assert!(out(cw_out_len()).contains("1 to 10000"));
 }
 
 fn bytes(len: usize) -> Vec<u8> {

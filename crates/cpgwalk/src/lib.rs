@@ -42,6 +42,7 @@ pub mod auto_learned;
 pub mod body;
 mod bounce;
 pub mod compile;
+pub mod crowd;
 mod coupling_fast;
 mod compile_links;
 mod limits;
