@@ -7,7 +7,7 @@ import type { ControlActions } from './actions';
 import { button, el, fmt } from './dom';
 import type { Session } from './sim-session';
 import { GAIT_DEFAULTS, GAIT_SLIDERS, HIP_SLIDERS, PG_SLIDERS, type Slider } from './sliders';
-import type { View } from './store';
+import { MAX_CROWD, type View } from './store';
 import { neutralChoice, type StyleInfo } from './style';
 import { StylePanel } from './style-panel';
 import { TERRAIN_KINDS, type TerrainChoice, type TerrainKind } from './terrain';
@@ -117,14 +117,14 @@ export class Controls {
   }
 
   private buildCrowd(crowd: View['crowd']): void {
-    const n = numField('crowd-n', 'walkers', String(crowd.n), { min: '1', max: '2000' }, 'Number of walkers, 1–2000');
+    const n = numField('crowd-n', 'walkers', String(crowd.n), { min: '1', max: String(MAX_CROWD) }, `Number of walkers, 1–${MAX_CROWD}`);
     const range = (id: string, name: string, v: [number, number], tip: string) =>
       [0, 1].map((j) => numField(`crowd-${id}${j}`, `${name} ${j === 0 ? 'from' : 'to'}`, String(v[j]), { step: '0.1' }, `${tip} (${j === 0 ? 'from' : 'to'})`));
     const cr = range('c', 'c', crowd.c, 'Spread of c across the crowd');
     const kr = range('k', 'k', crowd.k, 'Spread of k across the crowd');
     const start = () =>
       this.act.startCrowd({
-        n: Math.min(2000, Math.max(1, Math.round(Number(n.input.value)) || 1)),
+        n: Math.min(MAX_CROWD, Math.max(1, Math.round(Number(n.input.value)) || 1)),
         c: [Number(cr[0].input.value), Number(cr[1].input.value)],
         k: [Number(kr[0].input.value), Number(kr[1].input.value)],
       });

@@ -3,19 +3,47 @@
 // last. While a worker is busy, steps accumulate (up to `maxBehind`; beyond that the crowd runs
 // slower than real time, and `dropped` says by how much). All parts always advance by the same
 // steps: a new request goes out only when every part has answered the last one.
+//
+// Each part has two pose buffers that take turns: the page draws from the one last answered
+// (`front`) while the other travels to the worker with the next request and comes back filled.
+// They are transferred, not copied, and allocated once per crowd.
 
-import type { FromWorker, ToWorker } from './crowd-worker';
+import type { FromWorker, PartBuffers, ToWorker } from './crowd-worker';
 
-/** Workers for a crowd of n: one per 500 walkers, at most one fewer than the cores (at least one). */
+/**
+ * Workers for a crowd of n: one per 500 walkers, at most one per core (so that a big crowd
+ * steps on every core; the page's drawing takes its turn between), at most 4, at least one.
+ * A crowd small enough for one worker leaves the other cores to the page.
+ */
 export function workersFor(n: number, cores: number): number {
-  return Math.max(1, Math.min(Math.ceil(n / 500), cores - 1, 4));
+  return Math.max(1, Math.min(Math.ceil(n / 500), n >= 2000 ? cores : cores - 1, 4));
+}
+
+/** The walkers `first .. first + count` of a crowd, stepped by one worker. */
+export interface CrowdPart {
+  first: number;
+  count: number;
+  /** The poses last answered (null until the worker's first answer). */
+  front: PartBuffers | null;
+  /** The buffers to send with the next request (null while they are at the worker). */
+  spare: PartBuffers | null;
+}
+
+/** The parts' ranges: n walkers over w workers, as even as whole walkers allow. Pure. */
+export function splitCrowd(n: number, w: number): { first: number; count: number }[] {
+  return Array.from({ length: w }, (_, i) => {
+    const first = Math.floor((i * n) / w);
+    return { first, count: Math.floor(((i + 1) * n) / w) - first };
+  });
 }
 
 export class CrowdClient {
   readonly workers: Worker[] = [];
-  readonly parts: { first: number; count: number }[] = [];
+  readonly parts: CrowdPart[] = [];
   n = 0;
   ready = false;
+  /** Whether the workers' core runs the batch lanes as SIMD128 (from their first answer). */
+  simd128 = false;
   private started = 0;
   private waiting = 0;
   pending = 0;
@@ -26,27 +54,22 @@ export class CrowdClient {
   /** Wall time of each request, from sending it to the last part's answer, ms. */
   workerMs: number[] = [];
   private sentAt = 0;
-  /** Every walker's pose (the core's pose layout: `poseLen` values each), filled as the parts answer. */
-  private posesBuf = new Float32Array(0);
-  /** Values per walker in posesBuf, from the workers' first answer (the core's pose length). */
+  /** Values per walker in a pose buffer, from the workers' first answer (the core's pose length). */
   poseLen = 0;
-  private hipsBuf: Float64Array;
   onError: (msg: string) => void = () => undefined;
   onReady: () => void = () => undefined;
 
   constructor(module: WebAssembly.Module, toml: string, n: number, c: [number, number], k: [number, number], workers = 1, readonly maxBehind = 200) {
-    const w = Math.max(1, Math.min(workers, n));
-    this.hipsBuf = new Float64Array(n);
-    for (let i = 0; i < w; i++) {
-      const first = Math.floor((i * n) / w), count = Math.floor(((i + 1) * n) / w) - first;
+    const split = splitCrowd(n, Math.max(1, Math.min(workers, n)));
+    split.forEach(({ first, count }, i) => {
       const worker = new Worker(new URL('./crowd-worker.ts', import.meta.url), { type: 'module' });
       worker.onmessage = (e: MessageEvent<FromWorker>) => this.receive(i, e.data);
       worker.onerror = (e) => this.onError(`crowd worker: ${e.message}`);
       this.workers.push(worker);
-      this.parts.push({ first, count });
+      this.parts.push({ first, count, front: null, spare: null });
       const m: ToWorker = { kind: 'start', module, toml, n, first, count, c, k };
       worker.postMessage(m);
-    }
+    });
   }
 
   private receive(i: number, m: FromWorker): void {
@@ -54,23 +77,26 @@ export class CrowdClient {
       this.onError(m.message);
       return;
     }
-    const { first, count } = this.parts[i];
-    if (m.kind === 'started' && this.poseLen === 0) {
-      this.poseLen = m.poses.length / count;
-      this.posesBuf = new Float32Array(this.hipsBuf.length * this.poseLen);
-    }
-    this.posesBuf.set(m.poses, first * this.poseLen);
-    this.hipsBuf.set(m.hips, first);
+    const part = this.parts[i];
     if (m.kind === 'started') {
+      this.poseLen = m.buf.poses.length / part.count;
+      this.simd128 = m.simd128;
+      // The second buffer of the pair: the one allocation besides the worker's first answer.
+      part.spare = { poses: new Float32Array(m.buf.poses.length), hips: new Float64Array(m.buf.hips.length) };
+      part.front = m.buf;
       if (++this.started === this.workers.length) {
-        this.n = this.hipsBuf.length;
+        this.n = this.parts.reduce((a, p) => a + p.count, 0);
         this.ready = true;
         this.onReady();
       }
-    } else if (--this.waiting === 0) {
-      this.steps = m.steps;
-      this.workerMs.push(performance.now() - this.sentAt);
-      if (this.workerMs.length > 240) this.workerMs.shift();
+    } else {
+      part.spare = part.front;
+      part.front = m.buf;
+      if (--this.waiting === 0) {
+        this.steps = m.steps;
+        this.workerMs.push(performance.now() - this.sentAt);
+        if (this.workerMs.length > 240) this.workerMs.shift();
+      }
     }
     this.flush();
   }
@@ -89,17 +115,13 @@ export class CrowdClient {
     if (!this.ready || this.waiting > 0 || this.pending <= 0) return;
     this.waiting = this.workers.length;
     this.sentAt = performance.now();
-    const m: ToWorker = { kind: 'step', n: this.pending };
-    for (const w of this.workers) w.postMessage(m);
+    this.parts.forEach((p, i) => {
+      const buf = p.spare!;
+      p.spare = null;
+      const m: ToWorker = { kind: 'step', n: this.pending, buf };
+      this.workers[i].postMessage(m, [buf.poses.buffer, buf.hips.buffer]);
+    });
     this.pending = 0;
-  }
-
-  poses(): Float32Array {
-    return this.posesBuf;
-  }
-
-  hips(): Float64Array {
-    return this.hipsBuf;
   }
 
   free(): void {

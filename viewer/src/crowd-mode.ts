@@ -5,6 +5,7 @@
 import type { Core } from './wasm';
 import { Sim } from './wasm';
 import { CrowdClient, workersFor } from './crowd-client';
+import { bucketStarts } from './crowd-draw';
 import type { CrowdSettings } from './store';
 
 /** Lanes the crowd is drawn in: one per colour (a band of c), each on its own ground line. */
@@ -44,6 +45,17 @@ export function laneOf(i: number, n: number, lanes = LANES): number {
 export class CrowdMode {
   client: CrowdClient | null = null;
   terrainPts: [Float64Array, Float64Array] = [new Float64Array(), new Float64Array()];
+  /** Walkers drawn in the last frame (those in view). */
+  drawn = 0;
+  /** Time to draw the walkers' figures (the lanes' paths), ms, of the recent frames. */
+  figureMs: number[] = [];
+  private starts: { n: number; starts: number[] } = { n: 0, starts: [] };
+
+  /** The first walker of each lane of a crowd of n, and n (computed once per crowd size). */
+  lanes(n: number): number[] {
+    if (this.starts.n !== n) this.starts = { n, starts: bucketStarts(n, LANES, (i) => laneOf(i, n)) };
+    return this.starts.starts;
+  }
 
   /**
    * Starts a crowd of scenario `text`. Throws (nothing started, the old crowd kept) if the core
@@ -62,6 +74,7 @@ export class CrowdMode {
     client.onReady = onReady;
     this.client?.free();
     this.client = client;
+    this.figureMs.length = 0;
   }
 
   stop(): void {

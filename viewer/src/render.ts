@@ -1,6 +1,8 @@
 // Canvas drawing: metre grid, terrain, the character (wireframe or filled), strobe ghosts,
 // foot contacts, a crowd, and a network's joints. It only draws numbers the core computed.
 
+import { strokeCrowd, type PoseRun, type ScreenMap } from './crowd-draw';
+
 export type Look = 'wire' | 'filled';
 
 /** Offsets of the body points (x at the offset, y after it) and the contact flags within a pose. */
@@ -266,35 +268,19 @@ export class Renderer {
   }
 
   /**
-   * A crowd: `n` poses of `len` values (the core's pose layout), walker `i` lifted by `laneY(i)` m
-   * (its lane), coloured by bucket. Small figures are drawn as a few batched strokes (legs and
-   * torso) per colour.
+   * A crowd: the walkers of `runs` (walkers 0..n in order, `len` pose values each), the walkers
+   * of lane b (`starts[b] .. starts[b + 1]`) lifted by b·laneDy m and stroked in `colors[b]`, one
+   * path per lane (crowd-draw.ts). Small crowds seen close up also get heels and an arm. Returns
+   * the walkers drawn (those in view).
    */
-  crowd(poses: Float32Array, n: number, len: number, laneY: (i: number) => number, bucketOf: (i: number) => number, colors: string[]): void {
+  crowdFigures(runs: readonly PoseRun[], n: number, len: number, laneDy: number, colors: readonly string[], starts: readonly number[]): number {
     const c = this.ctx, s = this.cam.scale;
-    const { hip: HIP, neck: NECK, head: HEAD, elbL: ELB_L, handL: HAND_L } = this.pose;
-    const simple = n > 150 || s < 60;
-    const left = this.cam.x - this.w / 2 / s - 1.5, right = this.cam.x + this.w / 2 / s + 1.5;
+    const detail = n <= 150 && s >= 60;
+    const m: ScreenMap = { cx: this.cam.x, cy: this.cam.y, scale: s, ox: this.w / 2, oy: this.h * 0.55, left: this.cam.x - this.w / 2 / s - 1.5, right: this.cam.x + this.w / 2 / s + 1.5 };
     c.lineCap = 'round';
-    c.lineWidth = simple ? 1 : 1.6;
-    for (let b = 0; b < colors.length; b++) {
-      c.beginPath();
-      for (let i = n - 1; i >= 0; i--) {
-        if (bucketOf(i) !== b) continue;
-        const o = i * len;
-        const hx = poses[o + HIP];
-        if (hx < left || hx > right) continue;
-        const dy = laneY(i) * s;
-        for (const [a, b] of [...legSegments(poses, o, this.pose, 'l'), ...legSegments(poses, o, this.pose, 'r')]) this.seg(poses, o, a, b, dy);
-        this.seg(poses, o, HIP, HEAD, dy);
-        if (!simple) {
-          this.seg(poses, o, NECK, ELB_L, dy);
-          this.seg(poses, o, ELB_L, HAND_L, dy);
-        }
-      }
-      c.strokeStyle = colors[b];
-      c.stroke();
-    }
+    c.lineJoin = 'round';
+    c.lineWidth = detail ? 1.6 : 1;
+    return strokeCrowd(c, runs, len, this.pose, m, starts, (b) => b * laneDy, colors, detail);
   }
 
   /** A network scenario: each PG's joint angle θ as a pendulum, θ_out as a faint one. */

@@ -2,7 +2,7 @@
 // ghosts, contacts and the push cue, or the crowd; the camera follows. Values come from the
 // core's rows. It reads what it draws from a SceneInput (app.ts builds it).
 
-import { crowdCamera, laneOf, LANES, type CrowdMode } from './crowd-mode';
+import { crowdCamera, LANES, type CrowdMode } from './crowd-mode';
 import { mean } from './dom';
 import { crowdHudText, type Hud } from './hud';
 import type { PlotPanel } from './plots';
@@ -97,29 +97,34 @@ function pushCue(s: SceneInput, row: Float64Array): void {
 }
 
 /**
- * Where the crowd is: the span of its hips and its lowest hip. `poses` holds `len` values per
- * walker (the core's pose layout), the hip's height at `hipY` within each.
+ * Where the crowd is: the span of its hips and its lowest hip. Each run holds `len` pose values
+ * per walker (the core's pose layout), the hip's height at `hipY` within each.
  */
-export function crowdSpan(hips: Float64Array, poses: Float32Array, n: number, len: number, hipY: number): { lo: number; hi: number; lowHip: number } {
+export function crowdSpan(runs: readonly { count: number; poses: Float32Array; hips: Float64Array }[], len: number, hipY: number): { lo: number; hi: number; lowHip: number } {
   let lo = Infinity, hi = -Infinity, lowHip = Infinity;
-  for (let i = 0; i < n; i++) {
-    lo = Math.min(lo, hips[i]);
-    hi = Math.max(hi, hips[i]);
-    lowHip = Math.min(lowHip, poses[i * len + hipY]);
+  for (const { count, poses, hips } of runs) {
+    for (let i = 0; i < count; i++) {
+      lo = Math.min(lo, hips[i]);
+      hi = Math.max(hi, hips[i]);
+      lowHip = Math.min(lowHip, poses[i * len + hipY]);
+    }
   }
   return { lo, hi, lowHip };
 }
 
+/** The lane colours, lane 0 (blue, lowest c) to the top lane (red). */
+const LANE_COLORS = Array.from({ length: LANES }, (_, b) => strobeColor(b / (LANES - 1)));
+
 export function drawCrowd(s: SceneInput, frameDt: number): CrowdLayout | null {
   const r = s.r, crowd = s.crowd.client!;
-  const hips = crowd.hips();
-  if (!crowd.ready || hips.length === 0) {
+  if (!crowd.ready) {
     r.grid();
     s.hud.crowd(`starting a crowd of ${s.view.crowd.n} walkers…`);
     return null;
   }
-  const poses = crowd.poses(), len = s.session.core.poseLen;
-  const { lo, hi, lowHip } = crowdSpan(hips, poses, crowd.n, len, r.pose.hip + 1);
+  const runs = crowd.parts.map((p) => ({ first: p.first, count: p.count, poses: p.front!.poses, hips: p.front!.hips }));
+  const len = s.session.core.poseLen;
+  const { lo, hi, lowHip } = crowdSpan(runs, len, r.pose.hip + 1);
   // The part of the canvas the HUD covers (none when it sits below the canvas, on a phone).
   const hb = s.hud.el.getBoundingClientRect(), cb = r.canvas.getBoundingClientRect();
   const hudBottom = hb.top < cb.bottom && hb.bottom > cb.top ? Math.min(cb.height, hb.bottom - cb.top) : 0;
@@ -128,14 +133,15 @@ export function drawCrowd(s: SceneInput, frameDt: number): CrowdLayout | null {
   r.follow(cam.x, cam.y, frameDt);
   r.grid(false);
   const [L, R] = s.crowd.terrainPts;
-  const buckets = LANES;
-  const colors = Array.from({ length: buckets }, (_, b) => strobeColor(b / (buckets - 1)));
   // Each lane walks on its own copy of the ground, so no walker floats above it.
-  for (let b = buckets - 1; b >= 0; b--) {
+  for (let b = LANES - 1; b >= 0; b--) {
     r.terrain(R, '', '#8a9a6a88', b * cam.laneDy * r.cam.scale);
     r.terrain(L, b === 0 ? '#e4e0cf' : '', '#6b5b3e', b * cam.laneDy * r.cam.scale);
   }
-  r.crowd(poses, crowd.n, len, (i) => laneOf(i, crowd.n) * cam.laneDy, (i) => laneOf(i, crowd.n), colors);
+  const t0 = performance.now();
+  s.crowd.drawn = r.crowdFigures(runs, crowd.n, len, cam.laneDy, LANE_COLORS, s.crowd.lanes(crowd.n));
+  s.crowd.figureMs.push(performance.now() - t0);
+  if (s.crowd.figureMs.length > 240) s.crowd.figureMs.shift();
   const v = s.view.crowd;
   s.hud.crowd(crowdHudText({ n: crowd.n, t: crowd.steps * s.session.sim.dt, behind: crowd.dropped * s.session.sim.dt, c: v.c, k: v.k, lo, hi, fps: s.fps, workers: crowd.workers.length, stepMs: mean(crowd.workerMs), drawMs: mean(s.drawMs) }));
   return { lo, hi, lowHip, laneDy: cam.laneDy, hudBottom };

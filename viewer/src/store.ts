@@ -5,11 +5,14 @@
 import type { Look } from './render';
 import { DEFAULT_TERRAIN, type TerrainChoice } from './terrain';
 
+/** Most walkers in a crowd (the core's limit, `MAX_CROWD` of bindings/wasm). */
+export const MAX_CROWD = 10000;
+
 /** Crowd mode's settings (the running crowd itself is crowd-mode.ts's). */
 export interface CrowdSettings {
   /** Whether crowd mode is on. */
   on: boolean;
-  /** Number of walkers, 1–2000. */
+  /** Number of walkers, 1–MAX_CROWD. */
   n: number;
   /** Spread of c and k across the crowd (from, to). */
   c: [number, number];

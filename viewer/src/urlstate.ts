@@ -2,6 +2,7 @@
 // Format: `#preset=paper/fig08_flat_arms&c=1.2&LH.b=0.4&gait.k_f=0.4&control=manual&style=tired&style.stride=1.1&terrain=slope&slope=5…`
 // Unknown keys and values that are not finite numbers are ignored on reading.
 
+import { MAX_CROWD } from './store';
 import { styleFromHash, styleHash, type StyleChoice } from './style';
 import { DEFAULT_TERRAIN, TERRAIN_KINDS, type TerrainChoice, type TerrainKind } from './terrain';
 
@@ -110,7 +111,7 @@ export function decodeHash(hash: string): ViewState {
   const dt = num(q.get('dt'));
   if (dt !== undefined) s.strobeDt = Math.min(2, Math.max(0.02, dt));
   const crowd = num(q.get('crowd'));
-  if (crowd !== undefined) s.crowd = Math.min(2000, Math.max(1, Math.round(crowd)));
+  if (crowd !== undefined) s.crowd = Math.min(MAX_CROWD, Math.max(1, Math.round(crowd)));
   return s;
 }
 

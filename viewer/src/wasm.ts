@@ -60,6 +60,9 @@ interface Exports {
   cw_crowd_hips(h: number): number;
   cw_crowd_len(h: number): number;
   cw_crowd_set_terrain(h: number, tp: number, tl: number): number;
+  cw_crowd_row(h: number, i: number): number;
+  cw_crowd_set_lanes(h: number, lanes: number): void;
+  cw_simd128(): number;
   cw_export_bvh(p: number, l: number, fps: number, inPlace: number): number;
   cw_export_glb(p: number, l: number, fps: number, inPlace: number): number;
 }
@@ -111,6 +114,11 @@ export class Core {
   /** Values per walker in a crowd's pose buffer (the walker layout's pose). */
   get poseLen(): number {
     return this.x.cw_pose_len();
+  }
+
+  /** Whether this build runs the crowd's batch lanes as SIMD128 vector instructions. */
+  get simd128(): boolean {
+    return this.x.cw_simd128() === 1;
   }
 
   /** Instantiates the module from its bytes (Node, tests), a fetch response (browser) or a compiled module (a worker). */
@@ -433,6 +441,18 @@ export class Crowd {
 
   hips(): Float64Array {
     return this.core.f64(this.core.x.cw_crowd_hips(this.h), this.n);
+  }
+
+  /** Walker i's whole row (the walker layout, as `Sim.row`; a view: valid until the next call). */
+  row(i: number): Float64Array {
+    const p = this.core.x.cw_crowd_row(this.h, i);
+    if (p === 0) throw new Error(`crowd walker ${i}: no such walker (the crowd has ${this.n})`);
+    return this.core.f64(p, this.core.walkerLayout.columns.length);
+  }
+
+  /** Steps the networks in SIMD lanes (true, the default) or each walker alone: the same results. */
+  setLanes(on: boolean): void {
+    this.core.x.cw_crowd_set_lanes(this.h, on ? 1 : 0);
   }
 
   free(): void {

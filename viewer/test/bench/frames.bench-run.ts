@@ -1,10 +1,13 @@
 // Frame-time benchmark (make bench-viewer; not a test): frames per second of the viewer in
-// headless chromium with 1 walker (the full view: figure, plots, HUD) and crowds of 100, 1000 and
-// 2000 walkers (stepped by one worker, or split over two), each at 1× real time. Writes target/bench-viewer.json.
+// headless chromium with 1 walker (the full view: figure, plots, HUD) and crowds of 100, 1000,
+// 2000 and 5000 walkers (stepped by one worker, or split over two), each at 1× real time, with
+// the time to draw the crowd's figures and the load average. `BENCH_ONLY=5000` runs only the
+// cases whose label contains it. Writes target/bench-viewer.json.
 
 import { test } from 'vitest';
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
+import { loadavg } from 'node:os';
 import { launch, serve, ROOT } from '../e2e/harness';
 
 const SECONDS = Number(process.env.BENCH_SECONDS ?? 6);
@@ -14,11 +17,14 @@ test('frames per second', async () => {
   const b = await launch();
   const results: Record<string, unknown>[] = [];
   try {
-    for (const [label, hash] of [['1 walker', ''], ['100 walkers', '#crowd=100'], ['1000 walkers', '#crowd=1000&workers=1'], ['1000, 2 workers', '#crowd=1000&workers=2'], ['2000 walkers', '#crowd=2000&workers=1'], ['2000, 2 workers', '#crowd=2000&workers=2']] as const) {
+    const cases = [['1 walker', ''], ['100 walkers', '#crowd=100'], ['1000 walkers', '#crowd=1000&workers=1'], ['1000, 2 workers', '#crowd=1000&workers=2'], ['2000, 2 workers', '#crowd=2000&workers=2'], ['5000, 1 worker', '#crowd=5000&workers=1'], ['5000, 2 workers', '#crowd=5000&workers=2']] as const;
+    for (const [label, hash] of cases.filter(([l]) => !process.env.BENCH_ONLY || l.includes(process.env.BENCH_ONLY))) {
       const page = await b.context.newPage();
       await page.goto(url + hash);
       await page.waitForFunction(() => (window as any).cpgwalk?.ready === true, null, { timeout: 60_000 });
+      if (hash) await page.waitForFunction(() => (window as any).cpgwalk.app.crowd?.ready === true, null, { timeout: 60_000 });
       await page.waitForTimeout(2000);
+      const load0 = loadavg()[0];
       const r = await page.evaluate(async (secs) => {
         const hook = (window as any).cpgwalk;
         const app = hook.app;
@@ -27,6 +33,8 @@ test('frames per second', async () => {
         app.drawMs.length = 0;
         const f0 = hook.perf().frames, t0 = performance.now(), sim0 = app.crowd ? app.crowd.steps * app.sim.dt : app.sim.t;
         if (app.crowd) app.crowd.workerMs.length = 0;
+        app.crowdMode.figureMs.length = 0;
+        const dropped0 = app.crowd ? app.crowd.dropped : 0;
         const frame: number[] = [], sim: number[] = [], draw: number[] = [];
         const until = t0 + secs * 1000;
         while (performance.now() < until) {
@@ -44,13 +52,18 @@ test('frames per second', async () => {
           frame_ms_p95: sorted[Math.floor(sorted.length * 0.95)] ?? NaN,
           sim_ms_mean: mean(sim),
           draw_ms_mean: mean(draw),
+          figures_ms_mean: app.crowd ? mean(app.crowdMode.figureMs) : NaN,
+          drawn: app.crowd ? app.crowdMode.drawn : 1,
+          simd128: app.crowd ? app.crowd.simd128 : null,
+          dropped_s: app.crowd ? (app.crowd.dropped - dropped0) * app.sim.dt : 0,
           walkers: app.crowd ? app.crowd.n : 1,
           worker_step_ms_mean: app.crowd ? mean(app.crowd.workerMs) : NaN,
           sim_seconds_per_second: ((app.crowd ? app.crowd.steps * app.sim.dt : app.sim.t) - sim0) / wall,
         };
       }, SECONDS);
-      results.push({ label, ...r });
-      console.log(`${label.padEnd(16)} ${r.fps.toFixed(1).padStart(6)} fps   frame ${r.frame_ms_mean.toFixed(1)} ms (p95 ${r.frame_ms_p95.toFixed(1)})   main-thread sim ${r.sim_ms_mean.toFixed(2)} ms   worker step ${r.worker_step_ms_mean.toFixed(2)} ms   draw ${r.draw_ms_mean.toFixed(2)} ms   ${r.sim_seconds_per_second.toFixed(2)} sim-s per s`);
+      const load = [load0, loadavg()[0]];
+      results.push({ label, ...r, load });
+      console.log(`${label.padEnd(16)} ${r.fps.toFixed(1).padStart(6)} fps   frame ${r.frame_ms_mean.toFixed(1)} ms (p95 ${r.frame_ms_p95.toFixed(1)})   main-thread sim ${r.sim_ms_mean.toFixed(2)} ms   request round trip ${r.worker_step_ms_mean.toFixed(1)} ms   draw ${r.draw_ms_mean.toFixed(2)} ms (figures ${r.figures_ms_mean.toFixed(2)} ms, ${r.drawn} in view)   ${r.sim_seconds_per_second.toFixed(2)} sim-s per s   load ${load.map((x) => x.toFixed(1)).join('→')}`);
       await page.close();
     }
   } finally {

@@ -128,7 +128,7 @@ describe('the wasm wrapper', () => {
     expect(() => sim.set('LX', 'c', 1)).toThrow(/LX/);
     expect(() => sim.set('*', 'c', 11)).toThrow(/out of range/);
     expect(() => new Sim(core, 'duration = 1.0\n[walker]\nc = 99.0\n')).toThrow(/line 3/);
-    expect(() => new Crowd(core, text, 0, [1, 1], [5, 5])).toThrow(/1 to 2000/);
+    expect(() => new Crowd(core, text, 0, [1, 1], [5, 5])).toThrow(/1 to 10000/);
     sim.free();
   });
 });

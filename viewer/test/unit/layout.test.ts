@@ -26,7 +26,7 @@ describe('crowdSpan', () => {
   test('reads each walker\'s hip height where the pose layout puts it', () => {
     // Three walkers of 3 values each, the hip's height last (not at offset 1).
     const poses = new Float32Array([9, 9, 0.9, 9, 9, 0.8, 9, 9, 0.95]);
-    const s = crowdSpan(new Float64Array([1, -2, 3]), poses, 3, 3, 2);
+    const s = crowdSpan([{ count: 3, poses, hips: new Float64Array([1, -2, 3]) }], 3, 2);
     expect([s.lo, s.hi]).toEqual([-2, 3]);
     expect(s.lowHip).toBe(Math.fround(0.8));
   });

@@ -31,8 +31,8 @@ describe('URL hash', () => {
   });
 
   test('ignores unknown keys, bad numbers and bad names; clamps speed, crowd and the strobe Δt', () => {
-    const s = decodeHash('#preset=../../etc&c=abc&k=&q=1&XX.c=2&gait.kf=1&control=fast&terrain=lava&speed=99&crowd=5000&look=neon&M=0.3&all.b=2&dt=9');
-    expect(s).toEqual({ params: { '*.M': 0.3, '*.b': 2 }, gait: {}, speed: 4, crowd: 2000, strobeDt: 2 });
+    const s = decodeHash('#preset=../../etc&c=abc&k=&q=1&XX.c=2&gait.kf=1&control=fast&terrain=lava&speed=99&crowd=50000&look=neon&M=0.3&all.b=2&dt=9');
+    expect(s).toEqual({ params: { '*.M': 0.3, '*.b': 2 }, gait: {}, speed: 4, crowd: 10000, strobeDt: 2 });
     expect(decodeHash('')).toEqual(emptyState());
     expect(decodeHash('#crowd=0').crowd).toBe(1);
   });
