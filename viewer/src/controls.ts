@@ -166,6 +166,9 @@ export class Controls {
       b.disabled = crowd;
       b.title = crowd ? 'Pushes act on the single walker: go back to it (Single walker) to push' : b.id === 'push-plus' ? 'Push forward (shortcut p)' : 'Push backward';
     }
+    // A crowd started from the hash or a link shows its own size.
+    const n = document.getElementById('crowd-n') as HTMLInputElement | null;
+    if (n && crowd && document.activeElement !== n) n.value = String(view.crowd.n);
     this.terrainKind.value = view.terrain.kind;
     this.terrainKind.disabled = !walker;
     const why = !walker ? 'Off: a network scenario has no walker' : crowd ? 'Off in crowd mode (the crowd has its c and k spread)' : auto ? 'Off under auto control (it sets c and b itself): switch to manual' : '';

@@ -65,7 +65,10 @@ export function figurePath(c: Pick<CanvasRenderingContext2D, 'moveTo' | 'lineTo'
 
 /**
  * Strokes the walkers of `runs` (which together hold walkers 0..n in order), colour by colour:
- * walker i in colour `bucketOf(i)`, lifted by `laneY(bucketOf(i))` m. Returns the walkers drawn.
+ * the walkers of colour b (`starts[b] .. starts[b + 1]`) lifted by `laneY(b)` m, one stroke per
+ * `perStroke` walkers (with a translucent colour, where many walkers overlap the strokes add up,
+ * so a dense crowd shows its density and the walkers at its edges show one by one). Returns the
+ * walkers drawn.
  */
 export function strokeCrowd(
   c: CanvasRenderingContext2D,
@@ -77,11 +80,14 @@ export function strokeCrowd(
   laneY: (b: number) => number,
   colors: readonly string[],
   detail = false,
+  perStroke = Infinity,
 ): number {
   let drawn = 0;
   const hipX = q.hip;
   for (let b = 0; b < colors.length; b++) {
     const dy = laneY(b);
+    let inPath = 0;
+    c.strokeStyle = colors[b];
     c.beginPath();
     for (const r of runs) {
       const lo = Math.max(starts[b], r.first), hi = Math.min(starts[b + 1], r.first + r.count);
@@ -90,10 +96,14 @@ export function strokeCrowd(
         if (x < m.left || x > m.right) continue;
         figurePath(c, r.poses, o, q, m, dy, detail);
         drawn++;
+        if (++inPath >= perStroke) {
+          c.stroke();
+          c.beginPath();
+          inPath = 0;
+        }
       }
     }
-    c.strokeStyle = colors[b];
-    c.stroke();
+    if (inPath > 0) c.stroke();
   }
   return drawn;
 }

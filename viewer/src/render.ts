@@ -5,6 +5,9 @@ import { strokeCrowd, type PoseRun, type ScreenMap } from './crowd-draw';
 
 export type Look = 'wire' | 'filled';
 
+/** Walkers per lane above which a crowd is drawn translucent, and walkers per stroke then. */
+const DENSE = 40, STROKE = 24;
+
 /** Offsets of the body points (x at the offset, y after it) and the contact flags within a pose. */
 export interface PoseOffsets {
   hip: number;
@@ -277,10 +280,17 @@ export class Renderer {
     const c = this.ctx, s = this.cam.scale;
     const detail = n <= 150 && s >= 60;
     const m: ScreenMap = { cx: this.cam.x, cy: this.cam.y, scale: s, ox: this.w / 2, oy: this.h * 0.55, left: this.cam.x - this.w / 2 / s - 1.5, right: this.cam.x + this.w / 2 / s + 1.5 };
+    // A lane of more than DENSE walkers is drawn translucent (the more walkers, the fainter),
+    // STROKE walkers a stroke, so that where they overlap the colour deepens (and the walkers at
+    // its edges show one by one).
+    const perLane = n / colors.length, dense = perLane > DENSE;
     c.lineCap = 'round';
     c.lineJoin = 'round';
     c.lineWidth = detail ? 1.6 : 1;
-    return strokeCrowd(c, runs, len, this.pose, m, starts, (b) => b * laneDy, colors, detail);
+    c.globalAlpha = dense ? Math.min(1, 3 / Math.sqrt(perLane)) : 1;
+    const drawn = strokeCrowd(c, runs, len, this.pose, m, starts, (b) => b * laneDy, colors, detail, dense ? STROKE : Infinity);
+    c.globalAlpha = 1;
+    return drawn;
   }
 
   /** A network scenario: each PG's joint angle θ as a pendulum, θ_out as a faint one. */

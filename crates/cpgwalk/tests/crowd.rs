@@ -23,7 +23,7 @@ fn scenarios() -> Vec<(String, String)> {
         for f in files {
             let text = std::fs::read_to_string(&f).unwrap();
             let Ok(sim) = Sim::from_toml(&text) else { continue };
-            if sim.is_walker() && !sim.spec().walker.as_ref().is_some_and(|w| w.control.as_deref() == Some("auto")) {
+            if sim.is_walker() && sim.spec().walker.as_ref().is_none_or(|w| w.control.as_deref() != Some("auto")) {
                 out.push((format!("{dir}/{}", f.file_name().unwrap().to_string_lossy()), text));
             }
         }

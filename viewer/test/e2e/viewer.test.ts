@@ -310,4 +310,33 @@ describe('viewer in headless chromium', () => {
     expect(problems).toEqual([]);
     await page.close();
   });
+
+  for (const [n, viewport] of [[1000, { width: 1280, height: 900 }], [5000, { width: 1280, height: 900 }], [1000, { width: 390, height: 844 }], [5000, { width: 390, height: 844 }]] as const) {
+    test(`a crowd of ${n} at ${viewport.width} × ${viewport.height}: stepped by the SIMD128 build, every walker drawn`, async () => {
+      const page = await open(`#crowd=${n}`, viewport);
+      const f0 = (await page.evaluate(() => (window as any).cpgwalk.perf())).frames as number;
+      await page.waitForFunction((f) => {
+        const h = (window as any).cpgwalk;
+        return h.state().crowdSteps > 200 && h.perf().frames > f + 10;
+      }, f0, { timeout: 90_000 });
+      const r = await page.evaluate(() => {
+        const app = (window as any).cpgwalk.app, c = app.crowd;
+        const hips = c.parts.flatMap((p: any) => Array.from(p.front.hips as Float64Array));
+        return { n: c.n, workers: c.workers.length, simd128: c.simd128, drawn: app.crowdMode.drawn, finite: hips.every((x: number) => Number.isFinite(x)), spread: Math.max(...hips) - Math.min(...hips), cores: navigator.hardwareConcurrency };
+      });
+      expect(r.n).toBe(n);
+      // The panel shows the size the link asked for (it showed the default 100).
+      await expect.poll(() => page.inputValue('#crowd-n'), POLL).toBe(String(n));
+      expect(r.simd128).toBe(true);
+      // Every walker in view (the camera keeps them all across), none NaN.
+      expect(r.drawn).toBe(n);
+      expect(r.finite).toBe(true);
+      expect(r.spread).toBeGreaterThan(0.1);
+      // A crowd of 2000 or more steps on every core (up to 4), a smaller one leaves one to the page.
+      expect(r.workers).toBe(n >= 2000 ? Math.min(4, r.cores) : Math.max(1, Math.min(Math.ceil(n / 500), r.cores - 1)));
+      await page.screenshot({ path: join(SHOTS, `crowd-${n}-${viewport.width}.png`) });
+      expect(problems).toEqual([]);
+      await page.close();
+    });
+  }
 });

@@ -184,5 +184,9 @@ describe('drawing the crowd', () => {
     expect(drawn).toBe(9);
     // 9 path calls a figure: lane 0 has walkers 0..5, lane 1 has 5, 6, 8, 9 (7 is out of view).
     expect(strokes).toEqual([{ style: 'blue', calls: 5 * 9 }, { style: 'red', calls: 4 * 9 }]);
+    // Two walkers a stroke (a dense crowd, drawn translucent): 3 + 2 strokes, none empty.
+    strokes.splice(0);
+    expect(strokeCrowd(ctx as unknown as CanvasRenderingContext2D, [run(0, 4), run(4, 6)], LEN, Q, m, starts, (b) => b * 2, ['blue', 'red'], false, 2)).toBe(9);
+    expect(strokes).toEqual([{ style: 'blue', calls: 18 }, { style: 'blue', calls: 18 }, { style: 'blue', calls: 9 }, { style: 'red', calls: 18 }, { style: 'red', calls: 18 }]);
   });
 });
