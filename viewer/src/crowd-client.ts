@@ -2,7 +2,9 @@
 // each stepping its part with one wasm call per request while the page draws the poses they sent
 // last. While a worker is busy, steps accumulate (up to `maxBehind`; beyond that the crowd runs
 // slower than real time, and `dropped` says by how much). All parts always advance by the same
-// steps: a new request goes out only when every part has answered the last one.
+// steps: a new request goes out only when every part has answered the last one. A request asks
+// for no more steps than the workers take about REQUEST_MS to step (from the last answers), so
+// that a crowd too big for real time still shows new poses several times a second.
 //
 // Each part has two pose buffers that take turns: the page draws from the one last answered
 // (`front`) while the other travels to the worker with the next request and comes back filled.
@@ -18,6 +20,9 @@ import type { FromWorker, PartBuffers, ToWorker } from './crowd-worker';
 export function workersFor(n: number, cores: number): number {
   return Math.max(1, Math.min(Math.ceil(n / 500), n >= 2000 ? cores : cores - 1, 4));
 }
+
+/** About how long one request may keep the workers busy, ms. */
+export const REQUEST_MS = 100;
 
 /** The walkers `first .. first + count` of a crowd, stepped by one worker. */
 export interface CrowdPart {
@@ -54,6 +59,11 @@ export class CrowdClient {
   /** Wall time of each request, from sending it to the last part's answer, ms. */
   workerMs: number[] = [];
   private sentAt = 0;
+  /** Steps of the request out, and the longest stepping time of its answers so far, ms. */
+  private sentSteps = 0;
+  private slowest = 0;
+  /** The workers' stepping time per step in the last request (the slowest part), ms; 0 until measured. */
+  msPerStep = 0;
   /** Values per walker in a pose buffer, from the workers' first answer (the core's pose length). */
   poseLen = 0;
   onError: (msg: string) => void = () => undefined;
@@ -92,7 +102,9 @@ export class CrowdClient {
     } else {
       part.spare = part.front;
       part.front = m.buf;
+      this.slowest = Math.max(this.slowest, m.ms);
       if (--this.waiting === 0) {
+        this.msPerStep = this.slowest / this.sentSteps;
         this.steps = m.steps;
         this.workerMs.push(performance.now() - this.sentAt);
         if (this.workerMs.length > 240) this.workerMs.shift();
@@ -111,17 +123,25 @@ export class CrowdClient {
     this.flush();
   }
 
+  /** Most steps the next request asks for: what the workers step in about REQUEST_MS. */
+  perRequest(): number {
+    return this.msPerStep > 0 ? Math.max(1, Math.floor(REQUEST_MS / this.msPerStep)) : this.maxBehind;
+  }
+
   private flush(): void {
     if (!this.ready || this.waiting > 0 || this.pending <= 0) return;
+    const n = Math.min(this.pending, this.perRequest());
     this.waiting = this.workers.length;
     this.sentAt = performance.now();
+    this.sentSteps = n;
+    this.slowest = 0;
     this.parts.forEach((p, i) => {
       const buf = p.spare!;
       p.spare = null;
-      const m: ToWorker = { kind: 'step', n: this.pending, buf };
+      const m: ToWorker = { kind: 'step', n, buf };
       this.workers[i].postMessage(m, [buf.poses.buffer, buf.hips.buffer]);
     });
-    this.pending = 0;
+    this.pending -= n;
   }
 
   free(): void {

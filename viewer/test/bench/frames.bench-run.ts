@@ -2,7 +2,8 @@
 // headless chromium with 1 walker (the full view: figure, plots, HUD) and crowds of 100, 1000,
 // 2000 and 5000 walkers (stepped by one worker, or split over two), each at 1× real time, with
 // the time to draw the crowd's figures and the load average. `BENCH_ONLY=5000` runs only the
-// cases whose label contains it. Writes target/bench-viewer.json.
+// cases whose label contains it; `VIEWER_DIST=DIR` benchmarks another build of the viewer.
+// Writes target/bench-viewer.json (or BENCH_OUT).
 
 import { test } from 'vitest';
 import { writeFileSync, mkdirSync } from 'node:fs';
@@ -33,7 +34,7 @@ test('frames per second', async () => {
         app.drawMs.length = 0;
         const f0 = hook.perf().frames, t0 = performance.now(), sim0 = app.crowd ? app.crowd.steps * app.sim.dt : app.sim.t;
         if (app.crowd) app.crowd.workerMs.length = 0;
-        app.crowdMode.figureMs.length = 0;
+        if (app.crowdMode.figureMs) app.crowdMode.figureMs.length = 0;
         const dropped0 = app.crowd ? app.crowd.dropped : 0;
         const frame: number[] = [], sim: number[] = [], draw: number[] = [];
         const until = t0 + secs * 1000;
@@ -52,8 +53,8 @@ test('frames per second', async () => {
           frame_ms_p95: sorted[Math.floor(sorted.length * 0.95)] ?? NaN,
           sim_ms_mean: mean(sim),
           draw_ms_mean: mean(draw),
-          figures_ms_mean: app.crowd ? mean(app.crowdMode.figureMs) : NaN,
-          drawn: app.crowd ? app.crowdMode.drawn : 1,
+          figures_ms_mean: app.crowd && app.crowdMode.figureMs ? mean(app.crowdMode.figureMs) : NaN,
+          drawn: app.crowd ? app.crowdMode.drawn ?? NaN : 1,
           simd128: app.crowd ? app.crowd.simd128 : null,
           dropped_s: app.crowd ? (app.crowd.dropped - dropped0) * app.sim.dt : 0,
           walkers: app.crowd ? app.crowd.n : 1,
@@ -71,5 +72,5 @@ test('frames per second', async () => {
     server.close();
   }
   mkdirSync(join(ROOT, 'target'), { recursive: true });
-  writeFileSync(join(ROOT, 'target', 'bench-viewer.json'), JSON.stringify(results, null, 2));
+  writeFileSync(process.env.BENCH_OUT ?? join(ROOT, 'target', 'bench-viewer.json'), JSON.stringify(results, null, 2));
 });

@@ -10,7 +10,7 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { Core, Crowd, Sim } from '../../src/wasm';
-import { CLI, ROOT, loadCore } from './common';
+import { CLI, ROOT, WASM, loadCore } from './common';
 
 let core: Core;
 beforeAll(async () => {
@@ -39,6 +39,17 @@ function differ(a: ArrayLike<number>, b: ArrayLike<number>): number {
 describe('crowd walkers stepped by the batch equal lone walkers', () => {
   test('the served build runs the lanes as SIMD128', () => {
     expect(core.simd128).toBe(true);
+    // And the compiler did emit vector arithmetic on f64 pairs (the batch's lanes): count the
+    // byte sequences of f64x2.mul and f64x2.add (0xFD then LEB128 242 or 240). A build without
+    // SIMD128 has none; the SIMD128 build has about 200 of each.
+    const bytes = readFileSync(WASM);
+    const count = (op: number) => {
+      let n = 0;
+      for (let i = 0; i + 2 < bytes.length; i++) if (bytes[i] === 0xfd && bytes[i + 1] === op && bytes[i + 2] === 0x01) n++;
+      return n;
+    };
+    expect(count(0xf2)).toBeGreaterThan(50);
+    expect(count(0xf0)).toBeGreaterThan(50);
   });
 
   for (const s of SCENARIOS) {

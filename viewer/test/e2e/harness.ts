@@ -10,7 +10,8 @@ import { chromium, type Browser, type BrowserContext } from 'playwright-core';
 
 export const VIEWER = new URL('../..', import.meta.url).pathname;
 export const ROOT = new URL('../../..', import.meta.url).pathname;
-const DIST = join(VIEWER, 'dist');
+/** The built viewer to serve (`VIEWER_DIST` names another build, e.g. to benchmark an older one). */
+const DIST = process.env.VIEWER_DIST ?? join(VIEWER, 'dist');
 const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm', '.png': 'image/png', '.svg': 'image/svg+xml' };
 
 export async function serve(): Promise<{ server: Server; url: string }> {

@@ -12,7 +12,7 @@ test('a crowd gets a worker per 500 walkers, leaving a core to the page', () => 
 // ---------------------------------------------------------------- splitting, buffers, drawing
 
 import { describe, vi } from 'vitest';
-import { CrowdClient, splitCrowd } from '../../src/crowd-client';
+import { CrowdClient, REQUEST_MS, splitCrowd } from '../../src/crowd-client';
 import type { FromWorker, ToWorker } from '../../src/crowd-worker';
 import { bucketStarts, figurePath, strokeCrowd, type ScreenMap } from '../../src/crowd-draw';
 import { laneOf, LANES } from '../../src/crowd-mode';
@@ -53,6 +53,8 @@ class FakeWorker {
   postMessage(m: ToWorker): void {
     this.inbox.push(m);
   }
+  /** Stepping time the next answers report, ms a step. */
+  msPerStep = 0.01;
   /** Answers the oldest message. */
   answer(): void {
     const m = this.inbox.shift()!;
@@ -62,7 +64,7 @@ class FakeWorker {
     } else {
       this.steps += m.n;
       m.buf.hips.fill(this.steps);
-      this.onmessage!({ data: { kind: 'stepped', steps: this.steps, buf: m.buf, ms: 1 } } as MessageEvent<FromWorker>);
+      this.onmessage!({ data: { kind: 'stepped', steps: this.steps, buf: m.buf, ms: m.n * this.msPerStep } } as MessageEvent<FromWorker>);
     }
   }
   terminate(): void {}
@@ -112,6 +114,34 @@ describe('the crowd client', () => {
       // Beyond maxBehind, steps are dropped and counted.
       client.step(500);
       expect(client.dropped).toBe(300);
+    } finally {
+      vi.unstubAllGlobals();
+    }
+  });
+
+  test('a request asks for no more steps than the workers take about REQUEST_MS to step', () => {
+    FakeWorker.all = [];
+    vi.stubGlobal('Worker', FakeWorker);
+    try {
+      const client = new CrowdClient({} as WebAssembly.Module, '', 8, [1, 1], [5, 5], 2);
+      const [a, b] = FakeWorker.all;
+      a.answer();
+      b.answer();
+      // Unmeasured: all that is pending. Part b is slow (5 ms a step): it sets the pace.
+      b.msPerStep = 5;
+      client.step(150);
+      expect(a.inbox.map((m) => m.kind === 'step' && m.n)).toEqual([150]);
+      client.step(180);
+      a.answer();
+      b.answer();
+      expect(client.msPerStep).toBe(5);
+      expect(client.perRequest()).toBe(REQUEST_MS / 5);
+      expect(b.inbox.map((m) => m.kind === 'step' && m.n)).toEqual([REQUEST_MS / 5]);
+      expect(client.pending).toBe(180 - REQUEST_MS / 5);
+      // The rest waits (what exceeds maxBehind is dropped): the crowd runs slower than real time.
+      client.step(100);
+      expect(client.pending).toBe(200);
+      expect(client.dropped).toBe(180 - REQUEST_MS / 5 + 100 - 200);
     } finally {
       vi.unstubAllGlobals();
     }
