@@ -56,7 +56,8 @@ test-viewer: build viewer-build
 	  node $(VIEWER)/test/summary.mjs target/vitest-$$name.json "viewer $$name (vitest)" | tee -a target/test.log || fail=1; \
 	done; exit $$fail
 
-## bench-viewer: frames per second in headless chromium with 1, 100 and 1000 walkers (not a test)
+## bench-viewer: frames per second in headless chromium with 1, 100, 1000, 2000 and 5000 walkers, drawing
+## time and load (not a test; BENCH_ONLY=5000 runs only those cases)
 bench-viewer: viewer-build
 	cd $(VIEWER) && npx vitest run --config vitest.bench.config.ts
 
