@@ -151,3 +151,23 @@ fn live_sim_step_and_row_do_not_allocate() {
     assert!(!sim.faulted() && sim.gait_stats().steps > 2);
     assert_eq!(after - before, 0, "Sim::step/row allocated {} times", after - before);
 }
+
+#[test]
+fn a_crowd_step_and_its_rows_do_not_allocate() {
+    // The viewer's crowd: 9 walkers (two groups of lanes and one alone) through a style blend
+    // (gait ramps written into the shared model each step).
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/styles/blend_tired.toml");
+    let base = cpgwalk::Sim::from_toml(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let mut crowd = cpgwalk::crowd::Crowd::new(&base, 9, |i, w| w.set("*", "c", 0.9 + 0.05 * i as f64)).unwrap();
+    let mut row = Vec::with_capacity(base.layout().len());
+    crowd.step(10);
+    let before = allocs();
+    for _ in 0..60 {
+        crowd.step(100);
+        for i in 0..crowd.len() {
+            crowd.row(i, &mut row);
+        }
+    }
+    assert_eq!(allocs() - before, 0, "a crowd's steps allocated");
+    assert!(row[0] > 6.0, "t = {}", row[0]);
+}
