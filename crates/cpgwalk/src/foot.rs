@@ -39,12 +39,17 @@ pub struct FootParams {
     /// Ankle joint ahead of the heel, along the sole, m. Default a quarter of the length.
     pub heel_back: f64,
     /// Ankle dorsiflexion at heel off, rad: the foot lies flat while the shank tilts forward
-    /// by up to this much, then the heel rises. Default 10° (0.175 rad; Perry 1992: peak
-    /// stance dorsiflexion about 10° at heel off).
+    /// by up to this much, then the heel rises. Default 10.5° (0.183 rad; Perry 1992: peak
+    /// stance dorsiflexion about 10° at heel off). With the terminal swing's knee (the walker)
+    /// 10.5° rather than 10° leaves each foot down 58.4–59.0 % of the time on flat ground
+    /// instead of 58.1–58.7 % (people 58–64 %); 11° and 12° more (58.5–59.6 %), but the swing
+    /// foot's clearance at mid swing falls to 1.1 cm and 0.8 cm.
     pub heel_off: f64,
     /// Swing ankle dorsiflexion while the shank is behind the vertical, rad: the foot is held
     /// up off neutral to clear the ground, easing to neutral as the shank comes forward for
-    /// the heel strike (see [`FootParams::swing_pitch`]). Default 10° (0.175 rad).
+    /// the heel strike (see [`FootParams::swing_pitch`]). Default 20° (0.349 rad): with the
+    /// terminal swing's knee (the walker) the foot's lowest point clears flat ground by
+    /// 1.4–1.7 cm at mid swing (people 1–2 cm); 10° left 0.5–1 cm, the toe skimming the ground.
     pub swing_dorsiflexion: f64,
     /// Ankle plantarflexion at toe off, rad: in double support the trailing foot leaves the
     /// ground when its ankle has plantarflexed this far. Default 28° (0.489 rad). Perry 1992
@@ -69,7 +74,7 @@ impl FootParams {
     /// The foot of a person `height` m tall (Winter's proportions).
     pub fn winter(height: f64) -> FootParams {
         let length = winter::FOOT_LENGTH * height;
-        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10f64.to_radians(), swing_dorsiflexion: 10f64.to_radians(), push_off: 28f64.to_radians(), load_flexion: 25f64.to_radians(), load_time: 0.30 }
+        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10.5f64.to_radians(), swing_dorsiflexion: 20f64.to_radians(), push_off: 28f64.to_radians(), load_flexion: 25f64.to_radians(), load_time: 0.30 }
     }
 }
 

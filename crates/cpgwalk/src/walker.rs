@@ -135,6 +135,9 @@ pub struct WalkerState {
     /// With feet, in double support: where the trailing (swing) foot's toe is pinned until toe
     /// off, m.
     pub trail: Option<Vec2>,
+    /// With feet: the stance foot's dorsiflexion beyond neutral that its landing brought, rad
+    /// (≥ 0), easing out on the heel (`walker/stance_phase.rs`); 0 once the foot is down.
+    pub land_dorsi: f64,
     /// Hip position, m.
     pub hip: Vec2,
     /// The hip's forward speed, low-passed over [`HIP_SPEED_TAU`], m/s: with feet, the speed
@@ -179,6 +182,7 @@ impl WalkerState {
             on_toe: false,
             pitch: [0.0; 2],
             trail: None,
+            land_dorsi: 0.0,
             hip: Vec2::default(),
             hip_speed: 0.0,
             angles: Angles::default(),
@@ -223,6 +227,7 @@ impl WalkerState {
         let st = self.stance;
         self.on_toe = false;
         self.trail = None;
+        self.land_dorsi = 0.0;
         let ankle = match m.foot {
             Some(f) => start_stance_foot(m, self, &f),
             None => self.stance_toe,
@@ -542,15 +547,34 @@ fn bounce_yield(m: &WalkerModel, s: &WalkerState) -> f64 {
     crate::bounce::stance_knee(&m.body, g.bounce, ahead, knee_rule(m, s, st, 0.0)) - raw
 }
 
-/// Knees: the knee rule (plus `lower` on the stance knee) through a stiff PD, clamped to the
-/// flexion range.
+/// With feet, the shank's angle ahead of the vertical (rad) that the swing knee keeps in terminal
+/// swing ([`terminal_swing_knee`]): 3°, near the leg's longest reach down (the heel lowest at
+/// about 8° for a neutral foot). Measured on flat ground (Fig. 8 values): 0° gave 17.4 % double
+/// support but the knee after heel strike at 25.2° (people 8–25°), 6° 16.2 %.
+const TERMINAL_SHANK: f64 = 0.05;
+
+/// Terminal swing (with feet, a swing foot in the air, its thigh past its peak flexion — its
+/// PG's ω < 0 — and its swing at least `min_swing` long): the least swing knee flexion, rad,
+/// that keeps the shank from swinging ahead of [`TERMINAL_SHANK`]. The knee rule alone
+/// straightens the knee there (`k_f·(ω + a_f)` falls as the thigh retracts), which lifts the
+/// ankle: the heel hung 5.4 cm above the ground at the thigh's peak and landed only 140 ms
+/// after it, so the trailing foot had rolled onto its toe in single support (double support
+/// 10 %). Holding the shank near the vertical reaches the ground earlier in the hip PG's cycle.
+/// 0 for point feet and outside terminal swing.
+fn terminal_swing_knee(m: &WalkerModel, s: &WalkerState, leg: usize) -> f64 {
+    let terminal = m.foot.is_some() && s.trail.is_none() && s.net.pg(leg)[OMEGA] < 0.0 && s.swing_time > m.gait.min_swing;
+    if terminal { (hip_angle(s, leg) - TERMINAL_SHANK).min(m.body.knee_max) } else { 0.0 }
+}
+
+/// Knees: the knee rule (plus `lower` on the stance knee, and with feet the loading response
+/// and the terminal swing's least flexion) through a stiff PD, clamped to the flexion range.
 fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
     let (dt, gait) = (m.net.dt, &m.gait);
     for leg in 0..2 {
         // With feet the stance knee bends at least by the loading response after heel strike
         // (the rule alone keeps a stance knee straight: its hip swings back).
         let load = m.foot.map_or(0.0, |f| f.load_at(s.stance_time));
-        let (extra, load) = if leg == s.stance { (lower, load) } else { (0.0, 0.0) };
+        let (extra, load) = if leg == s.stance { (lower, load) } else { (0.0, terminal_swing_knee(m, s, leg)) };
         let target = knee_rule(m, s, leg, extra).max(load);
         let k = &mut s.angles.knee[leg];
         let v = &mut s.knee_vel[leg];

@@ -24,7 +24,10 @@ pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<
     let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st], advance: None };
     let out = match m.foot {
         None => stance::place(&m.body, m.gait.stair_lean, &leg, up),
-        Some(f) => place_on_foot(m, s, &f, leg, up),
+        Some(f) => {
+            ease_landing(m, s);
+            place_on_foot(m, s, &f, leg, up)
+        }
     };
     if out.straightened || out.yielded {
         s.angles.knee[st] = out.kappa;
@@ -38,9 +41,21 @@ pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<
     s.hip = out.hip;
 }
 
-/// The stance foot under a shank at `shank` ([`foot_stance::stance_foot`]).
+/// The stance foot under a shank at `shank` ([`foot_stance::stance_foot`]), the landing's
+/// dorsiflexion not yet eased out ([`WalkerState::land_dorsi`]) added to the shank's angle: on
+/// its heel the foot lowers from its landing pitch instead of snapping to neutral.
 fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> StanceFoot {
-    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, shank)
+    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, shank + s.land_dorsi)
+}
+
+/// Time constant with which the landing's dorsiflexion eases out after heel strike, s: the
+/// foot lowers to the ground in about 0.1 s (people: foot flat at about 8–10 % of the cycle,
+/// Perry 1992).
+const LAND_EASE_TAU: f64 = 0.03;
+
+/// The landing's dorsiflexion this step, eased toward zero.
+fn ease_landing(m: &WalkerModel, s: &mut WalkerState) {
+    s.land_dorsi -= s.land_dorsi * (m.net.dt / LAND_EASE_TAU).min(1.0);
 }
 
 /// The first stance foot at the start: its pivot at the start's pinned point, its roll from
@@ -88,10 +103,13 @@ fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: 
 
 /// With feet (not waiting on stairs up): the fraction of the
 /// low-passed hip speed ([`WalkerState::hip_speed`]) below which the hip does not slow, the
-/// stance knee yielding (`stance.rs`). Measured on flat ground (Fig. 8 values): 0.35 keeps the
-/// walk at 1.57 m/s (people 1.0–1.6) and the swing knee's peak at 56.8° (55–70°); 0.5 gave
-/// 1.71 m/s and 54.3°, 0.2 let the hip slow to 0.22 m/s.
-const TOE_YIELD_SPEED: f64 = 0.35;
+/// stance knee yielding (`stance.rs`). Measured on flat ground (Fig. 8 values, with the
+/// terminal swing's knee, `walker.rs`): 0.5 keeps the slowest 1 % of the hip's speed at
+/// 0.51 m/s and the walk at 1.26 m/s; 0.35 let it slow to 0.34 m/s (walk 1.16 m/s), 0.6–0.7
+/// narrowed it further (0.62–0.78 m/s) but made the steps less regular (step cv 0.011–0.013
+/// against 0.008) and the swing knee's peak fall toward 55°. (Before the terminal swing's knee
+/// 0.35 was kept: 0.5 made the walk 1.71 m/s, people ≤ 1.6.)
+const TOE_YIELD_SPEED: f64 = 0.5;
 
 /// How far ahead of the stance ankle the hip may go while waiting on stairs up, m:
 /// `stair_lean` ahead of the point that carries the body (the toe once the heel is off), as

@@ -187,6 +187,7 @@ pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
         // With feet the foot's lowest point lands: the heel (heel strike), or a toe first.
         Some(f) => {
             s.pitch[sw] = next_swing_pitch(m, s, &f, s.angles.hip[sw]);
+            s.land_dorsi = (s.pitch[sw] - (s.angles.hip[sw] - s.angles.knee[sw])).max(0.0);
             let fp = f.points(toe, s.pitch[sw]);
             let c = m.terrain.course(sw);
             let below = |p: Vec2| c.height(p.x) - p.y;
@@ -195,6 +196,9 @@ pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
         None => (toe, false),
     };
     s.on_toe = on_toe;
+    if on_toe {
+        s.land_dorsi = 0.0;
+    }
     let at = Vec2::new(toe.x, m.terrain.course(sw).height(toe.x));
     s.events.penetration = s.events.penetration.max(at.y - toe.y);
     s.hip = s.hip + (at - toe);
