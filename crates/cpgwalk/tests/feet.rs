@@ -155,9 +155,8 @@ fn with_feet_slopes_and_rough_ground_stay_clean() {
 
 /// Double support with feet on flat ground, from the points, by the one contact rule (a heel
 /// or toe within 5 mm of the ground and at rest). People (issue 10): both feet down 16–28 % of
-/// the time, each foot 58–64 %. Reached: about 10 % and 55 % (docs/feet.md) — far above the
-/// point feet's 0.7 % and 50 %, but NOT the human range; the bounds below are what is reached,
-/// so a regression fails. The rule counts the trailing toe exactly while it is pinned: it
+/// the time, each foot 58–64 %. Reached since the terminal swing's knee (docs/feet.md): 17.3 %
+/// and 58.4–59.0 % (was 10.1 % and 55 %; point feet 0.4 % and 50 %). The rule counts the trailing toe exactly while it is pinned: it
 /// agrees with the points lying on the ground (within 1 µm), so a toe skimming the ground after
 /// toe off is not double support. While the trailing foot is down its toe does not move.
 #[test]
@@ -176,9 +175,9 @@ fn with_feet_the_trailing_foot_stays_down_into_double_support() {
     let lying = timing(on_it.iter().copied()).unwrap();
     eprintln!("flat, feet: double support {:.3} (lying within 1 µm: {:.3}), stance l {:.3} r {:.3}, flight {:.3}", m.double_support, lying.double_support, m.stance[0], m.stance[1], m.flight);
     assert_eq!(m.flight, 0.0);
-    assert!(m.double_support >= 0.095, "double support {}", m.double_support);
+    assert!((0.16..=0.28).contains(&m.double_support), "double support {}", m.double_support);
     for f in 0..2 {
-        assert!(m.stance[f] >= 0.54, "foot {f} down {}", m.stance[f]);
+        assert!((0.58..=0.64).contains(&m.stance[f]), "foot {f} down {}", m.stance[f]);
     }
     let same = points.iter().zip(&on_it).filter(|(a, b)| a == b).count();
     assert!(same as f64 >= 0.99 * steady.len() as f64, "the rule and the points lying on the ground agree in {same} of {}", steady.len());
@@ -214,6 +213,23 @@ struct FlatGait {
     thigh: [(f64, f64); 2],
     ankle: [(f64, f64); 2],
     hip_excursion: f64,
+    /// The least and largest over the swings of the swing foot's lowest point (heel or toe)
+    /// above the ground at mid swing (its ankle passing the stance ankle), m.
+    mid_swing_clearance: (f64, f64),
+}
+
+/// The swing foot's lowest point above flat ground at each mid swing (the swing ankle
+/// passing the stance ankle, the stance leg unchanged), from the points, m.
+fn mid_swing_clearances(r: &cpgwalk::walker_run::WalkerRun, steady: &[usize]) -> Vec<f64> {
+    let col = |n: &str| r.column(n).unwrap();
+    let stance = col("stance");
+    let p = |name: &str, side: &str| col(&format!("{name}_{side}"));
+    let (ankle_x, heel_y, toe_y) = ([p("ankle", "l_x"), p("ankle", "r_x")], [p("heel", "l_y"), p("heel", "r_y")], [p("toe", "l_y"), p("toe", "r_y")]);
+    let ahead = |i: usize, sw: usize| ankle_x[sw][i] - ankle_x[1 - sw][i];
+    steady.iter().copied().filter(|&i| i > 0 && stance[i] == stance[i - 1]).filter_map(|i| {
+        let sw = 1 - stance[i] as usize;
+        (ahead(i - 1, sw) < 0.0 && ahead(i, sw) >= 0.0).then(|| heel_y[sw][i].min(toe_y[sw][i]))
+    }).collect()
 }
 
 /// Angle of the segment a → b from the downward vertical, + = b ahead of a, rad.
@@ -228,7 +244,7 @@ fn flat_gait(r: &cpgwalk::walker_run::WalkerRun) -> FlatGait {
     let (n, dur) = (steady.len() as f64, t[*steady.last().unwrap()] - t[steady[0]]);
     let strikes: Vec<usize> = steady.iter().copied().skip(1).filter(|&i| stance[i] != stance[i - 1]).collect();
     let cycle = 2.0 * dur / strikes.len() as f64;
-    let mut g = FlatGait { double_support: 0.0, stance: [0.0; 2], cadence: strikes.len() as f64 / dur * 60.0, speed: (hip_x[*steady.last().unwrap()] - hip_x[steady[0]]) / dur, knee_swing_peak: [0.0; 2], knee_loading: [(f64::INFINITY, f64::NEG_INFINITY); 2], thigh: [(0.0, 0.0); 2], ankle: [(0.0, 0.0); 2], hip_excursion: 0.0 };
+    let mut g = FlatGait { double_support: 0.0, stance: [0.0; 2], cadence: strikes.len() as f64 / dur * 60.0, speed: (hip_x[*steady.last().unwrap()] - hip_x[steady[0]]) / dur, knee_swing_peak: [0.0; 2], knee_loading: [(f64::INFINITY, f64::NEG_INFINITY); 2], thigh: [(0.0, 0.0); 2], ankle: [(0.0, 0.0); 2], hip_excursion: 0.0, mid_swing_clearance: (0.0, 0.0) };
     let downs = contacts(r, |_, _| 0.0);
     for (f, side) in ["l", "r"].iter().enumerate() {
         let p = |name: &str| (col(&format!("{name}_{side}_x")), col(&format!("{name}_{side}_y")));
@@ -251,22 +267,32 @@ fn flat_gait(r: &cpgwalk::walker_run::WalkerRun) -> FlatGait {
     g.stance = [0, 1].map(|f| steady.iter().filter(|&&i| downs[i][f]).count() as f64 / n);
     let (lo, hi) = steady.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &i| (lo.min(hip_y[i]), hi.max(hip_y[i])));
     g.hip_excursion = hi - lo;
+    let clear = mid_swing_clearances(r, &steady);
+    assert!(clear.len() >= 10, "{} mid swings", clear.len());
+    g.mid_swing_clearance = clear.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &c| (lo.min(c), hi.max(c)));
     g
 }
 
 /// Issue 10's flat-ground acceptance with feet (Fig. 8 values), measured from the points, a
-/// foot down by the one contact rule: cadence 100–130 /min, speed 1.0–1.6 m/s, knee peak swing
-/// flexion 55–70°, knee flexion after heel strike 8–25°, thigh from vertical reaching −25…−5°
-/// and +15…+40°, ankle range 22–40°, hip vertical excursion 3–6 cm — all reached. Both feet
-/// down 16–28 % and each foot 58–64 % are NOT reached (about 10 % and 55 %, docs/feet.md): those
-/// two are bounded at what is reached, so a regression fails.
+/// foot down by the one contact rule: both feet down 16–28 % of the time, each foot 58–64 %,
+/// cadence 100–130 /min, speed 1.0–1.6 m/s, knee peak swing flexion 55–70°, knee flexion after
+/// heel strike 8–25°, thigh from vertical reaching −25…−5° and +15…+40°, ankle range 22–40°, hip
+/// vertical excursion 3–6 cm; and (the brief of session 6) a regular gait (step length cv ≤
+/// 0.02) and the swing foot at least 1 cm above the ground at mid swing (people 1–2 cm) — all
+/// reached since the terminal swing's knee (double support 17.3 %, each foot 58.4–59.0 %, step
+/// cv 0.008, clearance 1.30–1.48 cm; before 10.1 %, 55 % and 3–5 mm: docs/feet.md).
 #[test]
 fn with_feet_flat_ground_meets_the_human_ranges_measured_from_the_points() {
-    let g = flat_gait(&flat_with_feet());
+    let r = flat_with_feet();
+    let g = flat_gait(&r);
+    let cv = r.metrics.step_length_cv.unwrap();
     eprintln!(
-        "flat, feet: double support {:.3}, stance {:.3} {:.3}, cadence {:.1}, speed {:.3}, knee swing {:.1} {:.1}, loading {:?}, thigh {:?}, ankle {:?}, hip excursion {:.4}",
-        g.double_support, g.stance[0], g.stance[1], g.cadence, g.speed, g.knee_swing_peak[0], g.knee_swing_peak[1], g.knee_loading, g.thigh, g.ankle, g.hip_excursion
+        "flat, feet: double support {:.3}, stance {:.3} {:.3}, cadence {:.1}, speed {:.3}, knee swing {:.1} {:.1}, loading {:?}, thigh {:?}, ankle {:?}, hip excursion {:.4}, step cv {cv:.4}, mid-swing clearance {:?}",
+        g.double_support, g.stance[0], g.stance[1], g.cadence, g.speed, g.knee_swing_peak[0], g.knee_swing_peak[1], g.knee_loading, g.thigh, g.ankle, g.hip_excursion, g.mid_swing_clearance
     );
+    assert!(cv <= 0.02, "step length cv {cv}");
+    // Was 3-5 mm (the toe skimming the ground); people 1-2 cm.
+    assert!(g.mid_swing_clearance.0 >= 0.01 && g.mid_swing_clearance.1 <= 0.03, "mid-swing clearance {:?} m", g.mid_swing_clearance);
     let within = |v: f64, lo: f64, hi: f64, what: &str| assert!((lo..=hi).contains(&v), "{what} = {v}, outside {lo}..{hi}");
     within(g.cadence, 100.0, 130.0, "cadence, steps/min");
     within(g.speed, 1.0, 1.6, "speed, m/s");
@@ -278,11 +304,9 @@ fn with_feet_flat_ground_meets_the_human_ranges_measured_from_the_points() {
         within(g.thigh[f].0, -25.0, -5.0, "thigh extension, deg");
         within(g.thigh[f].1, 15.0, 40.0, "thigh flexion, deg");
         within(g.ankle[f].1 - g.ankle[f].0, 22.0, 40.0, "ankle range, deg");
-        // Not the human 0.58–0.64: what is reached.
-        within(g.stance[f], 0.54, 0.64, "foot down, fraction");
+        within(g.stance[f], 0.58, 0.64, "foot down, fraction");
     }
-    // Not the human 0.16–0.28: what is reached.
-    within(g.double_support, 0.095, 0.28, "both feet down, fraction");
+    within(g.double_support, 0.16, 0.28, "both feet down, fraction");
 }
 
 /// A feet key out of its range is refused with its dotted path, the value and the range; the
@@ -347,8 +371,11 @@ fn the_pose_from_the_angles_has_the_trajectorys_feet() {
 /// The hip's forward motion from its points at 1 kHz (Fig. 8 values, t ≥ 2 s): with point feet
 /// it never stops; with feet the no-backward-travel hold stopped it in late single support
 /// (21.7 % of the samples, then up to 3.5 m/s) until the stance knee yielded instead
-/// (docs/feet.md, "Stop and go"): now never. The surge after
-/// heel strike (3.5 m/s, people ≤ about 2.2) is NOT reduced; bounded at what is reached.
+/// (docs/feet.md, "Stop and go"): now never. The band of its speed, narrowed by the terminal
+/// swing's knee and the yield at half the low-passed speed: 0.51 … 2.88 m/s (slowest 1 % …
+/// fastest; was 0.44 … 3.44). The surge after heel strike is still over people's (about
+/// 0.6–2.2 m/s); bounded at what is reached. Regression: the landing foot snapped from its
+/// landing pitch to neutral in one step, the hip jumping 3.8 mm in 1 ms (3.85 m/s).
 #[test]
 fn with_feet_the_hip_does_not_stand_still() {
     let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
@@ -367,17 +394,18 @@ fn with_feet_the_hip_does_not_stand_still() {
     assert_eq!(point, 0.0, "point feet: the hip stopped");
     // Was 21.7 % (the hold on the toe); with the stance knee's yield never.
     assert_eq!(feet, 0.0, "feet: the hip still in {feet} of the samples");
-    // The yield keeps the hip at 35 % of its low-passed speed or more: measured 0.44 m/s in
-    // the slowest 1 % (was 0).
-    assert!(feet_p1 >= 0.35, "feet: the slowest 1 % of the hip's speed {feet_p1} m/s");
-    assert!(feet_max <= 3.6, "feet: the hip surges to {feet_max} m/s");
+    // The yield keeps the hip at half its low-passed speed or more: measured 0.51 m/s in
+    // the slowest 1 % (was 0, then 0.44).
+    assert!(feet_p1 >= 0.45, "feet: the slowest 1 % of the hip's speed {feet_p1} m/s");
+    assert!(feet_max <= 3.0, "feet: the hip surges to {feet_max} m/s");
 }
 
 proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig { cases: 12, ..proptest::prelude::ProptestConfig::default() })]
     /// Across the hip PGs' `c` and `k` (flat ground, feet, 1 kHz): the stance knee's yield keeps
     /// the hip moving in every sample — never held, never back — and the carrying point never
-    /// slides. Measured over c 0.9–1.25, k 4–6: the slowest sample 0.31–0.59 m/s.
+    /// slides. Measured over c 0.9–1.25, k 4–6: the slowest sample 0.38–0.75 m/s (0.31–0.59
+    /// with the yield at 35 % of the low-passed speed).
     #[test]
     fn with_feet_the_hip_never_stands_still_across_c_and_k(c in 0.9..1.25f64, k in 4.0..6.0f64) {
         let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
@@ -385,7 +413,7 @@ proptest::proptest! {
         let r = run_text(&text);
         let (t, x) = (r.column("t").unwrap(), r.column("hip_x").unwrap());
         let slowest = (1..t.len()).filter(|&i| t[i] >= 2.0).map(|i| (x[i] - x[i - 1]) / (t[i] - t[i - 1])).fold(f64::INFINITY, f64::min);
-        proptest::prop_assert!(slowest > 0.1, "c {c} k {k}: the hip's slowest sample {slowest} m/s");
+        proptest::prop_assert!(slowest > 0.3, "c {c} k {k}: the hip's slowest sample {slowest} m/s");
         proptest::prop_assert!(!r.metrics.stalled && r.metrics.max_stance_slip_m < 1e-9 && r.metrics.max_backward_travel_m_per_step < 1e-9);
     }
 }
