@@ -417,3 +417,36 @@ proptest::proptest! {
         proptest::prop_assert!(!r.metrics.stalled && r.metrics.max_stance_slip_m < 1e-9 && r.metrics.max_backward_travel_m_per_step < 1e-9);
     }
 }
+
+/// The terminal swing's knee and the landing (docs/feet.md, "Session 6"), from the points at
+/// 1 kHz (Fig. 8 values, flat, t ≥ 2 s): every heel strike comes with the landing shank within
+/// 3° of the vertical (measured −0.9 … −0.2°; with the knee rule alone, 19.9°), and in the
+/// 30 ms after it the landing sole turns at most 0.5° a millisecond (measured 0.17°).
+/// Regression: the landing's dorsiflexion snapped to neutral in one step, turning the foot 2.3°
+/// about its heel in 1 ms and the hip 3.8 mm forward (both checked to fail with the rule or the
+/// ease-out switched off; before session 6 the snap was 4.9°).
+#[test]
+fn with_feet_the_heel_lands_under_a_vertical_shank_and_the_foot_lowers_without_a_snap() {
+    let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let r = run_text(&with_feet(&base).replace("sample_rate = 200", "sample_rate = 1000"));
+    let col = |n: &str| r.column(n).unwrap();
+    let (t, stance) = (col("t"), col("stance"));
+    let side = |f: usize, name: &str| {
+        let (point, axis) = name.split_once('_').unwrap();
+        col(&format!("{point}_{}_{axis}", ["l", "r"][f]))
+    };
+    let (mut strikes, mut worst_shank, mut worst_turn) = (0, 0.0f64, 0.0f64);
+    for i in (1..t.len() - 30).filter(|&i| t[i] >= 2.0 && stance[i] != stance[i - 1]) {
+        let f = stance[i] as usize;
+        let (kx, ky, ax, ay) = (side(f, "knee_x"), side(f, "knee_y"), side(f, "ankle_x"), side(f, "ankle_y"));
+        let shank = from_vertical(kx[i], ky[i], ax[i], ay[i]).to_degrees();
+        let (hx, hy, tx, ty) = (side(f, "heel_x"), side(f, "heel_y"), side(f, "toe_x"), side(f, "toe_y"));
+        let pitch = |j: usize| (ty[j] - hy[j]).atan2(tx[j] - hx[j]).to_degrees();
+        let turn = (i..i + 30).map(|j| (pitch(j) - pitch(j - 1)).abs()).fold(0.0, f64::max);
+        (strikes, worst_shank, worst_turn) = (strikes + 1, worst_shank.max(shank.abs()), worst_turn.max(turn));
+    }
+    eprintln!("{strikes} heel strikes: landing shank within {worst_shank:.2}° of vertical, sole turning at most {worst_turn:.3}°/ms after");
+    assert!(strikes >= 10, "{strikes} heel strikes");
+    assert!(worst_shank <= 3.0, "a heel landed under a shank {worst_shank}° from vertical");
+    assert!(worst_turn <= 0.5, "the landing sole turned {worst_turn}° in 1 ms");
+}
