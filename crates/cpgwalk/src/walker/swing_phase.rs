@@ -51,6 +51,14 @@ pub(super) fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
     let (Some(f), Some(toe)) = (m.foot, s.trail) else { return false };
     let sw = s.swing();
     let phi = hip_angle(s, sw);
+    // A trailing thigh its PG has swung past the stance thigh is in its swing: toe off.
+    // Without this a slow, short gait (tempo 0.65, stride 0.6) kept the trailing toe pinned
+    // for 2.3 s while its thigh swung to 18° (the stance thigh at -6°) and back, and never
+    // stepped.
+    if phi > s.angles.hip[s.stance] {
+        toe_off(s);
+        return false;
+    }
     let slope = slope_at(&f, m.terrain.course(sw), toe, true);
     match crate::trail::trail(&m.body, &f, s.hip, phi, toe, slope, s.pitch[sw]) {
         Some(t) => {
