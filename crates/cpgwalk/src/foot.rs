@@ -138,6 +138,15 @@ impl FootParams {
         };
         FootPoints { ankle, heel: ankle + h, toe: ankle + t }
     }
+
+    /// The foot at `pitch` with the point `along` m from the heel along its sole at `pivot`:
+    /// [`FootParams::stance`] about any point of the sole (0 = the heel, `length` = the toe),
+    /// such as a stair nosing under the sole. Rolling about it does not move it.
+    pub fn stance_about(&self, pitch: f64, pivot: Vec2, along: f64) -> FootPoints {
+        let (h, t) = self.offsets(pitch);
+        let ankle = pivot - (h + (t - h) * (along / self.length));
+        FootPoints { ankle, heel: ankle + h, toe: ankle + t }
+    }
 }
 
 impl FootParams {
@@ -290,6 +299,20 @@ mod tests {
             }
             // Its peak is at half the load time.
             prop_assert!(k <= f.load_at(0.5 * f.load_time) + 1e-15);
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn a_foot_about_a_point_of_its_sole_keeps_that_point(x in -5.0..5.0f64, pitch in -1.0..1.0f64, u in 0.0..1.0f64) {
+            let f = FootParams::default();
+            let pivot = Vec2::new(x, 0.1);
+            let p = f.stance_about(pitch, pivot, u * f.length);
+            let at = p.heel + (p.toe - p.heel) * u;
+            prop_assert!((at - pivot).length() < 1e-12, "{at:?}");
+            // At the ends it is the heel and toe stance.
+            prop_assert!((f.stance_about(pitch, pivot, 0.0).ankle - f.stance(Roll::Heel(pitch), pivot).ankle).length() < 1e-12);
+            prop_assert!((f.stance_about(pitch, pivot, f.length).ankle - f.stance(Roll::Toe(pitch), pivot).ankle).length() < 1e-12);
         }
     }
 

@@ -63,17 +63,28 @@ impl Sole {
     /// How deep the deepest of the leg's end at `end`, the heel and the toe is in the ground,
     /// m (< 0: clear by that much).
     pub(crate) fn depth(&self, course: &Course, end: Vec2) -> f64 {
-        self.points(end).iter().map(|p| course.height(p.x) - p.y).fold(f64::NEG_INFINITY, f64::max)
+        self.points(end).iter().map(|p| course.height(p.x) - p.y).fold(self.corner(course, end), f64::max)
     }
 
-    /// Whether all three are at least `margin` above the ground.
+    /// How far a corner of the ground (a stair nosing) rises above the sole between heel and
+    /// toe, m (−∞ for point feet or none): with feet a heel on the top of a flight and the toe
+    /// below its edge cut the nosing by 3–4 cm while both points were clear.
+    fn corner(&self, course: &Course, end: Vec2) -> f64 {
+        if self.heel == self.toe {
+            return f64::NEG_INFINITY;
+        }
+        course.depth_under_segment(end + self.heel, end + self.toe)
+    }
+
+    /// Whether all three (and the sole between heel and toe) are at least `margin` above the
+    /// ground.
     fn above(&self, course: &Course, end: Vec2, margin: f64) -> bool {
-        self.points(end).iter().all(|p| p.y >= course.height(p.x) + margin)
+        self.points(end).iter().all(|p| p.y >= course.height(p.x) + margin) && self.corner(course, end) <= -margin
     }
 
-    /// Whether any of the three is at or below the ground.
+    /// Whether any of the three is at or below the ground (or a corner touches the sole).
     fn touching(&self, course: &Course, end: Vec2) -> bool {
-        self.points(end).iter().any(|p| p.y <= course.height(p.x))
+        self.points(end).iter().any(|p| p.y <= course.height(p.x)) || self.corner(course, end) >= 0.0
     }
 }
 

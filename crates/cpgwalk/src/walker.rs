@@ -128,8 +128,12 @@ pub struct WalkerState {
     /// Where the stance foot is pinned, m: the toe for point feet; with feet the point that
     /// carries the body (the heel, or after heel off the toe: see `on_toe`).
     pub stance_toe: Vec2,
-    /// With feet: the stance foot carries the body on its toe (after heel off).
+    /// With feet: the stance foot carries the body on its toe (after heel off), or on the
+    /// ground's corner under its sole (a stair nosing its toe hangs over): see `stance_along`.
     pub on_toe: bool,
+    /// With feet: how far the point that carries the body (`stance_toe`) is from the stance
+    /// foot's heel along its sole, m (0 on the heel, the foot's length on the toe).
+    pub stance_along: f64,
     /// With feet: each sole's pitch, rad (+ = toe up; 0 for point feet).
     pub pitch: [f64; 2],
     /// With feet, in double support: where the trailing (swing) foot's toe is pinned until toe
@@ -177,6 +181,7 @@ impl WalkerState {
             stance: m.first_stance,
             stance_toe: Vec2::default(),
             on_toe: false,
+            stance_along: 0.0,
             pitch: [0.0; 2],
             trail: None,
             hip: Vec2::default(),
@@ -222,6 +227,7 @@ impl WalkerState {
         set_arms(m, self);
         let st = self.stance;
         self.on_toe = false;
+        self.stance_along = 0.0;
         self.trail = None;
         let ankle = match m.foot {
             Some(f) => start_stance_foot(m, self, &f),
@@ -266,6 +272,17 @@ impl WalkerState {
             }
         }
         p
+    }
+
+    /// The point of the stance foot that carries the body, from the pose: the heel, the toe,
+    /// or the point of the sole `stance_along` from the heel (the toe for point feet). It is
+    /// `stance_toe` to round-off: it never slides.
+    pub fn carrying_point(&self, m: &WalkerModel) -> Vec2 {
+        let (p, st) = (self.pose(m), self.stance);
+        match m.foot {
+            Some(f) => p.heel[st] + (p.toe[st] - p.heel[st]) * (self.stance_along / f.length),
+            None => p.toe[st],
+        }
     }
 
     /// Ankle dorsiflexion (+) of each foot, rad (0 for point feet): the sole's pitch less the

@@ -248,10 +248,9 @@ impl Tally {
         self.held_steps += ev.held as usize;
         self.back_run_max = self.back_run_max.max(s.hip.x);
         self.back = self.back.max(self.back_run_max - s.hip.x);
-        let p = s.pose(m);
-        // The point that carries the body: the toe (point feet: heel = toe), or with feet the
-        // heel before heel off.
-        let carry = if s.on_toe { p.toe[s.stance] } else { p.heel[s.stance] };
+        // The point that carries the body: the toe (point feet), or with feet the heel before
+        // heel off, then the toe (or a nosing under the sole).
+        let carry = s.carrying_point(m);
         self.slip = self.slip.max((carry - s.stance_toe).length());
         self.pen = self.pen.max(s.depth());
         if self.steady_hip.is_none() && s.t(m) >= m.net.steady_from {

@@ -40,7 +40,7 @@ pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<
 
 /// The stance foot under a shank at `shank` ([`foot_stance::stance_foot`]).
 fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> StanceFoot {
-    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, shank)
+    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, s.stance_along, shank)
 }
 
 /// The first stance foot at the start: its pivot at the start's pinned point, its roll from
@@ -49,9 +49,9 @@ pub(super) fn start_stance_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootPa
     let st = s.stance;
     let foot = stance_foot(m, s, f, s.angles.hip[st] - s.angles.knee[st]);
     // A foot starting on its toe has that toe at the start point.
-    let foot = if foot.on_toe { StanceFoot { points: f.stance(foot.roll, s.stance_toe), pivot: s.stance_toe, ..foot } } else { foot };
+    let foot = if foot.on_toe { StanceFoot { points: f.stance(foot.roll, s.stance_toe), pivot: s.stance_toe, along: f.length, ..foot } } else { foot };
     s.pitch[st] = foot.roll.pitch();
-    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    (s.stance_toe, s.on_toe, s.stance_along) = (foot.pivot, foot.on_toe, foot.along);
     foot.points.ankle
 }
 
@@ -82,7 +82,7 @@ fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: 
     // converged). Placing the foot once more from the final shank moved the hip by that
     // residual instead: 1-40 nm back on flat ground, up to 3 µm on stairs.
     s.pitch[st] = foot.roll.pitch();
-    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    (s.stance_toe, s.on_toe, s.stance_along) = (foot.pivot, foot.on_toe, foot.along);
     out
 }
 

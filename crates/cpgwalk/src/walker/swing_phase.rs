@@ -92,7 +92,11 @@ pub(super) fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&
     let (body, sw) = (&m.body, s.swing());
     let course = m.terrain.course(sw);
     let mut phi_sw = hip_angle(s, sw);
-    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip, phi_sw, s.angles.knee[sw]) {
+    // With feet the point that must stop short of the lower tread's far end is the foot's toe
+    // (the hip passed shifted by the toe's offset from the ankle), so the foot lands on the
+    // tread: stopping the ankle there left the foot across the next nosing.
+    let tip = m.foot.map_or(Vec2::default(), |f| Vec2::new(f.points(Vec2::default(), s.pitch[sw]).toe.x, 0.0));
+    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip + tip, phi_sw, s.angles.knee[sw]) {
         phi_sw = phi;
         impose_hip(s, sw, phi);
     }
@@ -191,18 +195,18 @@ fn apply_lift(s: &mut WalkerState, lift: Lift) {
 pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     let sw = s.swing();
     s.trail = m.foot.and_then(|f| trailing_toe(m, s, &f));
-    let (toe, on_toe) = match m.foot {
+    let (toe, on_toe, along) = match m.foot {
         // With feet the foot's lowest point lands: the heel (heel strike), or a toe first.
         Some(f) => {
             s.pitch[sw] = next_swing_pitch(m, s, &f, s.angles.hip[sw]);
             let fp = f.points(toe, s.pitch[sw]);
             let c = m.terrain.course(sw);
             let below = |p: Vec2| c.height(p.x) - p.y;
-            if below(fp.heel) >= below(fp.toe) { (fp.heel, false) } else { (fp.toe, true) }
+            if below(fp.heel) >= below(fp.toe) { (fp.heel, false, 0.0) } else { (fp.toe, true, f.length) }
         }
-        None => (toe, false),
+        None => (toe, false, 0.0),
     };
-    s.on_toe = on_toe;
+    (s.on_toe, s.stance_along) = (on_toe, along);
     let at = Vec2::new(toe.x, m.terrain.course(sw).height(toe.x));
     s.events.penetration = s.events.penetration.max(at.y - toe.y);
     s.hip = s.hip + (at - toe);
@@ -227,7 +231,9 @@ fn trailing_toe(m: &WalkerModel, s: &WalkerState, f: &FootParams) -> Option<Vec2
     let ankle = s.hip + m.body.leg(s.angles.hip[st], s.angles.knee[st]);
     let toe = f.points(ankle, s.pitch[st]).toe;
     let c = m.terrain.course(st);
-    let pin = if s.on_toe { s.stance_toe } else { Vec2::new(toe.x, c.height(toe.x)) };
+    // Carried on the toe, the toe is pinned where it is; a foot off its heel over a nosing
+    // (its toe in the air) has no toe on the ground to trail on.
+    let pin = if s.on_toe && s.stance_along >= f.length - 1e-9 { s.stance_toe } else { Vec2::new(toe.x, c.height(toe.x)) };
     (toe.y - c.height(toe.x) < TRAIL_ON_GROUND).then_some(pin)
 }
 
