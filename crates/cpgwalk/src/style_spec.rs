@@ -9,7 +9,7 @@ use crate::gait::GaitParams;
 use crate::params::{JointParams, PgParams};
 use crate::spec::{ScheduleSpec, Spec};
 use crate::style::{arm_factor, limp_factors, map, preset, preset_names, Levers, Style, KNOBS};
-use crate::style_target::{resolve, CADENCE_REF};
+use crate::style_target::{resolve_for, table};
 use crate::walker::PG_NAMES;
 use crate::walker_spec::{AutoSpec, GaitSpec, WalkerSpec};
 
@@ -83,9 +83,11 @@ fn targets_at(prefix: &str, w: &WalkerSpec, style: Style, speed: Option<f64>, ca
     }
     let target = if speed.is_some() { "speed" } else { "cadence" };
     check_reference_pgs(w, &format!("{prefix}.{target}"))?;
-    resolve(&style, speed, cadence).map_err(|u| {
+    // The speed table of this walker's body (point feet or feet).
+    let tb = table(w.has_feet());
+    resolve_for(tb, &style, speed, cadence).map_err(|u| {
         let (value, unit) = if u.key == "speed" { (speed, "m/s") } else { (cadence, "steps/min") };
-        let note = if u.key == "cadence" { format!(" (tempo {}–{} × {CADENCE_REF})", KNOBS[1].1 .0, KNOBS[1].1 .1) } else { String::new() };
+        let note = if u.key == "cadence" { format!(" (tempo {}–{} × {})", KNOBS[1].1 .0, KNOBS[1].1 .1, tb.cadence_ref) } else { String::new() };
         ScenarioError::invalid(format!("{prefix}.{}", u.key), value.unwrap_or(f64::NAN), format!("out of the reachable range {:.3}–{:.3} {unit} on flat ground{note}", u.range.0, u.range.1))
     })
 }

@@ -5,7 +5,9 @@
 //! on the hips' `c` only (not on tempo), so the speed at `c` and tempo `s` is
 //! `SPEED[c]·s`, with `SPEED` measured once on the reference walker (table below; the test
 //! `style_targets` in `tests/styles.rs` re-measures every entry, so a change of the walker
-//! that makes it stale fails). Without a cadence target the style's own walk ratio (step
+//! that makes it stale fails). The table is one body's: the paper's point feet
+//! ([`POINT_FEET`]) or the feet of issue 10 ([`FEET`]), which walk faster at the same `c` (the
+//! stance knee's yield, docs/feet.md) and irregularly at `c` 0.7–0.8. Without a cadence target the style's own walk ratio (step
 //! length / cadence) is kept, as people do over their range of walking speeds: both grow
 //! with √(speed ratio).
 
@@ -21,20 +23,63 @@ pub const C_TABLE: [f64; 17] = [0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3
 /// all four at that `c`, tempo 1), m/s.
 pub const SPEED_TABLE: [f64; 17] = [0.5157, 0.6759, 0.8141, 0.9424, 1.0651, 1.1839, 1.2992, 1.4115, 1.5206, 1.6267, 1.7296, 1.8293, 1.9254, 2.0181, 2.1073, 2.1942, 2.2785];
 
+/// One body's flat-ground walk: its cadence at tempo 1 and its speed at each `c` of
+/// [`C_TABLE`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedTable {
+    /// Steps per minute at tempo 1, steps/min.
+    pub cadence_ref: f64,
+    /// Mean forward speed of the hip from 3 s to 12 s at each `c` of [`C_TABLE`], m/s.
+    pub speed: [f64; 17],
+}
+
+/// The paper's point-footed body ([`CADENCE_REF`], [`SPEED_TABLE`]).
+pub const POINT_FEET: SpeedTable = SpeedTable { cadence_ref: CADENCE_REF, speed: SPEED_TABLE };
+
+/// The body with feet (`[walker.body] feet = true`), measured the same way (release build of
+/// this commit; the cadence 127.7–128.4 steps/min over the table, its mean here). The gait is
+/// irregular at `c` 0.8 (step cv 0.41) and 0.7 (0.026): the speed jumps from 0.93 to 1.43 m/s
+/// between 0.8 and 0.9, so targets in that range land on an irregular gait.
+pub const FEET: SpeedTable = SpeedTable {
+    cadence_ref: 128.1,
+    speed: [0.2177, 0.3206, 0.4523, 0.6599, 0.9320, 1.4334, 1.5569, 1.6716, 1.7841, 1.8895, 1.9726, 2.0629, 2.1545, 2.2481, 2.3440, 2.4485, 2.5622],
+};
+
+/// The table of the body with (`feet`) or without feet.
+pub fn table(feet: bool) -> &'static SpeedTable {
+    if feet {
+        &FEET
+    } else {
+        &POINT_FEET
+    }
+}
+
 fn lerp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
     let i = xs.windows(2).position(|w| x <= w[1]).unwrap_or(xs.len() - 2);
     let u = (x - xs[i]) / (xs[i + 1] - xs[i]);
     ys[i] + u * (ys[i + 1] - ys[i])
 }
 
-/// Flat-ground speed at the hips' `c` and tempo 1 (`c` clamped to the table), m/s.
-pub fn speed_at(c: f64) -> f64 {
-    lerp(&C_TABLE, &SPEED_TABLE, c.clamp(C_TABLE[0], C_TABLE[16]))
+impl SpeedTable {
+    /// Flat-ground speed at the hips' `c` and tempo 1 (`c` clamped to the table), m/s.
+    pub fn speed_at(&self, c: f64) -> f64 {
+        lerp(&C_TABLE, &self.speed, c.clamp(C_TABLE[0], C_TABLE[16]))
+    }
+
+    /// The hips' `c` that walks at `v` m/s at tempo 1, if `v` is within the table.
+    pub fn c_for(&self, v: f64) -> Option<f64> {
+        (self.speed[0]..=self.speed[16]).contains(&v).then(|| lerp(&self.speed, &C_TABLE, v))
+    }
 }
 
-/// The hips' `c` that walks at `v` m/s at tempo 1, if `v` is within the table.
+/// Flat-ground speed of the point-footed body at the hips' `c` and tempo 1, m/s.
+pub fn speed_at(c: f64) -> f64 {
+    POINT_FEET.speed_at(c)
+}
+
+/// The hips' `c` that walks the point-footed body at `v` m/s at tempo 1, if within the table.
 pub fn c_for(v: f64) -> Option<f64> {
-    (SPEED_TABLE[0]..=SPEED_TABLE[16]).contains(&v).then(|| lerp(&SPEED_TABLE, &C_TABLE, v))
+    POINT_FEET.c_for(v)
 }
 
 /// Which target could not be reached, and the reachable range.
@@ -48,28 +93,35 @@ pub struct Unreachable {
 
 const TEMPO: (f64, f64) = KNOBS[1].1;
 
-/// The style with its stride and tempo replaced so that it walks at `speed` (m/s) and/or
-/// `cadence` (steps/min) on flat ground. The style's stride is taken as the hips' `c`
-/// (targets need the reference PGs).
+/// The style with its stride and tempo replaced so that the point-footed body walks at `speed`
+/// (m/s) and/or `cadence` (steps/min) on flat ground ([`resolve_for`] of [`POINT_FEET`]).
 pub fn resolve(style: &Style, speed: Option<f64>, cadence: Option<f64>) -> Result<Style, Unreachable> {
+    resolve_for(&POINT_FEET, style, speed, cadence)
+}
+
+/// The style with its stride and tempo replaced so that the body of table `tb` walks at
+/// `speed` (m/s) and/or `cadence` (steps/min) on flat ground. The style's stride is taken as
+/// the hips' `c` (targets need the reference PGs).
+pub fn resolve_for(tb: &SpeedTable, style: &Style, speed: Option<f64>, cadence: Option<f64>) -> Result<Style, Unreachable> {
+    let (cadence_ref, table) = (tb.cadence_ref, &tb.speed);
     let mut out = *style;
     if let Some(f) = cadence {
-        let range = (TEMPO.0 * CADENCE_REF, TEMPO.1 * CADENCE_REF);
+        let range = (TEMPO.0 * cadence_ref, TEMPO.1 * cadence_ref);
         if !(f >= range.0 && f <= range.1) {
             return Err(Unreachable { key: "cadence", range });
         }
-        out.tempo = f / CADENCE_REF;
+        out.tempo = f / cadence_ref;
     }
     let Some(v) = speed else { return Ok(out) };
-    let (v_lo, v_hi) = (SPEED_TABLE[0], SPEED_TABLE[16]);
+    let (v_lo, v_hi) = (table[0], table[16]);
     if cadence.is_some() {
         let s = out.tempo;
-        let c = c_for(v / s).ok_or(Unreachable { key: "speed", range: (v_lo * s, v_hi * s) })?;
+        let c = tb.c_for(v / s).ok_or(Unreachable { key: "speed", range: (v_lo * s, v_hi * s) })?;
         out.stride = c;
         return Ok(out);
     }
     // Keep the walk ratio: tempo and step speed both grow with √(v / v_style).
-    let v_style = speed_at(style.stride) * style.tempo;
+    let v_style = tb.speed_at(style.stride) * style.tempo;
     let r = v / v_style;
     let range = {
         let t = style.tempo;
@@ -81,7 +133,7 @@ pub fn resolve(style: &Style, speed: Option<f64>, cadence: Option<f64>) -> Resul
         return Err(Unreachable { key: "speed", range });
     }
     let s = style.tempo * r.sqrt();
-    match c_for(v / s) {
+    match tb.c_for(v / s) {
         Some(c) if (TEMPO.0..=TEMPO.1).contains(&s) => {
             out.tempo = s;
             out.stride = c;
@@ -94,6 +146,8 @@ pub fn resolve(style: &Style, speed: Option<f64>, cadence: Option<f64>) -> Resul
 /// The widest speed (m/s) and cadence (steps/min) targets can ask for on flat ground, over
 /// every style: bounds for an input field (whether one style reaches a speed is for
 /// [`resolve`] to say).
+/// (The point-footed body's table: the viewer's default body. With feet as the default this
+/// becomes [`FEET`]'s.)
 pub fn target_bounds() -> ((f64, f64), (f64, f64)) {
     ((SPEED_TABLE[0] * TEMPO.0, SPEED_TABLE[16] * TEMPO.1), (TEMPO.0 * CADENCE_REF, TEMPO.1 * CADENCE_REF))
 }

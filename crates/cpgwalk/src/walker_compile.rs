@@ -61,7 +61,7 @@ fn deg(key: &str, v: Option<f64>, default_rad: f64, range_deg: (f64, f64)) -> R<
 /// with their roll angles.
 fn foot(w: &WalkerSpec) -> R<Option<FootParams>> {
     let b = w.body.unwrap_or_default();
-    if !b.feet.unwrap_or(false) {
+    if !w.has_feet() {
         return Ok(None);
     }
     let d = FootParams::default();

@@ -292,3 +292,11 @@ pub struct SegmentSpec {
     /// Polyline points `[dx, dy]` relative to the segment start, m.
     pub profile: Option<Vec<[f64; 2]>>,
 }
+
+impl WalkerSpec {
+    /// Whether the walker has feet (`[walker.body] feet`, default false: the paper's point
+    /// feet): the one place the default is decided.
+    pub(crate) fn has_feet(&self) -> bool {
+        self.body.unwrap_or_default().feet.unwrap_or(false)
+    }
+}

@@ -223,6 +223,32 @@ fn speed_table_matches_the_walker() {
     }
 }
 
+/// The feet body has its own table (`style_target::FEET`): every fourth entry re-measured with
+/// feet within 1 % (the c = 0.8 entry is an irregular gait, measured the same way).
+#[test]
+fn the_feet_speed_table_matches_the_walker() {
+    let feet = cpgwalk::style_target::table(true);
+    for i in (0..C_TABLE.len()).step_by(4) {
+        let g = measure(&run(&format!("c = {}\n[walker.body]\nfeet = true", C_TABLE[i])));
+        assert!((g.speed / feet.speed[i] - 1.0).abs() < 0.01, "c = {}: {} vs table {}", C_TABLE[i], g.speed, feet.speed[i]);
+        assert!((g.cadence / feet.cadence_ref - 1.0).abs() < 0.01, "c = {}: cadence {}", C_TABLE[i], g.cadence);
+    }
+}
+
+/// Regression: speed targets with feet were resolved on the point-footed table, and the feet
+/// body (faster at the same `c`) walked 1.1 m/s as about 1.45. Now within 5 % where the feet
+/// gait is regular (the table jumps between c 0.8 and 0.9: 0.93 → 1.43 m/s).
+#[test]
+fn speed_targets_with_feet_are_held_within_5_percent() {
+    for v in [1.1, 1.5, 1.9] {
+        let r = run(&format!("speed = {v}\n[walker.body]\nfeet = true"));
+        assert_clean(&r, "speed with feet");
+        let g = measure(&r);
+        eprintln!("feet, speed target {v}: {:.3} m/s", g.speed);
+        assert!((g.speed / v - 1.0).abs() < 0.05, "target {v}: {g:?}");
+    }
+}
+
 #[allow(non_snake_case)]
 fn levers() -> impl Strategy<Value = Levers> {
     let arr = |lo: f64, hi: f64| prop::array::uniform4(lo..hi);
