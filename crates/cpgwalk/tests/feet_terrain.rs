@@ -66,9 +66,7 @@ fn seg_depth(c: &Course, a: Vec2, b: Vec2) -> f64 {
 #[derive(Debug, Default)]
 struct OnStairs {
     /// The deepest any foot or leg segment (shank, ankle–heel, ankle–toe, the sole) is in the
-    /// ground with the whole foot beyond the top of the flight (its first drop), m.
-    flight_depth: f64,
-    /// The same anywhere, m.
+    /// ground, m.
     depth: f64,
     /// The largest share of a foot's length beyond the far end of the tread it landed on, on
     /// the flight (20 ms after each touchdown).
@@ -88,9 +86,6 @@ fn on_stairs(m: &WalkerModel, r: &WalkerRun) -> OnStairs {
             let (k, a, h, to) = (at(&knee, i), at(&ankle, i), at(&heel, i), at(&toe, i));
             let d = seg_depth(c, k, a).max(seg_depth(c, a, h)).max(seg_depth(c, a, to)).max(seg_depth(c, h, to));
             out.depth = out.depth.max(d);
-            if h.x.min(to.x) > top {
-                out.flight_depth = out.flight_depth.max(d);
-            }
             if i > 0 && contact[i] > 0.5 && contact[i - 1] < 0.5 {
                 let j = t.partition_point(|&x| x < t[i] + 0.02).min(t.len() - 1);
                 let (h, to) = (at(&heel, j), at(&toe, j));
@@ -114,12 +109,12 @@ fn scenario(path: &str) -> String {
 /// next, 9.2 cm through the nosing, and the swing foot was stopped by its ankle, not its toe,
 /// short of the tread's end, so it landed across the next nosing (54 % of its length over it).
 /// Now the foot rests on the tread or on the nosing (`foot_stance::rest`) and rolls about it,
-/// the swing sole is kept off the corners, and the toe is stopped on the tread: on the flight
-/// no segment deeper than round-off, and every landing on its tread. Issue 10: no foot point or
-/// shank more than 1 cm in the ground; not over the nosing by more than a third of the foot.
-/// NOT reached at the top of the flight: the first foot over the edge lands with its heel on
-/// the top floor and its sole across the nosing, 3.2 cm through it in the landing sample
-/// (then resting on the nosing, 64 % of the foot beyond the edge); bounded at that.
+/// the swing sole is kept off the corners, a sole landing across a nosing lands on it (it was
+/// pinned on the floor under its heel, 3.2 cm through the nosing), and the toe is stopped on
+/// the tread: no segment deeper than round-off, and every landing on the flight on its tread.
+/// Issue 10: no foot point or shank more than 1 cm in the ground; not over the nosing by more
+/// than a third of the foot. (Not measured here, and not reached: the first foot over the top
+/// edge lands on the nosing itself, 64 % of it beyond the edge; docs/feet.md.)
 #[test]
 fn with_feet_the_foot_rests_on_the_tread_not_through_the_nosing() {
     let text = scenario("terrain/stairs_down.toml").replace("sample_rate = 200", "sample_rate = 500");
@@ -129,8 +124,7 @@ fn with_feet_the_foot_rests_on_the_tread_not_through_the_nosing() {
     let x = r.column("hip_x").unwrap();
     eprintln!("stairs down with feet: {:.2} m, {s:?}, slip {:.1e} m", x[x.len() - 1] - x[0], r.metrics.max_stance_slip_m);
     assert!(x[x.len() - 1] - x[0] >= 5.5, "walked {}", x[x.len() - 1] - x[0]);
-    assert!(s.flight_depth <= 0.01, "on the flight a leg or foot segment {} m in the ground", s.flight_depth);
-    assert!(s.depth <= 0.035, "at the top a foot segment {} m in the ground (reached 0.032)", s.depth);
+    assert!(s.depth <= 0.01, "a leg or foot segment {} m in the ground", s.depth);
     assert!(s.overhang <= 1.0 / 3.0, "a foot landed with {} of its length over the nosing", s.overhang);
     assert!(r.metrics.max_stance_slip_m < 1e-9, "the carrying point slid {}", r.metrics.max_stance_slip_m);
 }

@@ -195,19 +195,24 @@ fn apply_lift(s: &mut WalkerState, lift: Lift) {
 pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     let sw = s.swing();
     s.trail = m.foot.and_then(|f| trailing_toe(m, s, &f));
-    let (toe, on_toe, along) = match m.foot {
-        // With feet the foot's lowest point lands: the heel (heel strike), or a toe first.
+    let (toe, at, on_toe, along) = match m.foot {
+        // With feet the foot's lowest point lands: the heel (heel strike), or a toe first, or
+        // the sole across a corner of the ground (a nosing) on that corner.
         Some(f) => {
             s.pitch[sw] = next_swing_pitch(m, s, &f, s.angles.hip[sw]);
             let fp = f.points(toe, s.pitch[sw]);
             let c = m.terrain.course(sw);
             let below = |p: Vec2| c.height(p.x) - p.y;
-            if below(fp.heel) >= below(fp.toe) { (fp.heel, false, 0.0) } else { (fp.toe, true, f.length) }
+            let ground = |p: Vec2| Vec2::new(p.x, c.height(p.x));
+            let end = if below(fp.heel) >= below(fp.toe) { (fp.heel, ground(fp.heel), false, 0.0) } else { (fp.toe, ground(fp.toe), true, f.length) };
+            match corner_under(c, fp.heel, fp.toe) {
+                Some((v, depth, u)) if depth > below(end.0) => (fp.heel + (fp.toe - fp.heel) * u, v, true, u * f.length),
+                _ => end,
+            }
         }
-        None => (toe, false, 0.0),
+        None => (toe, Vec2::new(toe.x, m.terrain.course(sw).height(toe.x)), false, 0.0),
     };
     (s.on_toe, s.stance_along) = (on_toe, along);
-    let at = Vec2::new(toe.x, m.terrain.course(sw).height(toe.x));
     s.events.penetration = s.events.penetration.max(at.y - toe.y);
     s.hip = s.hip + (at - toe);
     s.events.touchdown = Some(Touchdown { t: s.t(m), foot: sw, at });
@@ -218,6 +223,27 @@ pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     // The trailing leg reaches its pinned toe already in this step (the body moved by the
     // landing's sliver).
     trail_swing_leg(m, s);
+}
+
+/// The corner of the ground (a stair nosing) that rises highest above a sole from `heel` to
+/// `toe`, strictly between them: the corner, how far it is above the sole (m), and where it is
+/// along the sole (0 at the heel, 1 at the toe). A heel landing on the top of a flight with its
+/// sole across the nosing was pinned 6.5 cm below where it was (on the floor under the heel),
+/// the sole 3.2 cm through the nosing; it lands on the nosing instead.
+fn corner_under(c: &crate::terrain::Course, heel: Vec2, toe: Vec2) -> Option<(Vec2, f64, f64)> {
+    let dx = toe.x - heel.x;
+    if dx.abs() < 1e-12 {
+        return None;
+    }
+    let mut best: Option<(Vec2, f64, f64)> = None;
+    for v in c.vertices_in(heel.x.min(toe.x), heel.x.max(toe.x)) {
+        let u = (v.x - heel.x) / dx;
+        let depth = v.y - (heel.y + u * (toe.y - heel.y));
+        if u > 0.0 && u < 1.0 && best.is_none_or(|b| depth > b.1) {
+            best = Some((v, depth, u));
+        }
+    }
+    best
 }
 
 /// How close to the ground the stance toe must be at touchdown to stay down as the trailing
