@@ -45,7 +45,7 @@ pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<
 /// dorsiflexion not yet eased out ([`WalkerState::land_dorsi`]) added to the shank's angle: on
 /// its heel the foot lowers from its landing pitch instead of snapping to neutral.
 fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> StanceFoot {
-    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, shank + s.land_dorsi)
+    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, s.stance_along, shank + s.land_dorsi)
 }
 
 /// Time constant with which the landing's dorsiflexion eases out after heel strike, s: the
@@ -64,9 +64,9 @@ pub(super) fn start_stance_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootPa
     let st = s.stance;
     let foot = stance_foot(m, s, f, s.angles.hip[st] - s.angles.knee[st]);
     // A foot starting on its toe has that toe at the start point.
-    let foot = if foot.on_toe { StanceFoot { points: f.stance(foot.roll, s.stance_toe), pivot: s.stance_toe, ..foot } } else { foot };
+    let foot = if foot.on_toe { StanceFoot { points: f.stance(foot.roll, s.stance_toe), pivot: s.stance_toe, along: f.length, ..foot } } else { foot };
     s.pitch[st] = foot.roll.pitch();
-    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    (s.stance_toe, s.on_toe, s.stance_along) = (foot.pivot, foot.on_toe, foot.along);
     foot.points.ankle
 }
 
@@ -97,7 +97,7 @@ fn place_on_foot(m: &WalkerModel, s: &mut WalkerState, f: &FootParams, mut leg: 
     // converged). Placing the foot once more from the final shank moved the hip by that
     // residual instead: 1-40 nm back on flat ground, up to 3 µm on stairs.
     s.pitch[st] = foot.roll.pitch();
-    (s.stance_toe, s.on_toe) = (foot.pivot, foot.on_toe);
+    (s.stance_toe, s.on_toe, s.stance_along) = (foot.pivot, foot.on_toe, foot.along);
     out
 }
 

@@ -51,6 +51,14 @@ pub(super) fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
     let (Some(f), Some(toe)) = (m.foot, s.trail) else { return false };
     let sw = s.swing();
     let phi = hip_angle(s, sw);
+    // A trailing thigh its PG has swung past the stance thigh is in its swing: toe off.
+    // Without this a slow, short gait (tempo 0.65, stride 0.6) kept the trailing toe pinned
+    // for 2.3 s while its thigh swung to 18° (the stance thigh at -6°) and back, and never
+    // stepped.
+    if phi > s.angles.hip[s.stance] {
+        toe_off(s);
+        return false;
+    }
     let slope = slope_at(&f, m.terrain.course(sw), toe, true);
     match crate::trail::trail(&m.body, &f, s.hip, phi, toe, slope, s.pitch[sw]) {
         Some(t) => {
@@ -84,7 +92,11 @@ pub(super) fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&
     let (body, sw) = (&m.body, s.swing());
     let course = m.terrain.course(sw);
     let mut phi_sw = hip_angle(s, sw);
-    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip, phi_sw, s.angles.knee[sw]) {
+    // With feet the point that must stop short of the lower tread's far end is the foot's toe
+    // (the hip passed shifted by the toe's offset from the ankle), so the foot lands on the
+    // tread: stopping the ankle there left the foot across the next nosing.
+    let tip = m.foot.map_or(Vec2::default(), |f| Vec2::new(f.points(Vec2::default(), s.pitch[sw]).toe.x, 0.0));
+    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip + tip, phi_sw, s.angles.knee[sw]) {
         phi_sw = phi;
         impose_hip(s, sw, phi);
     }
@@ -183,23 +195,28 @@ fn apply_lift(s: &mut WalkerState, lift: Lift) {
 pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     let sw = s.swing();
     s.trail = m.foot.and_then(|f| trailing_toe(m, s, &f));
-    let (toe, on_toe) = match m.foot {
-        // With feet the foot's lowest point lands: the heel (heel strike), or a toe first.
+    let (toe, at, on_toe, along) = match m.foot {
+        // With feet the foot's lowest point lands: the heel (heel strike), or a toe first, or
+        // the sole across a corner of the ground (a nosing) on that corner.
         Some(f) => {
             s.pitch[sw] = next_swing_pitch(m, s, &f, s.angles.hip[sw]);
             s.land_dorsi = (s.pitch[sw] - (s.angles.hip[sw] - s.angles.knee[sw])).max(0.0);
             let fp = f.points(toe, s.pitch[sw]);
             let c = m.terrain.course(sw);
             let below = |p: Vec2| c.height(p.x) - p.y;
-            if below(fp.heel) >= below(fp.toe) { (fp.heel, false) } else { (fp.toe, true) }
+            let ground = |p: Vec2| Vec2::new(p.x, c.height(p.x));
+            let end = if below(fp.heel) >= below(fp.toe) { (fp.heel, ground(fp.heel), false, 0.0) } else { (fp.toe, ground(fp.toe), true, f.length) };
+            match corner_under(c, fp.heel, fp.toe) {
+                Some((v, depth, u)) if depth > below(end.0) => (fp.heel + (fp.toe - fp.heel) * u, v, true, u * f.length),
+                _ => end,
+            }
         }
-        None => (toe, false),
+        None => (toe, Vec2::new(toe.x, m.terrain.course(sw).height(toe.x)), false, 0.0),
     };
-    s.on_toe = on_toe;
+    (s.on_toe, s.stance_along) = (on_toe, along);
     if on_toe {
         s.land_dorsi = 0.0;
     }
-    let at = Vec2::new(toe.x, m.terrain.course(sw).height(toe.x));
     s.events.penetration = s.events.penetration.max(at.y - toe.y);
     s.hip = s.hip + (at - toe);
     s.events.touchdown = Some(Touchdown { t: s.t(m), foot: sw, at });
@@ -210,6 +227,27 @@ pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     // The trailing leg reaches its pinned toe already in this step (the body moved by the
     // landing's sliver).
     trail_swing_leg(m, s);
+}
+
+/// The corner of the ground (a stair nosing) that rises highest above a sole from `heel` to
+/// `toe`, strictly between them: the corner, how far it is above the sole (m), and where it is
+/// along the sole (0 at the heel, 1 at the toe). A heel landing on the top of a flight with its
+/// sole across the nosing was pinned 6.5 cm below where it was (on the floor under the heel),
+/// the sole 3.2 cm through the nosing; it lands on the nosing instead.
+fn corner_under(c: &crate::terrain::Course, heel: Vec2, toe: Vec2) -> Option<(Vec2, f64, f64)> {
+    let dx = toe.x - heel.x;
+    if dx.abs() < 1e-12 {
+        return None;
+    }
+    let mut best: Option<(Vec2, f64, f64)> = None;
+    for v in c.vertices_in(heel.x.min(toe.x), heel.x.max(toe.x)) {
+        let u = (v.x - heel.x) / dx;
+        let depth = v.y - (heel.y + u * (toe.y - heel.y));
+        if u > 0.0 && u < 1.0 && best.is_none_or(|b| depth > b.1) {
+            best = Some((v, depth, u));
+        }
+    }
+    best
 }
 
 /// How close to the ground the stance toe must be at touchdown to stay down as the trailing
@@ -223,7 +261,9 @@ fn trailing_toe(m: &WalkerModel, s: &WalkerState, f: &FootParams) -> Option<Vec2
     let ankle = s.hip + m.body.leg(s.angles.hip[st], s.angles.knee[st]);
     let toe = f.points(ankle, s.pitch[st]).toe;
     let c = m.terrain.course(st);
-    let pin = if s.on_toe { s.stance_toe } else { Vec2::new(toe.x, c.height(toe.x)) };
+    // Carried on the toe, the toe is pinned where it is; a foot off its heel over a nosing
+    // (its toe in the air) has no toe on the ground to trail on.
+    let pin = if s.on_toe && s.stance_along >= f.length - 1e-9 { s.stance_toe } else { Vec2::new(toe.x, c.height(toe.x)) };
     (toe.y - c.height(toe.x) < TRAIL_ON_GROUND).then_some(pin)
 }
 

@@ -1,0 +1,130 @@
+//! The feet body off the beaten track (issue 10, items 4–5; docs/feet.md): a slow, short gait
+//! that stalled on tiptoe, and the foot on stairs (on the tread, never through a nosing).
+//! Everything is measured from the trajectory's points, read by column name.
+
+use cpgwalk::terrain::Course;
+use cpgwalk::vec2::Vec2;
+use cpgwalk::walker::WalkerModel;
+use cpgwalk::walker_run::{run_walker, WalkerRun};
+use cpgwalk::Compiled;
+
+fn compile(text: &str) -> WalkerModel {
+    let (_s, c) = cpgwalk::compile_scenario_toml(text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+    let Compiled::Walker(m) = c else { panic!("not a walker scenario") };
+    *m
+}
+
+fn run(m: &WalkerModel) -> WalkerRun {
+    run_walker(m, |_, _| {}).unwrap()
+}
+
+/// The longest time (s) the lowest point of a foot (heel or toe) stays within 5 mm of flat
+/// ground.
+fn longest_down(r: &WalkerRun, side: &str) -> f64 {
+    let t = r.column("t").unwrap();
+    let (heel, toe) = (r.column(&format!("heel_{side}_y")).unwrap(), r.column(&format!("toe_{side}_y")).unwrap());
+    let (mut best, mut start) = (0.0f64, None);
+    for i in 0..t.len() {
+        if heel[i].min(toe[i]) < 0.005 {
+            let s = *start.get_or_insert(t[i]);
+            best = best.max(t[i] - s);
+        } else {
+            start = None;
+        }
+    }
+    best
+}
+
+/// Regression (the tiptoe stall): a slow, short gait with feet (tempo 0.65, stride 0.6) landed
+/// its first foot toe first and kept the trailing toe pinned for 2.3 s while that thigh swung
+/// forward past the stance thigh and back, so no foot left the ground: 2.84 m in 12 s, each foot
+/// down for 2.3–2.6 s at a time. A trailing thigh past the stance thigh now leaves the ground.
+/// Measured: 6.97 m, each foot down at most 0.91–0.99 s (a stride takes 1.44 s).
+#[test]
+fn a_slow_short_gait_with_feet_steps_instead_of_standing_on_tiptoe() {
+    let m = compile("duration = 12.0\ndt = 0.001\nsample_rate = 200\n[walker.style]\nstride = 0.6\ntempo = 0.65\n[walker.body]\nfeet = true\n");
+    let r = run(&m);
+    let x = r.column("hip_x").unwrap();
+    let distance = x[x.len() - 1] - x[0];
+    let (l, rr) = (longest_down(&r, "l"), longest_down(&r, "r"));
+    eprintln!("tempo 0.65 stride 0.6 with feet: {distance:.2} m, longest down l {l:.2} s r {rr:.2} s");
+    assert!(distance >= 6.0, "walked {distance} m in 12 s");
+    assert!(l <= 1.2 && rr <= 1.2, "a foot stayed down {l} / {rr} s");
+}
+
+/// Columns of one body point.
+fn point(r: &WalkerRun, name: &str) -> (Vec<f64>, Vec<f64>) {
+    (r.column(&format!("{name}_x")).unwrap(), r.column(&format!("{name}_y")).unwrap())
+}
+
+/// Depth of segment `a`–`b` (its ends and the ground's corners between) in `c`, m.
+fn seg_depth(c: &Course, a: Vec2, b: Vec2) -> f64 {
+    (c.height(a.x) - a.y).max(c.height(b.x) - b.y).max(c.depth_under_segment(a, b))
+}
+
+/// How the feet lie on stairs over a run, from their points.
+#[derive(Debug, Default)]
+struct OnStairs {
+    /// The deepest any foot or leg segment (shank, ankle–heel, ankle–toe, the sole) is in the
+    /// ground, m.
+    depth: f64,
+    /// The largest share of a foot's length beyond the far end of the tread it landed on, on
+    /// the flight (20 ms after each touchdown).
+    overhang: f64,
+}
+
+fn on_stairs(m: &WalkerModel, r: &WalkerRun) -> OnStairs {
+    let mut out = OnStairs::default();
+    let t = r.column("t").unwrap();
+    for (leg, side) in ["l", "r"].into_iter().enumerate() {
+        let c = m.terrain.course(leg);
+        let top = c.faces_in(f64::NEG_INFINITY, f64::INFINITY).next().unwrap().0;
+        let (knee, ankle, heel, toe) = (point(r, &format!("knee_{side}")), point(r, &format!("ankle_{side}")), point(r, &format!("heel_{side}")), point(r, &format!("toe_{side}")));
+        let contact = r.column(&format!("contact_{side}")).unwrap();
+        let at = |v: &(Vec<f64>, Vec<f64>), i: usize| Vec2::new(v.0[i], v.1[i]);
+        for i in 0..t.len() {
+            let (k, a, h, to) = (at(&knee, i), at(&ankle, i), at(&heel, i), at(&toe, i));
+            let d = seg_depth(c, k, a).max(seg_depth(c, a, h)).max(seg_depth(c, a, to)).max(seg_depth(c, h, to));
+            out.depth = out.depth.max(d);
+            if i > 0 && contact[i] > 0.5 && contact[i - 1] < 0.5 {
+                let j = t.partition_point(|&x| x < t[i] + 0.02).min(t.len() - 1);
+                let (h, to) = (at(&heel, j), at(&toe, j));
+                // The tread under the lower end of the foot, and where it ends.
+                let low = if h.y < to.y { h } else { to };
+                if let (true, Some((end, ..))) = (low.x > top, c.faces_in(low.x + 1e-9, low.x + 1.0).next()) {
+                    out.overhang = out.overhang.max((to.x - end).max(0.0) / (to - h).length());
+                }
+            }
+        }
+    }
+    out
+}
+
+fn scenario(path: &str) -> String {
+    std::fs::read_to_string(format!("{}/../../scenarios/{path}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+/// Regression (the sole through a nosing): with feet on stairs down (500 samples/s) the
+/// stance foot lay on the chord from its heel on one tread to the ground under its toe on the
+/// next, 9.2 cm through the nosing, and the swing foot was stopped by its ankle, not its toe,
+/// short of the tread's end, so it landed across the next nosing (54 % of its length over it).
+/// Now the foot rests on the tread or on the nosing (`foot_stance::rest`) and rolls about it,
+/// the swing sole is kept off the corners, a sole landing across a nosing lands on it (it was
+/// pinned on the floor under its heel, 3.2 cm through the nosing), and the toe is stopped on
+/// the tread: no segment deeper than round-off, and every landing on the flight on its tread.
+/// Issue 10: no foot point or shank more than 1 cm in the ground; not over the nosing by more
+/// than a third of the foot. (Not measured here, and not reached: the first foot over the top
+/// edge lands on the nosing itself, 64 % of it beyond the edge; docs/feet.md.)
+#[test]
+fn with_feet_the_foot_rests_on_the_tread_not_through_the_nosing() {
+    let text = scenario("terrain/stairs_down.toml").replace("sample_rate = 200", "sample_rate = 500");
+    let m = compile(&format!("{text}\n[walker.body]\nfeet = true\n"));
+    let r = run(&m);
+    let s = on_stairs(&m, &r);
+    let x = r.column("hip_x").unwrap();
+    eprintln!("stairs down with feet: {:.2} m, {s:?}, slip {:.1e} m", x[x.len() - 1] - x[0], r.metrics.max_stance_slip_m);
+    assert!(x[x.len() - 1] - x[0] >= 5.5, "walked {}", x[x.len() - 1] - x[0]);
+    assert!(s.depth <= 0.01, "a leg or foot segment {} m in the ground", s.depth);
+    assert!(s.overhang <= 1.0 / 3.0, "a foot landed with {} of its length over the nosing", s.overhang);
+    assert!(r.metrics.max_stance_slip_m < 1e-9, "the carrying point slid {}", r.metrics.max_stance_slip_m);
+}
