@@ -137,7 +137,8 @@ test: test-deps
 test-counts:
 	@bash tests/check_suites.sh --list target/test.log
 
-## test-nosimd: the core's tests with the batch's SIMD lanes off (CPGWALK_SIMD=off; the
+## test-nosimd: the core's tests with the SIMD lanes off (CPGWALK_SIMD=off: the batch steps each walker
+## alone, the single walker's network takes the scalar RK4; the
 ## lane-equality tests still ask for the lanes explicitly)
 .PHONY: test-nosimd
 test-nosimd:
