@@ -52,8 +52,10 @@ impl PgLanes {
 }
 
 /// Per lane `i`: lane `j` of `x` where `sel[j]` is 1 in lane `i`, as `Σ_j sel[j]·x_j`: exact,
-/// for `x` finite and ≥ 0 (coupling outputs): the one term `1·x_j` plus zeros. (A shuffle by
-/// indices known only at run time is scalar code; this is eight SIMD operations.)
+/// for `x` finite and ≥ 0 (coupling outputs): the one term `1·x_j` plus `+0`s. (A shuffle by
+/// indices known only at run time is scalar code; this is a few SIMD operations.) An infinite
+/// output would give NaN in the other lanes, but a step starts from states within
+/// [`crate::integrator::RUNAWAY`] (1e12) and its stages stay far from overflow.
 #[inline(always)]
 fn pick(x: V, sel: &[V; LANES]) -> V {
     let mut r = sel[0] * V::splat(x.0[0]);
