@@ -6,8 +6,8 @@
 //! `SPEED[c]·s`, with `SPEED` measured once on the reference walker (table below; the test
 //! `style_targets` in `tests/styles.rs` re-measures every entry, so a change of the walker
 //! that makes it stale fails). The table is one body's: the paper's point feet
-//! ([`POINT_FEET`]) or the feet of issue 10 ([`FEET`]), which walk faster at the same `c` (the
-//! stance knee's yield, docs/feet.md) and irregularly at `c` 0.7–0.8. Without a cadence target the style's own walk ratio (step
+//! ([`POINT_FEET`]) or the feet of issue 10 ([`FEET`]), which walk faster at the same `c` below 0.6
+//! and slower above it (0.70 against 0.52 m/s at 0.4, 2.00 against 2.28 at 2.0; docs/feet.md). Without a cadence target the style's own walk ratio (step
 //! length / cadence) is kept, as people do over their range of walking speeds: both grow
 //! with √(speed ratio).
 
@@ -36,13 +36,13 @@ pub struct SpeedTable {
 /// The paper's point-footed body ([`CADENCE_REF`], [`SPEED_TABLE`]).
 pub const POINT_FEET: SpeedTable = SpeedTable { cadence_ref: CADENCE_REF, speed: SPEED_TABLE };
 
-/// The body with feet (`[walker.body] feet = true`), measured the same way (release build of
-/// this commit; the cadence 127.7–128.4 steps/min over the table, its mean here). The gait is
-/// irregular at `c` 0.8 (step cv 0.41) and 0.7 (0.026): the speed jumps from 0.93 to 1.43 m/s
-/// between 0.8 and 0.9, so targets in that range land on an irregular gait.
+/// The body with feet (`[walker.body] feet = true`), measured the same way (release build,
+/// session 6's feet gait: the terminal swing's knee, the tread-and-nosing stance; the cadence
+/// 128.0–128.5 steps/min over the table, its mean here). Regular over the whole table (step
+/// length cv ≤ 0.014 from `c` 0.5 to 2.0; 0.047 at 0.4).
 pub const FEET: SpeedTable = SpeedTable {
-    cadence_ref: 128.1,
-    speed: [0.2177, 0.3206, 0.4523, 0.6599, 0.9320, 1.4334, 1.5569, 1.6716, 1.7841, 1.8895, 1.9726, 2.0629, 2.1545, 2.2481, 2.3440, 2.4485, 2.5622],
+    cadence_ref: 128.34,
+    speed: [0.6965, 0.8767, 0.9491, 1.0300, 1.1070, 1.1838, 1.2605, 1.3363, 1.4115, 1.4863, 1.5616, 1.6356, 1.7068, 1.7811, 1.8532, 1.9265, 2.0012],
 };
 
 /// The table of the body with (`feet`) or without feet.
