@@ -44,7 +44,9 @@ fn bad_styles_are_rejected_naming_the_key_and_the_choices() {
     rejects("nan", &format!("{WALK}[walker.style]\nlimp = nan\n"), &["walker.style.limp", "NaN", "-1 to 1"]);
     rejects("schedule-preset", &format!("{WALK}[[schedule]]\nat = 1.0\nstyle = \"lazy\"\n"), &["schedule[0].style", "lazy", presets]);
     rejects("schedule-knob", &format!("{WALK}[[schedule]]\nat = 1.0\nstyle = {{ preset = \"tired\", wobble = 1.0 }}\n"), &["schedule[0].style.wobble", "stride"]);
-    rejects("schedule-auto", &format!("{WALK}control = \"auto\"\n[[schedule]]\nat = 1.0\nstyle = \"tired\"\n"), &["schedule[0].style", "manual control"]);
+    // Under auto a scheduled style hands the controller its values; one that maps them out
+    // of range is named under its entry.
+    rejects("schedule-auto", &format!("{WALK}control = \"auto\"\n[walker.auto]\nc_flat = 6.0\n[[schedule]]\nat = 1.0\nstyle = {{ stride = 1.8 }}\n"), &["schedule[0].style", "walker.auto.c_flat", "0 to 10"]);
     rejects("schedule-both", &format!("{WALK}[[schedule]]\nat = 1.0\nstyle = \"tired\"\nset = {{ c = 1.2 }}\n"), &["schedule[0].set", "either"]);
     rejects("schedule-speed", &format!("{WALK}[[schedule]]\nat = 1.0\nspeed = 7.0\n"), &["schedule[0].speed", "7", "0.468–2.923 m/s"]);
     rejects("schedule-speed-with-c", &format!("{WALK}c = 1.2\n[[schedule]]\nat = 1.0\nspeed = 1.0\n"), &["walker.c", "schedule[0].speed"]);
@@ -72,5 +74,19 @@ fn style_scenarios_run_and_report_their_targets() {
     let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap();
     let v = m["speed_mps"].as_f64().unwrap();
     assert!((v / 1.4 - 1.0).abs() < 0.05, "speed {v}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A scheduled style under `control = "auto"` runs (it was refused until the controller could
+/// take a style's values).
+#[test]
+fn a_scheduled_style_under_auto_runs() {
+    let dir = scratch("auto-style");
+    let path = dir.join("s.toml");
+    std::fs::write(&path, format!("{WALK}control = \"auto\"\n[[schedule]]\nat = 1.0\nstyle = \"tired\"\nramp = 0.5\n")).unwrap();
+    let out = dir.join("out");
+    let o = bin().arg("run").arg(&path).arg("--out").arg(&out).arg("--quiet").output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(out.join("metrics.json").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
