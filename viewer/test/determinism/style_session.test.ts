@@ -117,7 +117,7 @@ describe('styles in the viewer session', () => {
     s.sim.free();
   });
 
-  test('refusals name the key: an unknown preset, a knob out of range, auto control', () => {
+  test('refusals name the key: an unknown preset, a knob out of range; under auto a blend is taken and the control then stays', () => {
     const s = new Session(core);
     s.load('styles/neutral');
     s.advance(100);
@@ -126,7 +126,10 @@ describe('styles in the viewer session', () => {
     expect(() => s.blendStyle({ preset: 'tired', knobs: {}, ramp: 100 })).toThrow(/ramp/);
     expect(s.live.style).toBeUndefined();
     s.setControl('auto');
-    expect(() => s.blendStyle({ preset: 'tired', knobs: {}, ramp: 1 })).toThrow(/manual/);
+    // Under auto the controller takes the style's values; the control cannot switch while the
+    // session holds the blend (it was made under auto).
+    s.blendStyle({ preset: 'tired', knobs: {}, ramp: 1 });
+    expect(() => s.setControl('manual')).toThrow(/reset/);
     s.sim.free();
   });
 });
