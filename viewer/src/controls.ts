@@ -171,7 +171,8 @@ export class Controls {
     if (n && crowd && document.activeElement !== n) n.value = String(view.crowd.n);
     this.terrainKind.value = view.terrain.kind;
     this.terrainKind.disabled = !walker;
-    const why = !walker ? 'Off: a network scenario has no walker' : crowd ? 'Off in crowd mode (the crowd has its c and k spread)' : auto ? 'Off under auto control (it sets c and b itself): switch to manual' : '';
+    // Under auto a style hands the controller its values (one live path, docs/styles.md).
+    const why = !walker ? 'Off: a network scenario has no walker' : crowd ? 'Off in crowd mode (the crowd has its c and k spread)' : '';
     this.style.sync({ choice: session.live.style ?? neutralChoice(), disabled: why });
   }
 

@@ -113,7 +113,7 @@ describe('Style panel, random terrain, support HUD', () => {
     expect(P.problems).toEqual([]);
   });
 
-  test('a refused style names the key and keeps the last one; auto greys the section out', async () => {
+  test('a refused style names the key and keeps the last one; under auto a style is taken', async () => {
     const page = await P.open('#preset=styles%2Fneutral');
     await pause(page);
     await advance(page, 500);
@@ -124,8 +124,11 @@ describe('Style panel, random terrain, support HUD', () => {
     expect(await page.evaluate(() => (window as any).cpgwalk.style())).toBeUndefined();
     expect(await page.locator('#style-speed').inputValue()).toBe('');
     await page.check('#control-auto');
-    await page.waitForFunction(() => (document.getElementById('style-preset') as HTMLSelectElement).disabled, null, POLL);
-    expect(await page.getAttribute('#style-preset', 'title')).toMatch(/auto/);
+    await advance(page, 200);
+    expect(await page.isDisabled('#style-preset')).toBe(false);
+    await pick(page, 'style-preset', 'tired');
+    await page.waitForFunction(() => (window as any).cpgwalk.style() !== undefined, null, POLL);
+    expect((await state(page)).error ?? '').not.toMatch(/manual/);
     await page.close();
   });
 
