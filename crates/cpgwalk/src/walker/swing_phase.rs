@@ -128,8 +128,10 @@ pub(super) fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64
     }
     s.events.reflex = true;
     // A riser contact: the PG-driven leg would run into a riser (what the reflex or a block
-    // then does keeps it out; it is never drawn through).
-    s.events.riser_contact = hit;
+    // then does keeps it out; it is never drawn through). A shank grazing ground with no
+    // riser near (a ramp's or a bump's corner, as a trailing leg lifts off a steep ramp) is
+    // ground the reflex lifts the leg off, not a riser: only a hit near a face counts.
+    s.events.riser_contact = hit && near_a_face(course, prev_toe, toe, s.hip);
     let descending = toe.y < prev_toe.y;
     let leg = SwingLeg { hip: s.hip, phi: phi_sw, kappa: s.angles.knee[sw], prev_phi, prev_toe, horizon, sole };
     let lift = swing::lift(body, course, gait.clearance, &leg);
@@ -141,6 +143,19 @@ pub(super) fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64
     let on_ground = sole.depth(course, held_toe).abs() < LANDING_TOLERANCE;
     let land = !lift.cleared() && !hit && in_front(m, s, held_toe) && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
     land.then_some(held_toe)
+}
+
+/// How far from the swing leg (its toe's path and its hip's x) a face still counts as near,
+/// m: a foot's length and more, so that with feet a sole against a riser counts.
+const FACE_NEAR: f64 = 0.3;
+
+/// Whether a vertical face of `course` is near a swing leg whose toe moved from `prev_toe`
+/// to `toe`, its hip at `hip` (a shank spans the ground between the toe and the knee, which
+/// is between the toe and the hip).
+fn near_a_face(course: &crate::terrain::Course, prev_toe: Vec2, toe: Vec2, hip: Vec2) -> bool {
+    let lo = prev_toe.x.min(toe.x).min(hip.x) - FACE_NEAR;
+    let hi = prev_toe.x.max(toe.x).max(hip.x) + FACE_NEAR;
+    course.faces_in(lo, hi).next().is_some()
 }
 
 /// A foot lands only in front: ahead of the stance toe, and with its leg swung past the
