@@ -15,6 +15,8 @@
 //!   twice that grade), downhill likewise toward `c_downhill5` (equal to `c_flat` in the hand
 //!   rules); stairs (a face of at least `face_min` ahead) use the stair values, up or down,
 //!   the `c` up changed by `c_stairs_rise` per metre of riser above 0.15 m (0 in the rules);
+//!   a rising face up to `up_behind` behind the stance toe makes them "up" whatever the grade
+//!   ahead (the top of a flight; 0 in the rules: the grade alone decides);
 //! - `b` of each hip is lowered toward `b_high` for the foot whose footing is higher than the
 //!   other's by more than `side_min`;
 //! - every value moves toward its target with time constant `tau`, so changes are smooth.
@@ -67,6 +69,12 @@ pub struct AutoParams {
     /// `c` on a 5° downhill grade (scaled linearly with the grade up to 10°). Default 1.0
     /// (= `c_flat`: the hand rules do not change `c` downhill).
     pub c_downhill5: f64,
+    /// How far behind the stance toe a rising face (of at least `face_min`) still makes the
+    /// stairs "up", m: at the top of a flight the trailing foot has the last riser still to
+    /// clear, while the level ground ahead reads as "not uphill". Default 0 (the hand rules:
+    /// stairs are up or down by the grade ahead alone, so the top of a flight gets the
+    /// stairs-down values).
+    pub up_behind: f64,
     /// The shoulders' `c` as a multiple of the hips' `c` the controller sets (a style's arm
     /// swing, `docs/styles.md`). Default 1.
     pub arm_scale: f64,
@@ -95,6 +103,7 @@ impl Default for AutoParams {
             side_min: 0.05,
             c_stairs_rise: 0.0,
             c_downhill5: 1.0,
+            up_behind: 0.0,
             arm_scale: 1.0,
             b_scale: [1.0, 1.0],
             speed: None,
@@ -121,18 +130,23 @@ pub(crate) fn targets(terrain: &Terrain, stance_toe: Vec2, p: &AutoParams) -> Au
     let x1 = x0 + p.lookahead;
     let mut grade_sum = 0.0;
     let mut face = 0.0f64;
+    let mut rise = 0.0f64;
     let mut side = [0.0; 2];
     for foot in 0..2 {
         let c = terrain.course(foot);
         grade_sum += (c.height(x1) - c.height(x0)) / p.lookahead;
         face = c.faces_in(x0 - 0.2, x1).map(|(_, lo, hi, _)| hi - lo).fold(face, f64::max);
+        if p.up_behind > 0.0 {
+            rise = c.faces_in(x0 - p.up_behind, x1).filter(|f| f.3).map(|(_, lo, hi, _)| hi - lo).fold(rise, f64::max);
+        }
         side[foot] = c.height(0.5 * (x0 + x1));
     }
-    let stairs = face >= p.face_min;
+    let rising = rise >= p.face_min;
+    let stairs = face >= p.face_min || rising;
     let grade = 0.5 * grade_sum;
     let up5 = libm::tan(5f64.to_radians());
-    let (c, k) = if stairs && grade > 0.0 {
-        (p.c_stairs + p.c_stairs_rise * (face - 0.15), p.k_stairs)
+    let (c, k) = if stairs && (grade > 0.0 || rising) {
+        (p.c_stairs + p.c_stairs_rise * (face.max(rise) - 0.15), p.k_stairs)
     } else if stairs {
         (p.c_stairs_down, p.k_stairs_down)
     } else if grade > 0.0 {

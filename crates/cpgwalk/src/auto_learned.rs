@@ -41,6 +41,7 @@ pub fn overlay(s: &AutoSpec, base: AutoParams) -> AutoParams {
         side_min: v(s.side_min, base.side_min),
         c_stairs_rise: v(s.c_stairs_rise, base.c_stairs_rise),
         c_downhill5: v(s.c_downhill5, base.c_downhill5),
+        up_behind: v(s.up_behind, base.up_behind),
         arm_scale: v(s.arm_scale, base.arm_scale),
         b_scale: [v(s.b_scale_left, base.b_scale[0]), v(s.b_scale_right, base.b_scale[1])],
         speed: base.speed,

@@ -148,6 +148,7 @@ fn auto_params(w: &WalkerSpec) -> R<AutoParams> {
         side_min: opt("walker.auto.side_min", a.side_min, d.side_min, (0.0, 2.0), "m")?,
         c_stairs_rise: opt("walker.auto.c_stairs_rise", a.c_stairs_rise, d.c_stairs_rise, (-20.0, 20.0), "1/m")?,
         c_downhill5: opt("walker.auto.c_downhill5", a.c_downhill5, d.c_downhill5, c, "")?,
+        up_behind: opt("walker.auto.up_behind", a.up_behind, d.up_behind, (0.0, 2.0), "m")?,
         arm_scale: opt("walker.auto.arm_scale", a.arm_scale, d.arm_scale, (0.0, 10.0), "")?,
         b_scale: [
             opt("walker.auto.b_scale_left", a.b_scale_left, d.b_scale[0], (0.01, 10.0), "")?,

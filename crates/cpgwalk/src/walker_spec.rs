@@ -203,6 +203,8 @@ pub struct AutoSpec {
     pub c_stairs_rise: Option<f64>,
     /// `c` on a 5° downhill grade.
     pub c_downhill5: Option<f64>,
+    /// How far behind the stance toe a rising face still makes the stairs "up", m.
+    pub up_behind: Option<f64>,
     /// The shoulders' `c` as a multiple of the hips' `c` (a style's arm swing).
     pub arm_scale: Option<f64>,
     /// Multiplier of the left hip's `b` target (a style's limp).
