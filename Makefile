@@ -153,11 +153,12 @@ bench:
 ## reproducible from TRAIN_SEED (same seed, same walker -> same file but for commit and date).
 ## About 30 min on an idle 2-core machine with the defaults; not part of make test
 TRAIN_SEED ?= 1
-TRAIN_BUDGET ?= 200
-TRAIN_COURSES ?= 30
+TRAIN_BUDGET ?= 120
+TRAIN_COURSES ?= 80
+TRAIN_SIGMA ?= 0.15
 train-auto:
 	$(CARGO) build --release -q -p cpgwalk-tune --bin train_auto
-	target/release/train_auto --seed $(TRAIN_SEED) --budget $(TRAIN_BUDGET) --courses $(TRAIN_COURSES) \
+	target/release/train_auto --seed $(TRAIN_SEED) --budget $(TRAIN_BUDGET) --courses $(TRAIN_COURSES) --sigma $(TRAIN_SIGMA) \
 	  --out crates/cpgwalk/data/auto_learned.toml --git-commit $$(git rev-parse --short HEAD) --date $$(date -u +%F)
 
 ## eval-auto: the learned and the hand-rules auto on 200 held-out random courses (a table)

@@ -58,57 +58,42 @@ pub fn walk(first: u64, count: usize, auto: &str) -> Result<Vec<CourseResult>, T
         .collect()
 }
 
-/// The keys `make train-auto` varies (`[walker.auto]` names) and their ranges.
-pub const TRAINED: &[(&str, f64, f64)] = &[
-    ("lookahead", 0.4, 1.6),
-    ("tau", 0.05, 0.6),
-    ("c_flat", 0.8, 1.3),
-    ("c_uphill5", 1.0, 2.2),
-    ("c_downhill5", 0.7, 1.4),
-    ("k_flat", 3.0, 9.0),
-    ("c_stairs", 1.4, 2.8),
-    ("c_stairs_rise", -6.0, 6.0),
-    ("k_stairs", 3.0, 9.0),
-    ("c_stairs_down", 1.0, 2.2),
-    ("k_stairs_down", 3.0, 9.0),
-    ("face_min", 0.02, 0.07),
-    ("b_high", 0.2, 1.0),
-    ("b_low", 0.6, 1.5),
-    ("side_min", 0.02, 0.12),
+/// The keys `make train-auto` varies (`[walker.auto]` names), their ranges and where the
+/// search starts. The start is the first training's result (seed 1, 200 runs over 30 courses
+/// from the hand rules, on the walker of commit acfef1b) with the corrections the diagnosis of
+/// its held-out failures gave (`diag_auto`; docs/tune.md): `up_behind` 0.3 (new: the top of a
+/// flight is "up"), and the rules' stairs-down values `c_stairs_down` 1.5, `k_stairs_down` 5
+/// (the first training had pushed them to 1.0 and 9 because the top of a flight used them).
+/// The ranges are wider than the first training's where its values sat at an edge.
+pub const TRAINED: &[(&str, f64, f64, f64)] = &[
+    ("lookahead", 0.3, 1.6, 0.49880127254399453),
+    ("tau", 0.02, 0.6, 0.05),
+    ("c_flat", 0.8, 1.3, 0.9987540444060267),
+    ("c_uphill5", 0.8, 2.2, 1.0),
+    ("c_downhill5", 0.7, 2.0, 1.4),
+    ("k_flat", 3.0, 9.0, 6.332218467670634),
+    ("c_stairs", 1.4, 3.5, 2.8),
+    ("c_stairs_rise", -6.0, 6.0, 4.380722712246996),
+    ("k_stairs", 3.0, 9.0, 4.523044619029693),
+    ("c_stairs_down", 0.8, 2.2, 1.5),
+    ("k_stairs_down", 3.0, 12.0, 5.0),
+    ("face_min", 0.02, 0.07, 0.033488067197768395),
+    ("b_high", 0.05, 1.0, 0.2),
+    ("b_low", 0.6, 2.0, 1.4824734042510914),
+    ("side_min", 0.01, 0.12, 0.02629843693547056),
+    ("up_behind", 0.0, 0.6, 0.3),
 ];
 
-/// The hand rules' value of a `[walker.auto]` key (the training's start).
-pub fn rules_value(key: &str) -> Option<f64> {
-    let d = cpgwalk::auto::AutoParams::default();
-    Some(match key {
-        "lookahead" => d.lookahead,
-        "tau" => d.tau,
-        "c_flat" => d.c_flat,
-        "c_uphill5" => d.c_uphill5,
-        "c_downhill5" => d.c_downhill5,
-        "k_flat" => d.k_flat,
-        "c_stairs" => d.c_stairs,
-        "c_stairs_rise" => d.c_stairs_rise,
-        "k_stairs" => d.k_stairs,
-        "c_stairs_down" => d.c_stairs_down,
-        "k_stairs_down" => d.k_stairs_down,
-        "face_min" => d.face_min,
-        "b_high" => d.b_high,
-        "b_low" => d.b_low,
-        "side_min" => d.side_min,
-        _ => return None,
-    })
+/// The `[walker.auto]` lines of the training's start ([`TRAINED`]), over the hand rules.
+pub fn start_lines() -> String {
+    TRAINED.iter().fold(String::from("preset = \"rules\"\n"), |acc, &(key, _, _, v)| acc + &format!("{key} = {v:?}\n"))
 }
 
-/// The training problem: the [`TRAINED`] keys, starting from the hand rules, over courses
+/// The training problem: the [`TRAINED`] keys, from their start, over courses
 /// `first .. first + count`, goal `finish` (the cost counts the failed courses).
 pub fn training(first: u64, count: usize) -> Result<Problem, TuneError> {
-    let mut auto = String::from("preset = \"rules\"\n");
-    let mut vary = Vec::new();
-    for &(key, lo, hi) in TRAINED {
-        auto.push_str(&format!("{key} = {:?}\n", rules_value(key).unwrap_or(0.5 * (lo + hi))));
-        vary.push(crate::Vary { key: format!("walker.auto.{key}"), lo, hi });
-    }
+    let auto = start_lines();
+    let vary = TRAINED.iter().map(|&(key, lo, hi, _)| crate::Vary { key: format!("walker.auto.{key}"), lo, hi }).collect();
     let texts: Vec<String> = (first..first + count as u64).map(|s| scenario(s, &auto)).collect();
     Problem::over(&texts, vary, vec![Goal::Finish])
 }

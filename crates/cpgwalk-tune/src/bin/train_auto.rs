@@ -2,8 +2,10 @@
 //! random courses and writes `crates/cpgwalk/data/auto_learned.toml` (the learned preset the
 //! core embeds) with its provenance.
 //!
-//! `train_auto [--seed S] [--budget N] [--courses N] [--threads N] [--out FILE]
-//! [--git-commit C] [--date D]`
+//! `train_auto [--seed S] [--budget N] [--courses N] [--sigma U] [--threads N] [--out FILE]
+//! [--git-commit C] [--date D]` (`--sigma`: CMA-ES's first step size, in units of each key's
+//! range; default 0.3). The search starts from `courses::TRAINED`'s start values; if no
+//! candidate beats the start on the training courses, the start is written.
 
 use cpgwalk_tune::courses::{self, TRAINED, TRAIN_SEEDS};
 use cpgwalk_tune::{tune, TuneOptions};
@@ -13,6 +15,7 @@ struct Args {
     seed: u64,
     budget: usize,
     courses: usize,
+    sigma: f64,
     threads: usize,
     out: String,
     git_commit: String,
@@ -20,7 +23,7 @@ struct Args {
 }
 
 fn parse() -> Result<Args, String> {
-    let mut a = Args { seed: 1, budget: 600, courses: 60, threads: 0, out: "crates/cpgwalk/data/auto_learned.toml".into(), git_commit: "unknown".into(), date: "unknown".into() };
+    let mut a = Args { seed: 1, budget: 600, courses: 60, sigma: 0.3, threads: 0, out: "crates/cpgwalk/data/auto_learned.toml".into(), git_commit: "unknown".into(), date: "unknown".into() };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         let v = it.next().ok_or_else(|| format!("{flag}: needs a value"))?;
@@ -30,10 +33,11 @@ fn parse() -> Result<Args, String> {
             "--budget" => a.budget = num(&v)? as usize,
             "--courses" => a.courses = num(&v)? as usize,
             "--threads" => a.threads = num(&v)? as usize,
+            "--sigma" => a.sigma = v.parse::<f64>().ok().filter(|x| *x > 0.0 && *x <= 1.0).ok_or_else(|| format!("--sigma = {v:?}: must be a number in (0, 1]"))?,
             "--out" => a.out = v,
             "--git-commit" => a.git_commit = v,
             "--date" => a.date = v,
-            _ => return Err(format!("unknown option {flag}; allowed: --seed --budget --courses --threads --out --git-commit --date")),
+            _ => return Err(format!("unknown option {flag}; allowed: --seed --budget --courses --sigma --threads --out --git-commit --date")),
         }
     }
     if a.courses == 0 {
@@ -42,16 +46,17 @@ fn parse() -> Result<Args, String> {
     Ok(a)
 }
 
-fn file(a: &Args, values: &[f64], rules_cost: f64, cost: f64, runs: usize) -> String {
+fn file(a: &Args, values: &[f64], start_cost: f64, cost: f64, runs: usize) -> String {
     let last = TRAIN_SEEDS + a.courses as u64 - 1;
     let mut s = String::from("# The learned constants of the terrain-adaptive controller (`[walker] control = \"auto\"`,\n# `[walker.auto] preset = \"learned\"`), written by `make train-auto`\n# (crates/cpgwalk-tune/src/bin/train_auto.rs). Retrain rather than edit.\n[provenance]\n");
-    s += &format!("command = \"train_auto --seed {} --budget {} --courses {}\"\n", a.seed, a.budget, a.courses);
+    s += &format!("command = \"train_auto --seed {} --budget {} --courses {} --sigma {:?}\"\n", a.seed, a.budget, a.courses, a.sigma);
+    s += "start = \"courses::TRAINED's start values: the first training's result (commit acfef1b) with up_behind 0.3, c_stairs_down 1.5, k_stairs_down 5\"\n";
     s += &format!("seed = {}\nbudget = {}\nruns = {runs}\n", a.seed, a.budget);
     s += &format!("courses = \"seeds {TRAIN_SEEDS}..={last}: [terrain] random = {{ seed, length = {:?} }} with the generator's default ranges, {:?} s each\"\n", courses::LENGTH, courses::DURATION);
     s += &format!("git_commit = \"{}\"\ndate = \"{}\"\n", a.git_commit, a.date);
     let n = a.courses as f64;
-    s += &format!("metric = \"goal finish summed over the training courses (failed courses + the fraction missed): rules {rules_cost:.3}, learned {cost:.3} of {n}\"\n\n[params]\n");
-    for (&(key, _, _), v) in TRAINED.iter().zip(values) {
+    s += &format!("metric = \"goal finish summed over the training courses (failed courses + the fraction missed): start {start_cost:.3}, learned {cost:.3} of {n}\"\n\n[params]\n");
+    for (&(key, _, _, _), v) in TRAINED.iter().zip(values) {
         s += &format!("{key} = {v:?}\n");
     }
     s
@@ -59,7 +64,7 @@ fn file(a: &Args, values: &[f64], rules_cost: f64, cost: f64, runs: usize) -> St
 
 fn run(a: &Args) -> Result<(), String> {
     let p = courses::training(TRAIN_SEEDS, a.courses).map_err(|e| e.to_string())?;
-    let opt = TuneOptions { budget: a.budget, seed: a.seed, ..TuneOptions::default() };
+    let opt = TuneOptions { budget: a.budget, seed: a.seed, sigma0: a.sigma, ..TuneOptions::default() };
     let pool = rayon::ThreadPoolBuilder::new().num_threads(a.threads).build().map_err(|e| e.to_string())?;
     let t = std::time::Instant::now();
     let tuned = pool.install(|| {
@@ -69,9 +74,11 @@ fn run(a: &Args) -> Result<(), String> {
         })
     });
     let tuned = tuned.map_err(|e| e.to_string())?;
-    let text = file(a, &tuned.best.values, tuned.base.cost, tuned.best.cost, tuned.evals);
+    // The start stays unless a candidate is better on the training courses.
+    let best = if tuned.best.cost < tuned.base.cost { &tuned.best } else { &tuned.base };
+    let text = file(a, &best.values, tuned.base.cost, best.cost, tuned.evals);
     std::fs::write(&a.out, &text).map_err(|e| format!("{}: {e}", a.out))?;
-    eprintln!("rules cost {:.3}, learned cost {:.3} over {} courses; wrote {}", tuned.base.cost, tuned.best.cost, a.courses, a.out);
+    eprintln!("start cost {:.3}, learned cost {:.3} over {} courses; wrote {}", tuned.base.cost, best.cost, a.courses, a.out);
     Ok(())
 }
 
