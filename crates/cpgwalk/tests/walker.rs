@@ -278,6 +278,20 @@ fn flat_values_on_stairs_report_their_failure_without_drawing_through() {
     eprintln!("stairs with flat values: stalled {} ({} riser hits); without the lean {} riser hits", m.stalled, m.riser_hits, free.riser_hits);
 }
 
+/// Regression (session 6): without a riser there is no riser hit. On random courses without
+/// stairs (slopes, raised footing with 0.4 m ramps, rough ground) a trailing leg lifting off a
+/// steep ramp grazed the ramp's corner with its shank and it was counted as a riser hit (random
+/// course 3 without stairs, the hand rules: 1 hit); the reflex lifts it off like any ground,
+/// and a real penetration still shows in `max_penetration_m`.
+#[test]
+fn courses_without_risers_report_no_riser_hits() {
+    for seed in 1..=6 {
+        let m = walk(&format!("duration = 45.0\nsample_rate = 10\n[walker]\ncontrol = \"auto\"\n[terrain]\nrandom = {{ seed = {seed}, length = 30.0, stairs = 0.0 }}\n"));
+        assert_eq!(m.riser_hits, 0, "course {seed} without stairs: riser hits");
+        assert!(m.max_penetration_m <= 1e-3, "course {seed}: penetration {}", m.max_penetration_m);
+    }
+}
+
 #[test]
 fn stairs_down_are_descended_tread_by_tread() {
     for c in [1.2, 1.5] {
