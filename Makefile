@@ -153,7 +153,7 @@ bench:
 ## reproducible from TRAIN_SEED (same seed, same walker -> same file but for commit and date).
 ## About 30 min on an idle 2-core machine with the defaults; not part of make test
 TRAIN_SEED ?= 1
-TRAIN_BUDGET ?= 120
+TRAIN_BUDGET ?= 98
 TRAIN_COURSES ?= 80
 TRAIN_SIGMA ?= 0.15
 train-auto:

@@ -59,30 +59,35 @@ pub fn walk(first: u64, count: usize, auto: &str) -> Result<Vec<CourseResult>, T
 }
 
 /// The keys `make train-auto` varies (`[walker.auto]` names), their ranges and where the
-/// search starts. The start is the first training's result (seed 1, 200 runs over 30 courses
-/// from the hand rules, on the walker of commit acfef1b) with the corrections the diagnosis of
-/// its held-out failures gave (`diag_auto`; docs/tune.md): `up_behind` 0.3 (new: the top of a
-/// flight is "up"), and the rules' stairs-down values `c_stairs_down` 1.5, `k_stairs_down` 5
-/// (the first training had pushed them to 1.0 and 9 because the top of a flight used them).
-/// The ranges are wider than the first training's where its values sat at an edge.
+/// search starts ([`START`]). The first training (seed 1, 200 runs over 30 courses) started
+/// from the hand rules; the second (120 runs over 80 courses) from its result with the
+/// corrections the diagnosis of its held-out failures gave (`diag_auto`; docs/tune.md):
+/// `up_behind` 0.3 (new: the top of a flight is "up") and the rules' stairs-down values
+/// `c_stairs_down` 1.5, `k_stairs_down` 5. This, the third, starts from the second's result
+/// with `c_uphill5` bounded below by 1.2: the second's 0.8 walked the slow styles up 5° too
+/// slowly (`every_preset_walks_slopes_and_stairs_under_auto`). The ranges are wider than the
+/// first training's where its values sat at an edge.
 pub const TRAINED: &[(&str, f64, f64, f64)] = &[
-    ("lookahead", 0.3, 1.6, 0.49880127254399453),
-    ("tau", 0.02, 0.6, 0.05),
-    ("c_flat", 0.8, 1.3, 0.9987540444060267),
-    ("c_uphill5", 0.8, 2.2, 1.0),
-    ("c_downhill5", 0.7, 2.0, 1.4),
-    ("k_flat", 3.0, 9.0, 6.332218467670634),
-    ("c_stairs", 1.4, 3.5, 2.8),
-    ("c_stairs_rise", -6.0, 6.0, 4.380722712246996),
-    ("k_stairs", 3.0, 9.0, 4.523044619029693),
-    ("c_stairs_down", 0.8, 2.2, 1.5),
-    ("k_stairs_down", 3.0, 12.0, 5.0),
-    ("face_min", 0.02, 0.07, 0.033488067197768395),
-    ("b_high", 0.05, 1.0, 0.2),
-    ("b_low", 0.6, 2.0, 1.4824734042510914),
-    ("side_min", 0.01, 0.12, 0.02629843693547056),
-    ("up_behind", 0.0, 0.6, 0.3),
+    ("lookahead", 0.3, 1.6, 0.6098322567798827),
+    ("tau", 0.02, 0.6, 0.11456002429394573),
+    ("c_flat", 0.8, 1.3, 0.9048988785774681),
+    ("c_uphill5", 1.2, 2.2, 1.2),
+    ("c_downhill5", 0.7, 2.0, 1.1130925044567108),
+    ("k_flat", 3.0, 9.0, 7.660958469440717),
+    ("c_stairs", 1.4, 3.5, 2.788403487789715),
+    ("c_stairs_rise", -6.0, 6.0, 3.6341258453427656),
+    ("k_stairs", 3.0, 9.0, 4.482903902542852),
+    ("c_stairs_down", 0.8, 2.2, 2.134812362542408),
+    ("k_stairs_down", 3.0, 12.0, 4.51269946169613),
+    ("face_min", 0.02, 0.07, 0.0238043897042821),
+    ("b_high", 0.05, 1.0, 0.215826751264795),
+    ("b_low", 0.6, 2.0, 1.6154610686139281),
+    ("side_min", 0.01, 0.12, 0.03498632423791119),
+    ("up_behind", 0.0, 0.6, 0.20931252760693342),
 ];
+
+/// Where the [`TRAINED`] start comes from (the learned file's provenance says it).
+pub const START: &str = "the second training's result (commit 6f864df) with c_uphill5 raised to 1.2, the lower end of its range";
 
 /// The `[walker.auto]` lines of the training's start ([`TRAINED`]), over the hand rules.
 pub fn start_lines() -> String {

@@ -50,7 +50,7 @@ fn file(a: &Args, values: &[f64], start_cost: f64, cost: f64, runs: usize) -> St
     let last = TRAIN_SEEDS + a.courses as u64 - 1;
     let mut s = String::from("# The learned constants of the terrain-adaptive controller (`[walker] control = \"auto\"`,\n# `[walker.auto] preset = \"learned\"`), written by `make train-auto`\n# (crates/cpgwalk-tune/src/bin/train_auto.rs). Retrain rather than edit.\n[provenance]\n");
     s += &format!("command = \"train_auto --seed {} --budget {} --courses {} --sigma {:?}\"\n", a.seed, a.budget, a.courses, a.sigma);
-    s += "start = \"courses::TRAINED's start values: the first training's result (commit acfef1b) with up_behind 0.3, c_stairs_down 1.5, k_stairs_down 5\"\n";
+    s += &format!("start = \"courses::TRAINED's start values: {}\"\n", courses::START);
     s += &format!("seed = {}\nbudget = {}\nruns = {runs}\n", a.seed, a.budget);
     s += &format!("courses = \"seeds {TRAIN_SEEDS}..={last}: [terrain] random = {{ seed, length = {:?} }} with the generator's default ranges, {:?} s each\"\n", courses::LENGTH, courses::DURATION);
     s += &format!("git_commit = \"{}\"\ndate = \"{}\"\n", a.git_commit, a.date);
