@@ -1,12 +1,12 @@
 //! The learned preset of the terrain-adaptive controller against the hand rules, on held-out
 //! random courses (seeds never used in training), and how the preset is chosen. The full 200
 //! courses are `make eval-auto` (not CI); this is a 40-course subset. (With the file trained in
-//! session 6 the learned preset walks 39 of these 40 cleanly and the rules 37; on all 200 the
-//! learned walks 196 and the rules 179.)
+//! session 6 the learned preset walks all 40 of these cleanly and the rules 37; on all 200 the
+//! learned walks 198 and the rules 179.)
 
 use cpgwalk_tune::courses::{self, HELD_OUT_SEEDS, TRAIN_SEEDS};
 
-/// On 40 held-out courses the learned constants walk at least 39 end to end cleanly (what the
+/// On 40 held-out courses the learned constants walk all 40 end to end cleanly (what the
 /// committed file reaches; a retrained file must not do worse) and more than the hand rules.
 #[test]
 fn the_learned_preset_is_cleaner_than_the_rules_on_held_out_courses() {
@@ -14,7 +14,7 @@ fn the_learned_preset_is_cleaner_than_the_rules_on_held_out_courses() {
     let learned = courses::walk(HELD_OUT_SEEDS, 40, "preset = \"learned\"").unwrap();
     let count = |r: &[courses::CourseResult]| r.iter().filter(|c| c.clean).count();
     assert!(rules.iter().chain(&learned).all(|c| c.error.is_none()), "a course failed to run");
-    assert!(count(&learned) >= 39, "learned {} of 40 clean, at least 39 expected", count(&learned));
+    assert!(count(&learned) == 40, "learned {} of 40 clean, all 40 expected", count(&learned));
     assert!(count(&learned) > count(&rules), "learned {} <= rules {} of 40", count(&learned), count(&rules));
     // The subset is not trivial: the judge can fail a course (the rules miss some of these).
     assert!(count(&rules) < 40, "every held-out course is clean under the rules: the subset tests nothing");
@@ -28,8 +28,8 @@ fn held_out_seeds_are_disjoint_from_training() {
 }
 
 /// `control = "auto"` means the hand rules unless `preset = "learned"` is given (the learned
-/// preset reaches the 98 % target but walks the stroll and tired styles up 5° too slowly for
-/// `every_preset_walks_slopes_and_stairs_under_auto`, see docs/tune.md);
+/// preset reaches the 98 % target but under the sneak style stalls on the paper's stairs,
+/// failing `every_preset_walks_slopes_and_stairs_under_auto`, see docs/tune.md);
 /// a bad preset is an error naming the key and the allowed values.
 #[test]
 fn the_default_preset_is_the_rules_and_a_bad_one_is_refused() {
