@@ -151,7 +151,7 @@ bench:
 ## train-auto: train the auto controller's constants on random courses with the tuner and
 ## write crates/cpgwalk/data/auto_learned.toml (the learned preset, with its provenance);
 ## reproducible from TRAIN_SEED (same seed, same walker -> same file but for commit and date).
-## About 30 min on an idle 2-core machine with the defaults; not part of make test
+## About 5 min on an idle 2-core machine with the defaults (9 min CPU; the budget is <= 30 min); not part of make test
 TRAIN_SEED ?= 1
 TRAIN_BUDGET ?= 98
 TRAIN_COURSES ?= 80
