@@ -4,10 +4,10 @@
 //! profiles, schedules, disturbances, styles; manual and automatic control), with the lanes
 //! on and off, one model for all or one per walker.
 
+mod common;
 use cpgwalk::batch::{Batch, Simd};
 use cpgwalk::walker::{step, WalkerModel, WalkerState};
 use cpgwalk::Compiled;
-use std::path::Path;
 
 /// Steps compared per scenario (the walk is cut there; long enough for the first stairs,
 /// slopes and schedule changes of the shipped scenarios).
@@ -17,16 +17,10 @@ const WALKERS: usize = 9;
 
 /// Every walker scenario shipped under scenarios/, with its file name.
 fn walker_scenarios() -> Vec<(String, WalkerModel)> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
     let mut out = Vec::new();
-    for dir in ["paper", "terrain", "styles"] {
-        let mut files: Vec<_> = std::fs::read_dir(root.join(dir)).unwrap().map(|e| e.unwrap().path()).collect();
-        files.sort();
-        for f in files {
-            let text = std::fs::read_to_string(&f).unwrap();
-            if let Ok((_, Compiled::Walker(m))) = cpgwalk::compile_scenario_toml(&text) {
-                out.push((f.file_name().unwrap().to_string_lossy().into_owned(), *m));
-            }
+    for (name, text) in common::shipped_scenarios() {
+        if let Ok((_, Compiled::Walker(m))) = cpgwalk::compile_scenario_toml(&text) {
+            out.push((name.rsplit('/').next().unwrap().to_string(), *m));
         }
     }
     out

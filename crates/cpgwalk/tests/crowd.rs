@@ -4,6 +4,7 @@
 //! stairs, uneven, rough and random ground, schedules, disturbances, styles and a scheduled style
 //! blend), with the lanes on and off, and across a terrain change mid-walk.
 
+mod common;
 use cpgwalk::batch::Simd;
 use cpgwalk::crowd::{Crowd, CrowdError};
 use cpgwalk::Sim;
@@ -15,20 +16,8 @@ const WALKERS: usize = 9;
 /// Every walker scenario shipped under scenarios/ that a crowd takes (manual control: a crowd
 /// sets `c` and `k`), with its name.
 fn scenarios() -> Vec<(String, String)> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
-    let mut out = Vec::new();
-    for dir in ["paper", "terrain", "styles"] {
-        let mut files: Vec<_> = std::fs::read_dir(root.join(dir)).unwrap().map(|e| e.unwrap().path()).collect();
-        files.sort();
-        for f in files {
-            let text = std::fs::read_to_string(&f).unwrap();
-            let Ok(sim) = Sim::from_toml(&text) else { continue };
-            if sim.is_walker() && sim.spec().walker.as_ref().is_none_or(|w| w.control.as_deref() != Some("auto")) {
-                out.push((format!("{dir}/{}", f.file_name().unwrap().to_string_lossy()), text));
-            }
-        }
-    }
-    out
+    let manual = |sim: &Sim| sim.is_walker() && sim.spec().walker.as_ref().is_none_or(|w| w.control.as_deref() != Some("auto"));
+    common::shipped_scenarios().into_iter().filter(|(_, text)| Sim::from_toml(text).is_ok_and(|s| manual(&s))).collect()
 }
 
 /// Walker `i`'s live values: `c` and `k` spread over the crowd.

@@ -363,3 +363,19 @@ pub fn largest_joint_step(cols: &[String], rows: &[Vec<f64>], steps: std::ops::R
     let idx: Vec<usize> = names.iter().map(|n| cols.iter().position(|c| c == n).unwrap_or_else(|| panic!("no column {n}"))).collect();
     steps.map(|i| idx.iter().map(|&j| (rows[i + 1][j] - rows[i][j]).abs()).fold(0.0, f64::max)).fold(0.0, f64::max)
 }
+
+/// Every scenario file shipped under scenarios/paper, terrain and styles, sorted within each
+/// folder, as (`folder/file.toml`, text).
+pub fn shipped_scenarios() -> Vec<(String, String)> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
+    let mut out = Vec::new();
+    for dir in ["paper", "terrain", "styles"] {
+        let mut files: Vec<_> = std::fs::read_dir(root.join(dir)).unwrap().map(|e| e.unwrap().path()).collect();
+        files.sort();
+        for f in files {
+            let text = std::fs::read_to_string(&f).unwrap();
+            out.push((format!("{dir}/{}", f.file_name().unwrap().to_string_lossy()), text));
+        }
+    }
+    out
+}
