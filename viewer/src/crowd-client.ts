@@ -13,12 +13,14 @@
 import type { FromWorker, PartBuffers, ToWorker } from './crowd-worker';
 
 /**
- * Workers for a crowd of n: one per 500 walkers, at most one per core (so that a big crowd
- * steps on every core; the page's drawing takes its turn between), at most 4, at least one.
- * A crowd small enough for one worker leaves the other cores to the page.
+ * Workers for a crowd of n: one per 500 walkers, at most one per core (so that a crowd of
+ * 1000 or more steps on every core; the page's drawing, 1–2 ms a frame for 1000, takes its
+ * turn between), at most 4, at least one. A crowd small enough for one worker leaves the
+ * other cores to the page. (Measured on 2 idle cores: 1000 walkers on 1 worker 0.94× real
+ * time, on 2 workers 1.00× at 60 frames/s.)
  */
 export function workersFor(n: number, cores: number): number {
-  return Math.max(1, Math.min(Math.ceil(n / 500), n >= 2000 ? cores : cores - 1, 4));
+  return Math.max(1, Math.min(Math.ceil(n / 500), n >= 1000 ? cores : cores - 1, 4));
 }
 
 /** About how long one request may keep the workers busy, ms. */

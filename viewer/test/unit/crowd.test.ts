@@ -1,9 +1,11 @@
 import { expect, test } from 'vitest';
 import { workersFor } from '../../src/crowd-client';
 
-test('a crowd gets a worker per 500 walkers, leaving a core to the page', () => {
+test('a crowd gets a worker per 500 walkers, leaving a core to the page below 1000', () => {
   expect(workersFor(1, 8)).toBe(1);
-  expect(workersFor(1000, 2)).toBe(1);
+  expect(workersFor(500, 2)).toBe(1);
+  expect(workersFor(999, 2)).toBe(1);
+  expect(workersFor(1000, 2)).toBe(2);
   expect(workersFor(1000, 8)).toBe(2);
   expect(workersFor(2000, 8)).toBe(4);
   expect(workersFor(2000, 1)).toBe(1);
@@ -21,7 +23,8 @@ import { poseOffsets } from '../../src/render';
 test('a big crowd steps on every core; a small one leaves a core to the page', () => {
   expect(workersFor(5000, 2)).toBe(2);
   expect(workersFor(2000, 2)).toBe(2);
-  expect(workersFor(1999, 2)).toBe(1);
+  expect(workersFor(1999, 2)).toBe(2);
+  expect(workersFor(999, 2)).toBe(1);
   expect(workersFor(5000, 16)).toBe(4);
 });
 
