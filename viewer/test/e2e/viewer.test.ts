@@ -9,6 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { ROOT } from './harness';
 import { advance, drawFrames, pages, pause, slide, state } from './pages';
+import { workersFor } from '../../src/crowd-client';
 
 const P = pages();
 /** Polls wait on the page (frames, the hash's 200 ms throttle); the bound is only for failing, not a time budget. */
@@ -332,8 +333,8 @@ describe('viewer in headless chromium', () => {
       expect(r.drawn).toBe(n);
       expect(r.finite).toBe(true);
       expect(r.spread).toBeGreaterThan(0.1);
-      // A crowd of 2000 or more steps on every core (up to 4), a smaller one leaves one to the page.
-      expect(r.workers).toBe(n >= 2000 ? Math.min(4, r.cores) : Math.max(1, Math.min(Math.ceil(n / 500), r.cores - 1)));
+      // The page runs as many workers as the rule says (crowd.test.ts tests the rule).
+      expect(r.workers).toBe(workersFor(n, r.cores));
       await page.screenshot({ path: join(SHOTS, `crowd-${n}-${viewport.width}.png`) });
       expect(problems).toEqual([]);
       await page.close();
