@@ -1,14 +1,10 @@
 import { expect, test } from 'vitest';
 import { workersFor } from '../../src/crowd-client';
 
-test('a crowd gets a worker per 500 walkers, leaving a core to the page below 1000', () => {
-  expect(workersFor(1, 8)).toBe(1);
-  expect(workersFor(500, 2)).toBe(1);
-  expect(workersFor(999, 2)).toBe(1);
-  expect(workersFor(1000, 2)).toBe(2);
-  expect(workersFor(1000, 8)).toBe(2);
-  expect(workersFor(2000, 8)).toBe(4);
-  expect(workersFor(2000, 1)).toBe(1);
+test('a crowd gets a worker per 500 walkers, at most one per core and 4, leaving a core to the page below 1000', () => {
+  // [walkers, cores, workers]
+  const cases = [[1, 8, 1], [500, 2, 1], [999, 2, 1], [1000, 2, 2], [1000, 8, 2], [1999, 2, 2], [2000, 2, 2], [2000, 8, 4], [2000, 1, 1], [5000, 2, 2], [5000, 16, 4]];
+  for (const [n, cores, w] of cases) expect(workersFor(n, cores), `${n} walkers on ${cores} cores`).toBe(w);
 });
 
 // ---------------------------------------------------------------- splitting, buffers, drawing
@@ -19,14 +15,6 @@ import type { FromWorker, ToWorker } from '../../src/crowd-worker';
 import { bucketStarts, figurePath, strokeCrowd, type ScreenMap } from '../../src/crowd-draw';
 import { laneOf, LANES } from '../../src/crowd-mode';
 import { poseOffsets } from '../../src/render';
-
-test('a big crowd steps on every core; a small one leaves a core to the page', () => {
-  expect(workersFor(5000, 2)).toBe(2);
-  expect(workersFor(2000, 2)).toBe(2);
-  expect(workersFor(1999, 2)).toBe(2);
-  expect(workersFor(999, 2)).toBe(1);
-  expect(workersFor(5000, 16)).toBe(4);
-});
 
 test('the parts cover the crowd once, in order, as evenly as whole walkers allow', () => {
   for (const [n, w] of [[1, 1], [9, 2], [5000, 2], [7, 3], [10000, 4]]) {
