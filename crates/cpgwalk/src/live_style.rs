@@ -7,6 +7,9 @@
 //! scenario's schedule with its blends appended, so the session scenario replays it. Like a
 //! scheduled style, a blend moves the PGs' values (`c`, `b`, `T1`, `T2`, `M`) linearly over the
 //! ramp; the gait rules stay those of the start (`docs/styles.md`).
+//!
+//! Also the style and target calls (`Sim::set_style`, `set_target`, their `_ramp` forms), which
+//! before the first step restart the walk with them and after it are a blend.
 
 use crate::error::ScenarioError;
 use crate::live::Sim;
@@ -151,5 +154,78 @@ impl Sim {
             *self = before;
         }
         res
+    }
+}
+
+/// Style and target changes: at once, or blended over a ramp.
+impl Sim {
+    /// Sets the walking style (a preset name or a `[walker.style]` table; `docs/styles.md`)
+    /// from the next step on, at once: [`Sim::set_style_ramp`] with no ramp.
+    pub fn set_style(&mut self, style: crate::style_spec::StyleSpec) -> R<()> {
+        self.set_style_ramp(style, 0.0)
+    }
+
+    /// Changes the walking style over `ramp` seconds (0: at once). Before the first step the
+    /// walk starts as a scenario with this `[walker] style` would; after it, this is
+    /// [`Sim::blend_style`]: the scheduled style entry at this step (the session replays it),
+    /// whose PG values and gait rules blend from where they are and, under `auto`, whose
+    /// controller values take over. `ramp` must be from 0 to 60 s (key `ramp`); on error
+    /// nothing changes.
+    pub fn set_style_ramp(&mut self, style: crate::style_spec::StyleSpec, ramp: f64) -> R<()> {
+        if self.steps_taken() > 0 {
+            return self.blend_style(Some(style), None, None, ramp).map_err(walker_keys);
+        }
+        let mut spec = self.walker_spec()?.clone();
+        spec.walker.as_mut().expect("a walker").style = Some(style);
+        self.restart_with(spec, ramp)?;
+        self.record_whole("walker.style".to_string());
+        Ok(())
+    }
+
+    /// Sets speed (m/s) and/or cadence (steps/min) targets from the next step on, at once
+    /// ([`Sim::set_target_ramp`] with no ramp).
+    pub fn set_target(&mut self, speed: Option<f64>, cadence: Option<f64>) -> R<()> {
+        self.set_target_ramp(speed, cadence, 0.0)
+    }
+
+    /// Speed and cadence targets (the `[walker] speed`/`cadence` keys; `docs/styles.md`) over
+    /// `ramp` seconds, as [`Sim::set_style_ramp`]: before the first step the walk starts with
+    /// them (`None` clears one); after it, [`Sim::blend_style`] to them (`None`: not a
+    /// target; at least one is needed). Validated like the file; on error nothing changes.
+    pub fn set_target_ramp(&mut self, speed: Option<f64>, cadence: Option<f64>, ramp: f64) -> R<()> {
+        if self.steps_taken() > 0 {
+            return self.blend_style(None, speed, cadence, ramp).map_err(walker_keys);
+        }
+        let mut spec = self.walker_spec()?.clone();
+        let w = spec.walker.as_mut().expect("a walker");
+        (w.speed, w.cadence) = (speed, cadence);
+        self.restart_with(spec, ramp)?;
+        self.record_whole("walker.speed".to_string());
+        Ok(())
+    }
+
+    /// Before the first step: the walk starts afresh from a walker spec whose style or
+    /// targets changed, exactly as a scenario file with them would (the session stays exact).
+    fn restart_with(&mut self, spec: Spec, ramp_s: f64) -> R<()> {
+        crate::compile::in_range("ramp", ramp_s, (0.0, crate::style_ramp::MAX_RAMP), "s")?;
+        let m = compile_walker(&spec)?;
+        self.replace_walker(spec, |model| *model = m);
+        self.restart_styled()
+    }
+}
+
+/// A blend's error under the `[walker]` keys these calls stand for (`style.stride` is
+/// `walker.style.stride`, `style.speed` is `walker.speed`).
+fn walker_keys(e: ScenarioError) -> ScenarioError {
+    match e {
+        ScenarioError::Invalid { key, value, allowed, line } => {
+            let key = match key.strip_prefix("style") {
+                Some(rest @ (".speed" | ".cadence")) => format!("walker{rest}"),
+                Some(rest) if rest.is_empty() || rest.starts_with('.') => format!("walker.style{rest}"),
+                _ => key,
+            };
+            ScenarioError::Invalid { key, value, allowed, line }
+        }
+        e => e,
     }
 }
