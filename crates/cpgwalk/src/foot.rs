@@ -68,13 +68,29 @@ pub struct FootParams {
     /// How long after heel strike the loading flexion lasts, s. Default 0.30 (it peaks at
     /// 0.15 s, about 15 % of a 1 s cycle).
     pub load_time: f64,
+    /// The most the stance knee flexes to carry the hip on in single support, rad, or off
+    /// (180°, the default). Set, the stance knee's rule target is capped there and its yield
+    /// (`stance.rs`) bounded there; where the hip would still fall short, the stance thigh
+    /// extends past its PG's angle instead (the body vaults over a straighter knee), that
+    /// extension not fed back to the PG and carried into the trailing leg after the other heel
+    /// strike, easing out with a 60 ms time constant. Off, the knee yields up to 50° and the
+    /// hip is held past that (sessions 5–6). Measured on flat ground (Fig. 8 values, 20°): the
+    /// stance knee at most 22.9° instead of 43.8°, but double support 16.6 % and the swing
+    /// foot 0.9 cm above the ground at mid swing (docs/feet.md, "Session 7").
+    pub stance_knee_max: f64,
 }
 
 impl FootParams {
+    /// The stance knee's bound in single support if [`FootParams::stance_knee_max`] is set
+    /// (below 180°), rad.
+    pub fn stance_knee_bound(&self) -> Option<f64> {
+        (self.stance_knee_max < core::f64::consts::PI).then_some(self.stance_knee_max)
+    }
+
     /// The foot of a person `height` m tall (Winter's proportions).
     pub fn winter(height: f64) -> FootParams {
         let length = winter::FOOT_LENGTH * height;
-        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10.5f64.to_radians(), swing_dorsiflexion: 20f64.to_radians(), push_off: 28f64.to_radians(), load_flexion: 25f64.to_radians(), load_time: 0.30 }
+        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10.5f64.to_radians(), swing_dorsiflexion: 20f64.to_radians(), push_off: 28f64.to_radians(), load_flexion: 25f64.to_radians(), load_time: 0.30, stance_knee_max: core::f64::consts::PI }
     }
 }
 

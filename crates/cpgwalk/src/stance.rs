@@ -37,6 +37,10 @@ pub(crate) struct StanceLeg {
     /// With feet: the hip moves at least this far forward this step, m, the stance knee
     /// yielding (flexing) to carry it there (`None`, or a knee at its bound: the hold alone).
     pub advance: Option<f64>,
+    /// With feet and `stance_knee_max` set: the yield's bound, rad; where the knee would flex
+    /// past it the stance thigh extends instead ([`extend`]). `None`: the knee yields to
+    /// [`YIELD_KNEE_MAX`] and the hip is held past it.
+    pub knee_bound: Option<f64>,
 }
 
 /// Where the stance leg puts the hip.
@@ -54,6 +58,9 @@ pub(crate) struct Stance {
     pub yielded: bool,
     /// The hip was held by the no-backward-travel constraint.
     pub held: bool,
+    /// The stance thigh was extended past the PG's angle to carry the hip on (`phi` is the
+    /// extended angle; not fed back to the PG).
+    pub extended: bool,
     /// The hip angle is constrained (held, or waiting on stairs): feed it back to the PG.
     pub imposed: bool,
 }
@@ -64,13 +71,15 @@ pub(crate) struct Stance {
 #[inline]
 pub(crate) fn place(body: &BodyParams, lean: f64, leg: &StanceLeg, up: Option<&StepUp>) -> Stance {
     let hip = leg.toe - body.leg(leg.phi, leg.kappa);
-    let mut out = Stance { phi: leg.phi, hip, kappa: leg.kappa, straightened: false, yielded: false, held: false, imposed: false };
-    let yielded = match leg.advance {
-        Some(a) if hip.x < leg.prev_hip.x + a => yield_knee(body, leg, leg.prev_hip.x + a, &mut out),
-        _ => false,
-    };
-    if !yielded && hip.x < leg.prev_hip.x {
-        hold(body, leg, &mut out);
+    let mut out = Stance { phi: leg.phi, hip, kappa: leg.kappa, straightened: false, yielded: false, held: false, extended: false, imposed: false };
+    let short = leg.advance.map(|a| leg.prev_hip.x + a).filter(|&x| hip.x < x);
+    let yielded = short.is_some_and(|x| yield_knee(body, leg, x, &mut out));
+    if !yielded {
+        match short {
+            Some(x) if leg.knee_bound.is_some() => extend(body, leg, x, &mut out),
+            _ if hip.x < leg.prev_hip.x => hold(body, leg, &mut out),
+            _ => {}
+        }
     }
     if out.hip.x > leg.toe.x + lean && up.is_some() {
         wait_on_stairs(body, lean, leg, &mut out);
@@ -82,7 +91,26 @@ pub(crate) fn place(body: &BodyParams, lean: f64, leg: &StanceLeg, up: Option<&S
 /// straighter knee) that keeps it at the previous hip's x.
 fn hold(body: &BodyParams, leg: &StanceLeg, out: &mut Stance) {
     out.held = true;
-    let d = leg.toe.x - leg.prev_hip.x;
+    reach(body, leg, leg.prev_hip.x, out);
+    // Only the angle is constrained; the joint keeps its own velocity (writing the constrained
+    // rate, or zero, instead injects velocity jumps that tear the hips out of anti-phase:
+    // measured, it turns a regular uphill gait into an irregular one).
+    out.imposed = true;
+}
+
+/// With feet and a knee bound: the stance thigh extends past the PG's angle (the knee as it
+/// is, straightened only if it cannot reach) so that the hip is at `x`. Not fed back to the
+/// PG: fed back, the hips' PGs settled into a limp on flat ground (each foot down 57 / 62 %,
+/// Fig. 8 values); the walker carries the extension into the trailing leg instead.
+fn extend(body: &BodyParams, leg: &StanceLeg, x: f64, out: &mut Stance) {
+    out.extended = true;
+    reach(body, leg, x, out);
+}
+
+/// The hip angle (and, if the flexed knee cannot reach, a straighter knee) that puts the hip
+/// at `x`.
+fn reach(body: &BodyParams, leg: &StanceLeg, x: f64, out: &mut Stance) {
+    let d = leg.toe.x - x;
     if body.chord(out.kappa) < d.abs() {
         // The flexed knee cannot reach back to the held hip: straighten it just enough.
         out.kappa = body.knee_for_chord(d.abs());
@@ -92,10 +120,6 @@ fn hold(body: &BodyParams, leg: &StanceLeg, out: &mut Stance) {
     // wins over the range, or clamping would let the hip slide back.)
     out.phi = body.hip_angle_for(d, out.kappa, leg.phi).unwrap_or(leg.prev_phi);
     out.hip = leg.toe - body.leg(out.phi, out.kappa);
-    // Only the angle is constrained; the joint keeps its own velocity (writing the constrained
-    // rate, or zero, instead injects velocity jumps that tear the hips out of anti-phase:
-    // measured, it turns a regular uphill gait into an irregular one).
-    out.imposed = true;
 }
 
 /// The most the stance knee yields to, rad: 50°, a little above a person's knee flexion at
@@ -113,7 +137,7 @@ fn yield_knee(body: &BodyParams, leg: &StanceLeg, x: f64, out: &mut Stance) -> b
         return false;
     }
     let kappa = leg.phi - libm::asin(u);
-    if kappa < leg.kappa || kappa > YIELD_KNEE_MAX.min(body.knee_max) {
+    if kappa < leg.kappa || kappa > leg.knee_bound.unwrap_or(YIELD_KNEE_MAX).min(body.knee_max) {
         return false;
     }
     out.kappa = kappa;
@@ -136,7 +160,7 @@ mod tests {
     use super::*;
 
     fn leg(phi: f64, prev_hip_x: f64) -> StanceLeg {
-        StanceLeg { toe: Vec2::new(0.0, 0.0), prev_hip: Vec2::new(prev_hip_x, 0.9), phi, kappa: 0.1, prev_phi: 0.0, advance: None }
+        StanceLeg { toe: Vec2::new(0.0, 0.0), prev_hip: Vec2::new(prev_hip_x, 0.9), phi, kappa: 0.1, prev_phi: 0.0, advance: None, knee_bound: None }
     }
 
     #[test]

@@ -142,6 +142,13 @@ pub struct WalkerState {
     /// With feet: the stance foot's dorsiflexion beyond neutral that its landing brought, rad
     /// (≥ 0), easing out on the heel (`walker/stance_phase.rs`); 0 once the foot is down.
     pub land_dorsi: f64,
+    /// With feet and `stance_knee_max` set: how far the stance thigh is extended past its PG's
+    /// angle this step (rad, ≤ 0; `stance.rs`), 0 otherwise.
+    pub stance_extension: f64,
+    /// With feet, in double support: the trailing thigh's extension past its PG's angle, rad,
+    /// the stance extension it had at the other heel strike easing out
+    /// (`walker/swing_phase.rs`).
+    pub trail_extension: f64,
     /// Hip position, m.
     pub hip: Vec2,
     /// The hip's forward speed, low-passed over [`HIP_SPEED_TAU`], m/s: with feet, the speed
@@ -188,6 +195,8 @@ impl WalkerState {
             pitch: [0.0; 2],
             trail: None,
             land_dorsi: 0.0,
+            stance_extension: 0.0,
+            trail_extension: 0.0,
             hip: Vec2::default(),
             hip_speed: 0.0,
             angles: Angles::default(),
@@ -583,6 +592,17 @@ fn terminal_swing_knee(m: &WalkerModel, s: &WalkerState, leg: usize) -> f64 {
     if terminal { (hip_angle(s, leg) - TERMINAL_SHANK).min(m.body.knee_max) } else { 0.0 }
 }
 
+/// The knee rule of `leg` with `extra`; with feet and `stance_knee_max` set, a stance knee's
+/// rule target (before `extra`, the step-down and bounce yields) at most that bound: in late
+/// single support the rule flexes the stance knee as its thigh turns forward (ω > 0), 20–30°
+/// on flat ground (Fig. 8 values) before the other heel lands.
+fn stance_knee_rule(m: &WalkerModel, s: &WalkerState, leg: usize, extra: f64) -> f64 {
+    match m.foot.and_then(|f| f.stance_knee_bound()) {
+        Some(bound) if leg == s.stance => (knee_rule(m, s, leg, 0.0).min(bound) + extra).clamp(0.0, m.body.knee_max),
+        _ => knee_rule(m, s, leg, extra),
+    }
+}
+
 /// Knees: the knee rule (plus `lower` on the stance knee, and with feet the loading response
 /// and the terminal swing's least flexion) through a stiff PD, clamped to the flexion range.
 fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
@@ -592,7 +612,7 @@ fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
         // (the rule alone keeps a stance knee straight: its hip swings back).
         let load = m.foot.map_or(0.0, |f| f.load_at(s.stance_time));
         let (extra, load) = if leg == s.stance { (lower, load) } else { (0.0, terminal_swing_knee(m, s, leg)) };
-        let target = knee_rule(m, s, leg, extra).max(load);
+        let target = stance_knee_rule(m, s, leg, extra).max(load);
         let k = &mut s.angles.knee[leg];
         let v = &mut s.knee_vel[leg];
         *v += dt * (gait.knee_kp * (target - *k) - gait.knee_kd * *v);

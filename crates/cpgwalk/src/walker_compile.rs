@@ -71,6 +71,7 @@ fn foot(w: &WalkerSpec) -> R<Option<FootParams>> {
         swing_dorsiflexion: deg("walker.body.swing_dorsiflexion_deg", b.swing_dorsiflexion_deg, d.swing_dorsiflexion, (0.0, 30.0))?,
         load_flexion: deg("walker.body.load_flexion_deg", b.load_flexion_deg, d.load_flexion, (0.0, 45.0))?,
         load_time: opt("walker.body.load_time", b.load_time, d.load_time, (0.01, 2.0), "s")?,
+        stance_knee_max: deg("walker.body.stance_knee_max_deg", b.stance_knee_max_deg, d.stance_knee_max, (5.0, 180.0))?,
         ..d
     }))
 }

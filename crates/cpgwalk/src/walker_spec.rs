@@ -116,6 +116,9 @@ pub struct BodySpec {
     pub load_flexion_deg: Option<f64>,
     /// With feet: how long the loading response lasts after heel strike, s (default 0.30).
     pub load_time: Option<f64>,
+    /// With feet: the most the stance knee flexes in single support, degrees (default 180:
+    /// off; see `FootParams::stance_knee_max`).
+    pub stance_knee_max_deg: Option<f64>,
     /// Largest arm swing, degrees.
     pub arm_swing_max_deg: Option<f64>,
     /// Hands at least this far below the neck, m.

@@ -314,7 +314,7 @@ fn with_feet_flat_ground_meets_the_human_ranges_measured_from_the_points() {
 #[test]
 fn a_bad_feet_key_names_its_path_and_range() {
     let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    for (key, value) in [("push_off_deg", "60"), ("heel_off_deg", "-1"), ("load_flexion_deg", "90"), ("load_time", "0"), ("swing_dorsiflexion_deg", "31")] {
+    for (key, value) in [("push_off_deg", "60"), ("heel_off_deg", "-1"), ("load_flexion_deg", "90"), ("load_time", "0"), ("swing_dorsiflexion_deg", "31"), ("stance_knee_max_deg", "2")] {
         let err = cpgwalk::compile_scenario_toml(&base.replace("feet = false", &format!("feet = true\n{key} = {value}"))).err().unwrap_or_else(|| panic!("{key} = {value} accepted")).to_string();
         assert!(err.contains(&format!("walker.body.{key}")) && err.contains(value), "{key}: {err}");
     }

@@ -21,7 +21,7 @@ const FOOT_CONVERGED: f64 = 1e-9;
 /// is fed back to the stance hip's PG.
 pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     let st = s.stance;
-    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st], advance: None };
+    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st], advance: None, knee_bound: m.foot.and_then(|f| f.stance_knee_bound()) };
     let out = match m.foot {
         None => stance::place(&m.body, m.gait.stair_lean, &leg, up),
         Some(f) => {
@@ -36,6 +36,8 @@ pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<
     if out.imposed {
         impose_hip(s, st, out.phi);
     }
+    // An extended thigh's excess over its PG's angle, carried into the trailing leg.
+    s.stance_extension = if out.extended { out.phi - hip_angle(s, st) } else { 0.0 };
     s.events.held |= out.held;
     s.angles.hip[st] = out.phi;
     s.hip = out.hip;

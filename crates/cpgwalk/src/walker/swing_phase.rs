@@ -50,13 +50,13 @@ fn swing_sole(m: &WalkerModel, s: &WalkerState, phi: f64) -> Sole {
 pub(super) fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
     let (Some(f), Some(toe)) = (m.foot, s.trail) else { return false };
     let sw = s.swing();
-    let phi = hip_angle(s, sw);
+    let phi = trailing_thigh(m, s);
     // A trailing thigh its PG has swung past the stance thigh is in its swing: toe off.
     // Without this a slow, short gait (tempo 0.65, stride 0.6) kept the trailing toe pinned
     // for 2.3 s while its thigh swung to 18° (the stance thigh at -6°) and back, and never
     // stepped.
     if phi > s.angles.hip[s.stance] {
-        toe_off(s);
+        toe_off(s, phi);
         return false;
     }
     let slope = slope_at(&f, m.terrain.course(sw), toe, true);
@@ -72,15 +72,39 @@ pub(super) fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
             true
         }
         None => {
-            toe_off(s);
+            toe_off(s, phi);
             false
         }
     }
 }
 
+/// Time constant with which a trailing thigh's extension past its PG's angle eases out, s.
+/// Measured on flat ground (Fig. 8 values, `stance_knee_max_deg` 20): 10 ms gave 14.5 %
+/// double support, 30 ms 15.1 %, 60 ms 16.6 %, 120 ms 18.1 % but the swing foot 3 mm above the
+/// ground at mid swing (its thigh starting the swing behind its PG's angle).
+const TRAIL_EXTENSION_TAU: f64 = 0.06;
+
+/// The trailing thigh's angle: its PG's, plus the extension it carried from stance
+/// ([`WalkerState::trail_extension`]), easing out. Without it the thigh jumped forward by
+/// the extension (about 5°) at the other heel strike.
+fn trailing_thigh(m: &WalkerModel, s: &mut WalkerState) -> f64 {
+    let phi = hip_angle(s, s.swing());
+    if s.trail_extension == 0.0 {
+        return phi;
+    }
+    s.trail_extension -= s.trail_extension * (m.net.dt / TRAIL_EXTENSION_TAU).min(1.0);
+    phi + s.trail_extension
+}
+
 /// Toe off: the trailing foot leaves the ground, and its swing (timed from here) begins.
-fn toe_off(s: &mut WalkerState) {
+fn toe_off(s: &mut WalkerState, phi: f64) {
     s.trail = None;
+    if s.trail_extension != 0.0 {
+        // The swing starts from the thigh's angle, its PG feeling what is left of the
+        // extension (dropped, the thigh jumped up to 4.9° forward in one sample).
+        impose_hip(s, s.swing(), phi);
+        s.trail_extension = 0.0;
+    }
     s.swing_time = 0.0;
 }
 
@@ -210,6 +234,7 @@ fn apply_lift(s: &mut WalkerState, lift: Lift) {
 pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     let sw = s.swing();
     s.trail = m.foot.and_then(|f| trailing_toe(m, s, &f));
+    (s.trail_extension, s.stance_extension) = (if s.trail.is_some() { s.stance_extension } else { 0.0 }, 0.0);
     let (toe, at, on_toe, along) = match m.foot {
         // With feet the foot's lowest point lands: the heel (heel strike), or a toe first, or
         // the sole across a corner of the ground (a nosing) on that corner.

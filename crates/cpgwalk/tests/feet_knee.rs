@@ -1,0 +1,88 @@
+//! The stance knee in late single support with feet (issue 10, item 4; docs/feet.md, "Session
+//! 7"): people keep the stance knee near 5–15° in terminal stance and vault over it, the heel
+//! rising; the feet gait's knee yield flexed it to about 40° before the other heel struck.
+//! `[walker.body] stance_knee_max_deg` bounds it. Measured from the trajectory's points.
+
+use cpgwalk::walker_run::{run_walker, WalkerRun};
+use cpgwalk::Compiled;
+
+/// The Fig. 8 walk with feet (200 samples/s), with `stance_knee_max_deg = bound` if given.
+fn fig8_with_feet(bound: Option<f64>) -> WalkerRun {
+    let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let key = bound.map(|b| format!("\nstance_knee_max_deg = {b}")).unwrap_or_default();
+    let text = base.replace("feet = false", &format!("feet = true{key}"));
+    let (_s, c) = cpgwalk::compile_scenario_toml(&text).unwrap();
+    let Compiled::Walker(m) = c else { panic!("not a walker") };
+    run_walker(&m, |_, _| {}).unwrap()
+}
+
+/// Angle of `a → b` from the downward vertical, + forward, degrees.
+fn from_down(a: (f64, f64), b: (f64, f64)) -> f64 {
+    (b.0 - a.0).atan2(a.1 - b.1).to_degrees()
+}
+
+/// What a walk measures from its points, t ≥ 2 s.
+#[derive(Debug)]
+struct Knee {
+    /// Largest stance knee flexion (the leg the `stance` column names), degrees.
+    stance_max: f64,
+    /// The stance knee's flexion in the sample before each other heel strike, degrees.
+    at_strike: Vec<f64>,
+    /// Most extended thigh (from the vertical), degrees.
+    thigh_min: f64,
+    /// Largest change of a thigh's angle between two samples, degrees.
+    thigh_step: f64,
+    /// Slowest forward speed of the hip between two samples, m/s.
+    hip_slowest: f64,
+}
+
+fn knee(r: &WalkerRun) -> Knee {
+    let col = |n: &str| r.column(n).unwrap();
+    let (t, stance, hx, hy) = (col("t"), col("stance"), col("hip_x"), col("hip_y"));
+    let p = |n: &str, s: &str, i: usize| (col(&format!("{n}_{s}_x"))[i], col(&format!("{n}_{s}_y"))[i]);
+    let mut k = Knee { stance_max: f64::NEG_INFINITY, at_strike: vec![], thigh_min: f64::INFINITY, thigh_step: 0.0, hip_slowest: f64::INFINITY };
+    let flex = |s: &str, i: usize| from_down((hx[i], hy[i]), p("knee", s, i)) - from_down(p("knee", s, i), p("ankle", s, i));
+    for i in (1..t.len()).filter(|&i| t[i] >= 2.0) {
+        let s = ["l", "r"][stance[i] as usize];
+        k.stance_max = k.stance_max.max(flex(s, i));
+        if stance[i] != stance[i - 1] {
+            k.at_strike.push(flex(["l", "r"][stance[i - 1] as usize], i - 1));
+        }
+        for s in ["l", "r"] {
+            let th = |j: usize| from_down((hx[j], hy[j]), p("knee", s, j));
+            k.thigh_min = k.thigh_min.min(th(i));
+            k.thigh_step = k.thigh_step.max((th(i) - th(i - 1)).abs());
+        }
+        k.hip_slowest = k.hip_slowest.min((hx[i] - hx[i - 1]) / (t[i] - t[i - 1]));
+    }
+    k
+}
+
+/// With `stance_knee_max_deg = 20` the stance knee stays at most about 20° up to the other
+/// heel strike (the knee rule's target capped, the yield bounded, the thigh extending past
+/// its PG instead), where without it the knee yields to about 40°; the hip still never stops
+/// or goes back, the carrying point never slides, and the trailing thigh does not jump at the
+/// heel strike (the extension is carried into it). Measured: at the other heel strike
+/// 38.1–39.9° without, 18.5–19.9° with; the largest stance knee 22.8° with (the loading
+/// response); the thigh extends to −19.2° (−12.9° without); the hip never slower than
+/// 0.33 m/s (0.49 without).
+#[test]
+fn a_stance_knee_bound_keeps_the_knee_straight_until_the_other_heel_strike() {
+    let (off, on) = (fig8_with_feet(None), fig8_with_feet(Some(20.0)));
+    let (a, b) = (knee(&off), knee(&on));
+    let range = |v: &[f64]| v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+    eprintln!("without: {:?} at strikes {:?}\nwith 20°: {:?} at strikes {:?}", a, range(&a.at_strike), b, range(&b.at_strike));
+    assert!(a.at_strike.len() >= 10 && b.at_strike.len() >= 10);
+    // The premise: without the bound the knee yields far past 20° before the other heel lands.
+    assert!(range(&a.at_strike).0 > 35.0, "without the bound the stance knee at the other heel strike {:?}", range(&a.at_strike));
+    assert!(range(&b.at_strike).1 <= 20.5, "with the bound the stance knee at the other heel strike {:?}", range(&b.at_strike));
+    assert!(b.stance_max <= 23.5, "with the bound the stance knee reaches {}°", b.stance_max);
+    assert!(b.thigh_min < a.thigh_min - 3.0, "the thigh extends further: {} vs {}", b.thigh_min, a.thigh_min);
+    // Reached 1.81° in 5 ms (the trailing thigh swinging forward in double support as its
+    // extension eases out; 0.68° without the bound). Dropping the extension's rest at toe off
+    // made the thigh jump 4.9°.
+    assert!(b.thigh_step <= 2.0, "a thigh jumped {}° between samples", b.thigh_step);
+    assert!(b.hip_slowest > 0.3, "the hip slowed to {} m/s", b.hip_slowest);
+    let m = &on.metrics;
+    assert!(!m.stalled && m.max_stance_slip_m < 1e-9 && m.max_backward_travel_m_per_step < 1e-9 && m.max_penetration_m < 1e-9, "{m:?}");
+}
