@@ -68,15 +68,16 @@ pub struct FootParams {
     /// How long after heel strike the loading flexion lasts, s. Default 0.30 (it peaks at
     /// 0.15 s, about 15 % of a 1 s cycle).
     pub load_time: f64,
-    /// The most the stance knee flexes to carry the hip on in single support, rad, or off
-    /// (180°, the default). Set, the stance knee's rule target is capped there and its yield
-    /// (`stance.rs`) bounded there; where the hip would still fall short, the stance thigh
-    /// extends past its PG's angle instead (the body vaults over a straighter knee), that
-    /// extension not fed back to the PG and carried into the trailing leg after the other heel
-    /// strike, easing out with a 60 ms time constant. Off, the knee yields up to 50° and the
-    /// hip is held past that (sessions 5–6). Measured on flat ground (Fig. 8 values, 20°): the
-    /// stance knee at most 22.9° instead of 43.8°, but double support 16.6 % and the swing
-    /// foot 0.9 cm above the ground at mid swing (docs/feet.md, "Session 7").
+    /// The most the stance knee flexes in single support, rad, or off (180°, the default).
+    /// Set, the stance knee's target (the knee rule with the step-down and bounce yields) is
+    /// capped there and its yield (`stance.rs`) bounded there; where the hip would still fall
+    /// short, the stance thigh extends past its PG's angle instead (the body vaults over a
+    /// straighter knee), not fed back to the PG and carried into the trailing leg and its
+    /// swing, easing out with a 60 ms time constant. Off, the knee yields up to 50° and the hip
+    /// is held past that (sessions 5–6). Measured with 20° (Fig. 8 values): the stance knee at
+    /// the other heel strike at most 19.7° instead of 38–40°, 5° downhill 22.6° instead of 49°;
+    /// but the mid-swing clearance falls to 0.5 cm and stairs down get worse (docs/feet.md,
+    /// "Session 7").
     pub stance_knee_max: f64,
 }
 

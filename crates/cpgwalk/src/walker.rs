@@ -145,9 +145,8 @@ pub struct WalkerState {
     /// With feet and `stance_knee_max` set: how far the stance thigh is extended past its PG's
     /// angle this step (rad, ≤ 0; `stance.rs`), 0 otherwise.
     pub stance_extension: f64,
-    /// With feet, in double support: the trailing thigh's extension past its PG's angle, rad,
-    /// the stance extension it had at the other heel strike easing out
-    /// (`walker/swing_phase.rs`).
+    /// With feet: the trailing (then swing) thigh's extension past its PG's angle, rad, the
+    /// stance extension it had at the other heel strike easing out (`walker/swing_phase.rs`).
     pub trail_extension: f64,
     /// Hip position, m.
     pub hip: Vec2,
@@ -598,7 +597,7 @@ fn terminal_swing_knee(m: &WalkerModel, s: &WalkerState, leg: usize) -> f64 {
 /// on flat ground (Fig. 8 values) before the other heel lands.
 fn stance_knee_rule(m: &WalkerModel, s: &WalkerState, leg: usize, extra: f64) -> f64 {
     match m.foot.and_then(|f| f.stance_knee_bound()) {
-        Some(bound) if leg == s.stance => (knee_rule(m, s, leg, 0.0).min(bound) + extra).clamp(0.0, m.body.knee_max),
+        Some(bound) if leg == s.stance => knee_rule(m, s, leg, extra).min(bound),
         _ => knee_rule(m, s, leg, extra),
     }
 }

@@ -50,13 +50,13 @@ fn swing_sole(m: &WalkerModel, s: &WalkerState, phi: f64) -> Sole {
 pub(super) fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
     let (Some(f), Some(toe)) = (m.foot, s.trail) else { return false };
     let sw = s.swing();
-    let phi = trailing_thigh(m, s);
+    let phi = extended_thigh(m, s);
     // A trailing thigh its PG has swung past the stance thigh is in its swing: toe off.
     // Without this a slow, short gait (tempo 0.65, stride 0.6) kept the trailing toe pinned
     // for 2.3 s while its thigh swung to 18° (the stance thigh at -6°) and back, and never
     // stepped.
     if phi > s.angles.hip[s.stance] {
-        toe_off(s, phi);
+        toe_off(s);
         return false;
     }
     let slope = slope_at(&f, m.terrain.course(sw), toe, true);
@@ -72,7 +72,7 @@ pub(super) fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
             true
         }
         None => {
-            toe_off(s, phi);
+            toe_off(s);
             false
         }
     }
@@ -84,10 +84,11 @@ pub(super) fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
 /// ground at mid swing (its thigh starting the swing behind its PG's angle).
 const TRAIL_EXTENSION_TAU: f64 = 0.06;
 
-/// The trailing thigh's angle: its PG's, plus the extension it carried from stance
-/// ([`WalkerState::trail_extension`]), easing out. Without it the thigh jumped forward by
-/// the extension (about 5°) at the other heel strike.
-fn trailing_thigh(m: &WalkerModel, s: &mut WalkerState) -> f64 {
+/// The trailing (and then swing) thigh's angle: its PG's, plus the extension it carried from
+/// stance ([`WalkerState::trail_extension`]), easing out through double support into the
+/// swing. Without it the thigh jumped forward by the extension (about 5°) at the other heel
+/// strike; dropping what was left at toe off, 4.9° there.
+fn extended_thigh(m: &WalkerModel, s: &mut WalkerState) -> f64 {
     let phi = hip_angle(s, s.swing());
     if s.trail_extension == 0.0 {
         return phi;
@@ -97,14 +98,8 @@ fn trailing_thigh(m: &WalkerModel, s: &mut WalkerState) -> f64 {
 }
 
 /// Toe off: the trailing foot leaves the ground, and its swing (timed from here) begins.
-fn toe_off(s: &mut WalkerState, phi: f64) {
+fn toe_off(s: &mut WalkerState) {
     s.trail = None;
-    if s.trail_extension != 0.0 {
-        // The swing starts from the thigh's angle, its PG feeling what is left of the
-        // extension (dropped, the thigh jumped up to 4.9° forward in one sample).
-        impose_hip(s, s.swing(), phi);
-        s.trail_extension = 0.0;
-    }
     s.swing_time = 0.0;
 }
 
@@ -115,13 +110,14 @@ fn toe_off(s: &mut WalkerState, phi: f64) {
 pub(super) fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) -> f64 {
     let (body, sw) = (&m.body, s.swing());
     let course = m.terrain.course(sw);
-    let mut phi_sw = hip_angle(s, sw);
+    let mut phi_sw = extended_thigh(m, s);
     // With feet the point that must stop short of the lower tread's far end is the foot's toe
     // (the hip passed shifted by the toe's offset from the ankle), so the foot lands on the
     // tread: stopping the ankle there left the foot across the next nosing.
     let tip = m.foot.map_or(Vec2::default(), |f| Vec2::new(f.points(Vec2::default(), s.pitch[sw]).toe.x, 0.0));
     if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip + tip, phi_sw, s.angles.knee[sw]) {
         phi_sw = phi;
+        s.trail_extension = 0.0;
         impose_hip(s, sw, phi);
     }
     // With feet the path over the riser is the foot's: the point at its toe's x and its
@@ -132,6 +128,7 @@ pub(super) fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&
     });
     if let Some((phi, kappa)) = up.and_then(|up| swing_onto(body, course, up, s.hip + reach, phi_sw, s.angles.knee[sw])) {
         phi_sw = phi;
+        s.trail_extension = 0.0;
         s.angles.knee[sw] = kappa;
         s.knee_vel[sw] = 0.0;
         impose_hip(s, sw, phi);
