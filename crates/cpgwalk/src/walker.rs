@@ -591,12 +591,40 @@ fn terminal_swing_knee(m: &WalkerModel, s: &WalkerState, leg: usize) -> f64 {
     if terminal { (hip_angle(s, leg) - TERMINAL_SHANK).min(m.body.knee_max) } else { 0.0 }
 }
 
+/// The low-passed hip speed below which the walker does not vault over a straight stance
+/// knee, m/s: slower (the start, a stall) the stance knee's bound is off and the knee yields as
+/// without it. Measured (Fig. 8 values with feet, bound 20°): without this the first heel
+/// strike came at 1.33 s instead of 0.36 s, the hip creeping at 0.09 m/s over a hovering swing
+/// foot (the yield's floor, half the low-passed speed, decaying with it), and the step cv was
+/// 0.0216; with it 0.0088 (0.9 m/s: 0.0080).
+const VAULT_SPEED: f64 = 0.6;
+
+/// The stance knee's bound is off where either foot's ground has a vertical face (a riser, a
+/// footing's edge) from this far behind the stance foot's pivot to [`VAULT_STEP_AHEAD`] ahead
+/// of it, m. Measured with the bound everywhere: stairs up stalled at 1.52 m (4.88 m without
+/// the bound), stairs down walked 5.9 m (7.5) with the thigh extended to −55°; with this 4.88
+/// and 7.45 m.
+const VAULT_STEP_BEHIND: f64 = 0.3;
+/// See [`VAULT_STEP_BEHIND`], m.
+const VAULT_STEP_AHEAD: f64 = 0.9;
+
+impl WalkerState {
+    /// The stance knee's bound this step ([`FootParams::stance_knee_bound`]), if the hip's
+    /// low-passed speed is at least [`VAULT_SPEED`].
+    pub(crate) fn stance_knee_bound(&self, m: &WalkerModel) -> Option<f64> {
+        let bound = m.foot.and_then(|f| f.stance_knee_bound()).filter(|_| self.hip_speed >= VAULT_SPEED)?;
+        let x = self.stance_toe.x;
+        let step = (0..2).any(|leg| m.terrain.course(leg).faces_in(x - VAULT_STEP_BEHIND, x + VAULT_STEP_AHEAD).next().is_some());
+        (!step).then_some(bound)
+    }
+}
+
 /// The knee rule of `leg` with `extra`; with feet and `stance_knee_max` set, a stance knee's
 /// rule target (before `extra`, the step-down and bounce yields) at most that bound: in late
 /// single support the rule flexes the stance knee as its thigh turns forward (ω > 0), 20–30°
 /// on flat ground (Fig. 8 values) before the other heel lands.
 fn stance_knee_rule(m: &WalkerModel, s: &WalkerState, leg: usize, extra: f64) -> f64 {
-    match m.foot.and_then(|f| f.stance_knee_bound()) {
+    match s.stance_knee_bound(m) {
         Some(bound) if leg == s.stance => knee_rule(m, s, leg, extra).min(bound),
         _ => knee_rule(m, s, leg, extra),
     }

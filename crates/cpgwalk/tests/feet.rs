@@ -283,8 +283,22 @@ fn flat_gait(r: &cpgwalk::walker_run::WalkerRun) -> FlatGait {
 /// cv 0.008, clearance 1.30–1.48 cm; before 10.1 %, 55 % and 3–5 mm: docs/feet.md).
 #[test]
 fn with_feet_flat_ground_meets_the_human_ranges_measured_from_the_points() {
-    let r = flat_with_feet();
-    let g = flat_gait(&r);
+    assert_flat_ranges(&flat_with_feet());
+}
+
+/// The same ranges with the stance knee bounded at 20° in single support (`stance_knee_max_deg`,
+/// docs/feet.md "Session 7") and 26° of swing dorsiflexion (with 20° the swing foot cleared the
+/// ground by only 0.5–1.0 cm at mid swing, the thigh starting its swing behind its PG's angle).
+/// Measured: double support 16.7 %, each foot 58.5 / 58.2 %, step cv 0.0087, clearance
+/// 1.8–2.1 cm, knee after heel strike ≤ 23°, swing knee 56.1–56.2°, 1.24 m/s.
+#[test]
+fn with_feet_and_a_stance_knee_bound_flat_ground_meets_the_human_ranges() {
+    let base = std::fs::read_to_string(format!("{}/../../scenarios/paper/fig08_flat_arms.toml", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    assert_flat_ranges(&run_text(&base.replace("feet = false", "feet = true\nstance_knee_max_deg = 20\nswing_dorsiflexion_deg = 26")));
+}
+
+fn assert_flat_ranges(r: &cpgwalk::walker_run::WalkerRun) {
+    let g = flat_gait(r);
     let cv = r.metrics.step_length_cv.unwrap();
     eprintln!(
         "flat, feet: double support {:.3}, stance {:.3} {:.3}, cadence {:.1}, speed {:.3}, knee swing {:.1} {:.1}, loading {:?}, thigh {:?}, ankle {:?}, hip excursion {:.4}, step cv {cv:.4}, mid-swing clearance {:?}",

@@ -6,15 +6,17 @@
 use cpgwalk::walker_run::{run_walker, WalkerRun};
 use cpgwalk::Compiled;
 
-/// The Fig. 8 walk with feet (200 samples/s), with `stance_knee_max_deg = bound` if given.
+/// The Fig. 8 walk with feet (200 samples/s), with `stance_knee_max_deg = bound` if given
+/// (and then 26° of swing dorsiflexion, as `tests/feet.rs` walks it).
 fn fig8_with_feet(bound: Option<f64>) -> WalkerRun {
     walk_with_feet("paper/fig08_flat_arms.toml", bound)
 }
 
-/// A scenario of `scenarios/` with feet, with `stance_knee_max_deg = bound` if given.
+/// A scenario of `scenarios/` with feet, with `stance_knee_max_deg = bound` (and 26° of swing
+/// dorsiflexion) if given.
 fn walk_with_feet(path: &str, bound: Option<f64>) -> WalkerRun {
     let base = std::fs::read_to_string(format!("{}/../../scenarios/{path}", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    let key = bound.map(|b| format!("\nstance_knee_max_deg = {b}")).unwrap_or_default();
+    let key = bound.map(|b| format!("\nstance_knee_max_deg = {b}\nswing_dorsiflexion_deg = 26")).unwrap_or_default();
     let text = if base.contains("feet = false") { base.replace("feet = false", &format!("feet = true{key}")) } else { format!("{base}\n[walker.body]\nfeet = true{key}\n") };
     let (_s, c) = cpgwalk::compile_scenario_toml(&text).unwrap();
     let Compiled::Walker(m) = c else { panic!("not a walker") };
@@ -68,9 +70,9 @@ fn knee(r: &WalkerRun) -> Knee {
 /// its PG instead), where without it the knee yields to about 40°; the hip still never stops
 /// or goes back, the carrying point never slides, and the trailing thigh does not jump at the
 /// heel strike (the extension is carried into it). Measured: at the other heel strike
-/// 38.1–39.9° without, at most 19.7° with; the largest stance knee 22.9° with (the loading
-/// response); the thigh extends to −19.8° (−12.9° without); the hip never slower than
-/// 0.33 m/s (0.49 without).
+/// 38.1–39.9° without, 18.8–19.3° with; the largest stance knee 23.0° with (the loading
+/// response); the thigh extends to −18.5° (−12.9° without); the hip never slower than
+/// 0.48 m/s (0.49 without).
 #[test]
 fn a_stance_knee_bound_keeps_the_knee_straight_until_the_other_heel_strike() {
     let (off, on) = (fig8_with_feet(None), fig8_with_feet(Some(20.0)));
@@ -83,29 +85,36 @@ fn a_stance_knee_bound_keeps_the_knee_straight_until_the_other_heel_strike() {
     assert!(range(&b.at_strike).1 <= 20.5, "with the bound the stance knee at the other heel strike {:?}", range(&b.at_strike));
     assert!(b.stance_max <= 23.5, "with the bound the stance knee reaches {}°", b.stance_max);
     assert!(b.thigh_min < a.thigh_min - 3.0, "the thigh extends further: {} vs {}", b.thigh_min, a.thigh_min);
-    // Reached 1.75° in 5 ms (the trailing thigh swinging forward as its extension eases out;
+    // Reached 1.63° in 5 ms (the trailing thigh swinging forward as its extension eases out;
     // 0.68° without the bound). Dropping the extension's rest at toe off made the thigh jump
     // 4.9°.
     assert!(b.thigh_step <= 2.0, "a thigh jumped {}° between samples", b.thigh_step);
-    assert!(b.hip_slowest > 0.3, "the hip slowed to {} m/s", b.hip_slowest);
+    assert!(b.hip_slowest > 0.4, "the hip slowed to {} m/s", b.hip_slowest);
+    // The start: the first heel strike within 0.5 s (0.36 s; 1.33 s before the bound waited
+    // for the walk's speed, the hip creeping over a hovering swing foot).
+    let (t, stance) = (on.column("t").unwrap(), on.column("stance").unwrap());
+    let first = (1..t.len()).find(|&i| stance[i] != stance[i - 1]).map(|i| t[i]).unwrap();
+    assert!(first <= 0.5, "the first heel strike at {first} s");
     let m = &on.metrics;
     assert!(!m.stalled && m.max_stance_slip_m < 1e-9 && m.max_backward_travel_m_per_step < 1e-9 && m.max_penetration_m < 1e-9, "{m:?}");
 }
 
 
-/// Downhill 5° (`terrain/downhill_5deg`) with feet: with `stance_knee_max_deg = 20` the stance
-/// knee stays within issue 10's slope bound (35°) — the step-down yield is capped too, the
-/// thigh's extension lowering the hip instead — where without it the knee reaches 49°. Clean:
-/// no stall, slip, backward travel or point in the ground. Measured: 22.6° (49.0° without),
-/// 9.6 m walked (11.6 m without). Rough ground is not reached with the bound (50.7°: the knee
-/// a leg lands with, docs/feet.md "Session 7").
+/// Downhill 5° (`terrain/downhill_5deg`) and rough ground (`terrain/rough`) with feet: with
+/// `stance_knee_max_deg = 20` the stance knee stays within issue 10's slope and rough-ground
+/// bound (35°) — the step-down yield is capped too, the thigh's extension lowering the hip
+/// instead — where without it the knee reaches 49°. Clean: no stall, slip, backward travel or
+/// point in the ground. Measured (26° of swing dorsiflexion, as on flat ground): downhill
+/// 22.6° (49.0° without), 10.8 m walked (11.6); rough 26.1° (49.0°), 11.6 m (11.8).
 #[test]
-fn a_stance_knee_bound_keeps_the_knee_within_the_slope_bound_downhill() {
-    let (a, b) = (knee(&walk_with_feet("terrain/downhill_5deg.toml", None)), walk_with_feet("terrain/downhill_5deg.toml", Some(20.0)));
-    let kb = knee(&b);
-    eprintln!("downhill 5°: without {:.1}°, with 20° {:.1}°, {:.2} m", a.stance_max, kb.stance_max, b.metrics.distance_m);
-    assert!(a.stance_max > 35.0, "without the bound the stance knee {}°", a.stance_max);
-    assert!(kb.stance_max <= 35.0, "with the bound the stance knee {}°", kb.stance_max);
-    let m = &b.metrics;
-    assert!(!m.stalled && m.distance_m > 6.0 && m.max_stance_slip_m < 1e-9 && m.max_backward_travel_m_per_step < 1e-9 && m.max_penetration_m < 1e-3, "{m:?}");
+fn a_stance_knee_bound_keeps_the_knee_within_the_slope_bound_downhill_and_on_rough_ground() {
+    for path in ["terrain/downhill_5deg.toml", "terrain/rough.toml"] {
+        let (a, b) = (knee(&walk_with_feet(path, None)), walk_with_feet(path, Some(20.0)));
+        let kb = knee(&b);
+        eprintln!("{path}: without {:.1}°, with 20° {:.1}°, {:.2} m", a.stance_max, kb.stance_max, b.metrics.distance_m);
+        assert!(a.stance_max > 35.0, "{path}: without the bound the stance knee {}°", a.stance_max);
+        assert!(kb.stance_max <= 35.0, "{path}: with the bound the stance knee {}°", kb.stance_max);
+        let m = &b.metrics;
+        assert!(!m.stalled && m.distance_m > 6.0 && m.max_stance_slip_m < 1e-9 && m.max_backward_travel_m_per_step < 1e-9 && m.max_penetration_m < 1e-3, "{path}: {m:?}");
+    }
 }

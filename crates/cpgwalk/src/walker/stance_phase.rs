@@ -21,7 +21,7 @@ const FOOT_CONVERGED: f64 = 1e-9;
 /// is fed back to the stance hip's PG.
 pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     let st = s.stance;
-    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st], advance: None, knee_bound: m.foot.and_then(|f| f.stance_knee_bound()) };
+    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st], advance: None, knee_bound: s.stance_knee_bound(m) };
     let out = match m.foot {
         None => stance::place(&m.body, m.gait.stair_lean, &leg, up),
         Some(f) => {

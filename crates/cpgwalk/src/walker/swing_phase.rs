@@ -231,7 +231,7 @@ fn apply_lift(s: &mut WalkerState, lift: Lift) {
 pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     let sw = s.swing();
     s.trail = m.foot.and_then(|f| trailing_toe(m, s, &f));
-    (s.trail_extension, s.stance_extension) = (if s.trail.is_some() { s.stance_extension } else { 0.0 }, 0.0);
+    (s.trail_extension, s.stance_extension) = (s.stance_extension, 0.0);
     let (toe, at, on_toe, along) = match m.foot {
         // With feet the foot's lowest point lands: the heel (heel strike), or a toe first, or
         // the sole across a corner of the ground (a nosing) on that corner.
