@@ -73,11 +73,12 @@ pub struct FootParams {
     /// capped there and its yield (`stance.rs`) bounded there; where the hip would still fall
     /// short, the stance thigh extends past its PG's angle instead (the body vaults over a
     /// straighter knee), not fed back to the PG and carried into the trailing leg and its
-    /// swing, easing out with a 60 ms time constant. Off, the knee yields up to 50° and the hip
-    /// is held past that (sessions 5–6). Measured with 20° (Fig. 8 values): the stance knee at
-    /// the other heel strike at most 19.7° instead of 38–40°, 5° downhill 22.6° instead of 49°;
-    /// but the mid-swing clearance falls to 0.5 cm and stairs down get worse (docs/feet.md,
-    /// "Session 7").
+    /// swing, easing out with a 60 ms time constant. The bound is off while the walk is slow and
+    /// near a vertical face of the ground (`walker.rs`, `WalkerState::stance_knee_bound`). Off,
+    /// the knee yields up to 50° and the hip is held past that (sessions 5–6). Measured with 20°
+    /// and 26° of swing dorsiflexion (Fig. 8 values): the stance knee at the other heel strike
+    /// 18.8–19.3° instead of 38–40°, every flat range of `tests/feet.rs` kept; 5° downhill
+    /// 22.6° and rough ground 26.1° instead of 49° (docs/feet.md, "Session 7").
     pub stance_knee_max: f64,
 }
 
