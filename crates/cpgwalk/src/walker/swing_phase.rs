@@ -50,7 +50,7 @@ fn swing_sole(m: &WalkerModel, s: &WalkerState, phi: f64) -> Sole {
 pub(super) fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
     let (Some(f), Some(toe)) = (m.foot, s.trail) else { return false };
     let sw = s.swing();
-    let phi = hip_angle(s, sw);
+    let phi = extended_thigh(m, s);
     // A trailing thigh its PG has swung past the stance thigh is in its swing: toe off.
     // Without this a slow, short gait (tempo 0.65, stride 0.6) kept the trailing toe pinned
     // for 2.3 s while its thigh swung to 18° (the stance thigh at -6°) and back, and never
@@ -78,6 +78,25 @@ pub(super) fn trail_swing_leg(m: &WalkerModel, s: &mut WalkerState) -> bool {
     }
 }
 
+/// Time constant with which a trailing thigh's extension past its PG's angle eases out, s.
+/// Measured on flat ground (Fig. 8 values, `stance_knee_max_deg` 20): 10 ms gave 14.5 %
+/// double support, 30 ms 15.1 %, 60 ms 16.6 %, 120 ms 18.1 % but the swing foot 3 mm above the
+/// ground at mid swing (its thigh starting the swing behind its PG's angle).
+const TRAIL_EXTENSION_TAU: f64 = 0.06;
+
+/// The trailing (and then swing) thigh's angle: its PG's, plus the extension it carried from
+/// stance ([`WalkerState::trail_extension`]), easing out through double support into the
+/// swing. Without it the thigh jumped forward by the extension (about 5°) at the other heel
+/// strike; dropping what was left at toe off, 4.9° there.
+fn extended_thigh(m: &WalkerModel, s: &mut WalkerState) -> f64 {
+    let phi = hip_angle(s, s.swing());
+    if s.trail_extension == 0.0 {
+        return phi;
+    }
+    s.trail_extension -= s.trail_extension * (m.net.dt / TRAIL_EXTENSION_TAU).min(1.0);
+    phi + s.trail_extension
+}
+
 /// Toe off: the trailing foot leaves the ground, and its swing (timed from here) begins.
 fn toe_off(s: &mut WalkerState) {
     s.trail = None;
@@ -91,13 +110,14 @@ fn toe_off(s: &mut WalkerState) {
 pub(super) fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) -> f64 {
     let (body, sw) = (&m.body, s.swing());
     let course = m.terrain.course(sw);
-    let mut phi_sw = hip_angle(s, sw);
+    let mut phi_sw = extended_thigh(m, s);
     // With feet the point that must stop short of the lower tread's far end is the foot's toe
     // (the hip passed shifted by the toe's offset from the ankle), so the foot lands on the
     // tread: stopping the ankle there left the foot across the next nosing.
     let tip = m.foot.map_or(Vec2::default(), |f| Vec2::new(f.points(Vec2::default(), s.pitch[sw]).toe.x, 0.0));
     if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip + tip, phi_sw, s.angles.knee[sw]) {
         phi_sw = phi;
+        s.trail_extension = 0.0;
         impose_hip(s, sw, phi);
     }
     // With feet the path over the riser is the foot's: the point at its toe's x and its
@@ -108,6 +128,7 @@ pub(super) fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&
     });
     if let Some((phi, kappa)) = up.and_then(|up| swing_onto(body, course, up, s.hip + reach, phi_sw, s.angles.knee[sw])) {
         phi_sw = phi;
+        s.trail_extension = 0.0;
         s.angles.knee[sw] = kappa;
         s.knee_vel[sw] = 0.0;
         impose_hip(s, sw, phi);
@@ -210,6 +231,7 @@ fn apply_lift(s: &mut WalkerState, lift: Lift) {
 pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
     let sw = s.swing();
     s.trail = m.foot.and_then(|f| trailing_toe(m, s, &f));
+    (s.trail_extension, s.stance_extension) = (s.stance_extension, 0.0);
     let (toe, at, on_toe, along) = match m.foot {
         // With feet the foot's lowest point lands: the heel (heel strike), or a toe first, or
         // the sole across a corner of the ground (a nosing) on that corner.
