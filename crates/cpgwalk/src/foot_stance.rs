@@ -97,15 +97,15 @@ pub(crate) struct StanceFoot {
 /// contact with the ground (its toe, or a nosing its toe hangs over), the foot not moving; once
 /// off the heel the foot rolls about that point ([`roll_about`]).
 /// The foot's pivot is at `pivot` on `course`, `along` m from the heel along the sole.
-pub(crate) fn stance_foot(f: &FootParams, course: &Course, pivot: Vec2, on_toe: bool, along: f64, shank: f64) -> StanceFoot {
+pub(crate) fn stance_foot(f: &FootParams, course: &Course, pivot: Vec2, on_toe: bool, along: f64, shank: f64, ankle_max: f64) -> StanceFoot {
     if on_toe {
-        return roll_about(f, course, pivot, along, shank);
+        return roll_about(f, course, pivot, along, shank, ankle_max);
     }
     let r = rest(course, pivot, f.length, true);
     match f.stance_roll(shank, r.pitch) {
         Roll::Toe(_) => {
             let contact = pivot + Vec2::new(libm::cos(r.pitch), libm::sin(r.pitch)) * r.at;
-            roll_about(f, course, contact, r.at, shank)
+            roll_about(f, course, contact, r.at, shank, ankle_max)
         }
         roll => StanceFoot { points: f.stance(roll, pivot), roll, pivot, on_toe: false, along: 0.0 },
     }
@@ -115,9 +115,9 @@ pub(crate) fn stance_foot(f: &FootParams, course: &Course, pivot: Vec2, on_toe: 
 /// `heel_off` dorsiflexion, its heel never below the ground behind ([`rest`]); where the part
 /// ahead of the pivot (a toe over a nosing) comes down onto the ground, the pivot moves to that
 /// contact (the foot not moving).
-fn roll_about(f: &FootParams, course: &Course, pivot: Vec2, along: f64, shank: f64) -> StanceFoot {
+fn roll_about(f: &FootParams, course: &Course, pivot: Vec2, along: f64, shank: f64, ankle_max: f64) -> StanceFoot {
     let behind = rest(course, pivot, along, false);
-    let mut pitch = (shank + f.heel_off).min(behind.pitch);
+    let mut pitch = (shank + ankle_max).min(behind.pitch);
     let (mut pivot, mut along) = (pivot, along);
     if along < f.length - 1e-9 {
         let ahead = rest(course, pivot, f.length - along, true);
@@ -143,7 +143,7 @@ mod tests {
         let mut switched = 0;
         for i in 0..=80 {
             let shank = 0.3 - 0.01 * i as f64;
-            let foot = stance_foot(&f, &c, pivot, on_toe, along, shank);
+            let foot = stance_foot(&f, &c, pivot, on_toe, along, shank, f.heel_off);
             if let Some(p) = prev {
                 // The foot turns a little each step; at the switch it does not jump.
                 assert!((foot.points.heel - p.points.heel).length() < 0.01 && (foot.points.toe - p.points.toe).length() < 0.01, "{i}");
@@ -168,12 +168,12 @@ mod tests {
         let r = rest(&c, heel, f.length, true);
         assert!(r.pitch.abs() < 1e-12 && (r.at - f.length).abs() > 0.1 && (r.at - 0.1).abs() < 1e-9, "{r:?}");
         // Flat on the tread, then off the heel it rolls about the nosing, never through it.
-        let flat = stance_foot(&f, &c, heel, false, 0.0, -0.05);
+        let flat = stance_foot(&f, &c, heel, false, 0.0, -0.05, f.heel_off);
         assert!(!flat.on_toe && flat.roll == Roll::Flat(0.0));
-        let off = stance_foot(&f, &c, heel, false, 0.0, -0.3);
+        let off = stance_foot(&f, &c, heel, false, 0.0, -0.3, f.heel_off);
         assert!(off.on_toe && (off.along - 0.1).abs() < 1e-9 && (off.pivot - Vec2::new(1.1, 0.0)).length() < 1e-9, "pivot {:?} along {}", off.pivot, off.along);
         for shank in [-0.3, -0.5, -0.8, -1.2] {
-            let p = stance_foot(&f, &c, off.pivot, true, off.along, shank);
+            let p = stance_foot(&f, &c, off.pivot, true, off.along, shank, f.heel_off);
             let depth = (c.height(p.points.heel.x) - p.points.heel.y).max(c.height(p.points.toe.x) - p.points.toe.y).max(c.depth_under_segment(p.points.heel, p.points.toe));
             assert!(depth <= 1e-9, "shank {shank}: {depth} m in the ground");
         }

@@ -39,18 +39,53 @@ pub(crate) struct StepUp {
     pub end: f64,
 }
 
-/// Going down stairs: the hip angle that stops the swing toe at the far end (less `MARGIN`)
-/// of the first tread below the stance foot, when the PG's toe (`phi`, `kappa` from `hip`)
-/// would pass it over lower ground; `None` when it does not.
-pub(crate) fn stop_over_lower_tread(body: &BodyParams, course: &Course, stance_toe: Vec2, hip: Vec2, phi: f64, kappa: f64) -> Option<f64> {
+/// With feet, the farthest a swing toe going down is sent from the stance toe onto the first
+/// tread below, m: a stance foot farther back than this from that tread's end first steps to
+/// the top edge ([`stop_over_lower_tread`]). About a step's length with feet (0.59 m on flat
+/// ground, docs/feet.md); 0.5–0.7 m measured alike on the tested flights.
+const DOWN_REACH: f64 = 0.6;
+
+/// With feet, how far short of the top edge a foot stepping there lands its toe, m.
+const TOP_MARGIN: f64 = 0.02;
+
+/// Going down stairs: the hip angle that stops the swing toe at the far end of the first
+/// tread below the stance foot (point feet: `MARGIN` short of it), when the PG's toe (`phi`,
+/// `kappa` from `hip`) would pass it over lower ground; `None` when it does not.
+///
+/// With feet (`feet`) the toe goes to the tread's very end, so that a flat foot's heel is on
+/// the tread too (0.258 m of foot on treads of 0.27–0.36 m: `MARGIN` short of the end put the
+/// heel over the riser behind, against the upper nosing); and a stance foot on the top floor
+/// more than [`DOWN_REACH`] from that end steps to the top edge first (the toe `TOP_MARGIN`
+/// short of it). Without that the first foot over the edge was sent 0.77 m, swung over the
+/// edge at full height and landed across the nosing, 85 % of its length beyond it (0.18 ×
+/// 0.27 m stairs under `auto`), and the body fell after it.
+pub(crate) fn stop_over_lower_tread(body: &BodyParams, course: &Course, stance_toe: Vec2, hip: Vec2, phi: f64, kappa: f64, feet: bool) -> Option<f64> {
     let mut drops = course.faces_in(stance_toe.x, stance_toe.x + 2.0).filter(|f| !f.3 && f.2 - f.1 >= STEP_DOWN_MIN);
-    let _first = drops.next()?;
-    let cap = drops.next()?.0 - MARGIN;
+    let first = drops.next()?;
+    let low = drops.next()?.0 - if feet { 0.0 } else { MARGIN };
+    let top = feet && low - stance_toe.x > DOWN_REACH;
+    let cap = if top { first.0 - TOP_MARGIN } else { low };
     let toe = hip + body.leg(phi, kappa);
-    if toe.x <= cap || course.height(toe.x) >= stance_toe.y - STEP_DOWN_MIN {
+    if toe.x <= cap || (!top && course.height(toe.x) >= stance_toe.y - STEP_DOWN_MIN) {
         return None;
     }
     body.hip_angle_for(cap - hip.x, kappa, phi).filter(|&p| p < phi)
+}
+
+/// How far ahead of the point that carries the body a drop makes its tread a step down's
+/// ([`step_down_ahead`]), m: the toe rests at the tread's end.
+pub(crate) const DOWN_LOOK: f64 = 0.15;
+
+/// The first drop (at least `STEP_DOWN_MIN` down) ahead of `carry` (from a hair behind it)
+/// within `look`: the face's x, the lower tread's height as `top`, and where that tread ends.
+pub(crate) fn step_down_ahead(course: &Course, carry: Vec2, look: f64) -> Option<StepUp> {
+    let mut faces = course.faces_in(carry.x - 1e-9, carry.x + look).filter(|f| f.2 - f.1 >= STEP_DOWN_MIN);
+    let (x, low, _, rises) = faces.next()?;
+    if rises || low > carry.y - STEP_DOWN_MIN {
+        return None;
+    }
+    let end = course.faces_in(x + 1e-9, x + 2.0).find(|f| f.2 - f.1 >= STEP_DOWN_MIN).map_or(f64::INFINITY, |f| f.0);
+    Some(StepUp { x, top: low, end })
 }
 
 /// The first riser (at least `STEP_DOWN_MIN` high) ahead of the stance toe.

@@ -142,6 +142,10 @@ pub struct WalkerState {
     /// With feet: the stance foot's dorsiflexion beyond neutral that its landing brought, rad
     /// (≥ 0), easing out on the heel (`walker/stance_phase.rs`); 0 once the foot is down.
     pub land_dorsi: f64,
+    /// With feet: the stance foot's ankle angle (dorsiflexion, rad, + up) when it landed toe
+    /// first, +∞ after a heel strike: on a tread with a drop ahead (stairs down) the heel comes
+    /// down from there (`walker/stance_phase.rs`).
+    pub land_ankle: f64,
     /// Hip position, m.
     pub hip: Vec2,
     /// The hip's forward speed, low-passed over [`HIP_SPEED_TAU`], m/s: with feet, the speed
@@ -188,6 +192,7 @@ impl WalkerState {
             pitch: [0.0; 2],
             trail: None,
             land_dorsi: 0.0,
+            land_ankle: f64::INFINITY,
             hip: Vec2::default(),
             hip_speed: 0.0,
             angles: Angles::default(),
@@ -234,6 +239,7 @@ impl WalkerState {
         self.stance_along = 0.0;
         self.trail = None;
         self.land_dorsi = 0.0;
+        self.land_ankle = f64::INFINITY;
         let ankle = match m.foot {
             Some(f) => start_stance_foot(m, self, &f),
             None => self.stance_toe,

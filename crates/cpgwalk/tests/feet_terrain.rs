@@ -132,3 +132,100 @@ fn with_feet_the_foot_rests_on_the_tread_not_through_the_nosing() {
     assert!(s.overhang <= 1.0 / 3.0, "a foot landed with {} of its length over the nosing", s.overhang);
     assert!(r.metrics.max_stance_slip_m < 1e-9, "the carrying point slid {}", r.metrics.max_stance_slip_m);
 }
+
+/// Angle of `a → b` from the downward vertical, + forward, degrees.
+fn from_down(a: Vec2, b: Vec2) -> f64 {
+    (b.x - a.x).atan2(a.y - b.y).to_degrees()
+}
+
+/// How a walk down stairs with feet looks, from its points (issue 10's acceptance on stairs).
+#[derive(Debug, Default)]
+struct Down {
+    /// The largest stance knee flexion (thigh − shank from the vertical) and stance shank tilt
+    /// where the stance toe is within a tread (0.45 m) of a face, degrees.
+    stance_knee: f64,
+    stance_shank: f64,
+    /// The largest knee flexion of the trailing leg (down, not the stance leg), degrees.
+    trailing_knee: f64,
+    /// The largest slide of a heel or toe resting on the ground (within 2 mm, contact), m.
+    slide: f64,
+    /// The largest share of a foot's length beyond the far end of the tread or floor its lower
+    /// end landed on (20 ms after each touchdown), the first foot over the top edge included.
+    overhang: f64,
+}
+
+fn down_measures(m: &WalkerModel, r: &WalkerRun) -> Down {
+    let mut out = Down::default();
+    let (t, stance, hip) = (r.column("t").unwrap(), r.column("stance").unwrap(), point(r, "hip"));
+    let at = |v: &(Vec<f64>, Vec<f64>), i: usize| Vec2::new(v.0[i], v.1[i]);
+    for (leg, side) in ["l", "r"].into_iter().enumerate() {
+        let c = m.terrain.course(leg);
+        let [knee, ankle, heel, toe] = ["knee", "ankle", "heel", "toe"].map(|p| point(r, &format!("{p}_{side}")));
+        let contact = r.column(&format!("contact_{side}")).unwrap();
+        let mut rest: [Option<Vec2>; 2] = [None; 2];
+        for i in 0..t.len() {
+            let (h, k, a, to) = (at(&hip, i), at(&knee, i), at(&ankle, i), at(&toe, i));
+            let bend = from_down(h, k) - from_down(k, a);
+            let down = contact[i] > 0.5;
+            if stance[i] as usize == leg && c.faces_in(to.x - 0.45, to.x + 0.45).next().is_some() {
+                out.stance_knee = out.stance_knee.max(bend);
+                out.stance_shank = out.stance_shank.max(from_down(k, a).abs());
+            } else if stance[i] as usize != leg && down {
+                out.trailing_knee = out.trailing_knee.max(bend);
+            }
+            for (j, p) in [at(&heel, i), to].into_iter().enumerate() {
+                let resting = down && (p.y - c.height(p.x)).abs() < 0.002;
+                match (resting, rest[j]) {
+                    (true, Some(q)) => out.slide = out.slide.max((p - q).length()),
+                    (true, None) => rest[j] = Some(p),
+                    (false, _) => rest[j] = None,
+                }
+            }
+            if i > 0 && down && contact[i - 1] < 0.5 {
+                let j = t.partition_point(|&x| x < t[i] + 0.02).min(t.len() - 1);
+                let (h, to) = (at(&heel, j), at(&toe, j));
+                let low = if h.y < to.y { h } else { to };
+                if let Some((end, ..)) = c.faces_in(low.x + 1e-9, low.x + 1.0).next() {
+                    out.overhang = out.overhang.max((to.x - end).max(0.0) / (to - h).length());
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Stairs down with feet (issue 10: stance knee ≤ 95°, stance shank ≤ 80° on stairs, the foot
+/// on the tread, not over the nosing by more than a third of its length, no resting point
+/// sliding more than 3 mm). Regression: the foot stayed on its toe (ankle at `heel_off`) and
+/// pitched 45–77° down as the knee flexed, so the stance shank tilted to 88° on
+/// `terrain/stairs_down.toml`; and the first foot over the top edge of 0.18 × 0.27 m stairs
+/// under `auto` was sent to the first tread's end from 0.77 m back and landed across the
+/// nosing, 85 % of its length beyond the edge. Now the heel comes down on the tread (30° of
+/// dorsiflexion before it lifts), the toe lands at the tread's end, and a foot that far back
+/// steps to the top edge first. Reached on `stairs_down.toml`: stance shank 79.5°, stance knee
+/// 71.8°, trailing knee 84.3°. Not reached (docs/feet.md): the stance shank on the 0.18 m
+/// flights (83.3° and 84.1°).
+#[test]
+fn with_feet_stairs_down_are_taken_with_the_heel_on_the_tread() {
+    let text = scenario("terrain/stairs_down.toml").replace("sample_rate = 200", "sample_rate = 500");
+    let m = compile(&format!("{text}\n[walker.body]\nfeet = true\n"));
+    let r = run(&m);
+    let d = down_measures(&m, &r);
+    let x = r.column("hip_x").unwrap();
+    eprintln!("stairs down with feet: {:.2} m, {d:?}", x[x.len() - 1] - x[0]);
+    assert!(x[x.len() - 1] - x[0] >= 5.5, "walked {}", x[x.len() - 1] - x[0]);
+    assert!(d.stance_shank <= 80.0 && d.stance_knee <= 95.0, "stance shank {}°, knee {}°", d.stance_shank, d.stance_knee);
+    assert!(d.trailing_knee <= 95.0, "trailing knee {}°", d.trailing_knee);
+    assert!(d.slide <= 0.003, "a resting foot point slid {} m", d.slide);
+    assert!(d.overhang <= 1.0 / 3.0, "a foot landed with {} of its length over an edge", d.overhang);
+    for (rise, tread) in [(0.10, 0.27), (0.10, 0.36), (0.15, 0.30), (0.18, 0.27), (0.18, 0.36)] {
+        let m = compile(&format!("duration = 12.0\nsample_rate = 500\n[walker]\ncontrol = \"auto\"\n[walker.body]\nfeet = true\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = -{rise}, run = {tread} }}]\n"));
+        let r = run(&m);
+        let d = down_measures(&m, &r);
+        let x = r.column("hip_x").unwrap();
+        eprintln!("auto stairs down {rise} × {tread} with feet: {:.2} m, {d:?}", x[x.len() - 1] - x[0]);
+        assert!(x[x.len() - 1] - x[0] >= 1.7 + 6.0 * tread, "{rise} × {tread}: walked {}", x[x.len() - 1] - x[0]);
+        assert!(d.overhang <= 1.0 / 3.0, "{rise} × {tread}: a foot landed with {} of its length over an edge", d.overhang);
+        assert!(d.slide <= 0.003, "{rise} × {tread}: a resting foot point slid {} m", d.slide);
+    }
+}

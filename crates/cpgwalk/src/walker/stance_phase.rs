@@ -45,7 +45,32 @@ pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<
 /// dorsiflexion not yet eased out ([`WalkerState::land_dorsi`]) added to the shank's angle: on
 /// its heel the foot lowers from its landing pitch instead of snapping to neutral.
 fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> StanceFoot {
-    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, s.stance_along, shank + s.land_dorsi)
+    foot_stance::stance_foot(f, m.terrain.course(s.stance), s.stance_toe, s.on_toe, s.stance_along, shank + s.land_dorsi, toe_ankle_max(m, s, f))
+}
+
+/// Going down stairs, the ankle's dorsiflexion before the heel of a foot on its toe lifts,
+/// rad: 30°. People descending put the forefoot on the tread and lower the heel onto it as
+/// the knee takes the weight. With `heel_off` (10.5°) the foot stayed on its toe, pitched
+/// 45–77° down as the knee flexed, and the stance shank tilted to 88° (bound 80° on stairs).
+/// Measured on `terrain/stairs_down.toml` with feet (the stance shank on the flight): 20° →
+/// 85°, 26° → 82°, 30° → 80.3° (79.5° with the toe landing at the tread's end, `stairs.rs`),
+/// 34° stalled the walk at the first tread.
+const DOWN_DORSI: f64 = 0.52;
+
+/// Time constant with which the heel comes down from a toe-first landing, s (about 0.15 s to
+/// the tread).
+const DOWN_HEEL_TAU: f64 = 0.06;
+
+/// The most dorsiflexion the ankle of a foot rolling about its toe takes before the heel
+/// lifts, rad: `heel_off`, but on a tread with a drop just ahead (stairs down,
+/// [`crate::stairs::step_down_ahead`]) the heel comes down onto the tread, easing from the
+/// landing's ankle ([`WalkerState::land_ankle`]) toward [`DOWN_DORSI`].
+fn toe_ankle_max(m: &WalkerModel, s: &WalkerState, f: &FootParams) -> f64 {
+    if crate::stairs::step_down_ahead(m.terrain.course(s.stance), s.stance_toe, crate::stairs::DOWN_LOOK).is_none() {
+        return f.heel_off;
+    }
+    let a0 = s.land_ankle.min(DOWN_DORSI);
+    DOWN_DORSI + (a0 - DOWN_DORSI) * libm::exp(-s.stance_time / DOWN_HEEL_TAU)
 }
 
 /// Time constant with which the landing's dorsiflexion eases out after heel strike, s: the

@@ -92,11 +92,11 @@ pub(super) fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&
     let (body, sw) = (&m.body, s.swing());
     let course = m.terrain.course(sw);
     let mut phi_sw = hip_angle(s, sw);
-    // With feet the point that must stop short of the lower tread's far end is the foot's toe
-    // (the hip passed shifted by the toe's offset from the ankle), so the foot lands on the
-    // tread: stopping the ankle there left the foot across the next nosing.
+    // With feet the point that must stop at the lower tread's far end is the foot's toe (the
+    // hip passed shifted by the toe's offset from the ankle), so the foot lands on the tread:
+    // stopping the ankle there left the foot across the next nosing.
     let tip = m.foot.map_or(Vec2::default(), |f| Vec2::new(f.points(Vec2::default(), s.pitch[sw]).toe.x, 0.0));
-    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip + tip, phi_sw, s.angles.knee[sw]) {
+    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip + tip, phi_sw, s.angles.knee[sw], m.foot.is_some()) {
         phi_sw = phi;
         impose_hip(s, sw, phi);
     }
@@ -229,8 +229,10 @@ pub(super) fn touch_down(m: &WalkerModel, s: &mut WalkerState, toe: Vec2) {
         None => (toe, Vec2::new(toe.x, m.terrain.course(sw).height(toe.x)), false, 0.0),
     };
     (s.on_toe, s.stance_along) = (on_toe, along);
+    s.land_ankle = f64::INFINITY;
     if on_toe {
         s.land_dorsi = 0.0;
+        s.land_ankle = s.pitch[sw] - (s.angles.hip[sw] - s.angles.knee[sw]);
     }
     s.events.penetration = s.events.penetration.max(at.y - toe.y);
     s.hip = s.hip + (at - toe);
