@@ -45,6 +45,11 @@ pub(crate) struct StepUp {
 /// ground, docs/feet.md); 0.5–0.7 m measured alike on the tested flights.
 const DOWN_REACH: f64 = 0.6;
 
+/// With feet, how far short of the lower tread's end the swing toe going down is stopped, m:
+/// 5 mm. At the end itself the toe landed on the nosing's corner, 0.16–0.29 mm below it
+/// (penetration, the tested flights); 2 mm and more round-off.
+const FEET_MARGIN: f64 = 0.005;
+
 /// With feet, how far short of the top edge a foot stepping there lands its toe, m.
 const TOP_MARGIN: f64 = 0.02;
 
@@ -52,9 +57,9 @@ const TOP_MARGIN: f64 = 0.02;
 /// tread below the stance foot (point feet: `MARGIN` short of it), when the PG's toe (`phi`,
 /// `kappa` from `hip`) would pass it over lower ground; `None` when it does not.
 ///
-/// With feet (`feet`) the toe goes to the tread's very end, so that a flat foot's heel is on
-/// the tread too (0.258 m of foot on treads of 0.27–0.36 m: `MARGIN` short of the end put the
-/// heel over the riser behind, against the upper nosing); and a stance foot on the top floor
+/// With feet (`feet`) the toe goes to the tread's end (less `FEET_MARGIN`), so that a flat
+/// foot's heel is on the tread too (0.258 m of foot on treads of 0.27–0.36 m: `MARGIN` short
+/// of the end put the heel over the riser behind, against the upper nosing); and a stance foot on the top floor
 /// more than [`DOWN_REACH`] from that end steps to the top edge first (the toe `TOP_MARGIN`
 /// short of it). Without that the first foot over the edge was sent 0.77 m, swung over the
 /// edge at full height and landed across the nosing, 85 % of its length beyond it (0.18 ×
@@ -62,7 +67,7 @@ const TOP_MARGIN: f64 = 0.02;
 pub(crate) fn stop_over_lower_tread(body: &BodyParams, course: &Course, stance_toe: Vec2, hip: Vec2, phi: f64, kappa: f64, feet: bool) -> Option<f64> {
     let mut drops = course.faces_in(stance_toe.x, stance_toe.x + 2.0).filter(|f| !f.3 && f.2 - f.1 >= STEP_DOWN_MIN);
     let first = drops.next()?;
-    let low = drops.next()?.0 - if feet { 0.0 } else { MARGIN };
+    let low = drops.next()?.0 - if feet { FEET_MARGIN } else { MARGIN };
     let top = feet && low - stance_toe.x > DOWN_REACH;
     let cap = if top { first.0 - TOP_MARGIN } else { low };
     let toe = hip + body.leg(phi, kappa);

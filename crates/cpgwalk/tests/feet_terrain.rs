@@ -202,7 +202,7 @@ fn down_measures(m: &WalkerModel, r: &WalkerRun) -> Down {
 /// under `auto` was sent to the first tread's end from 0.77 m back and landed across the
 /// nosing, 85 % of its length beyond the edge. Now the heel comes down on the tread (30° of
 /// dorsiflexion before it lifts), the toe lands at the tread's end, and a foot that far back
-/// steps to the top edge first. Reached on `stairs_down.toml`: stance shank 79.5°, stance knee
+/// steps to the top edge first. Reached on `stairs_down.toml`: stance shank 79.8°, stance knee
 /// 71.8°, trailing knee 84.3°. Not reached (docs/feet.md): the stance shank on the 0.18 m
 /// flights (83.3° and 84.1°).
 #[test]
@@ -218,6 +218,8 @@ fn with_feet_stairs_down_are_taken_with_the_heel_on_the_tread() {
     assert!(d.trailing_knee <= 95.0, "trailing knee {}°", d.trailing_knee);
     assert!(d.slide <= 0.003, "a resting foot point slid {} m", d.slide);
     assert!(d.overhang <= 1.0 / 3.0, "a foot landed with {} of its length over an edge", d.overhang);
+    // Regression: a toe stopped at the tread's very end landed 0.28 mm below the nosing.
+    assert!(r.metrics.max_penetration_m < 1e-9, "penetration {} m", r.metrics.max_penetration_m);
     for (rise, tread) in [(0.10, 0.27), (0.10, 0.36), (0.15, 0.30), (0.18, 0.27), (0.18, 0.36)] {
         let m = compile(&format!("duration = 12.0\nsample_rate = 500\n[walker]\ncontrol = \"auto\"\n[walker.body]\nfeet = true\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = -{rise}, run = {tread} }}]\n"));
         let r = run(&m);
@@ -227,5 +229,6 @@ fn with_feet_stairs_down_are_taken_with_the_heel_on_the_tread() {
         assert!(x[x.len() - 1] - x[0] >= 1.7 + 6.0 * tread, "{rise} × {tread}: walked {}", x[x.len() - 1] - x[0]);
         assert!(d.overhang <= 1.0 / 3.0, "{rise} × {tread}: a foot landed with {} of its length over an edge", d.overhang);
         assert!(d.slide <= 0.003, "{rise} × {tread}: a resting foot point slid {} m", d.slide);
+        assert!(r.metrics.max_penetration_m < 1e-9, "{rise} × {tread}: penetration {} m", r.metrics.max_penetration_m);
     }
 }
