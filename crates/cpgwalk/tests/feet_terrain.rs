@@ -203,8 +203,8 @@ fn down_measures(m: &WalkerModel, r: &WalkerRun) -> Down {
 /// nosing, 85 % of its length beyond the edge. Now the heel comes down on the tread (30° of
 /// dorsiflexion before it lifts), the toe lands at the tread's end, and a foot that far back
 /// steps to the top edge first. Reached on `stairs_down.toml`: stance shank 79.8°, stance knee
-/// 71.8°, trailing knee 84.3°. Not reached (docs/feet.md): the stance shank on the 0.18 m
-/// flights (83.3° and 84.1°).
+/// 71.9°, trailing knee 86.0°. Not reached (docs/feet.md): the stance shank on the 0.18 m
+/// flights (83.6° and 84.3°).
 #[test]
 fn with_feet_stairs_down_are_taken_with_the_heel_on_the_tread() {
     let text = scenario("terrain/stairs_down.toml").replace("sample_rate = 200", "sample_rate = 500");
