@@ -50,12 +50,19 @@ const DOWN_REACH: f64 = 0.6;
 /// (penetration, the tested flights); 2 mm and more round-off.
 const FEET_MARGIN: f64 = 0.005;
 
+/// With feet, how far past the last drop of a flight the swing toe is stopped, m: about a
+/// tread. Without a stop the last step down swung on (the toe 0.55 m out on the floor) and the
+/// stance shank on the last tread tilted to 79.8° (`terrain/stairs_down.toml`; 73.6° with it;
+/// 0.25 m gave 76.9°, 0.35 m the same as 0.3).
+const DOWN_LAST: f64 = 0.3;
+
 /// With feet, how far short of the top edge a foot stepping there lands its toe, m.
 const TOP_MARGIN: f64 = 0.02;
 
 /// Going down stairs: the hip angle that stops the swing toe at the far end of the first
-/// tread below the stance foot (point feet: `MARGIN` short of it), when the PG's toe (`phi`,
-/// `kappa` from `hip`) would pass it over lower ground; `None` when it does not.
+/// tread below the stance foot (point feet: `MARGIN` short of it; with feet, below the last
+/// drop, [`DOWN_LAST`] past it), when the PG's toe (`phi`, `kappa` from `hip`) would pass it
+/// over lower ground; `None` when it does not.
 ///
 /// With feet (`feet`) the toe goes to the tread's end (less `FEET_MARGIN`), so that a flat
 /// foot's heel is on the tread too (0.258 m of foot on treads of 0.27–0.36 m: `MARGIN` short
@@ -67,7 +74,11 @@ const TOP_MARGIN: f64 = 0.02;
 pub(crate) fn stop_over_lower_tread(body: &BodyParams, course: &Course, stance_toe: Vec2, hip: Vec2, phi: f64, kappa: f64, feet: bool) -> Option<f64> {
     let mut drops = course.faces_in(stance_toe.x, stance_toe.x + 2.0).filter(|f| !f.3 && f.2 - f.1 >= STEP_DOWN_MIN);
     let first = drops.next()?;
-    let low = drops.next()?.0 - if feet { FEET_MARGIN } else { MARGIN };
+    let low = match drops.next() {
+        Some(f) => f.0 - if feet { FEET_MARGIN } else { MARGIN },
+        None if feet => first.0 + DOWN_LAST,
+        None => return None,
+    };
     let top = feet && low - stance_toe.x > DOWN_REACH;
     let cap = if top { first.0 - TOP_MARGIN } else { low };
     let toe = hip + body.leg(phi, kappa);
