@@ -53,8 +53,9 @@ fn stance_foot(m: &WalkerModel, s: &WalkerState, f: &FootParams, shank: f64) -> 
 /// the knee takes the weight. With `heel_off` (10.5°) the foot stayed on its toe, pitched
 /// 45–77° down as the knee flexed, and the stance shank tilted to 88° (bound 80° on stairs).
 /// Measured on `terrain/stairs_down.toml` with feet (the stance shank on the flight): 20° →
-/// 85°, 26° → 82°, 30° → 80.3° (79.5° with the toe landing at the tread's end, `stairs.rs`),
-/// 34° stalled the walk at the first tread.
+/// 85°, 26° → 82°, 30° → 80.3° (73.6° with the stops of `stairs.rs`: the toe at the tread's
+/// end, the last step a tread long). With those stops 34° gave 70.8° there but 81.1° on
+/// 0.18 × 0.27 m under `auto`, 37° left a leg 0.5 mm in the ground, 40–43° stalled flights.
 const DOWN_DORSI: f64 = 0.52;
 
 /// Time constant with which the heel comes down from a toe-first landing, s (about 0.15 s to
