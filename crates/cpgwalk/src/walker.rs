@@ -148,6 +148,10 @@ pub struct WalkerState {
     /// With feet: the trailing (then swing) thigh's extension past its PG's angle, rad, the
     /// stance extension it had at the other heel strike easing out (`walker/swing_phase.rs`).
     pub trail_extension: f64,
+    /// With feet: the stance foot's ankle angle (dorsiflexion, rad, + up) when it landed toe
+    /// first, +∞ after a heel strike: on a tread with a drop ahead (stairs down) the heel comes
+    /// down from there (`walker/stance_phase.rs`).
+    pub land_ankle: f64,
     /// Hip position, m.
     pub hip: Vec2,
     /// The hip's forward speed, low-passed over [`HIP_SPEED_TAU`], m/s: with feet, the speed
@@ -196,6 +200,7 @@ impl WalkerState {
             land_dorsi: 0.0,
             stance_extension: 0.0,
             trail_extension: 0.0,
+            land_ankle: f64::INFINITY,
             hip: Vec2::default(),
             hip_speed: 0.0,
             angles: Angles::default(),
@@ -242,6 +247,8 @@ impl WalkerState {
         self.stance_along = 0.0;
         self.trail = None;
         self.land_dorsi = 0.0;
+        self.land_ankle = f64::INFINITY;
+        (self.stance_extension, self.trail_extension) = (0.0, 0.0);
         let ankle = match m.foot {
             Some(f) => start_stance_foot(m, self, &f),
             None => self.stance_toe,

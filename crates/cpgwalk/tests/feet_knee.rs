@@ -118,3 +118,37 @@ fn a_stance_knee_bound_keeps_the_knee_within_the_slope_bound_downhill_and_on_rou
         assert!(!m.stalled && m.distance_m > 6.0 && m.max_stance_slip_m < 1e-9 && m.max_backward_travel_m_per_step < 1e-9 && m.max_penetration_m < 1e-3, "{path}: {m:?}");
     }
 }
+
+/// Regression (merge of session 7): `WalkerState::reset` left the thigh extensions of the
+/// bound's last step in place, so a reset walk with the bound started from a stale extension.
+/// A reset in mid-stride must walk the same rows as a fresh start.
+#[test]
+fn a_reset_walk_with_the_bound_repeats_the_fresh_walk() {
+    let base = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/paper/fig08_flat_arms.toml")).unwrap();
+    let text = base.replace("feet = false", "feet = true\nstance_knee_max_deg = 20\nswing_dorsiflexion_deg = 26");
+    assert!(text.contains("stance_knee_max_deg"), "the Fig. 8 file sets feet = false");
+    let mut sim = cpgwalk::Sim::from_toml(&text).unwrap();
+    let walk = |sim: &mut cpgwalk::Sim| {
+        let (mut all, mut row) = (Vec::new(), Vec::new());
+        for _ in 0..2500 {
+            sim.step(1);
+            sim.row(&mut row);
+            all.extend_from_slice(&row);
+        }
+        all
+    };
+    let fresh = walk(&mut sim);
+    // Stop where the extension is not zero, so the test can fail.
+    let mut stopped_extended = false;
+    for _ in 0..3000 {
+        sim.step(1);
+        let cpgwalk::Sim::Walker { state, .. } = &sim else { panic!("a walker") };
+        if state.stance_extension != 0.0 || state.trail_extension != 0.0 {
+            stopped_extended = true;
+            break;
+        }
+    }
+    assert!(stopped_extended, "the bound never extended a thigh in 2.5–5.5 s");
+    sim.reset();
+    assert_eq!(walk(&mut sim), fresh);
+}
