@@ -77,13 +77,12 @@ impl BodyParams {
 
     /// Knee and toe of a leg hanging from `hip` with hip angle `phi` and knee flexion `kappa`.
     pub fn knee_toe(&self, hip: Vec2, phi: f64, kappa: f64) -> (Vec2, Vec2) {
-        let knee = hip + Vec2::down_at(phi) * self.thigh;
-        (knee, knee + Vec2::down_at(phi - kappa) * self.shank)
+        Leg::at(phi, kappa).knee_toe(self, hip)
     }
 
     /// Hip-to-toe vector of a leg with hip angle `phi` and knee flexion `kappa`.
     pub fn leg(&self, phi: f64, kappa: f64) -> Vec2 {
-        self.knee_toe(Vec2::default(), phi, kappa).1
+        Leg::at(phi, kappa).vector(self)
     }
 
     /// Hip–toe distance of a leg with knee flexion `kappa`, m.
@@ -120,6 +119,53 @@ impl BodyParams {
         let p1 = beta + libm::asin(u);
         let p2 = beta + std::f64::consts::PI - libm::asin(u);
         Some(if (p1 - near).abs() <= (p2 - near).abs() { p1 } else { p2 })
+    }
+}
+
+
+/// A leg's two segment directions at one pair of angles (its two `sin`/`cos` pairs), computed
+/// once and shared by the phases of a walker step that look at the leg at those angles (the
+/// stance solve, the swing checks, the ground checks, the next step's swing toe): the same
+/// bits as computing them again. The directions do not depend on the body's lengths.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Leg {
+    /// Hip angle, rad.
+    pub phi: f64,
+    /// Knee flexion, rad.
+    pub kappa: f64,
+    /// The thigh's unit vector, hip to knee: [`Vec2::down_at`] of `phi`.
+    pub thigh: Vec2,
+    /// The shank's unit vector, knee to toe (to the ankle with feet): [`Vec2::down_at`] of
+    /// `phi - kappa`.
+    pub shank: Vec2,
+}
+
+impl Leg {
+    /// The leg at hip angle `phi` and knee flexion `kappa`.
+    pub fn at(phi: f64, kappa: f64) -> Leg {
+        Leg { phi, kappa, thigh: Vec2::down_at(phi), shank: Vec2::down_at(phi - kappa) }
+    }
+
+    /// The same thigh with knee flexion `kappa` (only the shank computed again).
+    pub fn with_knee(&self, kappa: f64) -> Leg {
+        Leg { kappa, shank: Vec2::down_at(self.phi - kappa), ..*self }
+    }
+
+    /// Whether this is the leg at exactly these angles (bit for bit: a signed zero or a NaN
+    /// is a different angle).
+    pub fn is_at(&self, phi: f64, kappa: f64) -> bool {
+        self.phi.to_bits() == phi.to_bits() && self.kappa.to_bits() == kappa.to_bits()
+    }
+
+    /// Knee and toe of `body`'s leg hanging from `hip` ([`BodyParams::knee_toe`]).
+    pub fn knee_toe(&self, body: &BodyParams, hip: Vec2) -> (Vec2, Vec2) {
+        let knee = hip + self.thigh * body.thigh;
+        (knee, knee + self.shank * body.shank)
+    }
+
+    /// Hip-to-toe vector of `body`'s leg ([`BodyParams::leg`]).
+    pub fn vector(&self, body: &BodyParams) -> Vec2 {
+        self.knee_toe(body, Vec2::default()).1
     }
 }
 

@@ -11,7 +11,7 @@
 //! two-link inverse kinematics, and the hip angle is fed back to the PG as its joint angle,
 //! like every other ground constraint.
 
-use crate::body::BodyParams;
+use crate::body::{BodyParams, Leg};
 use crate::swing::{leg_ik, STEP_DOWN_MIN};
 use crate::terrain::Course;
 use crate::vec2::Vec2;
@@ -40,13 +40,14 @@ pub(crate) struct StepUp {
 }
 
 /// Going down stairs: the hip angle that stops the swing toe at the far end (less `MARGIN`)
-/// of the first tread below the stance foot, when the PG's toe (`phi`, `kappa` from `hip`)
+/// of the first tread below the stance foot, when the PG's toe (its leg `leg` from `hip`)
 /// would pass it over lower ground; `None` when it does not.
-pub(crate) fn stop_over_lower_tread(body: &BodyParams, course: &Course, stance_toe: Vec2, hip: Vec2, phi: f64, kappa: f64) -> Option<f64> {
+pub(crate) fn stop_over_lower_tread(body: &BodyParams, course: &Course, stance_toe: Vec2, hip: Vec2, leg: &Leg) -> Option<f64> {
+    let (phi, kappa) = (leg.phi, leg.kappa);
     let mut drops = course.faces_in(stance_toe.x, stance_toe.x + 2.0).filter(|f| !f.3 && f.2 - f.1 >= STEP_DOWN_MIN);
     let _first = drops.next()?;
     let cap = drops.next()?.0 - MARGIN;
-    let toe = hip + body.leg(phi, kappa);
+    let toe = hip + leg.vector(body);
     if toe.x <= cap || course.height(toe.x) >= stance_toe.y - STEP_DOWN_MIN {
         return None;
     }
@@ -73,11 +74,11 @@ fn envelope(course: &Course, up: &StepUp, x: f64) -> f64 {
 }
 
 /// Hip angle and knee flexion for the swing leg on its way onto the step `up`, given where
-/// the PG and the knee rule would put it (`phi`, `kappa` from `hip`). `None` when the PG's
+/// the PG and the knee rule would put it (`leg` from `hip`). `None` when the PG's
 /// own toe is already high enough and short of the tread's end, or when no leg
 /// configuration within the joint ranges reaches the path without cutting the ground.
-pub(crate) fn swing_onto(body: &BodyParams, course: &Course, up: &StepUp, hip: Vec2, phi: f64, kappa: f64) -> Option<(f64, f64)> {
-    let natural = hip + body.leg(phi, kappa);
+pub(crate) fn swing_onto(body: &BodyParams, course: &Course, up: &StepUp, hip: Vec2, leg: &Leg) -> Option<(f64, f64)> {
+    let natural = hip + leg.vector(body);
     let x = natural.x.min(up.end - MARGIN);
     // Past the nosing the toe comes down onto the tread along the ramp, whatever the PG's
     // own toe height: it lands there rather than hovering on toward the next riser.
@@ -137,7 +138,7 @@ mod tests {
         // Hip above the stance toe, the PG's toe just before the riser and too low.
         let hip = Vec2::new(0.75, 0.88);
         let (phi, kappa) = (0.3, 0.6);
-        let (p, k) = swing_onto(&b, &c, &up, hip, phi, kappa).unwrap();
+        let (p, k) = swing_onto(&b, &c, &up, hip, &Leg::at(phi, kappa)).unwrap();
         let toe = hip + b.leg(p, k);
         assert!(toe.y >= envelope(&c, &up, toe.x) - 1e-9);
         assert!((toe.x - (hip + b.leg(phi, kappa)).x).abs() < 1e-9);

@@ -17,7 +17,7 @@
 //!
 //! Pure: [`place`] returns a [`Stance`]; the walker applies it.
 
-use crate::body::BodyParams;
+use crate::body::{BodyParams, Leg};
 use crate::stairs::StepUp;
 use crate::vec2::Vec2;
 
@@ -32,6 +32,8 @@ pub(crate) struct StanceLeg {
     pub phi: f64,
     /// Knee flexion, rad.
     pub kappa: f64,
+    /// The leg at `phi` and `kappa` (computed once by the walker).
+    pub points: Leg,
     /// Hip angle a step before, rad.
     pub prev_phi: f64,
     /// With feet: the hip moves at least this far forward this step, m, the stance knee
@@ -63,7 +65,8 @@ pub(crate) struct Stance {
 /// it, m.
 #[inline]
 pub(crate) fn place(body: &BodyParams, lean: f64, leg: &StanceLeg, up: Option<&StepUp>) -> Stance {
-    let hip = leg.toe - body.leg(leg.phi, leg.kappa);
+    debug_assert!(leg.points.is_at(leg.phi, leg.kappa));
+    let hip = leg.toe - leg.points.vector(body);
     let mut out = Stance { phi: leg.phi, hip, kappa: leg.kappa, straightened: false, yielded: false, held: false, imposed: false };
     let yielded = match leg.advance {
         Some(a) if hip.x < leg.prev_hip.x + a => yield_knee(body, leg, leg.prev_hip.x + a, &mut out),
@@ -136,7 +139,7 @@ mod tests {
     use super::*;
 
     fn leg(phi: f64, prev_hip_x: f64) -> StanceLeg {
-        StanceLeg { toe: Vec2::new(0.0, 0.0), prev_hip: Vec2::new(prev_hip_x, 0.9), phi, kappa: 0.1, prev_phi: 0.0, advance: None }
+        StanceLeg { toe: Vec2::new(0.0, 0.0), prev_hip: Vec2::new(prev_hip_x, 0.9), phi, kappa: 0.1, points: Leg::at(phi, 0.1), prev_phi: 0.0, advance: None }
     }
 
     #[test]

@@ -3,11 +3,11 @@
 //!
 //! Pure: the reflex returns a [`Lift`]; the walker applies it.
 
-use crate::body::BodyParams;
+use crate::body::{BodyParams, Leg};
 use crate::terrain::Course;
 use crate::vec2::Vec2;
 
-/// Checks the swing leg at (`phi`, `kappa`) from `hip`, its toe having been at `prev_toe` a
+/// Checks the swing leg `leg` (its angles and their directions) from `hip`, its toe having been at `prev_toe` a
 /// step before: whether it is clear (the toe at least `margin` above the ground, not run into
 /// a face since `prev_toe`, no ground vertex above the shank, no riser looming just ahead),
 /// whether a face (a riser, or a drop walked backward into) or the shank is the obstacle, and
@@ -18,8 +18,8 @@ use crate::vec2::Vec2;
 // The leg's shape and the limits it is checked against, each a plain number: bundling them
 // would only rename them.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, phi: f64, kappa: f64, prev_toe: Vec2, margin: f64, horizon: f64, sole: Sole) -> Swing {
-    let (knee, toe) = body.knee_toe(hip, phi, kappa);
+pub(crate) fn check_swing(body: &BodyParams, course: &Course, hip: Vec2, leg: &Leg, prev_toe: Vec2, margin: f64, horizon: f64, sole: Sole) -> Swing {
+    let (knee, toe) = leg.knee_toe(body, hip);
     let low = sole.low();
     let (x0, x1) = (prev_toe.x.min(toe.x), prev_toe.x.max(toe.x));
     let forward = toe.x >= prev_toe.x;
@@ -189,7 +189,9 @@ impl Lift {
 /// What cannot be avoided even so is reported as penetration, never hidden.
 pub(crate) fn lift(body: &BodyParams, course: &Course, clearance: f64, leg: &SwingLeg) -> Lift {
     let SwingLeg { hip, phi, kappa: k0, prev_phi, prev_toe, horizon, sole } = *leg;
-    let ok = |k: f64| check_swing(body, course, hip, phi, k, prev_toe, clearance, horizon, sole).clear;
+    // The thigh's direction is the same for every knee tried.
+    let thigh = Leg::at(phi, k0);
+    let ok = |k: f64| check_swing(body, course, hip, &thigh.with_knee(k), prev_toe, clearance, horizon, sole).clear;
     if let Some(k) = least_flexion(body, k0, ok) {
         return Lift::Flexed(k);
     }

@@ -10,7 +10,7 @@
 //!
 //! Pure: [`lowered_knee`] returns the knee flexion; the walker applies it.
 
-use crate::body::BodyParams;
+use crate::body::{BodyParams, Leg};
 use crate::terrain::Course;
 use crate::vec2::Vec2;
 
@@ -28,13 +28,18 @@ pub fn ground_near(c: &Course, x: f64) -> f64 {
 /// Refinements of the ceiling as the toe moves while the knee extends.
 const PASSES: usize = 3;
 
-/// The knee flexion (≤ `kappa`, ≥ 0) that keeps the toe of a swing leg at `hip` with hip angle
-/// `phi` at most `lift_max` above the ground near it; `None` when the toe is under that
-/// ceiling already, or only the hip could lower it.
-pub(crate) fn lowered_knee(body: &BodyParams, c: &Course, hip: Vec2, phi: f64, kappa: f64, lift_max: f64) -> Option<f64> {
+/// The knee flexion (≤ its `kappa`, ≥ 0) that keeps the toe of the swing leg `leg` at `hip`
+/// at most `lift_max` above the ground near it; `None` when the toe is under that ceiling
+/// already, or only the hip could lower it.
+pub(crate) fn lowered_knee(body: &BodyParams, c: &Course, hip: Vec2, leg: &Leg, lift_max: f64) -> Option<f64> {
+    let (phi, kappa) = (leg.phi, leg.kappa);
+    let mut leg = *leg;
     let mut k = kappa;
-    for _ in 0..PASSES {
-        let (knee, toe) = body.knee_toe(hip, phi, k);
+    for pass in 0..PASSES {
+        if pass > 0 {
+            leg = leg.with_knee(k);
+        }
+        let (knee, toe) = leg.knee_toe(body, hip);
         let ceiling = ground_near(c, toe.x) + lift_max;
         if toe.y <= ceiling || phi - k >= 0.0 {
             break;
@@ -61,11 +66,11 @@ mod tests {
         let (phi, kappa) = (0.5, 2.1);
         let toe0 = body.leg(phi, kappa) + hip;
         assert!(toe0.y > 0.3, "{toe0:?}");
-        let k = lowered_knee(&body, &flat, hip, phi, kappa, 0.25).expect("lowered");
+        let k = lowered_knee(&body, &flat, hip, &Leg::at(phi, kappa), 0.25).expect("lowered");
         let toe = body.leg(phi, k) + hip;
         assert!(k < kappa && (toe.y - 0.25).abs() < 1e-9, "{k} {toe:?}");
         // Under the ceiling already: untouched.
-        assert_eq!(lowered_knee(&body, &flat, hip, 0.2, 0.3, 0.25), None);
+        assert_eq!(lowered_knee(&body, &flat, hip, &Leg::at(0.2, 0.3), 0.25), None);
     }
 
     #[test]

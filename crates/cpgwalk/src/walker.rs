@@ -14,7 +14,7 @@
 
 use crate::auto::{self, AutoParams, AutoState, Setting};
 use crate::speed_control::{self, SpeedState};
-use crate::body::{Angles, BodyParams, Pose};
+use crate::body::{Angles, BodyParams, Leg, Pose};
 use crate::foot::{FootParams, Roll};
 use crate::gait::{GaitParams, WindowMax};
 use crate::model::Model;
@@ -170,6 +170,8 @@ pub struct WalkerState {
     pub speed: SpeedState,
     /// How deep the legs are in the ground after the last step, m (≤ 0 when clear).
     depth: f64,
+    /// Each leg's segment directions at the angles it was last looked at ([`leg_points`]).
+    legs: [Leg; 2],
 }
 
 impl WalkerState {
@@ -202,6 +204,7 @@ impl WalkerState {
             auto: AutoState::default(),
             speed: SpeedState::default(),
             depth: 0.0,
+            legs: [Leg::at(0.0, 0.0); 2],
         };
         s.reset(m);
         s
@@ -243,7 +246,7 @@ impl WalkerState {
             let sw = self.swing();
             self.pitch[sw] = f.swing_pitch(self.angles.hip[sw] - self.angles.knee[sw]);
         }
-        self.depth = legs_depth(m, self.hip, &self.angles, &self.pitch);
+        self.depth = legs_depth(m, self);
         if self.depth > 0.0 {
             lift_start_swing_leg(m, self);
         }
@@ -365,11 +368,11 @@ const DEPTH_TOLERANCE: f64 = 0.001;
 
 /// How deep any point of either leg (knee, toe, shank; with feet also heel and toe at the
 /// soles' `pitch`) is in its ground, m (≤ 0 when clear).
-fn legs_depth(m: &WalkerModel, hip: Vec2, a: &Angles, pitch: &[f64; 2]) -> f64 {
+fn legs_depth(m: &WalkerModel, s: &mut WalkerState) -> f64 {
     let mut depth = f64::NEG_INFINITY;
-    for (leg, &pitch) in pitch.iter().enumerate() {
-        let c = m.terrain.course(leg);
-        let (knee, toe) = m.body.knee_toe(hip, a.hip[leg], a.knee[leg]);
+    for leg in 0..2 {
+        let (c, pitch) = (m.terrain.course(leg), s.pitch[leg]);
+        let (knee, toe) = leg_points(s, leg, s.angles.hip[leg], s.angles.knee[leg]).knee_toe(&m.body, s.hip);
         depth = depth.max(c.height(toe.x) - toe.y).max(c.height(knee.x) - knee.y).max(c.depth_under_segment(knee, toe));
         if let Some(f) = m.foot {
             let fp = f.points(toe, pitch);
@@ -377,6 +380,17 @@ fn legs_depth(m: &WalkerModel, hip: Vec2, a: &Angles, pitch: &[f64; 2]) -> f64 {
         }
     }
     depth
+}
+
+/// Leg `leg` at hip angle `phi` and knee flexion `kappa`: the directions kept from the last
+/// look at it when it is still at those angles (the phases of a step look at each leg at the
+/// same angles several times, and the next step begins with the legs where this one left
+/// them), computed and kept otherwise.
+fn leg_points(s: &mut WalkerState, leg: usize, phi: f64, kappa: f64) -> Leg {
+    if !s.legs[leg].is_at(phi, kappa) {
+        s.legs[leg] = Leg::at(phi, kappa);
+    }
+    s.legs[leg]
 }
 
 /// The network run freely for `gait.preroll` seconds, then on to the next mid-stance of the
@@ -410,7 +424,7 @@ fn lift_start_swing_leg(m: &WalkerModel, s: &mut WalkerState) {
         s.angles.hip[sw] = phi0 + u * (phi1 - phi0);
         s.angles.knee[sw] = k0 + u * (k1 - k0);
         set_swing_pitch(m, s);
-        s.depth = legs_depth(m, s.hip, &s.angles, &s.pitch);
+        s.depth = legs_depth(m, s);
         if s.depth <= 0.0 {
             break;
         }
@@ -484,7 +498,8 @@ pub(crate) fn step_begin(m: &WalkerModel, s: &mut WalkerState) -> Option<Before>
         follow_auto(m, s, &p, auto::rate(&p, m.net.dt));
     }
     let sw = s.swing();
-    Some(Before { toe: s.hip + m.body.leg(s.angles.hip[sw], s.angles.knee[sw]), hip: s.hip, angles: s.angles, pitch: s.pitch, depth: s.depth })
+    let toe = s.hip + leg_points(s, sw, s.angles.hip[sw], s.angles.knee[sw]).vector(&m.body);
+    Some(Before { toe, hip: s.hip, angles: s.angles, pitch: s.pitch, depth: s.depth })
 }
 
 /// The phases of [`step`] after the PG network (see [`step_begin`]).
@@ -609,7 +624,7 @@ fn drive_knees(m: &WalkerModel, s: &mut WalkerState, lower: f64) {
 /// hip PGs, and the rhythm goes on against them. A stall is reported; a leg drawn through a
 /// step is not allowed.
 fn stop_at_ground(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
-    s.depth = legs_depth(m, s.hip, &s.angles, &s.pitch);
+    s.depth = legs_depth(m, s);
     if s.events.touchdown.is_none() && s.depth > DEPTH_TOLERANCE && before.depth <= DEPTH_TOLERANCE {
         s.hip = before.hip;
         s.angles = before.angles;

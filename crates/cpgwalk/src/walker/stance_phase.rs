@@ -2,7 +2,7 @@
 //! leg placed with its toe pinned — with feet, through the rolling foot (heel, flat, toe) —
 //! by the pure `stance.rs` and `foot_stance.rs`; what they return is applied here.
 
-use super::{hip_angle, impose_hip, WalkerModel, WalkerState};
+use super::{hip_angle, impose_hip, leg_points, WalkerModel, WalkerState};
 use crate::foot::FootParams;
 use crate::foot_stance::{self, StanceFoot};
 use crate::stairs::StepUp;
@@ -21,7 +21,9 @@ const FOOT_CONVERGED: f64 = 1e-9;
 /// is fed back to the stance hip's PG.
 pub(super) fn place_stance_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&StepUp>) {
     let st = s.stance;
-    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi: hip_angle(s, st), kappa: s.angles.knee[st], prev_phi: s.angles.hip[st], advance: None };
+    let (phi, kappa) = (hip_angle(s, st), s.angles.knee[st]);
+    let points = leg_points(s, st, phi, kappa);
+    let leg = StanceLeg { toe: s.stance_toe, prev_hip: s.hip, phi, kappa, points, prev_phi: s.angles.hip[st], advance: None };
     let out = match m.foot {
         None => stance::place(&m.body, m.gait.stair_lean, &leg, up),
         Some(f) => {

@@ -3,7 +3,7 @@
 //! `swing.rs`, `stairs.rs`, `trail.rs`, `toe_lift.rs`, `landing.rs` say what to do), the swing
 //! sole's pitch, and touchdown.
 
-use super::{hip_angle, impose_hip, Touchdown, WalkerModel, WalkerState};
+use super::{hip_angle, impose_hip, leg_points, Touchdown, WalkerModel, WalkerState};
 use crate::foot::FootParams;
 use crate::foot_stance::slope_at;
 use crate::stairs::{stop_over_lower_tread, swing_onto, StepUp};
@@ -96,7 +96,8 @@ pub(super) fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&
     // (the hip passed shifted by the toe's offset from the ankle), so the foot lands on the
     // tread: stopping the ankle there left the foot across the next nosing.
     let tip = m.foot.map_or(Vec2::default(), |f| Vec2::new(f.points(Vec2::default(), s.pitch[sw]).toe.x, 0.0));
-    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip + tip, phi_sw, s.angles.knee[sw]) {
+    let leg = leg_points(s, sw, phi_sw, s.angles.knee[sw]);
+    if let Some(phi) = stop_over_lower_tread(body, course, s.stance_toe, s.hip + tip, &leg) {
         phi_sw = phi;
         impose_hip(s, sw, phi);
     }
@@ -106,16 +107,18 @@ pub(super) fn drive_swing_leg(m: &WalkerModel, s: &mut WalkerState, up: Option<&
         let p = f.points(Vec2::default(), s.pitch[sw]);
         Vec2::new(p.toe.x, p.toe.y.min(p.heel.y))
     });
-    if let Some((phi, kappa)) = up.and_then(|up| swing_onto(body, course, up, s.hip + reach, phi_sw, s.angles.knee[sw])) {
+    let leg = leg_points(s, sw, phi_sw, s.angles.knee[sw]);
+    if let Some((phi, kappa)) = up.and_then(|up| swing_onto(body, course, up, s.hip + reach, &leg)) {
         phi_sw = phi;
         s.angles.knee[sw] = kappa;
         s.knee_vel[sw] = 0.0;
         impose_hip(s, sw, phi);
-    } else if let Some(k) = crate::landing::landing_knee(course, (s.hip + body.leg(phi_sw, s.angles.knee[sw])).x, s.angles.knee[sw], phi_sw, s.angles.hip[s.stance], s.swing_time, m.gait.min_swing, body.landing_knee_max) {
+    } else if let Some(k) = crate::landing::landing_knee(course, (s.hip + leg.vector(body)).x, s.angles.knee[sw], phi_sw, s.angles.hip[s.stance], s.swing_time, m.gait.min_swing, body.landing_knee_max) {
         s.angles.knee[sw] = k;
         s.knee_vel[sw] = s.knee_vel[sw].min(0.0);
     }
-    if let Some(k) = crate::toe_lift::lowered_knee(body, course, s.hip + reach, phi_sw, s.angles.knee[sw], body.toe_lift_max) {
+    let leg = leg_points(s, sw, phi_sw, s.angles.knee[sw]);
+    if let Some(k) = crate::toe_lift::lowered_knee(body, course, s.hip + reach, &leg, body.toe_lift_max) {
         s.angles.knee[sw] = k;
         s.knee_vel[sw] = s.knee_vel[sw].min(0.0);
     }
@@ -129,7 +132,8 @@ pub(super) fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64
     let course = m.terrain.course(sw);
     let prev_phi = s.angles.hip[sw];
     let sole = swing_sole(m, s, phi_sw);
-    let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, phi_sw, s.angles.knee[sw], prev_toe, 0.0, horizon, sole);
+    let leg = leg_points(s, sw, phi_sw, s.angles.knee[sw]);
+    let Swing { clear, hit, touching, toe } = check_swing(body, course, s.hip, &leg, prev_toe, 0.0, horizon, sole);
     s.angles.hip[sw] = phi_sw;
     // With feet a swing foot lands heel first (a toe pointing down is lifted clear instead),
     // unless the swing has lasted twice its minimum (then it lands as it can).
@@ -151,7 +155,7 @@ pub(super) fn settle_swing_leg(m: &WalkerModel, s: &mut WalkerState, phi_sw: f64
     // A descending foot pressed into the ground ahead that no knee flexion can lift lands
     // (after half the minimum swing time): the ground decides. Only a foot that is really
     // on the ground lands (a blocked foot may be held in the air, against a riser).
-    let held_toe = s.hip + body.leg(s.angles.hip[sw], s.angles.knee[sw]);
+    let held_toe = s.hip + leg_points(s, sw, s.angles.hip[sw], s.angles.knee[sw]).vector(body);
     let on_ground = sole.depth(course, held_toe).abs() < LANDING_TOLERANCE;
     let land = !lift.cleared() && !hit && in_front(m, s, held_toe) && descending && on_ground && s.swing_time >= 0.5 * gait.min_swing;
     land.then_some(held_toe)
