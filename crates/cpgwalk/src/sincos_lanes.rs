@@ -35,55 +35,71 @@ const PIO4: u32 = 0x3fe9_21fb;
 const PIO34: u32 = 0x4002_d97c;
 const NEAR_PIO2: u32 = 0x9_21fb;
 
+/// Lanes: the walker's four leg angles.
+pub const N: usize = 4;
+/// One number per lane.
+type L = [f64; N];
+
 /// `libm::sincos` of each of `x`: (sines, cosines).
 #[inline]
-pub fn sincos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-    let (mut sin, mut cos) = ([0.0; N], [0.0; N]);
-    let mut fallback = [false; N];
+pub fn sincos(x: L) -> (L, L) {
+    let (mut sin, mut cos, ok) = lanes(x);
     for i in 0..N {
-        let (s, c, ok) = lane(x[i]);
-        (sin[i], cos[i], fallback[i]) = (s, c, !ok);
-    }
-    for i in 0..N {
-        if fallback[i] {
+        if !ok[i] {
             (sin[i], cos[i]) = libm::sincos(x[i]);
         }
     }
     (sin, cos)
 }
 
-/// One lane without branches: the sine, the cosine, and whether they are libm's (else the
-/// lane is left to `libm::sincos`).
+/// Per lane: `f` of the lane's values.
 #[inline(always)]
-fn lane(x: f64) -> (f64, f64, bool) {
-    let ix = (x.to_bits() >> 32) as u32 & 0x7fff_ffff;
-    let small = (TINY..=PIO4).contains(&ix);
-    let near = ix > PIO4 && ix <= PIO34 && (ix & 0xf_ffff) != NEAR_PIO2;
-    let neg = x.is_sign_negative();
-    // rem_pio2 for n = ±1.
-    let z = if neg { x + PIO2_1 } else { x - PIO2_1 };
-    let y0n = if neg { z + PIO2_1T } else { z - PIO2_1T };
-    let y1n = if neg { (z - y0n) + PIO2_1T } else { (z - y0n) - PIO2_1T };
-    let (y0, y1) = if small { (x, 0.0) } else { (y0n, y1n) };
+fn map<const K: usize>(v: [L; K], f: impl Fn([f64; K]) -> f64) -> L {
+    std::array::from_fn(|i| f(v.map(|l| l[i])))
+}
+
+/// Per lane: `a` where `m`, else `b`.
+#[inline(always)]
+fn select(m: [bool; N], a: L, b: L) -> L {
+    std::array::from_fn(|i| if m[i] { a[i] } else { b[i] })
+}
+
+/// Every lane as libm computes |x| ≤ 3π/4, each operation over all lanes (so the compiler
+/// keeps them in SIMD registers), the branches as selections: the sines, the cosines, and
+/// which lanes those are libm's for (the others are left to `libm::sincos`).
+#[inline(always)]
+fn lanes(x: L) -> (L, L, [bool; N]) {
+    let ix: [u32; N] = x.map(|x| (x.to_bits() >> 32) as u32 & 0x7fff_ffff);
+    let small = ix.map(|ix| (TINY..=PIO4).contains(&ix));
+    let ok = std::array::from_fn(|i| small[i] || (ix[i] > PIO4 && ix[i] <= PIO34 && (ix[i] & 0xf_ffff) != NEAR_PIO2));
+    let neg = x.map(f64::is_sign_negative);
+    // rem_pio2 for n = ±1: z = x ∓ PIO2_1, y0 = z ∓ PIO2_1T, y1 = (z − y0) ∓ PIO2_1T.
+    let p1 = select(neg, [-PIO2_1; N], [PIO2_1; N]);
+    let p1t = select(neg, [-PIO2_1T; N], [PIO2_1T; N]);
+    let z = map([x, p1], |[x, p]| x - p);
+    let y0n = map([z, p1t], |[z, p]| z - p);
+    let y1n = map([z, y0n, p1t], |[z, y0, p]| (z - y0) - p);
+    let y0 = select(small, x, y0n);
+    let y1 = select(small, [0.0; N], y1n);
     // k_sin (iy = 0 without reduction, 1 with it) and k_cos.
-    let zz = y0 * y0;
-    let w = zz * zz;
-    let r = S2 + zz * (S3 + zz * S4) + zz * w * (S5 + zz * S6);
-    let v = zz * y0;
-    let s = if small { y0 + v * (S1 + zz * r) } else { y0 - ((zz * (0.5 * y1 - v * r) - y1) - v * S1) };
-    let rc = zz * (C1 + zz * (C2 + zz * C3)) + w * w * (C4 + zz * (C5 + zz * C6));
-    let hz = 0.5 * zz;
-    let wc = 1.0 - hz;
-    let c = wc + (((1.0 - wc) - hz) + (zz * rc - y0 * y1));
+    let zz = map([y0], |[y]| y * y);
+    let w = map([zz], |[z]| z * z);
+    let r = map([zz, w], |[z, w]| S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6));
+    let v = map([zz, y0], |[z, y]| z * y);
+    let s0 = map([y0, v, zz, r], |[y, v, z, r]| y + v * (S1 + z * r));
+    let s1 = map([y0, v, zz, r, y1], |[y, v, z, r, t]| y - ((z * (0.5 * t - v * r) - t) - v * S1));
+    let s = select(small, s0, s1);
+    let c = map([zz, w, y0, y1], |[z, w, y, t]| {
+        let rc = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
+        let hz = 0.5 * z;
+        let wc = 1.0 - hz;
+        wc + (((1.0 - wc) - hz) + (z * rc - y * t))
+    });
     // The quadrant: n = 1 gives (c, −s), n = −1 (n & 3 = 3) gives (−c, s).
-    let (sin, cos) = if small {
-        (s, c)
-    } else if neg {
-        (-c, s)
-    } else {
-        (c, -s)
-    };
-    (sin, cos, small || near)
+    let (ns, nc) = (s.map(|v| -v), c.map(|v| -v));
+    let sin = select(small, s, select(neg, nc, c));
+    let cos = select(small, c, select(neg, s, ns));
+    (sin, cos, ok)
 }
 
 #[cfg(test)]
