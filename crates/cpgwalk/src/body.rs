@@ -146,14 +146,6 @@ impl Leg {
         Leg { phi, kappa, thigh: Vec2::down_at(phi), shank: Vec2::down_at(phi - kappa) }
     }
 
-    /// Two legs at once, each at its `(phi, kappa)`: the four `sin`/`cos` pairs in lanes
-    /// (`sincos_lanes.rs`), the same bits as [`Leg::at`] of each.
-    pub fn pair(a: (f64, f64), b: (f64, f64)) -> [Leg; 2] {
-        let (s, c) = crate::sincos_lanes::sincos([a.0, a.0 - a.1, b.0, b.0 - b.1]);
-        let down = |i: usize| Vec2::new(s[i], -c[i]);
-        [Leg { phi: a.0, kappa: a.1, thigh: down(0), shank: down(1) }, Leg { phi: b.0, kappa: b.1, thigh: down(2), shank: down(3) }]
-    }
-
     /// The same thigh with knee flexion `kappa` (only the shank computed again).
     pub fn with_knee(&self, kappa: f64) -> Leg {
         Leg { kappa, shank: Vec2::down_at(self.phi - kappa), ..*self }
@@ -264,15 +256,6 @@ mod tests {
             assert!((back - phi).abs() < 1e-12, "{phi} {kappa} -> {back}");
         }
         assert!(b.hip_angle_for(2.0, 0.0, 0.0).is_none());
-    }
-
-    #[test]
-    fn a_pair_of_legs_is_each_leg_bit_for_bit() {
-        for i in -300..300 {
-            let (phi, kappa) = (i as f64 * 0.0071, (i as f64 * 0.013).rem_euclid(1.9));
-            let (other, k2) = (-phi * 1.3 + 0.1, kappa * 0.5);
-            assert_eq!(Leg::pair((phi, kappa), (other, k2)), [Leg::at(phi, kappa), Leg::at(other, k2)], "{phi} {kappa}");
-        }
     }
 
     #[test]

@@ -393,13 +393,6 @@ fn leg_points(s: &mut WalkerState, leg: usize, phi: f64, kappa: f64) -> Leg {
     s.legs[leg]
 }
 
-/// Both legs where the PGs and the knees put them this step, their four `sin`/`cos` pairs at
-/// once ([`Leg::pair`]): what the stance and swing phases look at first (and, unless a
-/// constraint moves a leg, the ground check and the next step too).
-fn look_at_legs(s: &mut WalkerState) {
-    s.legs = Leg::pair((hip_angle(s, 0), s.angles.knee[0]), (hip_angle(s, 1), s.angles.knee[1]));
-}
-
 /// The network run freely for `gait.preroll` seconds, then on to the next mid-stance of the
 /// first stance leg (its hip angle crossing zero going back), at most one more second.
 fn preroll(m: &WalkerModel, s: &mut WalkerState) {
@@ -521,7 +514,6 @@ pub(crate) fn step_end(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
     enforce_hip_limits(m, s);
     let lower = step_down_yield(m, s, before.toe) + bounce_yield(m, s);
     drive_knees(m, s, lower);
-    look_at_legs(s);
     let up = step_up_ahead(m.terrain.course(sw), s.stance_toe);
     s.step_up = up.is_some();
     place_stance_leg(m, s, up.as_ref());
