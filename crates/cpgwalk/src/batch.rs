@@ -4,9 +4,7 @@
 //! A step of the batch is, for each group of [`LANES`] walkers: [`walker::step_begin`] per
 //! walker, the network inputs per walker, one RK4 step of all the group's networks at once
 //! (gathered into structure-of-arrays and scattered back), the step count and finiteness
-//! check per walker, then [`walker::step_end`] per walker — its first phases per walker, the
-//! four leg angles of the group's walkers in lanes ([`crate::sincos_lanes`]), its other
-//! phases per walker. The batch holds no copy of the
+//! check per walker, then [`walker::step_end`] per walker. The batch holds no copy of the
 //! walker's logic: whatever the walker's phases become, each walker of a batch runs them, and
 //! its state is equal bit for bit to the same walker stepped alone by [`walker::step`]
 //! (tests/batch.rs checks it over every terrain kind and both controls).
@@ -115,7 +113,6 @@ impl Batch {
             crate::simd::rk4(&mut self.lanes, self.avx2);
             scatter(&self.lanes, ss);
         }
-        let mut go = [false; LANES];
         for l in 0..LANES {
             if let Some(b) = &before[l] {
                 let net = &ms[l].net;
@@ -123,37 +120,13 @@ impl Batch {
                     integrator::integrate(net, &mut ss[l].net);
                 }
                 integrator::step_count(net, &mut ss[l].net);
-                go[l] = walker::step_knees(ms[l], &mut ss[l], b);
-            }
-        }
-        self.legs_in_lanes(ss, &go);
-        for l in 0..LANES {
-            if let (true, Some(b)) = (go[l], &before[l]) {
-                walker::step_legs(ms[l], &mut ss[l], b);
+                walker::step_end(ms[l], &mut ss[l], b);
             }
         }
         if shared {
             LANES
         } else {
             0
-        }
-    }
-}
-
-impl Batch {
-    /// The group's legs after the knees ([`walker::leg_angles`]: 16 angles), their `sin` and
-    /// `cos` in lanes, into each walker that goes on ([`walker::set_legs`]).
-    fn legs_in_lanes(&self, ss: &mut [WalkerState], go: &[bool; LANES]) {
-        let mut x = [[0.0; LANES]; 4];
-        for (l, s) in ss.iter().enumerate().filter(|(l, _)| go[*l]) {
-            let a = walker::leg_angles(s);
-            for i in 0..4 {
-                x[i][l] = a[i];
-            }
-        }
-        let (sin, cos) = crate::simd::sincos_legs(&x, self.avx2);
-        for (l, s) in ss.iter_mut().enumerate().filter(|(l, _)| go[*l]) {
-            walker::set_legs(s, std::array::from_fn(|i| sin[i][l]), std::array::from_fn(|i| cos[i][l]));
         }
     }
 }

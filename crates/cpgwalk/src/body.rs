@@ -146,12 +146,6 @@ impl Leg {
         Leg { phi, kappa, thigh: Vec2::down_at(phi), shank: Vec2::down_at(phi - kappa) }
     }
 
-    /// The leg at `phi` and `kappa` from the `(sin, cos)` of `phi` and of `phi - kappa`
-    /// computed elsewhere (in lanes: `sincos_lanes.rs`); [`Leg::at`] when they are libm's.
-    pub fn from_sincos(phi: f64, kappa: f64, thigh: (f64, f64), shank: (f64, f64)) -> Leg {
-        Leg { phi, kappa, thigh: Vec2::new(thigh.0, -thigh.1), shank: Vec2::new(shank.0, -shank.1) }
-    }
-
     /// The same thigh with knee flexion `kappa` (only the shank computed again).
     pub fn with_knee(&self, kappa: f64) -> Leg {
         Leg { kappa, shank: Vec2::down_at(self.phi - kappa), ..*self }
@@ -262,17 +256,6 @@ mod tests {
             assert!((back - phi).abs() < 1e-12, "{phi} {kappa} -> {back}");
         }
         assert!(b.hip_angle_for(2.0, 0.0, 0.0).is_none());
-    }
-
-    #[test]
-    fn a_leg_from_its_sincos_in_lanes_is_the_leg_bit_for_bit() {
-        for i in -300..300 {
-            let (phi, kappa) = (i as f64 * 0.0071, (i as f64 * 0.013).rem_euclid(1.9));
-            let (other, k2) = (-phi * 1.3 + 0.1, kappa * 0.5);
-            let (s, c) = crate::sincos_lanes::sincos([phi, phi - kappa, other, other - k2]);
-            let legs = [Leg::from_sincos(phi, kappa, (s[0], c[0]), (s[1], c[1])), Leg::from_sincos(other, k2, (s[2], c[2]), (s[3], c[3]))];
-            assert_eq!(legs, [Leg::at(phi, kappa), Leg::at(other, k2)], "{phi} {kappa}");
-        }
     }
 
     #[test]

@@ -78,7 +78,6 @@ mod scenario_batches;
 pub mod scenario_split;
 pub mod session;
 mod simd;
-mod sincos_lanes;
 mod schedule;
 mod set_list;
 pub mod spec;

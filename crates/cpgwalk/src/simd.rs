@@ -1,5 +1,5 @@
 //! Which build of the lane kernels ([`crate::batch_rk4`]: walkers in lanes; [`crate::pg_lanes`]:
-//! one network's PGs in lanes; [`crate::sincos_lanes`]: the batch's leg angles) runs: the only module with unsafe code, each kernel one call
+//! one network's PGs in lanes) runs: the only module with unsafe code, each kernel one call
 //! behind a safe wrapper.
 //!
 //! The kernel is written once, over fixed-size lane arrays. On x86-64 it is also compiled
@@ -11,7 +11,6 @@ use crate::batch_rk4::{self, Lanes};
 use crate::oscillator::Coeffs;
 use crate::batch_rk4::LANES;
 use crate::pg_lanes::{self, PgLanes, Pgs4};
-use crate::sincos_lanes;
 
 /// Whether the environment has `CPGWALK_SIMD=off` (read once per process): the single
 /// walker's network is then stepped by the scalar RK4 instead of [`rk4_pgs`] (the same bits
@@ -55,37 +54,6 @@ pub(crate) fn rk4(l: &mut Lanes, avx2: bool) {
 #[target_feature(enable = "avx2")]
 fn rk4_avx2(l: &mut Lanes) {
     batch_rk4::rk4(l);
-}
-
-/// The `sin` and `cos` of four angles of each of [`LANES`] walkers (`x[a][w]`: angle `a` of
-/// walker `w`), libm's bits ([`sincos_lanes::sincos`]); `avx2` (from [`avx2`]) picks the AVX2
-/// build.
-#[inline]
-pub(crate) fn sincos_legs(x: &[[f64; LANES]; 4], avx2: bool) -> ([[f64; LANES]; 4], [[f64; LANES]; 4]) {
-    #[cfg(target_arch = "x86_64")]
-    if avx2 && self::avx2() {
-        // SAFETY: the CPU supports AVX2 (checked just above; the check is a cached load).
-        #[allow(unsafe_code)]
-        return unsafe { sincos_legs_avx2(x) };
-    }
-    let _ = avx2;
-    sincos_legs_lanes(x)
-}
-
-#[inline(always)]
-fn sincos_legs_lanes(x: &[[f64; LANES]; 4]) -> ([[f64; LANES]; 4], [[f64; LANES]; 4]) {
-    let (mut sin, mut cos) = ([[0.0; LANES]; 4], [[0.0; LANES]; 4]);
-    for a in 0..4 {
-        (sin[a], cos[a]) = sincos_lanes::sincos(x[a]);
-    }
-    (sin, cos)
-}
-
-/// [`sincos_legs`] compiled with AVX2.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn sincos_legs_avx2(x: &[[f64; LANES]; 4]) -> ([[f64; LANES]; 4], [[f64; LANES]; 4]) {
-    sincos_legs_lanes(x)
 }
 
 /// One RK4 step of a network's PGs in lanes ([`pg_lanes::rk4`]); `avx2` (from [`avx2`]) picks

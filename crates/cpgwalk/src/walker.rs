@@ -504,49 +504,16 @@ pub(crate) fn step_begin(m: &WalkerModel, s: &mut WalkerState) -> Option<Before>
 
 /// The phases of [`step`] after the PG network (see [`step_begin`]).
 pub(crate) fn step_end(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
-    if step_knees(m, s, before) {
-        step_legs(m, s, before);
-    }
-}
-
-/// The first phases of [`step_end`]: the clocks, the hip offsets and range, the knees.
-/// `false` when the network faulted (nothing more to do). The batch calls this, then gives
-/// each walker its legs' `sin`/`cos` from lanes ([`leg_angles`], [`set_legs`]), then
-/// [`step_legs`].
-pub(crate) fn step_knees(m: &WalkerModel, s: &mut WalkerState, before: &Before) -> bool {
     if s.net.fault.is_some() {
-        return false;
+        return;
     }
+    let sw = s.swing();
     s.swing_time += m.net.dt;
     s.stance_time += m.net.dt;
     update_offsets(m, s);
     enforce_hip_limits(m, s);
     let lower = step_down_yield(m, s, before.toe) + bounce_yield(m, s);
     drive_knees(m, s, lower);
-    true
-}
-
-/// The four angles the stance and swing phases first look at the legs with, after
-/// [`step_knees`]: each leg's thigh (the PG's hip angle) and shank (less the knee), left leg
-/// first.
-pub(crate) fn leg_angles(s: &WalkerState) -> [f64; 4] {
-    let (l, r) = (hip_angle(s, 0), hip_angle(s, 1));
-    [l, l - s.angles.knee[0], r, r - s.angles.knee[1]]
-}
-
-/// The legs at [`leg_angles`] from the `sin` and `cos` of those angles (libm's bits, computed
-/// in lanes by the batch).
-pub(crate) fn set_legs(s: &mut WalkerState, sin: [f64; 4], cos: [f64; 4]) {
-    for leg in 0..2 {
-        let (i, j) = (2 * leg, 2 * leg + 1);
-        s.legs[leg] = Leg::from_sincos(hip_angle(s, leg), s.angles.knee[leg], (sin[i], cos[i]), (sin[j], cos[j]));
-    }
-}
-
-/// The phases of [`step_end`] after [`step_knees`]: the stance leg, the swing leg, the
-/// ground stop, the arms, the finiteness check.
-pub(crate) fn step_legs(m: &WalkerModel, s: &mut WalkerState, before: &Before) {
-    let sw = s.swing();
     let up = step_up_ahead(m.terrain.course(sw), s.stance_toe);
     s.step_up = up.is_some();
     place_stance_leg(m, s, up.as_ref());

@@ -25,7 +25,7 @@ const LONG_ALLOWED: &[(&str, &str, &str)] = &[(
 const NOT_YET_SPLIT: &[(&str, &str)] = &[];
 
 /// The walker's layers, lowest first: a module may use modules of its own or a lower layer.
-const LAYERS: &[&[&str]] = &[&["vec2", "sincos_lanes"], &["body", "foot"], &["terrain"], &["gait"], &["swing", "stairs", "stance", "auto", "trail", "foot_stance", "arms", "toe_lift", "landing"], &["walker"]];
+const LAYERS: &[&[&str]] = &[&["vec2"], &["body", "foot"], &["terrain"], &["gait"], &["swing", "stairs", "stance", "auto", "trail", "foot_stance", "arms", "toe_lift", "landing"], &["walker"]];
 
 /// One function: where it is and how long.
 #[derive(Debug)]
