@@ -132,14 +132,15 @@ impl Batch {
 }
 
 /// Whether network `m` can share lanes with `first`: Matsuoka PGs only (`mixed` false), RK4,
-/// within the lanes' sizes, and the same links.
+/// within the lanes' sizes, and the same links. A lane of the same model as `first` (a crowd's
+/// walkers share one) has its links without comparing them: that compare was 2 % of a wasm
+/// crowd step (`memcmp`, docs/performance.md).
 fn fits(first: &Model, m: &Model, mixed: bool) -> bool {
     !mixed
         && m.integrator == Integrator::Rk4
         && m.pgs.len() <= MAX_PG
         && m.in_from.len() <= MAX_LINKS
-        && m.in_start == first.in_start
-        && m.in_from == first.in_from
+        && (std::ptr::eq(first, m) || (m.in_start == first.in_start && m.in_from == first.in_from))
 }
 
 /// The group's networks into the lanes (structure-of-arrays).
