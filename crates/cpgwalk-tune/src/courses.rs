@@ -59,35 +59,38 @@ pub fn walk(first: u64, count: usize, auto: &str) -> Result<Vec<CourseResult>, T
 }
 
 /// The keys `make train-auto` varies (`[walker.auto]` names), their ranges and where the
-/// search starts ([`START`]). The first training (seed 1, 200 runs over 30 courses) started
-/// from the hand rules; the second (120 runs over 80 courses) from its result with the
-/// corrections the diagnosis of its held-out failures gave (`diag_auto`; docs/tune.md):
-/// `up_behind` 0.3 (new: the top of a flight is "up") and the rules' stairs-down values
-/// `c_stairs_down` 1.5, `k_stairs_down` 5. This, the third, starts from the second's result
-/// with `c_uphill5` bounded below by 1.2: the second's 0.8 walked the slow styles up 5° too
-/// slowly (`every_preset_walks_slopes_and_stairs_under_auto`). The ranges are wider than the
-/// first training's where its values sat at an edge.
+/// search starts ([`START`]). The chain so far (docs/tune.md): the first training started from
+/// the hand rules; the second from its result with `up_behind` 0.3 and the rules' stairs-down
+/// values; the third from the second's with `c_uphill5` ≥ 1.2. This, the fourth, trains over
+/// the style presets' slopes and stairs too ([`crate::style_courses::training`]) and starts
+/// from the third's result (commit 3a963df) with four values set by hand from the styles'
+/// diagnosis (`style_auto`): `c_stairs` 3.26 → 2.6 and `k_stairs` 3.30 → 5.0 (the sneak
+/// style's stride 1.2 made the stairs-up `c` 3.9, and it stalled at the first riser),
+/// `c_uphill5` 1.2 → 1.5 (the elderly style's stride 0.72 made 5° up too slow) and
+/// `c_stairs_down` 2.11 → 2.3 (sneak just short going down); with them every style passes,
+/// and 79 of the 80 random training courses (of the variants tried on the training courses:
+/// `c_stairs` 2.4 left 3 failed).
 pub const TRAINED: &[(&str, f64, f64, f64)] = &[
-    ("lookahead", 0.3, 1.6, 0.6098322567798827),
-    ("tau", 0.02, 0.6, 0.11456002429394573),
-    ("c_flat", 0.8, 1.3, 0.9048988785774681),
-    ("c_uphill5", 1.2, 2.2, 1.2),
-    ("c_downhill5", 0.7, 2.0, 1.1130925044567108),
-    ("k_flat", 3.0, 9.0, 7.660958469440717),
-    ("c_stairs", 1.4, 3.5, 2.788403487789715),
-    ("c_stairs_rise", -6.0, 6.0, 3.6341258453427656),
-    ("k_stairs", 3.0, 9.0, 4.482903902542852),
-    ("c_stairs_down", 0.8, 2.2, 2.134812362542408),
-    ("k_stairs_down", 3.0, 12.0, 4.51269946169613),
-    ("face_min", 0.02, 0.07, 0.0238043897042821),
-    ("b_high", 0.05, 1.0, 0.215826751264795),
-    ("b_low", 0.6, 2.0, 1.6154610686139281),
-    ("side_min", 0.01, 0.12, 0.03498632423791119),
-    ("up_behind", 0.0, 0.6, 0.20931252760693342),
+    ("lookahead", 0.3, 1.6, 0.7905655581775262),
+    ("tau", 0.02, 0.6, 0.02),
+    ("c_flat", 0.8, 1.3, 0.9027553409737408),
+    ("c_uphill5", 1.0, 2.2, 1.5),
+    ("c_downhill5", 0.7, 2.0, 1.0546469854150204),
+    ("k_flat", 3.0, 9.0, 8.117484350566041),
+    ("c_stairs", 1.4, 3.5, 2.6),
+    ("c_stairs_rise", -6.0, 6.0, 6.0),
+    ("k_stairs", 3.0, 9.0, 5.0),
+    ("c_stairs_down", 0.8, 2.6, 2.3),
+    ("k_stairs_down", 3.0, 12.0, 4.785197520289059),
+    ("face_min", 0.02, 0.07, 0.027226346338875294),
+    ("b_high", 0.05, 1.0, 0.12954131565268023),
+    ("b_low", 0.6, 2.0, 1.7326130679386877),
+    ("side_min", 0.01, 0.12, 0.01),
+    ("up_behind", 0.0, 0.6, 0.0615850364010307),
 ];
 
 /// Where the [`TRAINED`] start comes from (the learned file's provenance says it).
-pub const START: &str = "the second training's result (commit 6f864df) with c_uphill5 raised to 1.2, the lower end of its range";
+pub const START: &str = "the third training's result (commit 3a963df) with c_stairs 2.6, k_stairs 5.0, c_uphill5 1.5, c_stairs_down 2.3 set from the styles' diagnosis";
 
 /// The `[walker.auto]` lines of the training's start ([`TRAINED`]), over the hand rules.
 pub fn start_lines() -> String {
@@ -95,10 +98,14 @@ pub fn start_lines() -> String {
 }
 
 /// The training problem: the [`TRAINED`] keys, from their start, over courses
-/// `first .. first + count`, goal `finish` (the cost counts the failed courses).
-pub fn training(first: u64, count: usize) -> Result<Problem, TuneError> {
+/// `first .. first + count` and, with `styles`, every style preset's slope and stair courses
+/// ([`crate::style_courses::training`]); goal `finish` (the cost counts the failed courses).
+pub fn training(first: u64, count: usize, styles: bool) -> Result<Problem, TuneError> {
     let auto = start_lines();
     let vary = TRAINED.iter().map(|&(key, lo, hi, _)| crate::Vary { key: format!("walker.auto.{key}"), lo, hi }).collect();
-    let texts: Vec<String> = (first..first + count as u64).map(|s| scenario(s, &auto)).collect();
+    let mut texts: Vec<String> = (first..first + count as u64).map(|s| scenario(s, &auto)).collect();
+    if styles {
+        texts.extend(crate::style_courses::training(&auto));
+    }
     Problem::over(&texts, vary, vec![Goal::Finish])
 }

@@ -19,6 +19,7 @@ pub mod corridors;
 pub mod courses;
 pub mod goal;
 pub mod keys;
+pub mod style_courses;
 mod problem;
 mod search;
 

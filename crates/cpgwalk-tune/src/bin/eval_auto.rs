@@ -1,9 +1,12 @@
 //! `make eval-auto`: the learned and the hand-rules presets of the terrain-adaptive controller
-//! on held-out random courses (seeds never used in training), as a Markdown table.
+//! on held-out random courses (seeds never used in training), as a Markdown table, and how
+//! many of the style presets' slope and stair checks each passes (`style_courses.rs`, the
+//! checks of `every_preset_walks_slopes_and_stairs_under_auto`).
 //!
 //! `eval_auto [--first SEED] [--count N]` (default: 200 courses from `HELD_OUT_SEEDS`).
 
 use cpgwalk_tune::courses::{self, CourseResult, HELD_OUT_SEEDS};
+use cpgwalk_tune::style_courses;
 use std::process::ExitCode;
 
 fn row(name: &str, r: &[CourseResult]) -> String {
@@ -28,16 +31,24 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let mut rows = Vec::new();
+    let (mut rows, mut styles) = (Vec::new(), Vec::new());
     for (name, auto) in [("hand rules (`preset = \"rules\"`, default)", "preset = \"rules\""), ("learned (`preset = \"learned\"`)", "preset = \"learned\"")] {
         let r = courses::walk(first, count, auto).expect("courses run");
         let failed: Vec<String> = r.iter().filter(|c| !c.clean).map(|c| c.seed.to_string()).collect();
         eprintln!("{name}: not clean: {}", failed.join(" "));
         rows.push(row(name, &r));
+        let st = style_courses::walk(auto);
+        let failed: Vec<String> = st.iter().filter(|s| !s.pass).map(|s| format!("{} ({:+.3} m, {} riser hits)", s.label, s.gain, s.riser_hits)).collect();
+        eprintln!("{name}: style checks failed: {}", failed.join(", "));
+        styles.push(format!("| {name} | {} / {} |", st.iter().filter(|s| s.pass).count(), st.len()));
     }
     println!("courses: seeds {first}..={}\n\n| controller | clean end to end | riser hit | stalled | other |\n|---|---|---|---|---|", first + count as u64 - 1);
     for r in rows {
         println!("{r}");
+    }
+    println!("\nstyle presets on 5 deg up and down and the paper's stairs up and down (12 s each)\n\n| controller | checks passed |\n|---|---|");
+    for s in styles {
+        println!("{s}");
     }
     ExitCode::SUCCESS
 }
