@@ -5,6 +5,7 @@
 //! learned walks 198 and the rules 179.)
 
 use cpgwalk_tune::courses::{self, HELD_OUT_SEEDS, TRAIN_SEEDS};
+use cpgwalk_tune::style_courses;
 
 /// On 40 held-out courses the learned constants walk all 40 end to end cleanly (what the
 /// committed file reaches; a retrained file must not do worse) and more than the hand rules.
@@ -18,6 +19,20 @@ fn the_learned_preset_is_cleaner_than_the_rules_on_held_out_courses() {
     assert!(count(&learned) > count(&rules), "learned {} <= rules {} of 40", count(&learned), count(&rules));
     // The subset is not trivial: the judge can fail a course (the rules miss some of these).
     assert!(count(&rules) < 40, "every held-out course is clean under the rules: the subset tests nothing");
+}
+
+/// Every style preset under the learned preset climbs and descends the 5° slopes and the
+/// paper's stairs as `every_preset_walks_slopes_and_stairs_under_auto` asks (40 checks), as
+/// the hand rules do: the styles are part of the training (`style_courses.rs`).
+#[test]
+fn the_learned_preset_walks_every_style_up_and_down_slopes_and_stairs() {
+    for preset in ["learned", "rules"] {
+        let failed: Vec<String> = style_courses::walk(&format!("preset = \"{preset}\"")).into_iter().filter(|s| !s.pass).map(|s| format!("{} ({:+.3} m, clean {})", s.label, s.gain, s.clean)).collect();
+        assert!(failed.is_empty(), "{preset}: {}", failed.join(", "));
+    }
+    // The judge can fail: a stairs-up `c` far too large for the sneak style's long stride stalls it.
+    let bad = style_courses::walk("preset = \"learned\"\nc_stairs = 3.5\nk_stairs = 3.3");
+    assert!(bad.iter().any(|s| !s.pass), "the style checks pass with c_stairs 3.5: they test nothing");
 }
 
 /// Held-out seeds never overlap training: `make train-auto` trains on at most a few hundred
