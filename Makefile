@@ -155,11 +155,12 @@ bench:
 ## train-auto: train the auto controller's constants on random courses with the tuner and
 ## write crates/cpgwalk/data/auto_learned.toml (the learned preset, with its provenance);
 ## reproducible from TRAIN_SEED (same seed, same walker -> same file but for commit and date).
-## About 5 min on an idle 2-core machine with the defaults (9 min CPU; the budget is <= 30 min); not part of make test
+## About 4 min on an idle 2-core machine with the defaults (about 7 min CPU: 98 runs x (80 random + 40 style
+## courses); the budget is <= 30 min); not part of make test
 TRAIN_SEED ?= 1
 TRAIN_BUDGET ?= 98
 TRAIN_COURSES ?= 80
-TRAIN_SIGMA ?= 0.15
+TRAIN_SIGMA ?= 0.1
 train-auto:
 	$(CARGO) build --release -q -p cpgwalk-tune --bin train_auto
 	target/release/train_auto --seed $(TRAIN_SEED) --budget $(TRAIN_BUDGET) --courses $(TRAIN_COURSES) --sigma $(TRAIN_SIGMA) \

@@ -61,37 +61,39 @@ pub fn walk(first: u64, count: usize, auto: &str) -> Result<Vec<CourseResult>, T
 /// The keys `make train-auto` varies (`[walker.auto]` names), their ranges and where the
 /// search starts ([`START`]). The chain so far (docs/tune.md): the first training started from
 /// the hand rules; the second from its result with `up_behind` 0.3 and the rules' stairs-down
-/// values; the third from the second's with `c_uphill5` ≥ 1.2; the fourth trained over the
-/// style presets' slopes and stairs too ([`crate::style_courses::training`]), from the
-/// third's result (commit 3a963df) with four values set by hand from the styles' diagnosis
-/// (`style_auto`): `c_stairs` 3.26 → 2.6 and `k_stairs` 3.30 → 5.0 (the sneak style's stride
-/// 1.2 made the stairs-up `c` 3.9, and it stalled at the first riser), `c_uphill5` 1.2 → 1.5
-/// (the elderly style's stride 0.72 made 5° up too slow) and `c_stairs_down` 2.11 → 2.3
-/// (sneak just short going down). This, the fifth, starts from the fourth's result (commit
-/// 8a2128f, `--sigma 0.1`): it passed every style check but sneak's stairs down (−2.199 m of
-/// −2.2: it reached the floor at 11.9 s), so its training course now asks for the 15 risers
-/// down within 11 s.
+/// values; the third from the second's with `c_uphill5` ≥ 1.2. This, the fourth, trains over
+/// the style presets' slopes and stairs too ([`crate::style_courses::training`]) and starts
+/// from the third's result (commit 3a963df) with four values set by hand from the styles'
+/// diagnosis (`style_auto`): `c_stairs` 3.26 → 2.6 and `k_stairs` 3.30 → 5.0 (the sneak
+/// style's stride 1.2 made the stairs-up `c` 3.9, and it stalled at the first riser),
+/// `c_uphill5` 1.2 → 1.5 (the elderly style's stride 0.72 made 5° up too slow) and
+/// `c_stairs_down` 2.11 → 2.3 (sneak just short going down); with them every style passes,
+/// and 79 of the 80 random training courses (of the variants tried on the training courses:
+/// `c_stairs` 2.4 left 3 failed).
+/// A fifth training from the fourth's result, with the stairs-down style course asking for the
+/// 15 risers within 11 s (commit 587e2d1), walked all 120 training courses but only 192 of the
+/// 200 held-out ones (96.0 %, the fourth 196): it was not kept (docs/tune.md).
 pub const TRAINED: &[(&str, f64, f64, f64)] = &[
-    ("lookahead", 0.3, 1.6, 0.7585063023257245),
+    ("lookahead", 0.3, 1.6, 0.7905655581775262),
     ("tau", 0.02, 0.6, 0.02),
-    ("c_flat", 0.8, 1.3, 0.9939841406727696),
-    ("c_uphill5", 1.0, 2.2, 1.4656767819044325),
-    ("c_downhill5", 0.7, 2.0, 1.2078094920019549),
-    ("k_flat", 3.0, 9.0, 7.756171904415123),
-    ("c_stairs", 1.4, 3.5, 2.815420397420138),
-    ("c_stairs_rise", -6.0, 6.0, 5.05711453421214),
-    ("k_stairs", 3.0, 9.0, 3.8197349094360553),
-    ("c_stairs_down", 0.8, 2.6, 2.320351646578397),
-    ("k_stairs_down", 3.0, 12.0, 4.555653527209925),
-    ("face_min", 0.02, 0.07, 0.025507682981618457),
-    ("b_high", 0.05, 1.0, 0.12940707345821414),
-    ("b_low", 0.6, 2.0, 1.632154074130765),
-    ("side_min", 0.01, 0.12, 0.01088326281087949),
-    ("up_behind", 0.0, 0.6, 0.07130650036167561),
+    ("c_flat", 0.8, 1.3, 0.9027553409737408),
+    ("c_uphill5", 1.0, 2.2, 1.5),
+    ("c_downhill5", 0.7, 2.0, 1.0546469854150204),
+    ("k_flat", 3.0, 9.0, 8.117484350566041),
+    ("c_stairs", 1.4, 3.5, 2.6),
+    ("c_stairs_rise", -6.0, 6.0, 6.0),
+    ("k_stairs", 3.0, 9.0, 5.0),
+    ("c_stairs_down", 0.8, 2.6, 2.3),
+    ("k_stairs_down", 3.0, 12.0, 4.785197520289059),
+    ("face_min", 0.02, 0.07, 0.027226346338875294),
+    ("b_high", 0.05, 1.0, 0.12954131565268023),
+    ("b_low", 0.6, 2.0, 1.7326130679386877),
+    ("side_min", 0.01, 0.12, 0.01),
+    ("up_behind", 0.0, 0.6, 0.0615850364010307),
 ];
 
 /// Where the [`TRAINED`] start comes from (the learned file's provenance says it).
-pub const START: &str = "the fourth training's result (commit 8a2128f: the third's, commit 3a963df, with c_stairs 2.6, k_stairs 5.0, c_uphill5 1.5, c_stairs_down 2.3 set from the styles' diagnosis, trained over the random and the style courses with --sigma 0.1)";
+pub const START: &str = "the third training's result (commit 3a963df) with c_stairs 2.6, k_stairs 5.0, c_uphill5 1.5, c_stairs_down 2.3 set from the styles' diagnosis";
 
 /// The `[walker.auto]` lines of the training's start ([`TRAINED`]), over the hand rules.
 pub fn start_lines() -> String {

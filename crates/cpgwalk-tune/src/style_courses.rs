@@ -25,21 +25,20 @@ pub const CHECKS: [Check; 4] = [
 ];
 
 /// The same climbs with an end a little beyond each height the test wants (0.55 m on 5°,
-/// 14 risers up = 2.1 m), or in less time (all 15 risers down within 11 s: the hip's −2.2 m
-/// needs the walker settled on the floor below by 12 s), so that `finish` (clean, and the
-/// last touchdown past the last change of height) within the given time implies the test's
-/// gain with a margin. Each: the `course` array and the simulated time, s.
-pub const TRAINING: [(&str, f64); 4] = [
-    ("[{ flat = 1.0 }, { slope = 5.0, length = 6.3 }, { flat = 20.0 }]", DURATION),
-    ("[{ flat = 1.0 }, { slope = -5.0, length = 6.3 }, { flat = 20.0 }]", DURATION),
-    ("[{ flat = 1.5 }, { stairs = 14, rise = 0.15, run = 0.30 }, { flat = 20.0 }]", DURATION),
-    ("[{ flat = 1.5 }, { stairs = 15, rise = -0.15, run = 0.30 }, { flat = 20.0 }]", 11.0),
+/// 14 risers up = 2.1 m, all 15 down = 2.25 m), so that `finish` (clean, and the last
+/// touchdown past the last change of height) within [`DURATION`] implies the test's gain
+/// with a margin.
+pub const TRAINING: [&str; 4] = [
+    "[{ flat = 1.0 }, { slope = 5.0, length = 6.3 }, { flat = 20.0 }]",
+    "[{ flat = 1.0 }, { slope = -5.0, length = 6.3 }, { flat = 20.0 }]",
+    "[{ flat = 1.5 }, { stairs = 14, rise = 0.15, run = 0.30 }, { flat = 20.0 }]",
+    "[{ flat = 1.5 }, { stairs = 15, rise = -0.15, run = 0.30 }, { flat = 20.0 }]",
 ];
 
 /// The scenario walking `course` in style `style` under `control = "auto"` with
-/// `[walker.auto]` lines `auto` for `duration` s, sampled as the test samples it.
-pub fn scenario(style: &str, course: &str, duration: f64, auto: &str) -> String {
-    format!("name = \"{style} on {course}\"\nduration = {duration:?}\ndt = 0.001\nsample_rate = 200\n\n[walker]\ncontrol = \"auto\"\nstyle = \"{style}\"\n\n[walker.auto]\n{auto}\n\n[terrain]\ncourse = {course}\n")
+/// `[walker.auto]` lines `auto`, sampled as the test samples it.
+pub fn scenario(style: &str, course: &str, auto: &str) -> String {
+    format!("name = \"{style} on {course}\"\nduration = {DURATION:?}\ndt = 0.001\nsample_rate = 200\n\n[walker]\ncontrol = \"auto\"\nstyle = \"{style}\"\n\n[walker.auto]\n{auto}\n\n[terrain]\ncourse = {course}\n")
 }
 
 /// Every style preset's name.
@@ -49,7 +48,7 @@ pub fn styles() -> impl Iterator<Item = &'static str> {
 
 /// The training scenarios: every style preset × [`TRAINING`], with `[walker.auto]` lines `auto`.
 pub fn training(auto: &str) -> Vec<String> {
-    styles().flat_map(|s| TRAINING.iter().map(move |&(c, d)| scenario(s, c, d, auto))).collect()
+    styles().flat_map(|s| TRAINING.iter().map(move |c| scenario(s, c, auto))).collect()
 }
 
 /// How one style walked one of the test's courses.
@@ -70,7 +69,7 @@ pub struct StyleResult {
 fn one(style: &str, check: &Check, auto: &str) -> StyleResult {
     let (label, course, want) = *check;
     let label = format!("{style} on {label}");
-    let run = cpgwalk::compile_scenario_toml(&scenario(style, course, DURATION, auto)).map_err(|e| e.to_string()).and_then(|(_, c)| match c {
+    let run = cpgwalk::compile_scenario_toml(&scenario(style, course, auto)).map_err(|e| e.to_string()).and_then(|(_, c)| match c {
         cpgwalk::Compiled::Walker(m) => cpgwalk::walker_run::run_walker(&m, |_, _| {}).map_err(|e| e.to_string()),
         cpgwalk::Compiled::Network(_) => Err("not a walker".into()),
     });

@@ -59,7 +59,7 @@ fn file(a: &Args, values: &[f64], start_cost: f64, cost: f64, runs: usize) -> St
     s += &format!("courses = \"seeds {TRAIN_SEEDS}..={last}: [terrain] random = {{ seed, length = {:?} }} with the generator's default ranges, {:?} s each\"\n", courses::LENGTH, courses::DURATION);
     if a.styles {
         let n = style_courses::training("").len();
-        s += &format!("style_courses = \"{n}: every style preset on 5 deg up and down (6.3 m) and 14 stairs up in {:?} s, 15 down in 11 s (0.15 x 0.30; style_courses::TRAINING)\"\n", style_courses::DURATION);
+        s += &format!("style_courses = \"{n}: every style preset on 5 deg up and down (6.3 m) and 14 stairs up, 15 down (0.15 x 0.30), {:?} s each (style_courses::TRAINING)\"\n", style_courses::DURATION);
     }
     s += &format!("git_commit = \"{}\"\ndate = \"{}\"\n", a.git_commit, a.date);
     let n = a.courses + if a.styles { style_courses::training("").len() } else { 0 };
