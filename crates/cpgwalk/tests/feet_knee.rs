@@ -7,16 +7,20 @@ use cpgwalk::walker_run::{run_walker, WalkerRun};
 use cpgwalk::Compiled;
 
 /// The Fig. 8 walk with feet (200 samples/s), with `stance_knee_max_deg = bound` if given
-/// (and then 26° of swing dorsiflexion, as `tests/feet.rs` walks it).
+/// (and then 26° of swing dorsiflexion, the feet body's defaults), else with the bound off
+/// (180°) and session 6's 20° of swing dorsiflexion.
 fn fig8_with_feet(bound: Option<f64>) -> WalkerRun {
     walk_with_feet("paper/fig08_flat_arms.toml", bound)
 }
 
 /// A scenario of `scenarios/` with feet, with `stance_knee_max_deg = bound` (and 26° of swing
-/// dorsiflexion) if given.
+/// dorsiflexion) if given, else with the bound off (and 20° of swing dorsiflexion).
 fn walk_with_feet(path: &str, bound: Option<f64>) -> WalkerRun {
     let base = std::fs::read_to_string(format!("{}/../../scenarios/{path}", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    let key = bound.map(|b| format!("\nstance_knee_max_deg = {b}\nswing_dorsiflexion_deg = 26")).unwrap_or_default();
+    let key = match bound {
+        Some(b) => format!("\nstance_knee_max_deg = {b}\nswing_dorsiflexion_deg = 26"),
+        None => "\nstance_knee_max_deg = 180\nswing_dorsiflexion_deg = 20".to_string(),
+    };
     let text = if base.contains("feet = false") { base.replace("feet = false", &format!("feet = true{key}")) } else { format!("{base}\n[walker.body]\nfeet = true{key}\n") };
     let (_s, c) = cpgwalk::compile_scenario_toml(&text).unwrap();
     let Compiled::Walker(m) = c else { panic!("not a walker") };
