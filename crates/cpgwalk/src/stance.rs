@@ -126,7 +126,7 @@ fn reach(body: &BodyParams, leg: &StanceLeg, x: f64, out: &mut Stance) {
 /// toe off (about 40°, Perry 1992). Measured: without a bound the yield crouched the walker
 /// on stairs up (knees at 90° on the landing); at 40° the hip was still held in 5.1 % of the
 /// samples on flat ground (the yield ran out before heel strike); at 50° never.
-const YIELD_KNEE_MAX: f64 = 0.873;
+pub(crate) const YIELD_KNEE_MAX: f64 = 0.873;
 
 /// The stance knee yields: the hip angle stays the PG's, and the knee flexes just
 /// enough that the hip is at `x` (`L1·sin φ + L2·sin(φ − κ) = toe.x − x`). The knee yields only

@@ -20,6 +20,7 @@ use crate::gait::{GaitParams, WindowMax};
 use crate::model::Model;
 use crate::oscillator::{OMEGA, THETA};
 use crate::params::Param;
+use crate::stance::YIELD_KNEE_MAX;
 use crate::stairs::step_up_ahead;
 use crate::state::State;
 use crate::swing::STEP_DOWN_MIN;
@@ -605,6 +606,15 @@ fn terminal_swing_knee(m: &WalkerModel, s: &WalkerState, leg: usize) -> f64 {
 /// foot (the yield's floor, half the low-passed speed, decaying with it), and the step cv was
 /// 0.0216; with it 0.0088 (0.9 m/s: 0.0080).
 const VAULT_SPEED: f64 = 0.6;
+/// The low-passed hip speed from which the stance knee's bound is the one set, m/s; from
+/// [`VAULT_SPEED`] up to here it eases linearly from the knee yield's own bound (50°) down to
+/// it. Measured with the bound the feet default (20°, Fig. 8 values at the hips' `c` = 0.4,
+/// 0.73 m/s): switched on at once at 0.6 m/s the walk was irregular (step length cv 0.068,
+/// cadence 131.4 steps/min against 128.4 over the rest of `style_target::FEET`); with the ease
+/// cv 0.013 and 128.3. Switching at 0.9 m/s instead held the hip still (0 m/s) at `c` 0.95,
+/// `k` 4 (0.94 m/s), and a switch with hysteresis (on at 0.9, off under 0.6) left `c` 0.5
+/// irregular (cv 0.047; 0.008 with the ease).
+const VAULT_FULL_SPEED: f64 = 0.9;
 
 /// The stance knee's bound is off where either foot's ground has a vertical face (a riser, a
 /// footing's edge) from this far behind the stance foot's pivot to [`VAULT_STEP_AHEAD`] ahead
@@ -617,9 +627,13 @@ const VAULT_STEP_AHEAD: f64 = 0.9;
 
 impl WalkerState {
     /// The stance knee's bound this step ([`FootParams::stance_knee_bound`]), if the hip's
-    /// low-passed speed is at least [`VAULT_SPEED`].
+    /// low-passed speed is at least [`VAULT_SPEED`] (eased in up to [`VAULT_FULL_SPEED`]) and
+    /// no face is near.
     pub(crate) fn stance_knee_bound(&self, m: &WalkerModel) -> Option<f64> {
         let bound = m.foot.and_then(|f| f.stance_knee_bound()).filter(|_| self.hip_speed >= VAULT_SPEED)?;
+        // From the yield's own bound at VAULT_SPEED down to the bound at VAULT_FULL_SPEED.
+        let u = ((VAULT_FULL_SPEED - self.hip_speed) / (VAULT_FULL_SPEED - VAULT_SPEED)).clamp(0.0, 1.0);
+        let bound = bound + (YIELD_KNEE_MAX.max(bound) - bound) * u;
         let x = self.stance_toe.x;
         let step = (0..2).any(|leg| m.terrain.course(leg).faces_in(x - VAULT_STEP_BEHIND, x + VAULT_STEP_AHEAD).next().is_some());
         (!step).then_some(bound)

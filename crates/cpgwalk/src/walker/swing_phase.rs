@@ -18,6 +18,14 @@ const SWING_PITCH_TAU: f64 = 0.06;
 /// (Perry 1992).
 const STAIR_DORSIFLEXION: f64 = 0.349;
 
+/// With feet, the most swing dorsiflexion where the stance knee's bound is off (near a
+/// vertical face, a slow walk; `WalkerState::stance_knee_bound`), rad: 20°, session 6's
+/// default. The bound's 26° (`FootParams::swing_dorsiflexion`) is what its thigh extension
+/// needs on flat ground (20° cleared the ground by 0.7–1.1 cm at mid swing); on stairs down,
+/// where the bound is off, it tilted the stance shank on 0.18 × 0.27 m stairs under `auto` to
+/// 86.5° (83.6° with 20°, 84.6° with 22°) and on 0.18 × 0.36 m to 82.0° (79.2°).
+const UNBOUND_DORSIFLEXION: f64 = 0.349;
+
 /// The swing sole's pitch this step at hip angle `phi`: from its last pitch toward
 /// [`FootParams::swing_pitch`] of its shank.
 fn next_swing_pitch(m: &WalkerModel, s: &WalkerState, f: &FootParams, phi: f64) -> f64 {
@@ -25,6 +33,8 @@ fn next_swing_pitch(m: &WalkerModel, s: &WalkerState, f: &FootParams, phi: f64) 
     let shank = phi - s.angles.knee[sw];
     // Before a step up the swing foot is held at the ankle's full dorsiflexion, so its toe
     // clears the nosing under a flexed knee.
+    // Where the stance knee's bound is off (near a face, a slow walk) at most 20°.
+    let f = if s.stance_knee_bound(m).is_none() { FootParams { swing_dorsiflexion: f.swing_dorsiflexion.min(UNBOUND_DORSIFLEXION), ..*f } } else { *f };
     let target = if s.step_up { shank + STAIR_DORSIFLEXION } else { f.swing_pitch(shank) };
     s.pitch[sw] + (target - s.pitch[sw]) * (m.net.dt / SWING_PITCH_TAU).min(1.0)
 }
