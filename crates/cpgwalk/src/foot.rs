@@ -47,9 +47,13 @@ pub struct FootParams {
     pub heel_off: f64,
     /// Swing ankle dorsiflexion while the shank is behind the vertical, rad: the foot is held
     /// up off neutral to clear the ground, easing to neutral as the shank comes forward for
-    /// the heel strike (see [`FootParams::swing_pitch`]). Default 20° (0.349 rad): with the
-    /// terminal swing's knee (the walker) the foot's lowest point clears flat ground by
-    /// 1.4–1.7 cm at mid swing (people 1–2 cm); 10° left 0.5–1 cm, the toe skimming the ground.
+    /// the heel strike (see [`FootParams::swing_pitch`]). Default 26° (0.454 rad, since
+    /// session 7, with the stance knee's bound; was 20°). Where the bound is off (near a
+    /// vertical face, a slow walk) the walker uses at most 20° (`walker/swing_phase.rs`). With
+    /// the bound (20°) the foot's lowest point clears flat ground by 1.8–2.1 cm at mid swing
+    /// (people 1–2 cm); 20° left 0.7–1.1 cm (the thigh starts its swing behind its PG's
+    /// angle), 22–25° kept every flat range of `tests/feet.rs` too. Without the bound 20° cleared
+    /// 1.4–1.7 cm; 10° left 0.5–1 cm, the toe skimming the ground.
     pub swing_dorsiflexion: f64,
     /// Ankle plantarflexion at toe off, rad: in double support the trailing foot leaves the
     /// ground when its ankle has plantarflexed this far. Default 28° (0.489 rad). Perry 1992
@@ -68,13 +72,14 @@ pub struct FootParams {
     /// How long after heel strike the loading flexion lasts, s. Default 0.30 (it peaks at
     /// 0.15 s, about 15 % of a 1 s cycle).
     pub load_time: f64,
-    /// The most the stance knee flexes in single support, rad, or off (180°, the default).
-    /// Set, the stance knee's target (the knee rule with the step-down and bounce yields) is
+    /// The most the stance knee flexes in single support, rad, or off (180°). Default 20°
+    /// (0.349 rad, since session 7; was off). Set, the stance knee's target (the knee rule with the step-down and bounce yields) is
     /// capped there and its yield (`stance.rs`) bounded there; where the hip would still fall
     /// short, the stance thigh extends past its PG's angle instead (the body vaults over a
     /// straighter knee), not fed back to the PG and carried into the trailing leg and its
-    /// swing, easing out with a 60 ms time constant. The bound is off while the walk is slow and
-    /// near a vertical face of the ground (`walker.rs`, `WalkerState::stance_knee_bound`). Off,
+    /// swing, easing out with a 60 ms time constant. The bound is off while the walk is slow
+    /// (under 0.6 m/s, easing in from 50° to the bound up to 0.9 m/s) and near a vertical face
+    /// of the ground (`walker.rs`, `WalkerState::stance_knee_bound`). Off,
     /// the knee yields up to 50° and the hip is held past that (sessions 5–6). Measured with 20°
     /// and 26° of swing dorsiflexion (Fig. 8 values): the stance knee at the other heel strike
     /// 18.8–19.3° instead of 38–40°, every flat range of `tests/feet.rs` kept; 5° downhill
@@ -92,7 +97,7 @@ impl FootParams {
     /// The foot of a person `height` m tall (Winter's proportions).
     pub fn winter(height: f64) -> FootParams {
         let length = winter::FOOT_LENGTH * height;
-        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10.5f64.to_radians(), swing_dorsiflexion: 20f64.to_radians(), push_off: 28f64.to_radians(), load_flexion: 25f64.to_radians(), load_time: 0.30, stance_knee_max: core::f64::consts::PI }
+        FootParams { length, ankle_height: winter::ANKLE_HEIGHT * height, heel_back: 0.25 * length, heel_off: 10.5f64.to_radians(), swing_dorsiflexion: 26f64.to_radians(), push_off: 28f64.to_radians(), load_flexion: 25f64.to_radians(), load_time: 0.30, stance_knee_max: 20f64.to_radians() }
     }
 }
 

@@ -6,8 +6,8 @@
 //! `SPEED[c]·s`, with `SPEED` measured once on the reference walker (table below; the test
 //! `style_targets` in `tests/styles.rs` re-measures every entry, so a change of the walker
 //! that makes it stale fails). The table is one body's: the paper's point feet
-//! ([`POINT_FEET`]) or the feet of issue 10 ([`FEET`]), which walk faster at the same `c` below 0.6
-//! and slower above it (0.70 against 0.52 m/s at 0.4, 2.00 against 2.28 at 2.0; docs/feet.md). Without a cadence target the style's own walk ratio (step
+//! ([`POINT_FEET`]) or the feet of issue 10 ([`FEET`]), which walk faster at the same `c` below 0.85
+//! and slower above it (0.81 against 0.52 m/s at 0.4, 1.98 against 2.28 at 2.0; docs/feet.md). Without a cadence target the style's own walk ratio (step
 //! length / cadence) is kept, as people do over their range of walking speeds: both grow
 //! with √(speed ratio).
 
@@ -36,13 +36,14 @@ pub struct SpeedTable {
 /// The paper's point-footed body ([`CADENCE_REF`], [`SPEED_TABLE`]).
 pub const POINT_FEET: SpeedTable = SpeedTable { cadence_ref: CADENCE_REF, speed: SPEED_TABLE };
 
-/// The body with feet (`[walker.body] feet = true`), measured the same way (release build,
-/// session 6's feet gait: the terminal swing's knee, the tread-and-nosing stance; the cadence
-/// 128.0–128.5 steps/min over the table, its mean here). Regular over the whole table (step
-/// length cv ≤ 0.014 from `c` 0.5 to 2.0; 0.047 at 0.4).
+/// The body with feet (`[walker.body] feet = true`), measured the same way (session 7's feet
+/// gait: the stance knee's bound of 20° and 26° of swing dorsiflexion, the feet defaults; the
+/// cadence 128.26–128.41 steps/min over the table, its mean here). Regular over the whole
+/// table (step length cv ≤ 0.013). Session 6's gait (without the bound) walked 0.6965 m/s at
+/// 0.4 (cv 0.047) … 2.0012 at 2.0.
 pub const FEET: SpeedTable = SpeedTable {
-    cadence_ref: 128.34,
-    speed: [0.6965, 0.8767, 0.9491, 1.0300, 1.1070, 1.1838, 1.2605, 1.3363, 1.4115, 1.4863, 1.5616, 1.6356, 1.7068, 1.7811, 1.8532, 1.9265, 2.0012],
+    cadence_ref: 128.35,
+    speed: [0.8135, 0.8800, 0.9468, 1.0196, 1.0904, 1.1633, 1.2406, 1.3179, 1.3956, 1.4728, 1.5498, 1.6268, 1.6972, 1.7693, 1.8389, 1.9076, 1.9763],
 };
 
 /// The table of the body with (`feet`) or without feet.

@@ -109,15 +109,15 @@ pub struct BodySpec {
     /// With feet: trailing ankle plantarflexion at toe off, degrees (default 28).
     pub push_off_deg: Option<f64>,
     /// With feet: swing ankle dorsiflexion while the shank is behind the vertical, degrees
-    /// (default 10).
+    /// (default 26; at most 20 where the stance knee's bound is off).
     pub swing_dorsiflexion_deg: Option<f64>,
     /// With feet: stance knee flexion in the loading response after heel strike, degrees
     /// (default 25).
     pub load_flexion_deg: Option<f64>,
     /// With feet: how long the loading response lasts after heel strike, s (default 0.30).
     pub load_time: Option<f64>,
-    /// With feet: the most the stance knee flexes in single support, degrees (default 180:
-    /// off; see `FootParams::stance_knee_max`).
+    /// With feet: the most the stance knee flexes in single support, degrees (default 20;
+    /// 180 is off; see `FootParams::stance_knee_max`).
     pub stance_knee_max_deg: Option<f64>,
     /// Largest arm swing, degrees.
     pub arm_swing_max_deg: Option<f64>,
