@@ -18,13 +18,16 @@ pub const TRAIN_SEEDS: u64 = 1;
 pub const HELD_OUT_SEEDS: u64 = 1_000_000;
 /// Features part of every course, m (the generator's default).
 pub const LENGTH: f64 = 30.0;
+/// Samples per second of a course: enough for the pose bounds (`pose` goal) to see the knee
+/// and toe peaks.
+pub const SAMPLE_RATE: u32 = 100;
 /// Simulated time per course, s (the walker covers the 30 m in about 25–35 s; a stalled walk runs it all).
 pub const DURATION: f64 = 45.0;
 
 /// The scenario walking course `seed` under `control = "auto"` with `[walker.auto]` lines
 /// `auto` (e.g. `preset = "rules"`).
 pub fn scenario(seed: u64, auto: &str) -> String {
-    format!("name = \"random course {seed}\"\nduration = {DURATION:?}\ndt = 0.001\nsample_rate = 10\n\n[walker]\ncontrol = \"auto\"\n\n[walker.auto]\n{auto}\n\n[terrain]\nrandom = {{ seed = {seed}, length = {LENGTH:?} }}\n")
+    format!("name = \"random course {seed}\"\nduration = {DURATION:?}\ndt = 0.001\nsample_rate = {SAMPLE_RATE}\n\n[walker]\ncontrol = \"auto\"\n\n[walker.auto]\n{auto}\n\n[terrain]\nrandom = {{ seed = {seed}, length = {LENGTH:?} }}\n")
 }
 
 /// How one course went.
@@ -102,7 +105,8 @@ pub fn start_lines() -> String {
 
 /// The training problem: the [`TRAINED`] keys, from their start, over courses
 /// `first .. first + count` and, with `styles`, every style preset's slope and stair courses
-/// ([`crate::style_courses::training`]); goal `finish` (the cost counts the failed courses).
+/// ([`crate::style_courses::training`]); goals `finish` (the cost counts the failed courses)
+/// and `pose` (the human-pose bounds' excess, at most 1 a course).
 pub fn training(first: u64, count: usize, styles: bool) -> Result<Problem, TuneError> {
     let auto = start_lines();
     let vary = TRAINED.iter().map(|&(key, lo, hi, _)| crate::Vary { key: format!("walker.auto.{key}"), lo, hi }).collect();
@@ -110,5 +114,5 @@ pub fn training(first: u64, count: usize, styles: bool) -> Result<Problem, TuneE
     if styles {
         texts.extend(crate::style_courses::training(&auto));
     }
-    Problem::over(&texts, vary, vec![Goal::Finish])
+    Problem::over(&texts, vary, vec![Goal::Finish, Goal::Pose])
 }

@@ -17,6 +17,12 @@ pub enum Goal {
     /// ([`crate::corridors::CORRIDORS`]). Penalty: the sum of the distances outside, each in
     /// corridor widths (1 for a missing measure).
     Human,
+    /// Inside the human-pose bounds by terrain ([`cpgwalk::pose_bounds`]: the stance knee ≤
+    /// 35° on slopes, 55° uneven, 75° / 95° on stairs up / down; the swing toe ≤ 0.25 m above
+    /// the ground near it). Penalty: the knee's largest excess in 20° units plus the toe's in
+    /// 0.1 m units, each at most 1, the sum halved (0–1 per course, so a failed course, 1–2,
+    /// weighs more than any pose).
+    Pose,
     /// Both `clean` and `reach_end`, as a pass/fail count for training over many courses.
     /// Penalty: 0 when met, else 1 + the fraction of the way to the end that is missing.
     Finish,
@@ -36,7 +42,7 @@ pub enum Goal {
 }
 
 /// What `--goal` accepts, for messages.
-pub const GOALS: &str = "clean, reach_end, finish, human, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
+pub const GOALS: &str = "clean, reach_end, finish, human, pose, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
 
 /// The penalty of a run that failed (could not compile or became non-finite).
 pub const FAILED: f64 = 1e6;
@@ -51,6 +57,7 @@ impl Goal {
             "reach_end" => return Ok(Goal::ReachEnd),
             "human" => return Ok(Goal::Human),
             "finish" => return Ok(Goal::Finish),
+            "pose" => return Ok(Goal::Pose),
             _ => {}
         }
         if let Some(k) = s.strip_prefix("min:") {
@@ -76,6 +83,7 @@ impl Goal {
             Goal::ReachEnd => "reach_end".into(),
             Goal::Human => "human".into(),
             Goal::Finish => "finish".into(),
+            Goal::Pose => "pose".into(),
             Goal::Target { key, value } => format!("{key}={value}"),
             Goal::Min(k) => format!("min:{k}"),
             Goal::Max(k) => format!("max:{k}"),
@@ -97,6 +105,10 @@ impl Goal {
                 (feature_end - last).max(0.0)
             }
             Goal::Human => crate::corridors::penalty(metrics),
+            Goal::Pose => {
+                let over = |k: &str, unit: f64| (num(k).unwrap_or(0.0) / unit).clamp(0.0, 1.0);
+                0.5 * (over(crate::problem::POSE_KNEE, 20.0) + over(crate::problem::POSE_TOE, 0.1))
+            }
             Goal::Finish => {
                 let (dirty, short) = (Goal::Clean.penalty(metrics, feature_end), Goal::ReachEnd.penalty(metrics, feature_end));
                 if dirty == 0.0 && short == 0.0 {
@@ -115,8 +127,8 @@ impl Goal {
     /// a metric that is only missing while the walk has no steady steps).
     pub fn check(&self, metrics: &Value, walker: bool) -> Result<(), TuneError> {
         let key = match self {
-            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
-            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish => return Ok(()),
+            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish | Goal::Pose if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
+            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish | Goal::Pose => return Ok(()),
             Goal::Target { key, .. } | Goal::Min(key) | Goal::Max(key) => key,
         };
         if lookup(metrics, key).is_some_and(|v| v.is_number() || v.is_null() || v.is_boolean()) {
@@ -177,6 +189,11 @@ mod tests {
         let speed = Goal::parse("speed_mps=1.4").unwrap();
         assert!(speed.penalty(&clean, 0.0) < speed.penalty(&dirty, 0.0));
         assert!((Goal::Max("speed_mps".into()).penalty(&clean, 0.0) + 1.3).abs() < 1e-12);
+        let pose = |knee: f64, toe: f64| Goal::Pose.penalty(&json!({"pose_stance_knee_over_deg": knee, "pose_toe_lift_over_m": toe}), 0.0);
+        assert_eq!(pose(0.0, 0.0), 0.0);
+        assert!((pose(10.0, 0.0) - 0.25).abs() < 1e-12 && (pose(0.0, 0.05) - 0.25).abs() < 1e-12);
+        assert!(pose(5.0, 0.01) < pose(10.0, 0.02) && pose(100.0, 1.0) == 1.0);
+        assert_eq!(Goal::parse("pose").unwrap(), Goal::Pose);
     }
 
     #[test]

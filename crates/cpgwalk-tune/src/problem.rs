@@ -42,13 +42,26 @@ fn feature_end(t: &Terrain) -> f64 {
     end(&t.left).max(end(&t.right))
 }
 
+/// The key of a walker run's stance knee excess over the pose bounds in the metrics the
+/// tuner scores ([`cpgwalk::pose_bounds::PoseExcess`]), °.
+pub const POSE_KNEE: &str = "pose_stance_knee_over_deg";
+/// The key of a walker run's swing toe lift beyond the pose bound, m.
+pub const POSE_TOE: &str = "pose_toe_lift_over_m";
+
 /// Runs a scenario text: its metrics as JSON, where its ground ends, and whether it is a walker.
 pub(crate) fn run_text(text: &str) -> Result<(Value, f64, bool), String> {
     let (_, compiled) = cpgwalk::compile_scenario_toml(text).map_err(|e| e.to_string())?;
     match &compiled {
         Compiled::Walker(m) => {
             let run = cpgwalk::walker_run::run_walker(m, |_, _| {}).map_err(|e| e.to_string())?;
-            Ok((serde_json::to_value(&run.metrics).map_err(|e| e.to_string())?, feature_end(&m.terrain), true))
+            let mut v = serde_json::to_value(&run.metrics).map_err(|e| e.to_string())?;
+            // The pose bounds' excess (not in metrics.json; the `pose` goal reads it here).
+            let pose = cpgwalk::pose_bounds::excess(&cpgwalk::layout::Layout::walker(), &run.data, &m.terrain);
+            if let Value::Object(o) = &mut v {
+                o.insert(POSE_KNEE.into(), pose.stance_knee_over_deg.into());
+                o.insert(POSE_TOE.into(), pose.toe_lift_over_m.into());
+            }
+            Ok((v, feature_end(&m.terrain), true))
         }
         Compiled::Network(m) => {
             let run = cpgwalk::run(m, |_, _| {}).map_err(|e| e.to_string())?;

@@ -71,6 +71,7 @@ pub mod output;
 pub mod params;
 pub mod pg_state;
 pub mod phase;
+pub mod pose_bounds;
 mod pg_lanes;
 pub mod run;
 pub mod scenario;
