@@ -19,9 +19,11 @@ pub enum Goal {
     Human,
     /// Inside the human-pose bounds by terrain ([`cpgwalk::pose_bounds`]: the stance knee ≤
     /// 35° on slopes, 55° uneven, 75° / 95° on stairs up / down; the swing toe ≤ 0.25 m above
-    /// the ground near it). Penalty: the knee's largest excess in 20° units plus the toe's in
-    /// 0.1 m units, each at most 1, the sum halved (0–1 per course, so a failed course, 1–2,
-    /// weighs more than any pose).
+    /// the ground near it). Penalty: the toe's largest excess in 2 cm units plus the knee's in
+    /// 100° units, each at most 1, the sum quartered (0–0.5 per course, so a failed course,
+    /// 1–2, weighs more than any pose). The toe weighs most: the hand rules keep it inside on
+    /// every course while no preset keeps the knee inside its 35° on a 10° slope (measured
+    /// 12–36° over on random courses under the rules), so the knee only breaks ties.
     Pose,
     /// Both `clean` and `reach_end`, as a pass/fail count for training over many courses.
     /// Penalty: 0 when met, else 1 + the fraction of the way to the end that is missing.
@@ -107,7 +109,7 @@ impl Goal {
             Goal::Human => crate::corridors::penalty(metrics),
             Goal::Pose => {
                 let over = |k: &str, unit: f64| (num(k).unwrap_or(0.0) / unit).clamp(0.0, 1.0);
-                0.5 * (over(crate::problem::POSE_KNEE, 20.0) + over(crate::problem::POSE_TOE, 0.1))
+                0.25 * (over(crate::problem::POSE_TOE, 0.02) + over(crate::problem::POSE_KNEE, 100.0))
             }
             Goal::Finish => {
                 let (dirty, short) = (Goal::Clean.penalty(metrics, feature_end), Goal::ReachEnd.penalty(metrics, feature_end));
@@ -191,8 +193,8 @@ mod tests {
         assert!((Goal::Max("speed_mps".into()).penalty(&clean, 0.0) + 1.3).abs() < 1e-12);
         let pose = |knee: f64, toe: f64| Goal::Pose.penalty(&json!({"pose_stance_knee_over_deg": knee, "pose_toe_lift_over_m": toe}), 0.0);
         assert_eq!(pose(0.0, 0.0), 0.0);
-        assert!((pose(10.0, 0.0) - 0.25).abs() < 1e-12 && (pose(0.0, 0.05) - 0.25).abs() < 1e-12);
-        assert!(pose(5.0, 0.01) < pose(10.0, 0.02) && pose(100.0, 1.0) == 1.0);
+        assert!((pose(50.0, 0.0) - 0.125).abs() < 1e-12 && (pose(0.0, 0.01) - 0.125).abs() < 1e-12);
+        assert!(pose(5.0, 0.005) < pose(10.0, 0.01) && pose(300.0, 1.0) == 0.5);
         assert_eq!(Goal::parse("pose").unwrap(), Goal::Pose);
     }
 
