@@ -35,6 +35,11 @@ fn slope(deg: f64) -> String {
     format!("[{{ flat = 0.5 }}, {{ slope = {deg}, length = 40.0 }}]")
 }
 
+/// The hand rules pinned (`[walker.auto] preset = "rules"`) for the tests written for their
+/// constants: the rules' slope values overshoot without the controller, and their `tau`
+/// (0.3 s) bounds how fast `c` moves; another preset need not do either.
+const RULES: &str = "[walker.auto]\npreset = \"rules\"";
+
 /// Settling time on slopes, s (the walk starts 0.5 m before the slope).
 const SETTLE: f64 = 5.0;
 
@@ -62,11 +67,13 @@ fn speed_targets_are_held_on_flat_ground_under_auto() {
 /// over each half of it (the controller's slow swing must stay inside too); without the
 /// controller the slope rules' `c` misses them 5° uphill by 23–44 %, so the test
 /// can fail.
+/// Pinned to `[walker.auto] preset = "rules"` ([`RULES`]): the check that the walk
+/// overshoots without the controller is of the rules' slope constants.
 #[test]
 fn speed_targets_are_held_on_slopes_under_auto() {
     for v in [0.8, 1.1, 1.4, 1.7] {
         for deg in [-8.0, -5.0, 5.0, 8.0] {
-            let m = model(&format!("speed = {v}"), &slope(deg), 14.0);
+            let m = model(&format!("speed = {v}\n{RULES}"), &slope(deg), 14.0);
             let r = run_walker(&m, |_, _| {}).unwrap();
             let l = format!("{v} m/s on {deg} deg");
             assert_clean(&r, &l);
@@ -83,11 +90,13 @@ fn speed_targets_are_held_on_slopes_under_auto() {
 
 /// The factor moves `c` smoothly: between two samples (5 ms) no PG's `c` changes by more than
 /// the terrain controller's own rate allows, and it stays inside its bounds.
+/// Pinned to `[walker.auto] preset = "rules"` ([`RULES`]): the per-step bound is of the
+/// rules' `tau`.
 #[test]
 fn the_factor_changes_c_smoothly_and_within_bounds() {
     use cpgwalk::speed_control::SpeedParams;
     use cpgwalk::walker::{step, WalkerState};
-    let m = model("speed = 1.4", &slope(8.0), 14.0);
+    let m = model(&format!("speed = 1.4\n{RULES}"), &slope(8.0), 14.0);
     let Control::Auto(p) = m.control else { panic!("not auto") };
     let sp = p.speed.expect("a speed target turns the controller on");
     assert_eq!(sp.target, 1.4);

@@ -307,7 +307,7 @@ fn stairs_down_are_descended_tread_by_tread() {
 /// `auto` over 6 treads of `rise` × `run` after 1.7 m of flat ground: clean, tread by tread,
 /// to the last tread.
 fn auto_flight(rise: f64, run: f64) {
-    let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
+    let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[walker.auto]\npreset = \"rules\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
     let label = format!("stairs {rise} × {run}");
     assert_clean(&m, &label);
     let treads = assert_on_treads(&m, 1.7, 6, rise, run, &label);
@@ -343,12 +343,14 @@ fn auto_walks_the_mixed_course_end_to_end() {
     assert!((top - (4.0 * 5f64.to_radians().tan() + 0.9)).abs() < 1e-6, "highest touchdown {top}");
 }
 
+/// Pinned to `[walker.auto] preset = "rules"`: the hand rules do not climb these (a
+/// documented limitation); another preset may.
 #[test]
 fn steeper_stairs_fail_visibly_but_nothing_goes_through_them() {
     // Not climbed yet (README, "Walker: status"); the failure must be reported (a riser hit or
     // a stall) with no leg drawn into the steps.
     for (rise, run) in [(0.25, 0.25), (0.30, 0.25)] {
-        let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
+        let m = walk(&format!("duration = 12.0\n[walker]\ncontrol = \"auto\"\n[walker.auto]\npreset = \"rules\"\n[terrain]\ncourse = [{{ flat = 1.7 }}, {{ stairs = 6, rise = {rise}, run = {run} }}]\n"));
         eprintln!("steep {rise} × {run}: penetration {:e} m, riser hits {}, stalled {}", m.max_penetration_m, m.riser_hits, m.stalled);
         assert!(m.riser_hits > 0 || m.stalled, "stairs {rise} × {run}: no failure reported");
         // The last-resort stop allows 1 mm (measured 0.99997 mm and 0.99993 mm).

@@ -100,9 +100,11 @@ fn steady_from_moves_the_steady_part() {
     assert_metrics_recomputed(&b, "steady from 5 s");
 }
 
-/// An `auto` walk over `course` (both feet) for `duration` s, with `extra` lines in [walker].
+/// An `auto` walk over `course` (both feet) for `duration` s under the hand rules
+/// (`[walker.auto] preset = "rules"`, pinned: these tests check the rules' own constants, not
+/// whichever preset is the default), with `extra` more `[walker.auto]` lines.
 fn auto(course: &str, duration: f64, extra: &str) -> WalkerRun {
-    walk(&format!("duration = {duration}\n[walker]\ncontrol = \"auto\"\n{extra}\n[terrain]\ncourse = [{course}]\n"))
+    walk(&format!("duration = {duration}\n[walker]\ncontrol = \"auto\"\n[walker.auto]\npreset = \"rules\"\n{extra}\n[terrain]\ncourse = [{course}]\n"))
 }
 
 /// Rows of `r` from the first time the hip is past `x` plus `after` seconds.
@@ -126,6 +128,7 @@ fn assert_smooth(r: &WalkerRun, tau: f64, gap: f64, label: &str) {
     }
 }
 
+/// Pinned to `[walker.auto] preset = "rules"`: it asserts the hand rules' own constants.
 #[test]
 fn auto_holds_the_flat_values_on_flat_ground() {
     let r = auto("{ flat = 30.0 }", 6.0, "");
@@ -133,10 +136,11 @@ fn auto_holds_the_flat_values_on_flat_ground() {
         assert!(col(&r, name).iter().all(|&v| v == want), "{name} is not {want} throughout");
     }
     // [walker.auto] c_flat changes the value held.
-    let r = auto("{ flat = 30.0 }", 4.0, "[walker.auto]\nc_flat = 1.2\n");
+    let r = auto("{ flat = 30.0 }", 4.0, "c_flat = 1.2\n");
     assert!(col(&r, "LH.c").iter().all(|&v| v == 1.2));
 }
 
+/// Pinned to `[walker.auto] preset = "rules"`: it asserts the hand rules' own constants.
 #[test]
 fn auto_raises_c_on_a_5_degree_slope_to_c_uphill5() {
     let r = auto("{ flat = 1.0 }, { slope = 5.0, length = 30.0 }", 8.0, "");
@@ -151,7 +155,7 @@ fn auto_raises_c_on_a_5_degree_slope_to_c_uphill5() {
     assert!(col(&r, "LH.k").iter().all(|&v| v == 5.0));
     assert_smooth(&r, 0.3, 0.5, "5° up");
     // A faster time constant gets there sooner; a different c_uphill5 is the new target.
-    let fast = auto("{ flat = 1.0 }, { slope = 5.0, length = 30.0 }", 8.0, "[walker.auto]\ntau = 0.1\nc_uphill5 = 1.3\n");
+    let fast = auto("{ flat = 1.0 }, { slope = 5.0, length = 30.0 }", 8.0, "tau = 0.1\nc_uphill5 = 1.3\n");
     let c = col(&fast, "LH.c");
     for j in rows_after(&fast, 1.6, 5.0 * 0.1) {
         assert!((c[j] - 1.3).abs() <= 0.3 * (-5f64).exp() + 1e-9, "tau 0.1: c = {} at row {j}", c[j]);
@@ -159,6 +163,7 @@ fn auto_raises_c_on_a_5_degree_slope_to_c_uphill5() {
     assert_smooth(&fast, 0.1, 0.3, "5° up, tau 0.1");
 }
 
+/// Pinned to `[walker.auto] preset = "rules"`: it asserts the hand rules' own constants.
 #[test]
 fn auto_uses_the_stair_values_on_stairs_up_and_down() {
     let up = auto("{ flat = 1.7 }, { stairs = 12, rise = 0.15, run = 0.30 }", 10.0, "");
@@ -177,15 +182,16 @@ fn auto_uses_the_stair_values_on_stairs_up_and_down() {
         assert_smooth(r, 0.3, 1.0, label);
     }
     // k_stairs and c_stairs are the targets on the way up.
-    let paper = walk("duration = 8.0\n[walker]\ncontrol = \"auto\"\n[walker.auto]\nc_stairs = 1.7\nk_stairs = 13.0\n[terrain]\ncourse = [{ flat = 1.7 }, { stairs = 12, rise = 0.15, run = 0.30 }]\n");
+    let paper = walk("duration = 8.0\n[walker]\ncontrol = \"auto\"\n[walker.auto]\npreset = \"rules\"\nc_stairs = 1.7\nk_stairs = 13.0\n[terrain]\ncourse = [{ flat = 1.7 }, { stairs = 12, rise = 0.15, run = 0.30 }]\n");
     let (c, k) = (col(&paper, "LH.c"), col(&paper, "LH.k"));
     let j = rows_after(&paper, 2.0, 1.5).start;
     assert!((c[j] - 1.7).abs() < 0.01 && (k[j] - 13.0).abs() < 0.1, "c {} k {}", c[j], k[j]);
 }
 
+/// Pinned to `[walker.auto] preset = "rules"`: it asserts the hand rules' own constants.
 #[test]
 fn auto_lowers_b_of_the_hip_on_the_higher_footing() {
-    let text = "duration = 8.0\n[walker]\ncontrol = \"auto\"\n[terrain.left]\ncourse = [{ flat = 1.0 }, { profile = [[0.4, 0.1]] }, { flat = 40.0 }]\n[terrain.right]\ncourse = [{ flat = 41.0 }]\n";
+    let text = "duration = 8.0\n[walker]\ncontrol = \"auto\"\n[walker.auto]\npreset = \"rules\"\n[terrain.left]\ncourse = [{ flat = 1.0 }, { profile = [[0.4, 0.1]] }, { flat = 40.0 }]\n[terrain.right]\ncourse = [{ flat = 41.0 }]\n";
     let r = walk(text);
     let (bl, br) = (col(&r, "LH.b"), col(&r, "RH.b"));
     assert!(br.iter().all(|&v| v == 1.0), "the lower side keeps b_low");
