@@ -80,3 +80,59 @@ pub fn excess(layout: &Layout, rows: &[f64], terrain: &Terrain) -> PoseExcess {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::terrain::Segment;
+
+    fn stairs(rise: f64) -> Course {
+        Course::from_segments(&[Segment::Flat { length: 2.0 }, Segment::Stairs { count: 3, rise, run: 0.3 }, Segment::Flat { length: 5.0 }])
+    }
+
+    #[test]
+    fn the_bound_follows_the_terrain_under_the_stance_toe() {
+        let up = Terrain { left: stairs(0.15), right: stairs(0.15) };
+        let down = Terrain { left: stairs(-0.15), right: stairs(-0.15) };
+        assert_eq!(knee_bound(&up, 0, 0.5), SLOPE_KNEE_DEG);
+        assert_eq!(knee_bound(&up, 0, 2.2), STAIRS_UP_KNEE_DEG);
+        assert_eq!(knee_bound(&down, 1, 2.2), STAIRS_DOWN_KNEE_DEG);
+        let uneven = Terrain { left: Course::from_segments(&[Segment::Flat { length: 1.0 }, Segment::Profile { points: vec![(0.0, 0.0), (0.2, 0.05), (0.4, 0.0)] }, Segment::Flat { length: 5.0 }]), right: Course::flat() };
+        assert_eq!(knee_bound(&uneven, 0, 0.8), UNEVEN_KNEE_DEG);
+        assert_eq!(knee_bound(&uneven, 0, 4.0), SLOPE_KNEE_DEG);
+    }
+
+    /// One walker row: the right leg in stance, its knee bent `knee_deg`; the left in swing with
+    /// its toe `toe_y` up, over flat ground.
+    fn row(l: &Layout, knee_deg: f64, toe_y: f64) -> Vec<f64> {
+        let mut r = vec![0.0; l.len()];
+        let mut set = |n: &str, x: f64, y: f64| {
+            r[l.index(&format!("{n}_x")).unwrap()] = x;
+            r[l.index(&format!("{n}_y")).unwrap()] = y;
+        };
+        let a = knee_deg.to_radians();
+        set("hip", 0.0, 0.9);
+        set("neck", 0.0, 1.4);
+        set("knee_r", 0.0, 0.45);
+        set("ankle_r", -0.45 * a.sin(), 0.45 - 0.45 * a.cos());
+        set("heel_r", -0.45 * a.sin(), 0.0);
+        set("toe_r", -0.45 * a.sin(), 0.0);
+        set("knee_l", 0.2, 0.5);
+        set("ankle_l", 0.2, toe_y);
+        set("heel_l", 0.2, toe_y);
+        set("toe_l", 0.2, toe_y);
+        r[l.index("stance").unwrap()] = 1.0;
+        r[l.index("contact_r").unwrap()] = 1.0;
+        r
+    }
+
+    #[test]
+    fn the_excess_is_zero_inside_and_grows_outside() {
+        let (l, t) = (Layout::walker(), Terrain { left: Course::flat(), right: Course::flat() });
+        let inside = [row(&l, 20.0, 0.1), row(&l, 30.0, 0.2)].concat();
+        assert_eq!(excess(&l, &inside, &t), PoseExcess::default());
+        let out = excess(&l, &[row(&l, 20.0, 0.1), row(&l, 45.0, 0.3)].concat(), &t);
+        assert!((out.stance_knee_over_deg - 10.0).abs() < 1e-9, "{out:?}");
+        assert!((out.toe_lift_over_m - 0.05).abs() < 1e-9, "{out:?}");
+    }
+}
