@@ -9,6 +9,7 @@
 //! with feet they are real, and the same measures check the feet body.
 
 use cpgwalk::layout::Layout;
+use cpgwalk::pose_bounds::{self, ground_near, knee_bound};
 use cpgwalk::terrain::Course;
 use cpgwalk::walker::WalkerModel;
 use cpgwalk::walker_run::run_walker;
@@ -20,10 +21,9 @@ const IN_GROUND: f64 = 0.01;
 const SLIDE: f64 = 0.003;
 /// A point within this of its ground is resting on it (for the slide), m.
 const ON_GROUND: f64 = 0.002;
-/// The swing toe's height is taken above the highest ground within this distance of it, m.
-const NEAR: f64 = 0.15;
-/// The swing toe may be at most this far above that ground, m.
-const TOE_LIFT: f64 = 0.25;
+/// The swing toe may be at most this far above the highest ground near it, m (the core's bound,
+/// `cpgwalk::pose_bounds`, which the training's `pose` goal sums).
+const TOE_LIFT: f64 = pose_bounds::TOE_LIFT_M;
 /// The arm swing (range of the upper arm's angle) at most, degrees.
 const ARM_SWING: f64 = 60.0;
 /// Backward travel of the hip between samples allowed (round-off), m.
@@ -36,10 +36,11 @@ struct Bounds {
     shank_tilt: f64,
 }
 
-const SLOPE: Bounds = Bounds { stance_knee: 35.0, shank_tilt: 65.0 };
-const UNEVEN: Bounds = Bounds { stance_knee: 55.0, shank_tilt: 65.0 };
-const STAIRS_UP: Bounds = Bounds { stance_knee: 75.0, shank_tilt: 80.0 };
-const STAIRS_DOWN: Bounds = Bounds { stance_knee: 95.0, shank_tilt: 80.0 };
+// The stance knee bounds are the core's (`cpgwalk::pose_bounds`); the shank tilt is this test's.
+const SLOPE: Bounds = Bounds { stance_knee: pose_bounds::SLOPE_KNEE_DEG, shank_tilt: 65.0 };
+const UNEVEN: Bounds = Bounds { stance_knee: pose_bounds::UNEVEN_KNEE_DEG, shank_tilt: 65.0 };
+const STAIRS_UP: Bounds = Bounds { stance_knee: pose_bounds::STAIRS_UP_KNEE_DEG, shank_tilt: 80.0 };
+const STAIRS_DOWN: Bounds = Bounds { stance_knee: pose_bounds::STAIRS_DOWN_KNEE_DEG, shank_tilt: 80.0 };
 
 /// What the trajectory of one walk measures, from its points.
 #[derive(Clone, Copy, Debug, Default)]
@@ -54,7 +55,7 @@ struct Measured {
     hand_over_neck: f64,
     /// Largest range of an upper arm's angle, degrees.
     arm_swing: f64,
-    /// Highest the swing toe rises above the highest ground within `NEAR` of it, m.
+    /// Highest the swing toe rises above the highest ground within `pose_bounds::NEAR_M` of it, m.
     toe_lift: f64,
     /// Largest stance knee flexion, degrees.
     stance_knee: f64,
@@ -79,13 +80,6 @@ fn at(row: &[f64], c: (usize, usize)) -> P {
 /// Angle of `a → b` from the downward vertical, + forward, rad.
 fn from_down(a: P, b: P) -> f64 {
     (b.0 - a.0).atan2(a.1 - b.1)
-}
-
-/// Highest ground of `c` within `NEAR` of `x` (the ends, every vertex between, both sides of a
-/// face), m.
-fn ground_near(c: &Course, x: f64) -> f64 {
-    let ends = c.height(x - NEAR).max(c.height(x + NEAR));
-    c.vertices_in(x - NEAR, x + NEAR).map(|v| v.y).fold(ends, f64::max)
 }
 
 /// Depth of segment `a`–`b` (ends and the vertices between) in `c`, m.
@@ -185,21 +179,9 @@ fn everywhere(b: Bounds) -> impl Fn(&WalkerModel, usize, f64) -> Bounds {
 /// tread of a face of its course (up or down by which way the flight goes, the nearest face
 /// deciding), uneven bounds where the two feet's grounds differ within a metre, else slopes.
 fn by_terrain(m: &WalkerModel, leg: usize, x: f64) -> Bounds {
-    let c = m.terrain.course(leg);
-    let near = c.faces_in(x - 0.45, x + 0.45).min_by(|a, b| (a.0 - x).abs().total_cmp(&(b.0 - x).abs()));
-    if let Some((_, _, _, rises)) = near {
-        return if rises { STAIRS_UP } else { STAIRS_DOWN };
-    }
-    let other = m.terrain.course(1 - leg);
-    let differ = (-10..=10).any(|i| {
-        let xi = x + 0.1 * i as f64;
-        (c.height(xi) - other.height(xi)).abs() > 0.02
-    });
-    if differ {
-        UNEVEN
-    } else {
-        SLOPE
-    }
+    // The core's classification (`pose_bounds::knee_bound`), its knee bound naming the terrain.
+    let k = knee_bound(&m.terrain, leg, x);
+    [SLOPE, UNEVEN, STAIRS_UP, STAIRS_DOWN].into_iter().find(|b| b.stance_knee == k).expect("a known terrain bound")
 }
 
 /// What a case reaches where it does not reach the issue's bounds yet (issue 10, "Acceptance"):
