@@ -43,6 +43,10 @@ pub struct CourseResult {
     pub stalled: bool,
     /// Why it could not run, if it did not.
     pub error: Option<String>,
+    /// The stance knee's largest excess over its pose bound, ° (`cpgwalk::pose_bounds`).
+    pub knee_over_deg: f64,
+    /// The swing toe's largest lift beyond its pose bound, m.
+    pub toe_over_m: f64,
 }
 
 /// Walks courses `first .. first + count` with `[walker.auto]` lines `auto`, in parallel (in
@@ -54,9 +58,10 @@ pub fn walk(first: u64, count: usize, auto: &str) -> Result<Vec<CourseResult>, T
         .map(|&seed| match crate::problem::run_text(&scenario(seed, auto)) {
             Ok((m, end, _)) => {
                 let num = |k: &str| crate::goal::metric(&m, k).unwrap_or(0.0);
-                Ok(CourseResult { seed, clean: Goal::Finish.penalty(&m, end) == 0.0, riser_hits: num("riser_hits"), stalled: num("stalled") > 0.0, error: None })
+                let (knee_over_deg, toe_over_m) = (num(crate::problem::POSE_KNEE), num(crate::problem::POSE_TOE));
+                Ok(CourseResult { seed, clean: Goal::Finish.penalty(&m, end) == 0.0, riser_hits: num("riser_hits"), stalled: num("stalled") > 0.0, error: None, knee_over_deg, toe_over_m })
             }
-            Err(e) => Ok(CourseResult { seed, clean: false, riser_hits: 0.0, stalled: false, error: Some(e) }),
+            Err(e) => Ok(CourseResult { seed, clean: false, riser_hits: 0.0, stalled: false, error: Some(e), knee_over_deg: f64::NAN, toe_over_m: f64::NAN }),
         })
         .collect()
 }

@@ -1,7 +1,9 @@
 //! `make eval-auto`: the learned and the hand-rules presets of the terrain-adaptive controller
 //! on held-out random courses (seeds never used in training), as a Markdown table, and how
 //! many of the style presets' slope and stair checks each passes (`style_courses.rs`, the
-//! checks of `every_preset_walks_slopes_and_stairs_under_auto`).
+//! checks of `every_preset_walks_slopes_and_stairs_under_auto`), with the pose bounds'
+//! excess (`cpgwalk::pose_bounds`): how many courses lift the swing toe over 0.25 m, and the
+//! stance knee's excess over its terrain's bound.
 //!
 //! `eval_auto [--first SEED] [--count N]` (default: 200 courses from `HELD_OUT_SEEDS`).
 
@@ -14,7 +16,10 @@ fn row(name: &str, r: &[CourseResult]) -> String {
     let riser = r.iter().filter(|c| !c.clean && c.riser_hits > 0.0).count();
     let stall = r.iter().filter(|c| !c.clean && c.riser_hits == 0.0 && c.stalled).count();
     let other = r.len() - clean - riser - stall;
-    format!("| {name} | {clean} / {} ({:.1} %) | {riser} | {stall} | {other} |", r.len(), 100.0 * clean as f64 / r.len() as f64)
+    let toe_over = r.iter().filter(|c| c.toe_over_m > 0.0).count();
+    let knee = r.iter().map(|c| c.knee_over_deg).sum::<f64>() / r.len() as f64;
+    let toe = r.iter().map(|c| c.toe_over_m).fold(0.0, f64::max);
+    format!("| {name} | {clean} / {} ({:.1} %) | {riser} | {stall} | {other} | {toe_over} (worst {:.3} m) | {knee:.1}° |", r.len(), 100.0 * clean as f64 / r.len() as f64, toe)
 }
 
 fn main() -> ExitCode {
@@ -42,7 +47,7 @@ fn main() -> ExitCode {
         eprintln!("{name}: style checks failed: {}", failed.join(", "));
         styles.push(format!("| {name} | {} / {} |", st.iter().filter(|s| s.pass).count(), st.len()));
     }
-    println!("courses: seeds {first}..={}\n\n| controller | clean end to end | riser hit | stalled | other |\n|---|---|---|---|---|", first + count as u64 - 1);
+    println!("courses: seeds {first}..={}\n\n| controller | clean end to end | riser hit | stalled | other | swing toe over 0.25 m | stance knee over its bound (mean of the courses' worst) |\n|---|---|---|---|---|---|---|", first + count as u64 - 1);
     for r in rows {
         println!("{r}");
     }
