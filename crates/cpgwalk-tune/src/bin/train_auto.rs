@@ -63,7 +63,7 @@ fn file(a: &Args, values: &[f64], start_cost: f64, cost: f64, runs: usize) -> St
     }
     s += &format!("git_commit = \"{}\"\ndate = \"{}\"\n", a.git_commit, a.date);
     let n = a.courses + if a.styles { style_courses::training("").len() } else { 0 };
-    s += &format!("metric = \"goal finish summed over the training courses (failed courses + the fraction missed): start {start_cost:.3}, learned {cost:.3} of {n}\"\n\n[params]\n");
+    s += &format!("metric = \"goals finish + pose summed over the training courses (failed courses + the fraction missed, + at most 0.5 a course for the pose bounds' excess): start {start_cost:.3}, learned {cost:.3} over {n}\"\n\n[params]\n");
     for (&(key, _, _, _), v) in TRAINED.iter().zip(values) {
         s += &format!("{key} = {v:?}\n");
     }
