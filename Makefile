@@ -155,7 +155,7 @@ bench:
 ## train-auto: train the auto controller's constants on random courses with the tuner and
 ## write crates/cpgwalk/data/auto_learned.toml (the learned preset, with its provenance);
 ## reproducible from TRAIN_SEED (same seed, same walker -> same file but for commit and date).
-## About 4 min on an idle 2-core machine with the defaults (about 7 min CPU: 98 runs x (80 random + 40 style
+## Goals finish + pose (the human-pose bounds). About 4 min on an idle 2-core machine with the defaults (about 7 min CPU: 98 runs x (80 random + 40 style
 ## courses); the budget is <= 30 min); not part of make test
 TRAIN_SEED ?= 1
 TRAIN_BUDGET ?= 98
