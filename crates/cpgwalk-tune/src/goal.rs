@@ -17,6 +17,14 @@ pub enum Goal {
     /// ([`crate::corridors::CORRIDORS`]). Penalty: the sum of the distances outside, each in
     /// corridor widths (1 for a missing measure).
     Human,
+    /// Inside the human-pose bounds by terrain ([`cpgwalk::pose_bounds`]: the stance knee ≤
+    /// 35° on slopes, 55° uneven, 75° / 95° on stairs up / down; the swing toe ≤ 0.25 m above
+    /// the ground near it). Penalty: the toe's largest excess in 2 cm units plus the knee's in
+    /// 100° units, each at most 1, the sum quartered (0–0.5 per course, so a failed course,
+    /// 1–2, weighs more than any pose). The toe weighs most: the hand rules keep it inside on
+    /// every course while no preset keeps the knee inside its 35° on a 10° slope (measured
+    /// 12–36° over on random courses under the rules), so the knee only breaks ties.
+    Pose,
     /// Both `clean` and `reach_end`, as a pass/fail count for training over many courses.
     /// Penalty: 0 when met, else 1 + the fraction of the way to the end that is missing.
     Finish,
@@ -36,7 +44,7 @@ pub enum Goal {
 }
 
 /// What `--goal` accepts, for messages.
-pub const GOALS: &str = "clean, reach_end, finish, human, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
+pub const GOALS: &str = "clean, reach_end, finish, human, pose, speed_mps=V, cadence_spm=V, step_length_m=V, KEY=V, min:KEY, max:KEY (KEY a scalar metric of metrics.json)";
 
 /// The penalty of a run that failed (could not compile or became non-finite).
 pub const FAILED: f64 = 1e6;
@@ -51,6 +59,7 @@ impl Goal {
             "reach_end" => return Ok(Goal::ReachEnd),
             "human" => return Ok(Goal::Human),
             "finish" => return Ok(Goal::Finish),
+            "pose" => return Ok(Goal::Pose),
             _ => {}
         }
         if let Some(k) = s.strip_prefix("min:") {
@@ -76,6 +85,7 @@ impl Goal {
             Goal::ReachEnd => "reach_end".into(),
             Goal::Human => "human".into(),
             Goal::Finish => "finish".into(),
+            Goal::Pose => "pose".into(),
             Goal::Target { key, value } => format!("{key}={value}"),
             Goal::Min(k) => format!("min:{k}"),
             Goal::Max(k) => format!("max:{k}"),
@@ -97,6 +107,10 @@ impl Goal {
                 (feature_end - last).max(0.0)
             }
             Goal::Human => crate::corridors::penalty(metrics),
+            Goal::Pose => {
+                let over = |k: &str, unit: f64| (num(k).unwrap_or(0.0) / unit).clamp(0.0, 1.0);
+                0.25 * (over(crate::problem::POSE_TOE, 0.02) + over(crate::problem::POSE_KNEE, 100.0))
+            }
             Goal::Finish => {
                 let (dirty, short) = (Goal::Clean.penalty(metrics, feature_end), Goal::ReachEnd.penalty(metrics, feature_end));
                 if dirty == 0.0 && short == 0.0 {
@@ -115,8 +129,8 @@ impl Goal {
     /// a metric that is only missing while the walk has no steady steps).
     pub fn check(&self, metrics: &Value, walker: bool) -> Result<(), TuneError> {
         let key = match self {
-            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
-            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish => return Ok(()),
+            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish | Goal::Pose if !walker => return Err(TuneError::Input(format!("--goal {}: needs a walker scenario", self.name()))),
+            Goal::Clean | Goal::ReachEnd | Goal::Human | Goal::Finish | Goal::Pose => return Ok(()),
             Goal::Target { key, .. } | Goal::Min(key) | Goal::Max(key) => key,
         };
         if lookup(metrics, key).is_some_and(|v| v.is_number() || v.is_null() || v.is_boolean()) {
@@ -177,6 +191,11 @@ mod tests {
         let speed = Goal::parse("speed_mps=1.4").unwrap();
         assert!(speed.penalty(&clean, 0.0) < speed.penalty(&dirty, 0.0));
         assert!((Goal::Max("speed_mps".into()).penalty(&clean, 0.0) + 1.3).abs() < 1e-12);
+        let pose = |knee: f64, toe: f64| Goal::Pose.penalty(&json!({"pose_stance_knee_over_deg": knee, "pose_toe_lift_over_m": toe}), 0.0);
+        assert_eq!(pose(0.0, 0.0), 0.0);
+        assert!((pose(50.0, 0.0) - 0.125).abs() < 1e-12 && (pose(0.0, 0.01) - 0.125).abs() < 1e-12);
+        assert!(pose(5.0, 0.005) < pose(10.0, 0.01) && pose(300.0, 1.0) == 0.5);
+        assert_eq!(Goal::parse("pose").unwrap(), Goal::Pose);
     }
 
     #[test]
