@@ -105,9 +105,11 @@ impl WalkerState {
 /// single support the rule flexes the stance knee as its thigh turns forward (ω > 0), 20–30°
 /// on flat ground (Fig. 8 values) before the other heel lands.
 fn stance_knee_rule(m: &WalkerModel, s: &WalkerState, leg: usize, extra: f64) -> f64 {
-    match s.stance_knee_bound(m) {
-        Some(bound) if leg == s.stance => knee_rule(m, s, leg, extra).min(bound),
-        _ => knee_rule(m, s, leg, extra),
+    let rule = knee_rule(m, s, leg, extra);
+    // Only the stance knee has a bound (it looks up the ground's faces: not for the swing knee).
+    match (leg == s.stance).then(|| s.stance_knee_bound(m)).flatten() {
+        Some(bound) => rule.min(bound),
+        None => rule,
     }
 }
 
